@@ -1,0 +1,19 @@
+// Opening a volume file of any kind TopoVol reads: raw (Open SciVis names) or OpenVDB.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "topology/raw_io.h"
+
+namespace topovol {
+
+struct VolumeFileOptions {
+  std::optional<RawLayout> layout;  // for raw files not named in the Open SciVis way
+  std::string gridName;             // for .vdb files; empty: the first float grid
+};
+
+// Reads `path` by its extension (.vdb, else raw). Throws InputError naming the file.
+Volume loadVolumeFile(const std::string& path, const VolumeFileOptions& options = {});
+
+}  // namespace topovol

@@ -1,0 +1,9 @@
+# The topovol command line.
+add_executable(topovol
+  analysis_files.cpp
+  analyze_command.cpp
+  generate_command.cpp
+  main.cpp
+)
+target_include_directories(topovol PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(topovol PRIVATE topovol_topology topovol_render CLI11::CLI11 nlohmann_json::nlohmann_json)

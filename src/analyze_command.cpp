@@ -1,0 +1,78 @@
+// topovol analyze: tree, persistence and simplified segmentation of a volume.
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+#include "src/analysis_files.h"
+#include "src/commands.h"
+#include "topology/atomic_file.h"
+
+namespace topovol {
+
+namespace {
+
+void printTree(const Tree& tree) {
+  std::map<NodeType, int64_t> byType;
+  for (const auto& n : tree.nodes) ++byType[n.type];
+  std::cout << "tree      " << treeTypeName(tree.type) << ": " << tree.nodes.size() << " nodes (";
+  const char* separator = "";
+  for (const auto& [type, count] : byType) {
+    std::cout << separator << count << " " << nodeTypeName(type);
+    separator = ", ";
+  }
+  std::cout << "), " << tree.arcs.size() << " arcs\n";
+}
+
+void printPairs(const std::vector<PersistencePair>& pairs) {
+  std::map<PairType, int64_t> byType;
+  for (const auto& p : pairs) ++byType[p.type];
+  std::cout << "pairs     " << pairs.size();
+  const char* separator = " (";
+  for (const auto& [type, count] : byType) {
+    std::cout << separator << count << " " << pairTypeName(type);
+    separator = ", ";
+  }
+  std::cout << (byType.empty() ? "" : ")") << "\n";
+}
+
+}  // namespace
+
+int runAnalyze(const AnalyzeOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
+  if (o.persistence < 0 || (o.relative && o.persistence > 1))
+    throw InputError("--persistence must be >= 0" + std::string(o.relative ? " and <= 1 with --relative" : ""));
+  for (const std::string* out : {&o.pairsCsv, &o.treeJson, &o.segmentsRaw, &o.nodesCsv, &o.arcsCsv})
+    if (!out->empty()) checkOutputPath(*out);
+  auto start = Clock::now();
+  const Volume volume = loadVolumeFile(o.volumePath, o.volumeFile);
+  const double loadSeconds = seconds(start);
+  const Topology topology = computeTopology(volume, o.tree);
+  const double threshold = o.relative ? absoluteThreshold(topology, o.persistence) : o.persistence;
+  start = Clock::now();
+  const Segmentation segmentation = segmentAtThreshold(topology.tree, topology.hierarchy, threshold, true);
+  const double segmentSeconds = seconds(start);
+
+  std::cout << "volume    " << o.volumePath << ": " << volume.dims[0] << "x" << volume.dims[1] << "x"
+            << volume.dims[2] << " " << scalarTypeName(volume.type) << ", values "
+            << formatNumber(topology.valueRange[0]) << ".." << formatNumber(topology.valueRange[1]) << "\n";
+  printTree(topology.tree);
+  printPairs(topology.pairs);
+  std::cout << "simplified at persistence " << formatNumber(threshold) << ": " << topology.tree.arcs.size()
+            << " arcs -> " << segmentation.segments.size() << " segments\n";
+  const StageTimes& t = topology.times;
+  std::cout << std::fixed << std::setprecision(3) << "time (s)  load " << loadSeconds << ", sort " << t.sort
+            << ", join " << t.join << ", split " << t.split << ", merge " << t.merge << ", arcs " << t.build
+            << ", hierarchy " << t.hierarchy << ", segmentation " << segmentSeconds << "\n";
+  std::cout.unsetf(std::ios::floatfield);
+
+  if (!o.pairsCsv.empty()) writePairsCsv(topology, o.pairsCsv);
+  if (!o.treeJson.empty()) writeTreeJson(topology, segmentation, volume, o.histogramBins, o.treeJson);
+  if (!o.nodesCsv.empty()) writeNodesCsv(topology.tree, volume.dims, o.nodesCsv);
+  if (!o.arcsCsv.empty()) writeArcsCsv(topology.tree, o.arcsCsv);
+  if (!o.segmentsRaw.empty()) writeSegmentsRaw(segmentation, o.segmentsRaw);
+  return kExitOk;
+}
+
+}  // namespace topovol

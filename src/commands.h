@@ -1,0 +1,34 @@
+// The subcommands of the topovol executable, as plain option structs and one function each.
+// main.cpp parses the command line into these; each returns the process exit status.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "topology/generate.h"
+#include "topology/tree_types.h"
+#include "render/volume_file.h"
+
+namespace topovol {
+
+// Exit statuses: 0 success, 2 bad usage or bad input, 1 an internal error.
+enum ExitStatus { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2 };
+
+struct AnalyzeOptions {
+  std::string volumePath;
+  VolumeFileOptions volumeFile;
+  TreeType tree = TreeType::Contour;
+  double persistence = 0;
+  bool relative = false;
+  std::string pairsCsv, treeJson, segmentsRaw, nodesCsv, arcsCsv;
+  int histogramBins = 32;
+};
+int runAnalyze(const AnalyzeOptions& options);
+
+struct GenerateOptions {
+  GenerateRecipe recipe;
+  std::string output;
+};
+int runGenerate(const GenerateOptions& options);
+
+}  // namespace topovol

@@ -1,0 +1,118 @@
+// The topovol command line: parses arguments into each command's options and maps errors to exit
+// statuses (0 ok, 2 bad usage or input, 1 internal error). CLI11 is compiled here only.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
+#include "src/commands.h"
+
+namespace topovol {
+namespace {
+
+// --dims X,Y,Z --type T for raw files named otherwise.
+void addVolumeOptions(CLI::App& cmd, std::vector<int64_t>& dims, std::string& type, std::string& grid) {
+  cmd.add_option("--dims", dims, "X,Y,Z of a raw file whose name does not state them")->delimiter(',')->expected(3);
+  cmd.add_option("--type", type, "value type of such a raw file: uint8 int8 uint16 int16 uint32 int32 float32 float64");
+  cmd.add_option("--grid", grid, "grid of a .vdb file to read (default: the first float grid)");
+}
+
+std::optional<RawLayout> layoutFrom(const std::vector<int64_t>& dims, const std::string& type) {
+  if (dims.empty() && type.empty()) return std::nullopt;
+  if (dims.size() != 3 || type.empty()) throw InputError("--dims X,Y,Z and --type T go together");
+  RawLayout layout;
+  layout.dims = {dims[0], dims[1], dims[2]};
+  if (!parseScalarType(type, layout.type)) throw InputError("--type: unknown value type '" + type + "'");
+  return layout;
+}
+
+TreeType treeFrom(const std::string& name) {
+  TreeType t;
+  if (!parseTreeType(name, t)) throw InputError("--tree: unknown tree '" + name + "' (join, split or contour)");
+  return t;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"TopoVol: topology-guided volume exploration on CPUs"};
+  app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "worker threads (default: all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+
+  // analyze
+  AnalyzeOptions analyze;
+  std::vector<int64_t> dims;
+  std::string type, grid, tree = "contour";
+  CLI::App* a = app.add_subcommand("analyze", "compute the tree, persistence pairs and the simplified segmentation");
+  a->add_option("volume", analyze.volumePath, "volume file (.raw named <name>_<X>x<Y>x<Z>_<type>.raw, or .vdb)")
+      ->required();
+  addVolumeOptions(*a, dims, type, grid);
+  a->add_option("--tree", tree, "join, split or contour")->capture_default_str();
+  a->add_option("--persistence", analyze.persistence, "simplification threshold (value units)")->capture_default_str();
+  a->add_flag("--relative", analyze.relative, "--persistence is a fraction of the value range");
+  a->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  a->add_option("--pairs", analyze.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)");
+  a->add_option("--tree-json", analyze.treeJson, "write the simplified tree (JSON)");
+  a->add_option("--segments", analyze.segmentsRaw, "write the segment id of every voxel (uint32 raw)");
+  a->add_option("--nodes", analyze.nodesCsv, "write the unsimplified tree's nodes (CSV, TTK's columns)");
+  a->add_option("--arcs", analyze.arcsCsv, "write the unsimplified tree's arcs (CSV, TTK's columns)");
+  a->add_option("--histogram-bins", analyze.histogramBins, "bins of each segment's histogram in the JSON")
+      ->check(CLI::Range(1, 65536))
+      ->capture_default_str();
+
+  // generate
+  GenerateOptions gen;
+  std::vector<int64_t> genDims;
+  std::string genType = "uint8";
+  int64_t size = 0;
+  CLI::App* g = app.add_subcommand("generate", "write a synthetic volume (gaussians, phantom or noise)");
+  g->add_option("name", gen.recipe.name, "gaussians, phantom or noise")->required();
+  g->add_option("-o,--output", gen.output, "raw file to write")->required();
+  g->add_option("--dims", genDims, "X,Y,Z (default 64,64,64)")->delimiter(',')->expected(3);
+  g->add_option("--size", size, "N for an N^3 volume");
+  g->add_option("--type", genType, "value type")->capture_default_str();
+  g->add_option("--seed", gen.recipe.seed, "random seed")->capture_default_str();
+  g->add_option("--count", gen.recipe.count, "gaussians: number of bumps")->capture_default_str();
+  g->add_option("--noise", gen.recipe.noise, "noise amplitude, fraction of the value range")->capture_default_str();
+  g->add_option("--levels", gen.recipe.levels, "noise: number of distinct values")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? kExitOk : kExitBadInput;
+  }
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+
+  if (*a) {
+    analyze.volumeFile.layout = layoutFrom(dims, type);
+    analyze.volumeFile.gridName = grid;
+    analyze.tree = treeFrom(tree);
+    return runAnalyze(analyze);
+  }
+  if (!genDims.empty() && size > 0) throw InputError("generate: give --dims or --size, not both");
+  if (size > 0) gen.recipe.dims = {size, size, size};
+  if (!genDims.empty()) gen.recipe.dims = {genDims[0], genDims[1], genDims[2]};
+  if (!parseScalarType(genType, gen.recipe.type)) throw InputError("--type: unknown value type '" + genType + "'");
+  return runGenerate(gen);
+}
+
+}  // namespace
+}  // namespace topovol
+
+int main(int argc, char** argv) {
+  try {
+    return topovol::run(argc, argv);
+  } catch (const topovol::InputError& e) {
+    std::cerr << "topovol: error: " << e.what() << "\n";
+    return topovol::kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "topovol: error: out of memory\n";
+    return topovol::kExitInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "topovol: internal error: " << e.what() << "\n";
+    return topovol::kExitInternal;
+  }
+}

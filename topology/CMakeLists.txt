@@ -1,0 +1,17 @@
+# The topology library: volumes in, trees, pairs and segmentations out. No rendering here.
+add_library(topovol_topology
+  atomic_file.cpp
+  contour_tree.cpp
+  generate.cpp
+  merge_tree.cpp
+  persistence.cpp
+  raw_io.cpp
+  simplification.cpp
+  topology.cpp
+  tree.cpp
+  tree_types.cpp
+  vertex_order.cpp
+  volume.cpp
+)
+target_include_directories(topovol_topology PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(topovol_topology PUBLIC TBB::tbb)

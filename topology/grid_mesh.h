@@ -1,0 +1,50 @@
+// The vertices of a regular grid connected as in TTK's implicit triangulation: every cube is cut
+// into six tetrahedra around the diagonal (1,0,0)-(0,1,1), which gives an interior vertex 14
+// neighbours. Results then compare vertex for vertex with TTK.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "topology/volume.h"
+
+namespace topovol {
+
+inline constexpr std::array<std::array<int, 3>, 14> kNeighborOffsets{{
+    {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {1, -1, 0},
+    {-1, 1, 0}, {1, 0, -1}, {-1, 0, 1}, {0, 1, 1}, {0, -1, -1}, {1, -1, -1}, {-1, 1, 1},
+}};
+
+class GridMesh {
+ public:
+  explicit GridMesh(const Dims& dims) : dims_(dims), strideY_(dims[0]), strideZ_(dims[0] * dims[1]) {
+    for (int k = 0; k < 14; ++k) {
+      const auto& o = kNeighborOffsets[k];
+      delta_[k] = static_cast<int32_t>(o[0] + o[1] * strideY_ + o[2] * strideZ_);
+    }
+  }
+
+  const Dims& dims() const { return dims_; }
+  int32_t vertexCount() const { return static_cast<int32_t>(dims_[0] * dims_[1] * dims_[2]); }
+
+  // Calls f(neighbor) for each mesh neighbour of vertex v.
+  template <class F> void forEachNeighbor(int32_t v, F&& f) const {
+    const int64_t x = v % strideY_, y = (v / strideY_) % dims_[1], z = v / strideZ_;
+    if (x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
+      for (int k = 0; k < 14; ++k) f(v + delta_[k]);
+      return;
+    }
+    for (int k = 0; k < 14; ++k) {
+      const auto& o = kNeighborOffsets[k];
+      const int64_t nx = x + o[0], ny = y + o[1], nz = z + o[2];
+      if (nx >= 0 && ny >= 0 && nz >= 0 && nx < dims_[0] && ny < dims_[1] && nz < dims_[2]) f(v + delta_[k]);
+    }
+  }
+
+ private:
+  Dims dims_;
+  int64_t strideY_, strideZ_;
+  std::array<int32_t, 14> delta_{};
+};
+
+}  // namespace topovol

@@ -1,0 +1,221 @@
+// Leaf pruning by persistence, and segmentations at a threshold.
+#include "topology/simplification.h"
+
+#include <algorithm>
+#include <numeric>
+#include <queue>
+
+#include <tbb/parallel_for.h>
+
+namespace topovol {
+
+namespace {
+
+// The tree being pruned: live arcs, and for every node the slots of its incident arcs. A merged
+// arc takes over the slots of the two it replaces, so a node's slot count never grows.
+class PruningState {
+ public:
+  explicit PruningState(const Tree& tree, SimplificationHierarchy& h) : tree_(tree), h_(h) {
+    const auto nodeCount = tree.nodes.size();
+    slotBegin_.assign(nodeCount + 1, 0);
+    for (const auto& a : tree.arcs) {
+      ++slotBegin_[a.lowerNode + 1];
+      ++slotBegin_[a.upperNode + 1];
+    }
+    std::partial_sum(slotBegin_.begin(), slotBegin_.end(), slotBegin_.begin());
+    slots_.resize(slotBegin_.back());
+    std::vector<int32_t> fill(slotBegin_.begin(), slotBegin_.end() - 1);
+    up_.assign(nodeCount, 0);
+    down_.assign(nodeCount, 0);
+    for (int32_t a = 0; a < static_cast<int32_t>(tree.arcs.size()); ++a) {
+      const auto& arc = tree.arcs[a];
+      slots_[fill[arc.lowerNode]++] = a;
+      slots_[fill[arc.upperNode]++] = a;
+      ++up_[arc.lowerNode];
+      ++down_[arc.upperNode];
+      h.arcEnds.push_back({arc.lowerNode, arc.upperNode});
+      h.arcBornAt.push_back(-1);
+    }
+    live_.assign(tree.arcs.size(), 1);
+  }
+
+  bool live(int32_t arc) const { return live_[arc]; }
+  int32_t lower(int32_t arc) const { return h_.arcEnds[arc][0]; }
+  int32_t upper(int32_t arc) const { return h_.arcEnds[arc][1]; }
+  double height(int32_t arc) const { return tree_.nodes[upper(arc)].value - tree_.nodes[lower(arc)].value; }
+  bool isLowerLeaf(int32_t arc) const { return down_[lower(arc)] == 0 && up_[lower(arc)] == 1; }
+  bool isUpperLeaf(int32_t arc) const { return up_[upper(arc)] == 0 && down_[upper(arc)] == 1; }
+  // A leaf may go where its inner node keeps another arc on the leaf's side.
+  bool canPruneLower(int32_t arc) const { return isLowerLeaf(arc) && down_[upper(arc)] >= 2; }
+  bool canPruneUpper(int32_t arc) const { return isUpperLeaf(arc) && up_[lower(arc)] >= 2; }
+
+  template <class F> void forEachLiveArc(int32_t node, F&& f) const {
+    for (int32_t s = slotBegin_[node]; s < slotBegin_[node + 1]; ++s)
+      if (live_[slots_[s]]) f(slots_[s]);
+  }
+
+  // Removes leaf `arc` hanging from `inner`; returns the nodes whose arcs may now be leaves.
+  int32_t prune(int32_t arc, bool upperLeaf, double key) {
+    const int32_t inner = upperLeaf ? lower(arc) : upper(arc);
+    live_[arc] = 0;
+    (upperLeaf ? up_ : down_)[inner]--;
+    if (up_[inner] == 1 && down_[inner] == 1) {
+      const int32_t merged = mergeAt(inner, key);
+      h_.events.push_back({arc, merged, key});
+      return merged;
+    }
+    // The node stays critical: the pruned voxels join its first arc on the other side, if any.
+    int32_t other = -1, same = -1;
+    forEachLiveArc(inner, [&](int32_t a) {
+      const bool onLeafSide = upperLeaf ? lower(a) == inner : upper(a) == inner;
+      int32_t& pick = onLeafSide ? same : other;
+      if (pick < 0 || a < pick) pick = a;
+    });
+    h_.events.push_back({arc, other >= 0 ? other : same, key});
+    return -1;
+  }
+
+  int32_t innerOf(int32_t arc, bool upperLeaf) const { return upperLeaf ? lower(arc) : upper(arc); }
+
+ private:
+  // Replaces the two arcs of a node left regular by one arc; returns its id.
+  int32_t mergeAt(int32_t node, double key) {
+    int32_t below = -1, above = -1;
+    forEachLiveArc(node, [&](int32_t a) { (upper(a) == node ? below : above) = a; });
+    const int32_t merged = static_cast<int32_t>(h_.arcEnds.size());
+    h_.arcEnds.push_back({lower(below), upper(above)});
+    h_.arcBornAt.push_back(static_cast<int32_t>(h_.events.size()));
+    live_.push_back(1);
+    live_[below] = live_[above] = 0;
+    replaceSlot(lower(below), below, merged);
+    replaceSlot(upper(above), above, merged);
+    h_.events.push_back({below, merged, key});
+    h_.events.push_back({above, merged, key});
+    return merged;
+  }
+  void replaceSlot(int32_t node, int32_t from, int32_t to) {
+    for (int32_t s = slotBegin_[node]; s < slotBegin_[node + 1]; ++s)
+      if (slots_[s] == from) slots_[s] = to;
+  }
+
+  const Tree& tree_;
+  SimplificationHierarchy& h_;
+  std::vector<int32_t> slotBegin_, slots_;
+  std::vector<uint8_t> up_, down_, live_;
+};
+
+struct Candidate {
+  double height;
+  int32_t arc;
+  bool operator>(const Candidate& o) const { return height != o.height ? height > o.height : arc > o.arc; }
+};
+
+}  // namespace
+
+SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree) {
+  SimplificationHierarchy h;
+  h.treeArcCount = static_cast<int32_t>(tree.arcs.size());
+  PruningState state(tree, h);
+  if (tree.arcs.size() <= 1) return h;
+  const bool lowerLeaves = tree.type != TreeType::Split;
+  const bool upperLeaves = tree.type != TreeType::Join;
+  auto prunable = [&](int32_t a, bool& upperLeaf) {
+    if (upperLeaves && state.canPruneUpper(a)) return upperLeaf = true;
+    upperLeaf = false;
+    return lowerLeaves && state.canPruneLower(a);
+  };
+
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue;
+  auto offer = [&](int32_t a) {
+    bool upperLeaf;
+    if (state.live(a) && prunable(a, upperLeaf)) queue.push({state.height(a), a});
+  };
+  for (int32_t a = 0; a < h.treeArcCount; ++a) offer(a);
+  double key = 0;
+  while (!queue.empty()) {
+    const Candidate c = queue.top();
+    queue.pop();
+    bool upperLeaf;
+    if (!state.live(c.arc) || !prunable(c.arc, upperLeaf)) continue;
+    key = std::max(key, c.height);
+    const int32_t inner = state.innerOf(c.arc, upperLeaf);
+    const int32_t merged = state.prune(c.arc, upperLeaf, key);
+    if (merged >= 0) {
+      offer(merged);
+      // The merged arc's ends may now hold prunable leaves beside it.
+      state.forEachLiveArc(state.lower(merged), offer);
+      state.forEachLiveArc(state.upper(merged), offer);
+    } else {
+      state.forEachLiveArc(inner, offer);
+    }
+  }
+  return h;
+}
+
+Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy& h, double threshold, bool perVoxel) {
+  Segmentation s;
+  s.threshold = threshold;
+  const auto arcCount = static_cast<int32_t>(h.arcEnds.size());
+  // The events below the threshold are a prefix, since keys never decrease.
+  const auto applied = static_cast<int32_t>(
+      std::lower_bound(h.events.begin(), h.events.end(), threshold,
+                       [](const SimplificationEvent& e, double t) { return e.key < t; }) -
+      h.events.begin());
+  std::vector<int32_t> into(arcCount);
+  std::iota(into.begin(), into.end(), 0);
+  for (int32_t e = 0; e < applied; ++e) into[h.events[e].absorbed] = h.events[e].into;
+  auto find = [&](int32_t a) {
+    while (into[a] != a) {
+      into[a] = into[into[a]];
+      a = into[a];
+    }
+    return a;
+  };
+
+  // Segments are the arcs alive after the applied events.
+  std::vector<int32_t> liveArcs;
+  for (int32_t a = 0; a < arcCount; ++a)
+    if (into[a] == a && h.arcBornAt[a] < applied) liveArcs.push_back(a);
+  std::sort(liveArcs.begin(), liveArcs.end(), [&](int32_t a, int32_t b) { return h.arcEnds[a] < h.arcEnds[b]; });
+  std::vector<int32_t> segmentOf(arcCount, -1);
+  std::vector<uint8_t> up(tree.nodes.size(), 0), down(tree.nodes.size(), 0);
+  for (std::size_t k = 0; k < liveArcs.size(); ++k) {
+    const int32_t a = liveArcs[k];
+    segmentOf[a] = static_cast<int32_t>(k);
+    s.segments.push_back({h.arcEnds[a][0], h.arcEnds[a][1], NodeType::Minimum, NodeType::Maximum, {}});
+    ++up[h.arcEnds[a][0]];
+    ++down[h.arcEnds[a][1]];
+  }
+  s.arcSegment.resize(h.treeArcCount);
+  for (int32_t a = 0; a < h.treeArcCount; ++a) {
+    s.arcSegment[a] = segmentOf[find(a)];
+    s.segments[s.arcSegment[a]].stats.add(tree.arcs[a].stats);
+  }
+  // Node types in the simplified tree.
+  auto typeOf = [&](int32_t node) { return classifyNode(down[node], up[node]); };
+  for (auto& seg : s.segments) {
+    seg.lowerType = typeOf(seg.lowerNode);
+    seg.upperType = seg.upperNode == seg.lowerNode ? NodeType::Maximum : typeOf(seg.upperNode);
+  }
+  if (perVoxel) {
+    s.voxelSegment.resize(tree.vertexArc.size());
+    tbb::parallel_for(std::size_t(0), tree.vertexArc.size(), [&](std::size_t v) {
+      s.voxelSegment[v] = static_cast<uint32_t>(s.arcSegment[tree.vertexArc[v]]);
+    });
+  }
+  return s;
+}
+
+std::vector<int64_t> segmentHistograms(const Volume& volume, const Segmentation& s, int bins, double lo, double hi) {
+  std::vector<int64_t> counts(s.segments.size() * bins, 0);
+  const double scale = hi > lo ? bins / (hi - lo) : 0.0;
+  visitValues(volume, [&](const auto* values) {
+    for (int64_t v = 0, n = volume.voxelCount(); v < n; ++v) {
+      const int bin = std::clamp(static_cast<int>((static_cast<double>(values[v]) - lo) * scale), 0, bins - 1);
+      ++counts[static_cast<std::size_t>(s.voxelSegment[v]) * bins + bin];
+    }
+  });
+  return counts;
+}
+
+}  // namespace topovol

@@ -1,0 +1,59 @@
+// Simplification by persistence: the whole pruning sequence is computed once, so that any
+// threshold gives its segmentation without recomputing the tree (the window's slider).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "topology/tree.h"
+
+namespace topovol {
+
+// Arc `absorbed` joins arc `into` once the threshold is above `key`.
+struct SimplificationEvent {
+  int32_t absorbed = -1;
+  int32_t into = -1;
+  double key = 0;
+};
+
+// Arcs are the tree's arcs, then the arcs made when a node left regular by pruning merges its two
+// arcs into one.
+struct SimplificationHierarchy {
+  int32_t treeArcCount = 0;
+  std::vector<std::array<int32_t, 2>> arcEnds;  // lower and upper node of every arc
+  std::vector<int32_t> arcBornAt;               // index of the first event into a made arc; -1 for tree arcs
+  std::vector<SimplificationEvent> events;      // keys never decrease
+};
+
+// Prunes leaf arcs, lowest persistence (value difference along the arc) first: lower leaves
+// (minima) for join trees, upper leaves (maxima) for split trees, both for contour trees. A leaf is
+// pruned only where its inner node keeps another arc on the leaf's side; a node left with one arc
+// below and one above is merged away. The key of each event is the largest persistence pruned so
+// far, so a threshold t keeps exactly the events with key < t. Cost: O(a log a) for a arcs.
+SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree);
+
+struct Segment {
+  int32_t lowerNode = -1, upperNode = -1;  // indices into Tree::nodes
+  NodeType lowerType = NodeType::Minimum, upperType = NodeType::Maximum;  // in the simplified tree
+  RegionStats stats;
+};
+
+struct Segmentation {
+  double threshold = 0;
+  std::vector<Segment> segments;       // dense ids, sorted by (lower node, upper node)
+  std::vector<int32_t> arcSegment;     // tree arc -> segment
+  std::vector<uint32_t> voxelSegment;  // per voxel, when asked for
+};
+
+// The segments at persistence threshold t: the arcs of the simplified tree; a pruned leaf's voxels
+// join the arc it hung from. The same threshold gives the same ids. Cost: O(a) plus, with
+// `perVoxel`, a parallel pass over the voxels.
+Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy& hierarchy, double threshold,
+                                bool perVoxel = true);
+
+// Histograms of the voxel values per segment: `bins` bins over [lo, hi], segment-major.
+std::vector<int64_t> segmentHistograms(const Volume& volume, const Segmentation& segmentation, int bins, double lo,
+                                       double hi);
+
+}  // namespace topovol

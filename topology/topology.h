@@ -1,0 +1,36 @@
+// TopoVol's topology stage: from a volume to its tree, persistence pairs and simplification.
+// This library sees a dense scalar array and the grid's neighbour rule, nothing of rendering.
+#pragma once
+
+#include <vector>
+
+#include "topology/persistence.h"
+#include "topology/simplification.h"
+#include "topology/tree.h"
+#include "topology/volume.h"
+
+namespace topovol {
+
+struct StageTimes {  // seconds
+  double sort = 0, join = 0, split = 0, merge = 0, build = 0, hierarchy = 0;
+};
+
+struct Topology {
+  TreeType type = TreeType::Contour;
+  Tree tree;
+  std::vector<PersistencePair> pairs;  // of the unsimplified tree, sorted by sortPairs
+  SimplificationHierarchy hierarchy;
+  std::array<double, 2> valueRange{0, 0};
+  StageTimes times;
+};
+
+// Computes the augmented tree of `type`, its pairs (join: min-saddle; split: saddle-max;
+// contour: both and the global min-max pair) and its simplification hierarchy. The join and
+// split sweeps of a contour tree run in parallel. Threads come from the TBB arena; results do
+// not depend on their number. Peak memory about 45 bytes a voxel for a contour tree.
+Topology computeTopology(const Volume& volume, TreeType type);
+
+// The absolute threshold for a fraction of the value range.
+double absoluteThreshold(const Topology& topology, double fraction);
+
+}  // namespace topovol

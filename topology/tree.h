@@ -1,0 +1,50 @@
+// A join, split or contour tree at node level, augmented: every vertex belongs to exactly one arc.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "topology/tree_types.h"
+#include "topology/vertex_order.h"
+#include "topology/volume.h"
+
+namespace topovol {
+
+struct TreeNode {
+  int32_t vertex = -1;
+  double value = 0;
+  NodeType type = NodeType::Minimum;
+  uint8_t downDegree = 0;  // arcs towards lower values
+  uint8_t upDegree = 0;    // arcs towards higher values
+};
+
+// What the vertices of one arc hold; node vertices count with the arc they belong to.
+struct RegionStats {
+  int64_t voxelCount = 0;
+  double valueMin = 0, valueMax = 0;
+  std::array<int32_t, 3> bboxMin{0, 0, 0}, bboxMax{0, 0, 0};  // inclusive voxel coordinates
+  void add(const RegionStats& other);
+};
+
+struct TreeArc {
+  int32_t lowerNode = -1;  // index into Tree::nodes
+  int32_t upperNode = -1;
+  int64_t regularCount = 0;  // vertices strictly inside the arc (TTK's n_regular_vertices)
+  RegionStats stats;
+};
+
+struct Tree {
+  TreeType type = TreeType::Contour;
+  std::vector<TreeNode> nodes;     // in vertex order, lowest first
+  std::vector<TreeArc> arcs;       // sorted by (lowerNode, upperNode)
+  std::vector<int32_t> vertexArc;  // per vertex. A node belongs to its one arc below, else its one
+                                   // arc above, else its lowest-numbered arc above.
+};
+
+// Builds the node-level tree from an augmented one given as one edge per vertex, from v to
+// neighbor[v] (-1 for the one vertex without). Nodes are the vertices without exactly one
+// edge below and one above. A one-vertex volume gives one node and one arc from it to itself.
+Tree buildTree(TreeType type, const std::vector<int32_t>& neighbor, const VertexOrder& order, const Volume& volume);
+
+}  // namespace topovol

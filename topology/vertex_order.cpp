@@ -1,0 +1,106 @@
+// Radix sort of the vertices by value.
+#include "topology/vertex_order.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <type_traits>
+
+#include <tbb/parallel_for.h>
+
+namespace topovol {
+
+namespace {
+
+// Maps a value to an unsigned integer with the same order.
+template <class T> auto orderedKey(T value) {
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    using U = std::conditional_t<std::is_same_v<T, float>, uint32_t, uint64_t>;
+    if (value == T(0)) value = T(0);  // -0.0 sorts with +0.0
+    const U bits = std::bit_cast<U>(value);
+    const U sign = U(1) << (sizeof(U) * 8 - 1);
+    return (bits & sign) ? U(~bits) : U(bits | sign);
+  } else {
+    using U = std::make_unsigned_t<T>;
+    return static_cast<U>(static_cast<U>(value) ^ (std::is_signed_v<T> ? U(1) << (sizeof(U) * 8 - 1) : U(0)));
+  }
+}
+
+// Fixed chunking keeps the sort independent of the thread count.
+constexpr int kChunks = 32;
+
+// One stable counting-sort pass on the digit (key >> shift) & mask, from (keys, ids) to (outKeys, outIds).
+template <class K>
+void radixPass(const std::vector<K>& keys, const std::vector<int32_t>& ids, std::vector<K>& outKeys,
+               std::vector<int32_t>& outIds, int shift, int bits, bool& skipped) {
+  const int64_t n = static_cast<int64_t>(keys.size());
+  const std::size_t bins = std::size_t(1) << bits;
+  const K mask = static_cast<K>(bins - 1);
+  std::vector<int64_t> counts(kChunks * bins, 0);
+  auto chunkBegin = [n](int c) { return n * c / kChunks; };
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    int64_t* h = &counts[c * bins];
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) ++h[(keys[i] >> shift) & mask];
+  });
+  // A digit that is the same for every key leaves the order as it is.
+  for (std::size_t b = 0; b < bins; ++b) {
+    int64_t total = 0;
+    for (int c = 0; c < kChunks; ++c) total += counts[c * bins + b];
+    if (total == n) {
+      skipped = true;
+      return;
+    }
+    if (total != 0) break;
+  }
+  skipped = false;
+  int64_t offset = 0;
+  for (std::size_t b = 0; b < bins; ++b) {
+    for (int c = 0; c < kChunks; ++c) {
+      const int64_t count = counts[c * bins + b];
+      counts[c * bins + b] = offset;
+      offset += count;
+    }
+  }
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    int64_t* next = &counts[c * bins];
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) {
+      const int64_t to = next[(keys[i] >> shift) & mask]++;
+      outKeys[to] = keys[i];
+      outIds[to] = ids[i];
+    }
+  });
+}
+
+template <class T> std::vector<int32_t> sortedIds(const T* values, int64_t n) {
+  using K = decltype(orderedKey(T{}));
+  std::vector<K> keys(n), tmpKeys(n);
+  std::vector<int32_t> ids(n), tmpIds(n);
+  tbb::parallel_for(int64_t(0), n, [&](int64_t i) {
+    keys[i] = orderedKey(values[i]);
+    ids[i] = static_cast<int32_t>(i);
+  });
+  const int keyBits = static_cast<int>(sizeof(K) * 8);
+  const int digitBits = keyBits <= 16 ? keyBits : 11;
+  for (int shift = 0; shift < keyBits; shift += digitBits) {
+    bool skipped = false;
+    radixPass(keys, ids, tmpKeys, tmpIds, shift, std::min(digitBits, keyBits - shift), skipped);
+    if (!skipped) {
+      keys.swap(tmpKeys);
+      ids.swap(tmpIds);
+    }
+  }
+  return ids;
+}
+
+}  // namespace
+
+VertexOrder sortVertices(const Volume& volume) {
+  VertexOrder result;
+  const int64_t n = volume.voxelCount();
+  result.order = visitValues(volume, [n](const auto* values) { return sortedIds(values, n); });
+  result.rank.resize(n);
+  tbb::parallel_for(int64_t(0), n, [&](int64_t i) { result.rank[result.order[i]] = static_cast<int32_t>(i); });
+  return result;
+}
+
+}  // namespace topovol

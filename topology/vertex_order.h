@@ -1,0 +1,21 @@
+// The total order of the vertices: by value, ties broken by vertex id (simulation of simplicity).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "topology/volume.h"
+
+namespace topovol {
+
+struct VertexOrder {
+  std::vector<int32_t> order;  // vertex ids from lowest to highest
+  std::vector<int32_t> rank;   // rank[order[i]] == i
+};
+
+// Sorts by (value, id) with a stable LSD radix sort on order-preserving integer keys: one pass
+// for 8- and 16-bit data. -0.0 and +0.0 count as equal values. Uses the TBB arena's threads; the
+// result does not depend on their number.
+VertexOrder sortVertices(const Volume& volume);
+
+}  // namespace topovol

@@ -1,0 +1,93 @@
+// Scalar types and the dense volume container.
+#include "topology/volume.h"
+
+#include <algorithm>
+#include <limits>
+
+#include <tbb/parallel_reduce.h>
+#include <tbb/blocked_range.h>
+
+namespace topovol {
+
+namespace {
+struct TypeInfo {
+  ScalarType type;
+  std::string_view name;
+  std::size_t size;
+};
+constexpr TypeInfo kTypes[] = {
+    {ScalarType::UInt8, "uint8", 1},     {ScalarType::Int8, "int8", 1},
+    {ScalarType::UInt16, "uint16", 2},   {ScalarType::Int16, "int16", 2},
+    {ScalarType::UInt32, "uint32", 4},   {ScalarType::Int32, "int32", 4},
+    {ScalarType::Float32, "float32", 4}, {ScalarType::Float64, "float64", 8},
+};
+const TypeInfo& info(ScalarType type) {
+  for (const auto& t : kTypes)
+    if (t.type == type) return t;
+  throw std::logic_error("unknown scalar type");
+}
+}  // namespace
+
+std::string_view scalarTypeName(ScalarType type) { return info(type).name; }
+std::size_t scalarTypeSize(ScalarType type) { return info(type).size; }
+bool isFloatingPoint(ScalarType type) {
+  return type == ScalarType::Float32 || type == ScalarType::Float64;
+}
+
+bool parseScalarType(std::string_view name, ScalarType& type) {
+  for (const auto& t : kTypes) {
+    if (t.name == name) {
+      type = t.type;
+      return true;
+    }
+  }
+  return false;
+}
+
+void checkDims(const Dims& dims, const std::string& what) {
+  for (int64_t d : dims) {
+    if (d < 1)
+      throw InputError(what + ": dimensions " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
+                       "x" + std::to_string(dims[2]) + " have a dimension below 1");
+  }
+  int64_t product = 1;
+  for (int64_t d : dims) {
+    if (__builtin_mul_overflow(product, d, &product) || product > kMaxVoxels)
+      throw InputError(what + ": dimensions " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
+                       "x" + std::to_string(dims[2]) + " give more than 2^31-1 voxels, the most TopoVol supports");
+  }
+}
+
+Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what) {
+  checkDims(dims, what);
+  Volume v;
+  v.dims = dims;
+  v.type = type;
+  v.source = what;
+  v.bytes.resize(static_cast<std::size_t>(v.voxelCount()) * scalarTypeSize(type));
+  return v;
+}
+
+double Volume::valueAt(int64_t index) const {
+  return visitValues(*this, [index](const auto* values) { return static_cast<double>(values[index]); });
+}
+
+std::array<double, 2> valueRange(const Volume& v) {
+  return visitValues(v, [&](const auto* values) {
+    using Range = std::array<double, 2>;
+    const Range empty{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    return tbb::parallel_reduce(
+        tbb::blocked_range<int64_t>(0, v.voxelCount(), 1 << 16), empty,
+        [&](const tbb::blocked_range<int64_t>& r, Range acc) {
+          for (int64_t i = r.begin(); i != r.end(); ++i) {
+            const double x = static_cast<double>(values[i]);
+            acc[0] = std::min(acc[0], x);
+            acc[1] = std::max(acc[1], x);
+          }
+          return acc;
+        },
+        [](Range a, const Range& b) { return Range{std::min(a[0], b[0]), std::max(a[1], b[1])}; });
+  });
+}
+
+}  // namespace topovol

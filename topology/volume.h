@@ -1,0 +1,71 @@
+// A dense 3D scalar field kept in its own value type (a uint8 scan costs one byte a voxel).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace topovol {
+
+enum class ScalarType { UInt8, Int8, UInt16, Int16, UInt32, Int32, Float32, Float64 };
+
+// Name as in the Open SciVis file convention ("uint8", "float32", ...).
+std::string_view scalarTypeName(ScalarType type);
+// Parses a name of scalarTypeName(); returns false for an unknown one.
+bool parseScalarType(std::string_view name, ScalarType& type);
+std::size_t scalarTypeSize(ScalarType type);
+bool isFloatingPoint(ScalarType type);
+
+// Bad user input (a file, a value, an argument): the message names the input and what is wrong.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Dims = std::array<int64_t, 3>;
+
+// Vertex ids are int32 (x + X*(y + Y*z)), which bounds a volume to 2^31-1 voxels.
+constexpr int64_t kMaxVoxels = (int64_t{1} << 31) - 1;
+
+struct Volume {
+  Dims dims{0, 0, 0};
+  ScalarType type = ScalarType::UInt8;
+  std::array<double, 3> spacing{1.0, 1.0, 1.0};
+  std::array<double, 3> origin{0.0, 0.0, 0.0};
+  std::vector<std::byte> bytes;  // x fastest, little endian in memory order of the host
+  std::string source;            // file or recipe it came from, for messages
+
+  int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
+  double valueAt(int64_t index) const;
+  template <class T> const T* data() const { return reinterpret_cast<const T*>(bytes.data()); }
+  template <class T> T* data() { return reinterpret_cast<T*>(bytes.data()); }
+};
+
+// Allocates a zero-filled volume after checking the dimensions (throws InputError naming `what`).
+Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what);
+
+// Checks that each dimension is >= 1 and their product fits vertex ids; throws InputError.
+void checkDims(const Dims& dims, const std::string& what);
+
+// Calls f(const T* values) with the volume's values in their own type.
+template <class F> decltype(auto) visitValues(const Volume& v, F&& f) {
+  switch (v.type) {
+    case ScalarType::UInt8: return f(v.data<uint8_t>());
+    case ScalarType::Int8: return f(v.data<int8_t>());
+    case ScalarType::UInt16: return f(v.data<uint16_t>());
+    case ScalarType::Int16: return f(v.data<int16_t>());
+    case ScalarType::UInt32: return f(v.data<uint32_t>());
+    case ScalarType::Int32: return f(v.data<int32_t>());
+    case ScalarType::Float32: return f(v.data<float>());
+    case ScalarType::Float64: return f(v.data<double>());
+  }
+  throw std::logic_error("unknown scalar type");
+}
+
+// Smallest and largest value of the volume (as double).
+std::array<double, 2> valueRange(const Volume& v);
+
+}  // namespace topovol
