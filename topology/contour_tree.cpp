@@ -30,19 +30,19 @@ int32_t peel(int32_t v, TreeView from, TreeView other) {
 
 }  // namespace
 
-std::vector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeTree&& split) {
+LargeVector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeTree&& split) {
   const int32_t n = static_cast<int32_t>(join.parent.size());
   const TreeView J{join.parent.data(), join.childXor.data(), join.childCount.data()};
   const TreeView S{split.parent.data(), split.childXor.data(), split.childCount.data()};
   // A removed vertex's join-tree child xor is never read again: it holds the vertex's arc end.
-  std::vector<int32_t> neighbor = std::move(join.childXor);
+  LargeVector<int32_t> neighbor = std::move(join.childXor);
   auto isLower = [&](int32_t v) { return J.childCount[v] == 0 && S.childCount[v] == 1; };
   auto isUpper = [&](int32_t v) { return S.childCount[v] == 0 && J.childCount[v] == 1; };
 
-  std::vector<int32_t> leaves;
+  LargeVector<int32_t> leaves;
   for (int32_t v = 0; v < n; ++v)
     if (isLower(v) || isUpper(v)) leaves.push_back(v);
-  std::vector<uint8_t> removed(n, 0);
+  LargeVector<uint8_t> removed(n, 0);
   int32_t removedCount = 0;
   while (removedCount < n - 1) {
     if (leaves.empty()) throw std::logic_error("mergeContourTree: join and split trees are inconsistent");

@@ -13,6 +13,6 @@ namespace topovol {
 // join-tree parent; an upper leaf likewise. Consumes both trees (their arrays are reused).
 // Returns one contour-tree edge per vertex (to neighbor[v]; -1 for the last vertex), for buildTree.
 // Cost: O(n), serial.
-std::vector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeTree&& split);
+LargeVector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeTree&& split);
 
 }  // namespace topovol

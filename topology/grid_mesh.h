@@ -17,7 +17,9 @@ inline constexpr std::array<std::array<int, 3>, 14> kNeighborOffsets{{
 
 class GridMesh {
  public:
-  explicit GridMesh(const Dims& dims) : dims_(dims), strideY_(dims[0]), strideZ_(dims[0] * dims[1]) {
+  explicit GridMesh(const Dims& dims)
+      : dims_(dims), strideY_(dims[0]), strideZ_(dims[0] * dims[1]),
+        invStrideY_(1.0 / static_cast<double>(strideY_)), invStrideZ_(1.0 / static_cast<double>(strideZ_)) {
     for (int k = 0; k < 14; ++k) {
       const auto& o = kNeighborOffsets[k];
       delta_[k] = static_cast<int32_t>(o[0] + o[1] * strideY_ + o[2] * strideZ_);
@@ -27,9 +29,18 @@ class GridMesh {
   const Dims& dims() const { return dims_; }
   int32_t vertexCount() const { return static_cast<int32_t>(dims_[0] * dims_[1] * dims_[2]); }
 
+  // The (x, y, z) of vertex v. A multiply by the reciprocal and one correction replace two
+  // integer divisions, which dominated the sweeps.
+  std::array<int64_t, 3> coordinates(int32_t v) const {
+    int64_t z, rest, y, x;
+    split(v, strideZ_, invStrideZ_, z, rest);
+    split(rest, strideY_, invStrideY_, y, x);
+    return {x, y, z};
+  }
+
   // Calls f(neighbor) for each mesh neighbour of vertex v.
   template <class F> void forEachNeighbor(int32_t v, F&& f) const {
-    const int64_t x = v % strideY_, y = (v / strideY_) % dims_[1], z = v / strideZ_;
+    const auto [x, y, z] = coordinates(v);
     if (x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
       for (int k = 0; k < 14; ++k) f(v + delta_[k]);
       return;
@@ -42,8 +53,21 @@ class GridMesh {
   }
 
  private:
+  static void split(int64_t value, int64_t divisor, double inverse, int64_t& quotient, int64_t& remainder) {
+    quotient = static_cast<int64_t>(static_cast<double>(value) * inverse);
+    remainder = value - quotient * divisor;
+    if (remainder < 0) {
+      --quotient;
+      remainder += divisor;
+    } else if (remainder >= divisor) {
+      ++quotient;
+      remainder -= divisor;
+    }
+  }
+
   Dims dims_;
   int64_t strideY_, strideZ_;
+  double invStrideY_, invStrideZ_;
   std::array<int32_t, 14> delta_{};
 };
 

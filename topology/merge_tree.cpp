@@ -2,28 +2,42 @@
 #include "topology/merge_tree.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace topovol {
 
 namespace {
 
-// Union-find whose representative is always the component's most recently swept vertex, so the
-// representative is also the component's current top in the augmented tree.
-class TopFinder {
+// Union-find by rank over the swept vertices. A root's slot holds -(top + 1), where top is the
+// component's most recently swept vertex: its current top in the augmented tree.
+class ComponentForest {
  public:
-  explicit TopFinder(int32_t n) : up_(n) {}
-  void start(int32_t v) { up_[v] = v; }
-  void attach(int32_t top, int32_t v) { up_[top] = v; }
+  explicit ComponentForest(int32_t n) : up_(n), rank_(n) {}
+  void start(int32_t v) {
+    up_[v] = -(v + 1);
+    rank_[v] = 0;
+  }
   int32_t find(int32_t x) {
-    while (up_[x] != x) {
-      up_[x] = up_[up_[x]];
-      x = up_[x];
+    while (up_[x] >= 0) {
+      const int32_t next = up_[x];
+      if (up_[next] >= 0) up_[x] = up_[next];  // path halving
+      x = next;
     }
     return x;
   }
+  int32_t top(int32_t root) const { return -up_[root] - 1; }
+  void setTop(int32_t root, int32_t v) { up_[root] = -(v + 1); }
+  // Joins two roots; returns the new root (its top is to be set by the caller).
+  int32_t unite(int32_t a, int32_t b) {
+    if (rank_[a] < rank_[b]) std::swap(a, b);
+    if (rank_[a] == rank_[b]) ++rank_[a];
+    up_[b] = a;
+    return a;
+  }
 
  private:
-  std::vector<int32_t> up_;
+  LargeVector<int32_t> up_;
+  LargeVector<uint8_t> rank_;
 };
 
 template <bool Upwards>
@@ -35,45 +49,45 @@ AugmentedMergeTree sweep(const Volume& volume, const VertexOrder& vo) {
   t.parent.assign(n, -1);
   t.childXor.assign(n, 0);
   t.childCount.assign(n, 0);
-  TopFinder components(n);
-  // The oldest leaf of each component, kept at its representative (elder rule).
-  std::vector<int32_t> elder(n, -1);
+  ComponentForest components(n);
+  // The oldest leaf of each component, kept at its root (elder rule).
+  LargeVector<int32_t> elder(n);
   auto older = [rank](int32_t a, int32_t b) { return Upwards ? rank[a] < rank[b] : rank[a] > rank[b]; };
 
   for (int32_t step = 0; step < n; ++step) {
     const int32_t v = vo.order[Upwards ? step : n - 1 - step];
     const int32_t rv = rank[v];
-    int32_t oldest = -1;
-    int32_t tops[14];
-    int count = 0;
+    int32_t root = v, oldest = -1, count = 0;
+    int32_t elders[14];
     components.start(v);
     mesh.forEachNeighbor(v, [&](int32_t u) {
       if (Upwards ? rank[u] >= rv : rank[u] <= rv) return;  // not swept yet
-      const int32_t top = components.find(u);
-      if (top == v) return;  // already joined through another neighbour
-      components.attach(top, v);
+      const int32_t other = components.find(u);
+      if (other == root) return;  // already joined through another neighbour
+      const int32_t top = components.top(other);
       t.parent[top] = v;
       t.childXor[v] ^= top;
-      tops[count++] = top;
-      if (oldest < 0 || older(elder[top], oldest)) oldest = elder[top];
+      elders[count++] = elder[other];
+      if (oldest < 0 || older(elder[other], oldest)) oldest = elder[other];
+      root = components.unite(root, other);
     });
+    components.setTop(root, v);
     t.childCount[v] = static_cast<uint8_t>(count);
-    elder[v] = count == 0 ? v : oldest;
+    elder[root] = count == 0 ? v : oldest;
     // Every younger branch dies at this saddle.
     for (int i = 0; i < count && count > 1; ++i) {
-      const int32_t leaf = elder[tops[i]];
-      if (leaf == oldest) continue;
+      if (elders[i] == oldest) continue;
       PersistencePair p;
       p.type = Upwards ? PairType::MinSaddle : PairType::SaddleMax;
-      p.birthVertex = Upwards ? leaf : v;
-      p.deathVertex = Upwards ? v : leaf;
+      p.birthVertex = Upwards ? elders[i] : v;
+      p.deathVertex = Upwards ? v : elders[i];
       p.birthValue = volume.valueAt(p.birthVertex);
       p.deathValue = volume.valueAt(p.deathVertex);
       t.pairs.push_back(p);
     }
   }
   t.root = vo.order[Upwards ? n - 1 : 0];
-  t.elder = elder[t.root];
+  t.elder = elder[components.find(t.root)];
   return t;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "topology/grid_mesh.h"
+#include "topology/large_vector.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
 
@@ -15,9 +16,9 @@ namespace topovol {
 // contour-tree merge, how many children it has and the xor of their ids (which names the child
 // when only one is left).
 struct AugmentedMergeTree {
-  std::vector<int32_t> parent;      // -1 at the root
-  std::vector<int32_t> childXor;
-  std::vector<uint8_t> childCount;
+  LargeVector<int32_t> parent;      // -1 at the root
+  LargeVector<int32_t> childXor;
+  LargeVector<uint8_t> childCount;
   std::vector<PersistencePair> pairs;  // elder rule: min-saddle (join) or saddle-max (split)
   int32_t root = -1;                   // global maximum (join) or minimum (split)
   int32_t elder = -1;                  // the leaf that never dies: global minimum (join) or maximum (split)

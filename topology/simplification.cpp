@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <numeric>
 #include <queue>
+#include <tuple>
 
 #include <tbb/parallel_for.h>
 
@@ -37,12 +38,16 @@ class PruningState {
       h.arcBornAt.push_back(-1);
     }
     live_.assign(tree.arcs.size(), 1);
+    absorbedBy_.resize(tree.arcs.size());
+    std::iota(absorbedBy_.begin(), absorbedBy_.end(), 0);
   }
 
   bool live(int32_t arc) const { return live_[arc]; }
   int32_t lower(int32_t arc) const { return h_.arcEnds[arc][0]; }
   int32_t upper(int32_t arc) const { return h_.arcEnds[arc][1]; }
   double height(int32_t arc) const { return tree_.nodes[upper(arc)].value - tree_.nodes[lower(arc)].value; }
+  // Height in the vertex order: the simulation-of-simplicity part of the persistence.
+  int32_t rankHeight(int32_t arc) const { return tree_.nodes[upper(arc)].rank - tree_.nodes[lower(arc)].rank; }
   bool isLowerLeaf(int32_t arc) const { return down_[lower(arc)] == 0 && up_[lower(arc)] == 1; }
   bool isUpperLeaf(int32_t arc) const { return up_[upper(arc)] == 0 && down_[upper(arc)] == 1; }
   // A leaf may go where its inner node keeps another arc on the leaf's side.
@@ -61,17 +66,23 @@ class PruningState {
     (upperLeaf ? up_ : down_)[inner]--;
     if (up_[inner] == 1 && down_[inner] == 1) {
       const int32_t merged = mergeAt(inner, key);
-      h_.events.push_back({arc, merged, key});
+      absorb(arc, merged, key);
       return merged;
     }
-    // The node stays critical: the pruned voxels join its first arc on the other side, if any.
-    int32_t other = -1, same = -1;
-    forEachLiveArc(inner, [&](int32_t a) {
-      const bool onLeafSide = upperLeaf ? lower(a) == inner : upper(a) == inner;
-      int32_t& pick = onLeafSide ? same : other;
-      if (pick < 0 || a < pick) pick = a;
-    });
-    h_.events.push_back({arc, other >= 0 ? other : same, key});
+    // The node stays critical: the pruned voxels join the arc that holds the node's own vertex,
+    // so the segment stays connected; if that is the leaf itself, the node's first arc on the other
+    // side (else on the same side).
+    int32_t target = liveArcOf(tree_.vertexArc[tree_.nodes[inner].vertex]);
+    if (target == arc) {
+      int32_t other = -1, same = -1;
+      forEachLiveArc(inner, [&](int32_t a) {
+        const bool onLeafSide = upperLeaf ? lower(a) == inner : upper(a) == inner;
+        int32_t& pick = onLeafSide ? same : other;
+        if (pick < 0 || a < pick) pick = a;
+      });
+      target = other >= 0 ? other : same;
+    }
+    absorb(arc, target, key);
     return -1;
   }
 
@@ -86,12 +97,25 @@ class PruningState {
     h_.arcEnds.push_back({lower(below), upper(above)});
     h_.arcBornAt.push_back(static_cast<int32_t>(h_.events.size()));
     live_.push_back(1);
+    absorbedBy_.push_back(merged);
     live_[below] = live_[above] = 0;
     replaceSlot(lower(below), below, merged);
     replaceSlot(upper(above), above, merged);
-    h_.events.push_back({below, merged, key});
-    h_.events.push_back({above, merged, key});
+    absorb(below, merged, key);
+    absorb(above, merged, key);
     return merged;
+  }
+  void absorb(int32_t arc, int32_t into, double key) {
+    h_.events.push_back({arc, into, key});
+    absorbedBy_[arc] = into;
+  }
+  // The live arc that arc `a` has become part of.
+  int32_t liveArcOf(int32_t a) {
+    while (absorbedBy_[a] != a) {
+      absorbedBy_[a] = absorbedBy_[absorbedBy_[a]];
+      a = absorbedBy_[a];
+    }
+    return a;
   }
   void replaceSlot(int32_t node, int32_t from, int32_t to) {
     for (int32_t s = slotBegin_[node]; s < slotBegin_[node + 1]; ++s)
@@ -100,14 +124,19 @@ class PruningState {
 
   const Tree& tree_;
   SimplificationHierarchy& h_;
-  std::vector<int32_t> slotBegin_, slots_;
+  std::vector<int32_t> slotBegin_, slots_, absorbedBy_;
   std::vector<uint8_t> up_, down_, live_;
 };
 
+// Leaves are pruned by persistence, equal values broken by the vertex order (simulation of
+// simplicity), so that the elder leaf of a plateau survives as in the pairs.
 struct Candidate {
   double height;
+  int32_t rankHeight;
   int32_t arc;
-  bool operator>(const Candidate& o) const { return height != o.height ? height > o.height : arc > o.arc; }
+  bool operator>(const Candidate& o) const {
+    return std::tie(height, rankHeight, arc) > std::tie(o.height, o.rankHeight, o.arc);
+  }
 };
 
 }  // namespace
@@ -119,16 +148,19 @@ SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree) {
   if (tree.arcs.size() <= 1) return h;
   const bool lowerLeaves = tree.type != TreeType::Split;
   const bool upperLeaves = tree.type != TreeType::Join;
+  // The global minimum and maximum (first and last node) are the elders of every pair: their
+  // leaves stay, so a contour tree simplifies down to its global branch.
+  const int32_t globalMax = static_cast<int32_t>(tree.nodes.size()) - 1;
   auto prunable = [&](int32_t a, bool& upperLeaf) {
-    if (upperLeaves && state.canPruneUpper(a)) return upperLeaf = true;
+    if (upperLeaves && state.canPruneUpper(a) && state.upper(a) != globalMax) return upperLeaf = true;
     upperLeaf = false;
-    return lowerLeaves && state.canPruneLower(a);
+    return lowerLeaves && state.canPruneLower(a) && state.lower(a) != 0;
   };
 
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue;
   auto offer = [&](int32_t a) {
     bool upperLeaf;
-    if (state.live(a) && prunable(a, upperLeaf)) queue.push({state.height(a), a});
+    if (state.live(a) && prunable(a, upperLeaf)) queue.push({state.height(a), state.rankHeight(a), a});
   };
   for (int32_t a = 0; a < h.treeArcCount; ++a) offer(a);
   double key = 0;

@@ -28,8 +28,9 @@ struct SimplificationHierarchy {
 
 // Prunes leaf arcs, lowest persistence (value difference along the arc) first: lower leaves
 // (minima) for join trees, upper leaves (maxima) for split trees, both for contour trees. A leaf is
-// pruned only where its inner node keeps another arc on the leaf's side; a node left with one arc
-// below and one above is merged away. The key of each event is the largest persistence pruned so
+// pruned only where its inner node keeps another arc on the leaf's side, and never at the global
+// minimum or maximum; a node left with one arc below and one above is merged away. Equal
+// persistence is ordered by the vertex order (simulation of simplicity). The key of each event is the largest persistence pruned so
 // far, so a threshold t keeps exactly the events with key < t. Cost: O(a log a) for a arcs.
 SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree);
 
@@ -43,7 +44,7 @@ struct Segmentation {
   double threshold = 0;
   std::vector<Segment> segments;       // dense ids, sorted by (lower node, upper node)
   std::vector<int32_t> arcSegment;     // tree arc -> segment
-  std::vector<uint32_t> voxelSegment;  // per voxel, when asked for
+  LargeVector<uint32_t> voxelSegment;  // per voxel, when asked for
 };
 
 // The segments at persistence threshold t: the arcs of the simplified tree; a pruned leaf's voxels

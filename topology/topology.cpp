@@ -54,7 +54,7 @@ Topology computeTopology(const Volume& volume, TreeType type) {
   if (type == TreeType::Contour) t.pairs.push_back(globalPair(volume, vo));
   sortPairs(t.pairs);
 
-  std::vector<int32_t> neighbor;
+  LargeVector<int32_t> neighbor;
   start = Clock::now();
   if (type == TreeType::Contour)
     neighbor = mergeContourTree(std::move(join), std::move(split));

@@ -28,38 +28,40 @@ namespace {
 
 // Per-arc voxel statistics in one pass over the vertices.
 void computeArcStats(Tree& tree, const Volume& volume) {
-  const int64_t X = volume.dims[0], Y = volume.dims[1];
+  const auto& d = volume.dims;
   visitValues(volume, [&](const auto* values) {
-    for (int64_t v = 0, n = volume.voxelCount(); v < n; ++v) {
-      RegionStats& s = tree.arcs[tree.vertexArc[v]].stats;
-      const double value = static_cast<double>(values[v]);
-      const std::array<int32_t, 3> p{static_cast<int32_t>(v % X), static_cast<int32_t>((v / X) % Y),
-                                     static_cast<int32_t>(v / (X * Y))};
-      if (s.voxelCount++ == 0) {
-        s.valueMin = s.valueMax = value;
-        s.bboxMin = s.bboxMax = p;
-        continue;
-      }
-      s.valueMin = std::min(s.valueMin, value);
-      s.valueMax = std::max(s.valueMax, value);
-      for (int a = 0; a < 3; ++a) {
-        s.bboxMin[a] = std::min(s.bboxMin[a], p[a]);
-        s.bboxMax[a] = std::max(s.bboxMax[a], p[a]);
-      }
-    }
+    int64_t v = 0;
+    for (int32_t z = 0; z < d[2]; ++z)
+      for (int32_t y = 0; y < d[1]; ++y)
+        for (int32_t x = 0; x < d[0]; ++x, ++v) {
+          RegionStats& s = tree.arcs[tree.vertexArc[v]].stats;
+          const double value = static_cast<double>(values[v]);
+          if (s.voxelCount++ == 0) {
+            s.valueMin = s.valueMax = value;
+            s.bboxMin = s.bboxMax = {x, y, z};
+            continue;
+          }
+          s.valueMin = std::min(s.valueMin, value);
+          s.valueMax = std::max(s.valueMax, value);
+          const std::array<int32_t, 3> p{x, y, z};
+          for (int a = 0; a < 3; ++a) {
+            s.bboxMin[a] = std::min(s.bboxMin[a], p[a]);
+            s.bboxMax[a] = std::max(s.bboxMax[a], p[a]);
+          }
+        }
   });
 }
 
 }  // namespace
 
-Tree buildTree(TreeType type, const std::vector<int32_t>& neighbor, const VertexOrder& vo, const Volume& volume) {
+Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const VertexOrder& vo, const Volume& volume) {
   const int32_t n = static_cast<int32_t>(neighbor.size());
   const int32_t* rank = vo.rank.data();
   Tree tree;
   tree.type = type;
 
   // Degrees of every vertex.
-  std::vector<uint8_t> down(n, 0), up(n, 0);
+  LargeVector<uint8_t> down(n, 0), up(n, 0);
   for (int32_t v = 0; v < n; ++v) {
     const int32_t u = neighbor[v];
     if (u < 0) continue;
@@ -70,12 +72,12 @@ Tree buildTree(TreeType type, const std::vector<int32_t>& neighbor, const Vertex
   auto isNode = [&](int32_t v) { return !(down[v] == 1 && up[v] == 1); };
 
   // link[v]: for a regular vertex its neighbour below; for a node -(node index + 1).
-  std::vector<int32_t> link(n, 0);
+  LargeVector<int32_t> link(n, 0);
   for (int32_t i = 0; i < n; ++i) {
     const int32_t v = vo.order[i];
     if (!isNode(v)) continue;
     link[v] = -static_cast<int32_t>(tree.nodes.size()) - 1;
-    tree.nodes.push_back({v, volume.valueAt(v), classifyNode(down[v], up[v]), down[v], up[v]});
+    tree.nodes.push_back({v, i, volume.valueAt(v), classifyNode(down[v], up[v]), down[v], up[v]});
   }
   auto nodeOf = [&](int32_t v) { return -link[v] - 1; };
   for (int32_t v = 0; v < n; ++v) {

@@ -13,6 +13,7 @@ namespace topovol {
 
 struct TreeNode {
   int32_t vertex = -1;
+  int32_t rank = -1;  // position in the vertex order: breaks ties between equal values
   double value = 0;
   NodeType type = NodeType::Minimum;
   uint8_t downDegree = 0;  // arcs towards lower values
@@ -38,13 +39,13 @@ struct Tree {
   TreeType type = TreeType::Contour;
   std::vector<TreeNode> nodes;     // in vertex order, lowest first
   std::vector<TreeArc> arcs;       // sorted by (lowerNode, upperNode)
-  std::vector<int32_t> vertexArc;  // per vertex. A node belongs to its one arc below, else its one
+  LargeVector<int32_t> vertexArc;  // per vertex. A node belongs to its one arc below, else its one
                                    // arc above, else its lowest-numbered arc above.
 };
 
 // Builds the node-level tree from an augmented one given as one edge per vertex, from v to
 // neighbor[v] (-1 for the one vertex without). Nodes are the vertices without exactly one
 // edge below and one above. A one-vertex volume gives one node and one arc from it to itself.
-Tree buildTree(TreeType type, const std::vector<int32_t>& neighbor, const VertexOrder& order, const Volume& volume);
+Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const VertexOrder& order, const Volume& volume);
 
 }  // namespace topovol

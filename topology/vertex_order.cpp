@@ -31,8 +31,8 @@ constexpr int kChunks = 32;
 
 // One stable counting-sort pass on the digit (key >> shift) & mask, from (keys, ids) to (outKeys, outIds).
 template <class K>
-void radixPass(const std::vector<K>& keys, const std::vector<int32_t>& ids, std::vector<K>& outKeys,
-               std::vector<int32_t>& outIds, int shift, int bits, bool& skipped) {
+void radixPass(const LargeVector<K>& keys, const LargeVector<int32_t>& ids, LargeVector<K>& outKeys,
+               LargeVector<int32_t>& outIds, int shift, int bits, bool& skipped) {
   const int64_t n = static_cast<int64_t>(keys.size());
   const std::size_t bins = std::size_t(1) << bits;
   const K mask = static_cast<K>(bins - 1);
@@ -71,10 +71,10 @@ void radixPass(const std::vector<K>& keys, const std::vector<int32_t>& ids, std:
   });
 }
 
-template <class T> std::vector<int32_t> sortedIds(const T* values, int64_t n) {
+template <class T> LargeVector<int32_t> sortedIds(const T* values, int64_t n) {
   using K = decltype(orderedKey(T{}));
-  std::vector<K> keys(n), tmpKeys(n);
-  std::vector<int32_t> ids(n), tmpIds(n);
+  LargeVector<K> keys(n), tmpKeys(n);
+  LargeVector<int32_t> ids(n), tmpIds(n);
   tbb::parallel_for(int64_t(0), n, [&](int64_t i) {
     keys[i] = orderedKey(values[i]);
     ids[i] = static_cast<int32_t>(i);

@@ -4,13 +4,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "topology/large_vector.h"
 #include "topology/volume.h"
 
 namespace topovol {
 
 struct VertexOrder {
-  std::vector<int32_t> order;  // vertex ids from lowest to highest
-  std::vector<int32_t> rank;   // rank[order[i]] == i
+  LargeVector<int32_t> order;  // vertex ids from lowest to highest
+  LargeVector<int32_t> rank;   // rank[order[i]] == i
 };
 
 // Sorts by (value, id) with a stable LSD radix sort on order-preserving integer keys: one pass

@@ -7,7 +7,10 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
+
+#include "topology/large_vector.h"
 
 namespace topovol {
 
@@ -35,7 +38,7 @@ struct Volume {
   ScalarType type = ScalarType::UInt8;
   std::array<double, 3> spacing{1.0, 1.0, 1.0};
   std::array<double, 3> origin{0.0, 0.0, 0.0};
-  std::vector<std::byte> bytes;  // x fastest, little endian in memory order of the host
+  LargeVector<std::byte> bytes;  // x fastest, little endian in memory order of the host
   std::string source;            // file or recipe it came from, for messages
 
   int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
@@ -49,6 +52,21 @@ Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what);
 
 // Checks that each dimension is >= 1 and their product fits vertex ids; throws InputError.
 void checkDims(const Dims& dims, const std::string& what);
+
+// The ScalarType of a C++ value type.
+template <class T> constexpr ScalarType scalarTypeOf() {
+  if constexpr (std::is_same_v<T, uint8_t>) return ScalarType::UInt8;
+  else if constexpr (std::is_same_v<T, int8_t>) return ScalarType::Int8;
+  else if constexpr (std::is_same_v<T, uint16_t>) return ScalarType::UInt16;
+  else if constexpr (std::is_same_v<T, int16_t>) return ScalarType::Int16;
+  else if constexpr (std::is_same_v<T, uint32_t>) return ScalarType::UInt32;
+  else if constexpr (std::is_same_v<T, int32_t>) return ScalarType::Int32;
+  else if constexpr (std::is_same_v<T, float>) return ScalarType::Float32;
+  else {
+    static_assert(std::is_same_v<T, double>, "not a volume value type");
+    return ScalarType::Float64;
+  }
+}
 
 // Calls f(const T* values) with the volume's values in their own type.
 template <class F> decltype(auto) visitValues(const Volume& v, F&& f) {

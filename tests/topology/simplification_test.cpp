@@ -1,0 +1,116 @@
+// Simplification by persistence: thresholds at the extremes, the elder-rule counts, stable ids,
+// connected segments, and re-simplification without recomputing the tree.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "tests/topology/test_volumes.h"
+#include "tests/topology/tree_checks.h"
+#include "topology/generate.h"
+#include "topology/raw_io.h"
+
+using namespace topovol;
+using namespace topovol::test;
+
+namespace {
+
+int64_t pairsAtLeast(const std::vector<PersistencePair>& pairs, double t) {
+  return std::count_if(pairs.begin(), pairs.end(), [t](const PersistencePair& p) { return p.persistence() >= t; });
+}
+
+int64_t endsOfType(const Segmentation& s, NodeType type) {
+  std::vector<int32_t> nodes;
+  for (const Segment& seg : s.segments) {
+    if (seg.lowerType == type) nodes.push_back(seg.lowerNode);
+    if (seg.upperType == type) nodes.push_back(seg.upperNode);
+  }
+  std::sort(nodes.begin(), nodes.end());
+  return std::unique(nodes.begin(), nodes.end()) - nodes.begin();
+}
+
+Volume testVolumes(int which) {
+  if (which == 0) return readRawVolume(sharedData("nucleon_41x41x41_uint8.raw"));
+  GenerateRecipe r;
+  r.name = which == 1 ? "gaussians" : "noise";
+  r.dims = {23, 19, 17};
+  r.count = 12;
+  r.noise = 0.05;
+  r.levels = 5;
+  r.type = which == 1 ? ScalarType::Float32 : ScalarType::UInt8;
+  return generateVolume(r);
+}
+
+}  // namespace
+
+TEST_CASE("threshold 0 changes nothing; above the range one segment is left", "[topology][simplify]") {
+  for (int which = 0; which < 3; ++which) {
+    const Volume v = testVolumes(which);
+    for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {
+      const Topology t = computeTopology(v, type);
+      const Segmentation none = segmentAtThreshold(t.tree, t.hierarchy, 0);
+      REQUIRE(none.segments.size() == t.tree.arcs.size());
+      for (std::size_t a = 0; a < t.tree.arcs.size(); ++a) CHECK(none.arcSegment[a] == static_cast<int32_t>(a));
+      const double range = t.valueRange[1] - t.valueRange[0];
+      const Segmentation all = segmentAtThreshold(t.tree, t.hierarchy, range * 1.01 + 1);
+      REQUIRE(all.segments.size() == 1);
+      if (type == TreeType::Contour) {  // the global branch
+        CHECK(t.tree.nodes[all.segments[0].lowerNode].vertex == t.tree.nodes.front().vertex);
+        CHECK(t.tree.nodes[all.segments[0].upperNode].vertex == t.tree.nodes.back().vertex);
+      }
+      checkSegmentation(v, all);
+    }
+  }
+}
+
+TEST_CASE("merge trees keep one leaf per pair at least as persistent as the threshold", "[topology][simplify]") {
+  for (int which = 0; which < 3; ++which) {
+    const Volume v = testVolumes(which);
+    const Topology join = computeTopology(v, TreeType::Join);
+    const Topology split = computeTopology(v, TreeType::Split);
+    const double range = join.valueRange[1] - join.valueRange[0];
+    for (double f : {0.0, 0.001, 0.01, 0.03, 0.1, 0.3, 0.7}) {
+      const double t = f * range;
+      const Segmentation js = segmentAtThreshold(join.tree, join.hierarchy, t);
+      const Segmentation ss = segmentAtThreshold(split.tree, split.hierarchy, t);
+      CHECK(endsOfType(js, NodeType::Minimum) == 1 + pairsAtLeast(join.pairs, t));
+      CHECK(endsOfType(ss, NodeType::Maximum) == 1 + pairsAtLeast(split.pairs, t));
+    }
+  }
+}
+
+TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree segments nest", "[topology][simplify]") {
+  for (int which = 0; which < 3; ++which) {
+    const Volume v = testVolumes(which);
+    for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {
+      const Topology t = computeTopology(v, type);
+      const double range = t.valueRange[1] - t.valueRange[0];
+      std::size_t previous = t.tree.arcs.size() + 1;
+      for (double f : {0.0, 0.002, 0.02, 0.05, 0.2, 0.5}) {
+        const Segmentation s = segmentAtThreshold(t.tree, t.hierarchy, f * range);
+        CHECK(s.segments.size() <= previous);
+        previous = s.segments.size();
+        checkSegmentation(v, s);
+        if (type != TreeType::Contour && which != 0)
+          checkSubtreesConnected(v.dims, type, s.voxelSegment, segmentEnds(s));
+        // The same threshold gives the same ids, with or without per-voxel labels.
+        const Segmentation again = segmentAtThreshold(t.tree, t.hierarchy, f * range, false);
+        CHECK(again.arcSegment == s.arcSegment);
+        CHECK(again.voxelSegment.empty());
+      }
+    }
+  }
+}
+
+TEST_CASE("segment histograms count each voxel once", "[topology][simplify]") {
+  const Volume v = testVolumes(0);
+  const Topology t = computeTopology(v, TreeType::Contour);
+  const Segmentation s = segmentAtThreshold(t.tree, t.hierarchy, 20);
+  const int bins = 16;
+  const auto h = segmentHistograms(v, s, bins, t.valueRange[0], t.valueRange[1]);
+  REQUIRE(h.size() == s.segments.size() * bins);
+  for (std::size_t k = 0; k < s.segments.size(); ++k) {
+    int64_t sum = 0;
+    for (int b = 0; b < bins; ++b) sum += h[k * bins + b];
+    CHECK(sum == s.segments[k].stats.voxelCount);
+  }
+}

@@ -1,0 +1,35 @@
+// Small volumes built in code for the topology tests, and a path to the shared data.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "topology/volume.h"
+
+namespace topovol::test {
+
+// A float32 volume with f(x, y, z) at each voxel.
+inline Volume floatVolume(const Dims& dims, const std::function<double(int, int, int)>& f) {
+  Volume v = makeVolume(dims, ScalarType::Float32, "test volume");
+  float* out = v.data<float>();
+  int64_t i = 0;
+  for (int z = 0; z < dims[2]; ++z)
+    for (int y = 0; y < dims[1]; ++y)
+      for (int x = 0; x < dims[0]; ++x) out[i++] = static_cast<float>(f(x, y, z));
+  return v;
+}
+
+// The shared data folder: $TOPOVOL_SHARED_DATA, else ../shared/data beside the source tree.
+inline std::string sharedData(const std::string& file) {
+  if (const char* dir = std::getenv("TOPOVOL_SHARED_DATA")) return std::string(dir) + "/" + file;
+  return std::string(TOPOVOL_SOURCE_DIR) + "/../shared/data/" + file;
+}
+
+inline double gaussian(double x, double y, double z, double cx, double cy, double cz, double s) {
+  const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
+  return std::exp(-d2 / (2 * s * s));
+}
+
+}  // namespace topovol::test

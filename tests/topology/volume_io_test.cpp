@@ -1,0 +1,128 @@
+// Raw volume input: names, sizes, types and every way a file can be wrong.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <unistd.h>
+
+#include "topology/atomic_file.h"
+#include "topology/raw_io.h"
+
+using namespace topovol;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("topovol_io_" + std::to_string(::getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+void writeBytes(const std::string& path, std::size_t count, char value = 1) {
+  std::ofstream out(path, std::ios::binary);
+  std::string bytes(count, value);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("Open SciVis names state the layout", "[topology][io]") {
+  const auto layout = parseOpenSciVisName("/data/bonsai_256x128x64_uint16.raw");
+  REQUIRE(layout);
+  CHECK(layout->dims == Dims{256, 128, 64});
+  CHECK(layout->type == ScalarType::UInt16);
+  CHECK_FALSE(parseOpenSciVisName("bonsai.raw"));
+  CHECK_FALSE(parseOpenSciVisName("bonsai_2x2x2_uint7.raw"));
+  CHECK(openSciVisName("a", {{3, 4, 5}, ScalarType::Float64}) == "a_3x4x5_float64.raw");
+}
+
+TEST_CASE("every value type reads back in its own type", "[topology][io]") {
+  TempDir dir;
+  for (ScalarType type : {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16,
+                          ScalarType::UInt32, ScalarType::Int32, ScalarType::Float32, ScalarType::Float64}) {
+    Volume v = makeVolume({3, 2, 2}, type, "t");
+    for (std::size_t i = 0; i < v.bytes.size(); ++i) v.bytes[i] = std::byte(i % 7 + 1);
+    const std::string path = dir.file(openSciVisName("v", {v.dims, type}));
+    writeRawVolume(v, path);
+    const Volume back = readRawVolume(path);
+    CHECK(back.type == type);
+    CHECK(back.bytes.size() == 12 * scalarTypeSize(type));
+    CHECK(back.bytes == v.bytes);
+  }
+}
+
+TEST_CASE("bad raw files are named with what is wrong", "[topology][io]") {
+  TempDir dir;
+  CHECK_THAT(errorOf([&] { readRawVolume(dir.file("missing_2x2x2_uint8.raw")); }),
+             Catch::Contains("missing_2x2x2_uint8.raw") && Catch::Contains("no such file"));
+
+  const std::string truncated = dir.file("t_4x4x4_uint16.raw");
+  writeBytes(truncated, 100);
+  CHECK_THAT(errorOf([&] { readRawVolume(truncated); }),
+             Catch::Contains("t_4x4x4_uint16.raw") && Catch::Contains("100 bytes") && Catch::Contains("128 bytes"));
+
+  const std::string zero = dir.file("z_0x4x4_uint8.raw");
+  writeBytes(zero, 0);
+  CHECK_THAT(errorOf([&] { readRawVolume(zero); }), Catch::Contains("below 1"));
+
+  const std::string huge = dir.file("h_100000x100000x100000_uint8.raw");
+  writeBytes(huge, 1);
+  CHECK_THAT(errorOf([&] { readRawVolume(huge); }), Catch::Contains("2^31-1"));
+  const std::string absurd = dir.file("h_99999999999999999999x9x9_uint8.raw");
+  writeBytes(absurd, 1);
+  CHECK_THAT(errorOf([&] { readRawVolume(absurd); }), Catch::Contains("2^31-1"));
+
+  const std::string unnamed = dir.file("volume.raw");
+  writeBytes(unnamed, 8);
+  CHECK_THAT(errorOf([&] { readRawVolume(unnamed); }), Catch::Contains("--dims"));
+  CHECK(readRawVolume(unnamed, RawLayout{{2, 2, 2}, ScalarType::UInt8}).voxelCount() == 8);
+
+  const std::string unknownType = dir.file("u_2x2x2_complex.raw");
+  writeBytes(unknownType, 8);
+  CHECK_THAT(errorOf([&] { readRawVolume(unknownType); }), Catch::Contains("does not state the layout"));
+  CHECK_THAT(errorOf([&] { readRawVolume(dir.path.string()); }), Catch::Contains("folder"));
+}
+
+TEST_CASE("NaN and infinity are refused with their count and first position", "[topology][io]") {
+  TempDir dir;
+  for (ScalarType type : {ScalarType::Float32, ScalarType::Float64}) {
+    Volume v = makeVolume({4, 3, 2}, type, "t");
+    visitValues(v, [&](const auto* values) {
+      using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
+      T* w = const_cast<T*>(values);
+      w[1 + 4 * (2 + 3 * 1)] = std::numeric_limits<T>::quiet_NaN();
+      w[23] = -std::numeric_limits<T>::infinity();
+      w[0] = std::numeric_limits<T>::max();  // large but finite is fine
+    });
+    const std::string path = dir.file(openSciVisName("nan", {v.dims, type}));
+    writeRawVolume(v, path);
+    CHECK_THAT(errorOf([&] { readRawVolume(path); }),
+               Catch::Contains("2 voxel(s)") && Catch::Contains("(1,2,1)") && Catch::Contains("nan_4x3x2"));
+  }
+}
+
+TEST_CASE("a failed write leaves the old file and no temporary", "[topology][io]") {
+  TempDir dir;
+  const std::string path = dir.file("keep.raw");
+  writeBytes(path, 5, 'k');
+  CHECK_THROWS(writeFileAtomically(path, [](std::ostream& out) {
+    out << "partial";
+    throw InputError("interrupted");
+  }));
+  CHECK(fs::file_size(path) == 5);
+  CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);
+  CHECK_THROWS_AS(writeFileAtomically(dir.file("no/such/folder.raw"), [](std::ostream&) {}), InputError);
+}
