@@ -64,7 +64,7 @@ int run(int argc, char** argv) {
   GenerateOptions gen;
   std::vector<int64_t> genDims;
   std::string genType = "uint8";
-  int64_t size = 0;
+  int64_t size = -1;  // unset
   CLI::App* g = app.add_subcommand("generate", "write a synthetic volume (gaussians, phantom or noise)");
   g->add_option("name", gen.recipe.name, "gaussians, phantom or noise")->required();
   g->add_option("-o,--output", gen.output, "raw file to write")->required();
@@ -92,8 +92,8 @@ int run(int argc, char** argv) {
     analyze.tree = treeFrom(tree);
     return runAnalyze(analyze);
   }
-  if (!genDims.empty() && size > 0) throw InputError("generate: give --dims or --size, not both");
-  if (size > 0) gen.recipe.dims = {size, size, size};
+  if (!genDims.empty() && size >= 0) throw InputError("generate: give --dims or --size, not both");
+  if (size >= 0) gen.recipe.dims = {size, size, size};
   if (!genDims.empty()) gen.recipe.dims = {genDims[0], genDims[1], genDims[2]};
   if (!parseScalarType(genType, gen.recipe.type)) throw InputError("--type: unknown value type '" + genType + "'");
   return runGenerate(gen);

@@ -11,5 +11,64 @@ add_executable(topology_tests
 )
 target_link_libraries(topology_tests PRIVATE topovol_topology Catch2::Catch2WithMain)
 target_include_directories(topology_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(topology_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(topology_tests)
+
+# Real data and independent tools' outputs live in ../shared beside the checkout (CI has it too).
+set(TOPOVOL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "folder with data/ and reference/")
+if(NOT EXISTS "${TOPOVOL_SHARED_DIR}/data/MANIFEST.md")
+  message(FATAL_ERROR "The tests need the shared data: no ${TOPOVOL_SHARED_DIR}/data/MANIFEST.md. "
+                      "Set -DTOPOVOL_SHARED_DIR=... or -DBUILD_TESTING=OFF.")
+endif()
+target_compile_definitions(topology_tests PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
+set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (see shared/notes/STACK.md)
+set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
+
+add_test(NAME cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:topovol>)
+
+# Trees and pairs identical to TTK's, for every volume TTK's outputs are given for.
+file(GLOB ttk_dirs LIST_DIRECTORIES true "${TOPOVOL_SHARED_DIR}/reference/ttk/*")
+foreach(dir IN LISTS ttk_dirs)
+  get_filename_component(volume "${dir}" NAME)
+  add_test(NAME ttk_${volume}
+           COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_ttk.py $<TARGET_FILE:topovol>
+                   ${TOPOVOL_SHARED_DIR}/data/${volume}.raw ${dir} ${TEST_DATA})
+  set_tests_properties(ttk_${volume} PROPERTIES FIXTURES_REQUIRED test_data)
+endforeach()
+
+# Join and split pairs identical to GUDHI's, on every shared volume up to tooth's size and on
+# generated volumes with many ties.
+add_test(NAME make_test_data COMMAND ${CMAKE_COMMAND} -E make_directory ${TEST_DATA})
+set_tests_properties(make_test_data PROPERTIES FIXTURES_SETUP test_data)
+set(gudhi_volumes)
+file(GLOB shared_volumes "${TOPOVOL_SHARED_DIR}/data/*.raw")
+foreach(path IN LISTS shared_volumes)
+  file(SIZE "${path}" bytes)
+  if(bytes LESS_EQUAL 1558802)
+    list(APPEND gudhi_volumes "${path}")
+  endif()
+endforeach()
+foreach(recipe IN ITEMS "noise;2;31,17,13;uint8" "noise;3;40,30,20;uint8" "noise;16;25,25,25;uint16"
+                        "gaussians;0;48,40,36;float32")
+  list(GET recipe 0 name)
+  list(GET recipe 1 levels)
+  list(GET recipe 2 dims)
+  list(GET recipe 3 type)
+  string(REPLACE "," "x" size "${dims}")
+  set(path "${TEST_DATA}/${name}${levels}_${size}_${type}.raw")
+  add_test(NAME generate_${name}${levels}
+           COMMAND topovol generate ${name} --levels ${levels} --dims ${dims} --type ${type} --noise 0.03 -o ${path})
+  set_tests_properties(generate_${name}${levels} PROPERTIES FIXTURES_SETUP generated FIXTURES_REQUIRED test_data)
+  list(APPEND gudhi_volumes "${path}")
+endforeach()
+foreach(path IN LISTS gudhi_volumes)
+  get_filename_component(volume "${path}" NAME_WE)
+  add_test(NAME gudhi_${volume}
+           COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_gudhi.py $<TARGET_FILE:topovol> ${path} ${TEST_DATA})
+  set_tests_properties(gudhi_${volume} PROPERTIES FIXTURES_REQUIRED "test_data;generated")
+endforeach()
+
+# Benchmarks print figures; they are not tests (see README, "Performance").
+add_executable(topology_bench bench/topology_bench.cpp)
+target_link_libraries(topology_bench PRIVATE topovol_topology)
+target_include_directories(topology_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(topology_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")

@@ -1,8 +1,7 @@
 // Small volumes built in code for the topology tests, and a path to the shared data.
 #pragma once
 
-#include <cstdlib>
-#include <filesystem>
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -21,11 +20,8 @@ inline Volume floatVolume(const Dims& dims, const std::function<double(int, int,
   return v;
 }
 
-// The shared data folder: $TOPOVOL_SHARED_DATA, else ../shared/data beside the source tree.
-inline std::string sharedData(const std::string& file) {
-  if (const char* dir = std::getenv("TOPOVOL_SHARED_DATA")) return std::string(dir) + "/" + file;
-  return std::string(TOPOVOL_SOURCE_DIR) + "/../shared/data/" + file;
-}
+// A file of the shared data folder (TOPOVOL_SHARED_DIR, set by CMake).
+inline std::string sharedData(const std::string& file) { return std::string(TOPOVOL_SHARED_DIR) + "/data/" + file; }
 
 inline double gaussian(double x, double y, double z, double cx, double cy, double cz, double s) {
   const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);

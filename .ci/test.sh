@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The README's second command: installs what is missing (with the checking tools), builds, and runs
+# the whole test suite. Needs ../shared beside the checkout (or -DTOPOVOL_SHARED_DIR).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash .ci/setup.sh --tests
+ctest --test-dir build --output-on-failure -j2

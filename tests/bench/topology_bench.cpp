@@ -1,0 +1,159 @@
+// Topology benchmark: per volume, the time of each stage of a contour tree with segmentation,
+// re-simplification at ten thresholds, and peak memory, at 1 and 2 threads; medians of several
+// runs. A std::stable_sort of the same vertices is timed in the same run as a baseline for the sort.
+//
+// usage: topology_bench [--data DIR] [--runs N] [--sizes 128,256,384] [--only NAME]
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include <tbb/global_control.h>
+
+#include "topology/generate.h"
+#include "topology/raw_io.h"
+#include "topology/topology.h"
+
+using namespace topovol;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Peak resident memory since the last reset, in MiB (Linux: VmHWM, reset through clear_refs).
+void resetPeakMemory() {
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
+double peakMemoryMiB() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+struct Figures {
+  std::vector<double> load, sort, join, split, merge, build, hierarchy, segment, total, resimplify, resimplifyMax,
+      peak, stdSort;
+};
+
+double stdSortSeconds(const Volume& v) {
+  std::vector<int32_t> ids(v.voxelCount());
+  std::iota(ids.begin(), ids.end(), 0);
+  const auto t = Clock::now();
+  visitValues(v, [&](const auto* values) {
+    std::stable_sort(ids.begin(), ids.end(), [values](int32_t a, int32_t b) { return values[a] < values[b]; });
+  });
+  return since(t);
+}
+
+void runOnce(const std::function<Volume()>& load, Figures& f, bool baseline) {
+  resetPeakMemory();
+  auto t = Clock::now();
+  const Volume v = load();
+  f.load.push_back(since(t));
+  t = Clock::now();
+  const Topology topo = computeTopology(v, TreeType::Contour);
+  const Segmentation s = segmentAtThreshold(topo.tree, topo.hierarchy, 0.0);
+  const double total = since(t);
+  f.sort.push_back(topo.times.sort);
+  f.join.push_back(topo.times.join);
+  f.split.push_back(topo.times.split);
+  f.merge.push_back(topo.times.merge);
+  f.build.push_back(topo.times.build);
+  f.hierarchy.push_back(topo.times.hierarchy);
+  f.total.push_back(total);
+  // Re-simplification: ten thresholds from 0.1% to 50% of the range, with per-voxel labels.
+  std::vector<double> times;
+  for (int k = 0; k < 10; ++k) {
+    const double fraction = 0.001 * std::pow(500.0, k / 9.0);
+    t = Clock::now();
+    const Segmentation r = segmentAtThreshold(topo.tree, topo.hierarchy, absoluteThreshold(topo, fraction));
+    times.push_back(since(t));
+  }
+  f.segment.push_back(times.front());
+  f.resimplify.push_back(median(times));
+  f.resimplifyMax.push_back(*std::max_element(times.begin(), times.end()));
+  f.peak.push_back(peakMemoryMiB());
+  if (baseline) f.stdSort.push_back(stdSortSeconds(v));
+}
+
+void report(const std::string& name, int64_t voxels, int threads, const Figures& f) {
+  std::printf("| %s | %.1fM | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.1f / %.1f | %.0f |",
+              name.c_str(), voxels / 1e6, threads, median(f.load), median(f.sort), median(f.join), median(f.split),
+              median(f.merge), median(f.build), median(f.hierarchy), median(f.total), median(f.resimplify) * 1e3,
+              median(f.resimplifyMax) * 1e3, median(f.peak));
+  if (!f.stdSort.empty()) std::printf(" %.3f |", median(f.stdSort));
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = std::string(TOPOVOL_SHARED_DIR) + "/data", only;
+  int runs = 3;
+  std::vector<int> sizes{128, 256, 384};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--data") data = value;
+    else if (key == "--runs") runs = std::stoi(value);
+    else if (key == "--only") only = value;
+    else if (key == "--sizes") {
+      sizes.clear();
+      for (std::size_t p = 0; p < value.size();) {
+        const std::size_t q = value.find(',', p);
+        sizes.push_back(std::stoi(value.substr(p, q - p)));
+        p = q == std::string::npos ? value.size() : q + 1;
+      }
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  std::vector<std::pair<std::string, std::function<Volume()>>> inputs;
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(data))
+    if (e.path().extension() == ".raw") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  for (const auto& path : files)
+    inputs.push_back({std::filesystem::path(path).stem().string(), [path] { return readRawVolume(path); }});
+  for (int size : sizes) {
+    GenerateRecipe r;
+    r.name = "gaussians";
+    r.dims = {size, size, size};
+    r.type = ScalarType::Float32;
+    r.count = 24;
+    r.noise = 0.02;
+    inputs.push_back({"gaussians+noise_" + std::to_string(size) + "^3_float32", [r] { return generateVolume(r); }});
+  }
+
+  std::printf("contour tree + segmentation, median of %d runs; seconds unless stated\n\n", runs);
+  std::printf("| volume | voxels | threads | load | sort | join | split | merge | arcs | pruning | total (no load) "
+              "| re-simplify median / max ms | peak MiB | std::stable_sort |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& [name, load] : inputs) {
+    if (!only.empty() && name.find(only) == std::string::npos) continue;
+    for (int threads : {1, 2}) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      Figures f;
+      for (int run = 0; run < runs; ++run) runOnce(load, f, threads == 1 && run == 0);
+      const Volume probe = load();
+      report(name, probe.voxelCount(), threads, f);
+    }
+  }
+  return 0;
+}

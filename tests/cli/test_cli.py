@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Command-line behaviour of topovol: help, exit statuses, error messages naming the file, atomic
+outputs, determinism across thread counts, and the files analyze writes.
+
+usage: test_cli.py TOPOVOL
+"""
+import csv, json, os, shutil, subprocess, sys, tempfile, unittest
+
+import numpy as np
+
+TOPOVOL = None
+
+
+def read(path, mode="r"):
+    with open(path, mode) as f:
+        return f.read()
+
+
+def run(*args, check=None):
+    p = subprocess.run([TOPOVOL, *map(str, args)], capture_output=True, text=True)
+    if check is not None and p.returncode != check:
+        raise AssertionError(f"topovol {' '.join(map(str, args))}: exit {p.returncode}, wanted {check}\n{p.stderr}")
+    return p
+
+
+class Cli(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="topovol_cli_")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def write(self, name, array):
+        array.tofile(self.path(name))
+        return self.path(name)
+
+    def assert_bad_input(self, *args, says=()):
+        p = run(*args)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        for text in says:
+            self.assertIn(text, p.stderr)
+        return p
+
+    def test_help_and_usage(self):
+        self.assertIn("analyze", run("--help", check=0).stdout)
+        for cmd in ("analyze", "generate"):
+            self.assertIn("--", run(cmd, "--help", check=0).stdout)
+        self.assertEqual(run().returncode, 2)
+        self.assertEqual(run("analyze").returncode, 2)
+        self.assertEqual(run("frobnicate").returncode, 2)
+        self.assertEqual(run("analyze", "x.raw", "--no-such-option").returncode, 2)
+
+    def test_bad_volumes_are_named_with_the_problem(self):
+        self.assert_bad_input("analyze", self.path("gone_4x4x4_uint8.raw"), says=("gone_4x4x4_uint8.raw", "no such file"))
+        short = self.write("short_4x4x4_uint16.raw", np.zeros(10, np.uint16))
+        self.assert_bad_input("analyze", short, says=("short_4x4x4_uint16.raw", "20 bytes", "128 bytes"))
+        zero = self.write("zero_0x4x4_uint8.raw", np.zeros(0, np.uint8))
+        self.assert_bad_input("analyze", zero, says=("zero_0x4x4_uint8.raw", "below 1"))
+        huge = self.write("huge_2000x2000x2000_uint8.raw", np.zeros(8, np.uint8))
+        self.assert_bad_input("analyze", huge, says=("2^31-1",))
+        plain = self.write("plain.raw", np.zeros(8, np.uint8))
+        self.assert_bad_input("analyze", plain, says=("plain.raw", "--dims"))
+        self.assert_bad_input("analyze", plain, "--dims", "2,2,2", "--type", "uint9", says=("uint9",))
+        self.assert_bad_input("analyze", plain, "--dims", "2,2,2", says=("go together",))
+        run("analyze", plain, "--dims", "2,2,2", "--type", "uint8", check=0)
+        nan = np.zeros(27, np.float32)
+        nan[5], nan[20] = np.nan, np.inf
+        nanfile = self.write("nan_3x3x3_float32.raw", nan)
+        self.assert_bad_input("analyze", nanfile, says=("nan_3x3x3_float32.raw", "2 voxel(s)", "(2,1,0)"))
+        notvdb = self.write("fake.vdb", np.zeros(100, np.uint8))
+        self.assert_bad_input("analyze", notvdb, says=("fake.vdb", "OpenVDB"))
+        self.assert_bad_input("analyze", short, "--tree", "forest", says=("forest",))
+        ok = self.write("ok_2x2x2_uint8.raw", np.arange(8, dtype=np.uint8))
+        self.assert_bad_input("analyze", ok, "--persistence", "-1", says=("--persistence",))
+        self.assert_bad_input("analyze", ok, "--persistence", "2", "--relative", says=("--persistence",))
+
+    def test_outputs_are_atomic(self):
+        vol = self.write("v_5x4x3_float32.raw", np.random.default_rng(1).random(60, dtype=np.float32))
+        # A missing output folder fails before any work, and writes nothing.
+        self.assert_bad_input("analyze", vol, "--pairs", self.path("no/such/p.csv"), says=("no/such",))
+        # A failed run leaves earlier outputs as they were.
+        pairs = self.path("p.csv")
+        with open(pairs, "w") as f:
+            f.write("keep me")
+        self.assert_bad_input("analyze", self.path("gone_2x2x2_uint8.raw"), "--pairs", pairs)
+        self.assertEqual(read(pairs), "keep me")
+        self.assertEqual(sorted(os.listdir(self.dir)), ["p.csv", "v_5x4x3_float32.raw"])
+
+    def test_analyze_files(self):
+        vol = self.path("g_24x20x16_float32.raw")
+        run("generate", "gaussians", "--dims", "24,20,16", "--type", "float32", "--count", "6", "--noise", "0.02",
+            "-o", vol, check=0)
+        n = 24 * 20 * 16
+        out = {k: self.path(k) for k in ("p.csv", "t.json", "s.raw", "n.csv", "a.csv")}
+        p = run("analyze", vol, "--tree", "contour", "--persistence", "0.05", "--relative", "--pairs", out["p.csv"],
+                "--tree-json", out["t.json"], "--segments", out["s.raw"], "--nodes", out["n.csv"],
+                "--arcs", out["a.csv"], check=0)
+        for word in ("nodes", "pairs", "segments", "time"):
+            self.assertIn(word, p.stdout)
+        with open(out["p.csv"]) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(list(rows[0].keys()), ["birth_vertex", "death_vertex", "birth_value", "death_value", "pair_type"])
+        self.assertEqual(sum(r["pair_type"] == "global" for r in rows), 1)
+        for r in rows:
+            self.assertGreaterEqual(float(r["death_value"]), float(r["birth_value"]))
+        tree = json.loads(read(out["t.json"]))
+        segments = np.fromfile(out["s.raw"], dtype="<u4")
+        self.assertEqual(len(segments), n)
+        self.assertEqual(sorted(a["segment"] for a in tree["arcs"]), list(range(len(tree["arcs"]))))
+        self.assertEqual(np.bincount(segments, minlength=len(tree["arcs"])).tolist(), [a["voxels"] for a in tree["arcs"]])
+        self.assertLess(len(tree["arcs"]), len(read(out["a.csv"]).splitlines()) - 1)  # simplified
+        for a in tree["arcs"]:
+            self.assertEqual(sum(a["histogram"]), a["voxels"])
+        node_ids = {nd["id"] for nd in tree["nodes"]}
+        self.assertTrue(all(a["lower"] in node_ids and a["upper"] in node_ids for a in tree["arcs"]))
+
+    def test_same_bytes_for_any_thread_count(self):
+        vol = self.path("p_40x36x32_uint8.raw")
+        run("generate", "phantom", "--dims", "40,36,32", "--noise", "0.05", "-o", vol, check=0)
+        outputs = []
+        for threads in (1, 2, 5):
+            prefix = self.path(f"t{threads}")
+            run("analyze", vol, "--threads", threads, "--persistence", "8", "--pairs", prefix + ".csv",
+                "--tree-json", prefix + ".json", "--segments", prefix + ".raw", check=0)
+            outputs.append([read(prefix + ext, "rb") for ext in (".csv", ".json", ".raw")])
+        self.assertEqual(outputs[0], outputs[1])
+        self.assertEqual(outputs[0], outputs[2])
+
+    def test_generate(self):
+        for name in ("gaussians", "phantom", "noise"):
+            vol = self.path(f"{name}_9x8x7_uint16.raw")
+            run("generate", name, "--dims", "9,8,7", "--type", "uint16", "-o", vol, check=0)
+            self.assertEqual(os.path.getsize(vol), 9 * 8 * 7 * 2)
+            run("analyze", vol, check=0)
+        p = run("generate", "phantom", "--size", "8", "-o", self.path("unnamed.raw"), check=0)
+        self.assertIn("--dims 8,8,8", p.stdout)
+        self.assert_bad_input("generate", "unicorn", "-o", self.path("u.raw"), says=("unicorn",))
+        self.assert_bad_input("generate", "noise", "--size", "0", "-o", self.path("u.raw"), says=("below 1",))
+
+    def test_extreme_volumes(self):
+        cases = {
+            "one_1x1x1_float32.raw": np.array([1.5], np.float32),
+            "two_2x1x1_uint8.raw": np.array([3, 3], np.uint8),
+            "flat_6x5x4_int16.raw": np.full(120, -7, np.int16),
+            "slab_1x7x9_float64.raw": np.random.default_rng(2).random(63),
+            "big_4x3x2_float32.raw": np.array([3.4e38, -3.4e38, 0.0, -0.0, 1e-45, -1e-45] * 4, np.float32),
+            "ints_3x2x2_int32.raw": np.array([-2**31, 2**31 - 1, 0] * 4, np.int32),
+            "uints_3x2x2_uint32.raw": np.array([0, 2**32 - 1, 7] * 4, np.uint32),
+        }
+        for name, values in cases.items():
+            vol = self.write(name, values)
+            for tree in ("join", "split", "contour"):
+                seg = self.path(name + ".seg")
+                run("analyze", vol, "--tree", tree, "--persistence", "0.5", "--relative", "--segments", seg, check=0)
+                self.assertEqual(os.path.getsize(seg), 4 * values.size)
+
+    def test_vdb_input_matches_raw(self):
+        try:
+            import pyopenvdb as vdb
+        except ImportError:
+            self.skipTest("python3-openvdb is not installed")
+        values = np.random.default_rng(3).random((6, 7, 8)).astype(np.float32)  # z, y, x
+        grid = vdb.FloatGrid(background=0.0)
+        grid.copyFromArray(values.transpose(2, 1, 0).copy())  # OpenVDB arrays are indexed [x][y][z]
+        grid.name = "density"
+        vdbfile = self.path("v.vdb")
+        vdb.write(vdbfile, grids=[grid])
+        raw = self.write("v_8x7x6_float32.raw", values.ravel())
+        pairs = []
+        for src in (vdbfile, raw):
+            run("analyze", src, "--pairs", src + ".csv", check=0)
+            pairs.append(read(src + ".csv"))
+        self.assertEqual(pairs[0], pairs[1])
+        self.assert_bad_input("analyze", vdbfile, "--grid", "smoke", says=("smoke",))
+
+
+if __name__ == "__main__":
+    TOPOVOL = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=2)
