@@ -11,6 +11,7 @@ add_library(topovol_topology
   tree.cpp
   tree_types.cpp
   vertex_order.cpp
+  large_vector.cpp
   volume.cpp
 )
 target_include_directories(topovol_topology PUBLIC ${PROJECT_SOURCE_DIR})

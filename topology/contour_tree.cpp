@@ -39,16 +39,18 @@ LargeVector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeT
   auto isLower = [&](int32_t v) { return J.childCount[v] == 0 && S.childCount[v] == 1; };
   auto isUpper = [&](int32_t v) { return S.childCount[v] == 0 && J.childCount[v] == 1; };
 
-  LargeVector<int32_t> leaves;
+  std::vector<int32_t> leaves;
   for (int32_t v = 0; v < n; ++v)
     if (isLower(v) || isUpper(v)) leaves.push_back(v);
-  LargeVector<uint8_t> removed(n, 0);
+  // A removed vertex is marked by a join-tree child count no vertex has.
+  constexpr uint8_t kRemoved = 0xff;
+  auto removed = [&](int32_t v) { return J.childCount[v] == kRemoved; };
   int32_t removedCount = 0;
   while (removedCount < n - 1) {
     if (leaves.empty()) throw std::logic_error("mergeContourTree: join and split trees are inconsistent");
     const int32_t v = leaves.back();
     leaves.pop_back();
-    if (removed[v]) continue;
+    if (removed(v)) continue;
     int32_t p;
     if (isLower(v))
       p = peel(v, J, S);
@@ -57,12 +59,12 @@ LargeVector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeT
     else
       continue;
     neighbor[v] = p;
-    removed[v] = 1;
+    J.childCount[v] = kRemoved;
     ++removedCount;
     if (isLower(p) || isUpper(p)) leaves.push_back(p);
   }
   for (int32_t v = 0; v < n; ++v)
-    if (!removed[v]) neighbor[v] = -1;
+    if (!removed(v)) neighbor[v] = -1;
   return neighbor;
 }
 

@@ -1,15 +1,22 @@
 // std::vector for arrays with one element per voxel. Large blocks are backed by transparent huge
-// pages: on the virtual machines we run on, faulting in 4 KiB pages cost more than the sweeps.
+// pages and, once freed, kept for the next large array: on the virtual machines we run on, the
+// kernel's zeroing of fresh pages cost more than the sweeps themselves. releaseCachedBlocks()
+// hands the kept blocks back.
 #pragma once
 
 #include <cstddef>
-#include <cstdlib>
 #include <new>
 #include <vector>
 
-#include <sys/mman.h>
-
 namespace topovol {
+
+// Blocks of at least this many bytes go through the cache.
+constexpr std::size_t kLargeBlock = std::size_t(2) << 20;
+
+void* allocateLargeBlock(std::size_t bytes);
+void freeLargeBlock(void* block, std::size_t bytes);
+// Returns every cached free block to the system; call after a pipeline's last stage.
+void releaseCachedBlocks();
 
 template <class T> struct HugePageAllocator {
   using value_type = T;
@@ -18,22 +25,16 @@ template <class T> struct HugePageAllocator {
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kHugePage) return static_cast<T*>(::operator new(bytes));
-    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void* p = std::aligned_alloc(kHugePage, rounded);
-    if (!p) throw std::bad_alloc();
-    ::madvise(p, rounded, MADV_HUGEPAGE);
-    return static_cast<T*>(p);
+    return static_cast<T*>(bytes < kLargeBlock ? ::operator new(bytes) : allocateLargeBlock(bytes));
   }
   void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < kHugePage)
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kLargeBlock)
       ::operator delete(p);
     else
-      std::free(p);
+      freeLargeBlock(p, bytes);
   }
   template <class U> bool operator==(const HugePageAllocator<U>&) const { return true; }
-
-  static constexpr std::size_t kHugePage = std::size_t(2) << 20;
 };
 
 template <class T> using LargeVector = std::vector<T, HugePageAllocator<T>>;

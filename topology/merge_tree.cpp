@@ -40,8 +40,10 @@ class ComponentForest {
   LargeVector<uint8_t> rank_;
 };
 
-template <bool Upwards>
-AugmentedMergeTree sweep(const Volume& volume, const VertexOrder& vo) {
+// `values` decides which neighbours are swept already: (value, id) is the vertex order, and the
+// values take a quarter of the ranks' cache for 8-bit data.
+template <bool Upwards, class T>
+AugmentedMergeTree sweep(const Volume& volume, const T* values, const VertexOrder& vo) {
   const GridMesh mesh(volume.dims);
   const int32_t n = mesh.vertexCount();
   const int32_t* rank = vo.rank.data();
@@ -53,15 +55,17 @@ AugmentedMergeTree sweep(const Volume& volume, const VertexOrder& vo) {
   // The oldest leaf of each component, kept at its root (elder rule).
   LargeVector<int32_t> elder(n);
   auto older = [rank](int32_t a, int32_t b) { return Upwards ? rank[a] < rank[b] : rank[a] > rank[b]; };
+  // -0.0 == +0.0 here as in the sort.
+  auto below = [values](int32_t a, T va, int32_t b, T vb) { return va < vb || (va == vb && a < b); };
 
   for (int32_t step = 0; step < n; ++step) {
     const int32_t v = vo.order[Upwards ? step : n - 1 - step];
-    const int32_t rv = rank[v];
+    const T value = values[v];
     int32_t root = v, oldest = -1, count = 0;
     int32_t elders[14];
     components.start(v);
     mesh.forEachNeighbor(v, [&](int32_t u) {
-      if (Upwards ? rank[u] >= rv : rank[u] <= rv) return;  // not swept yet
+      if (Upwards ? !below(u, values[u], v, value) : !below(v, value, u, values[u])) return;  // not swept yet
       const int32_t other = components.find(u);
       if (other == root) return;  // already joined through another neighbour
       const int32_t top = components.top(other);
@@ -95,8 +99,10 @@ AugmentedMergeTree sweep(const Volume& volume, const VertexOrder& vo) {
 
 AugmentedMergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction) {
   switch (direction) {
-    case TreeType::Join: return sweep<true>(volume, order);
-    case TreeType::Split: return sweep<false>(volume, order);
+    case TreeType::Join:
+      return visitValues(volume, [&](const auto* values) { return sweep<true>(volume, values, order); });
+    case TreeType::Split:
+      return visitValues(volume, [&](const auto* values) { return sweep<false>(volume, values, order); });
     case TreeType::Contour: break;
   }
   throw std::logic_error("sweepMergeTree: the direction must be Join or Split");

@@ -5,6 +5,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <atomic>
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
 namespace topovol {
@@ -26,29 +30,46 @@ void RegionStats::add(const RegionStats& o) {
 
 namespace {
 
-// Per-arc voxel statistics in one pass over the vertices.
+// Per-arc voxel statistics, z-slabs in parallel (min, max and counts do not depend on the order).
 void computeArcStats(Tree& tree, const Volume& volume) {
   const auto& d = volume.dims;
+  using Stats = std::vector<RegionStats>;
+  tbb::combinable<Stats> partial([&] { return Stats(tree.arcs.size()); });
   visitValues(volume, [&](const auto* values) {
-    int64_t v = 0;
-    for (int32_t z = 0; z < d[2]; ++z)
-      for (int32_t y = 0; y < d[1]; ++y)
-        for (int32_t x = 0; x < d[0]; ++x, ++v) {
-          RegionStats& s = tree.arcs[tree.vertexArc[v]].stats;
-          const double value = static_cast<double>(values[v]);
-          if (s.voxelCount++ == 0) {
-            s.valueMin = s.valueMax = value;
-            s.bboxMin = s.bboxMax = {x, y, z};
-            continue;
+    tbb::parallel_for(tbb::blocked_range<int32_t>(0, static_cast<int32_t>(d[2])), [&](const auto& zs) {
+      Stats& stats = partial.local();
+      for (int32_t z = zs.begin(); z < zs.end(); ++z) {
+        int64_t v = z * d[0] * d[1];
+        for (int32_t y = 0; y < d[1]; ++y)
+          for (int32_t x = 0; x < d[0]; ++x, ++v) {
+            RegionStats& s = stats[tree.vertexArc[v]];
+            const double value = static_cast<double>(values[v]);
+            const std::array<int32_t, 3> p{x, y, z};
+            if (s.voxelCount++ == 0) {
+              s.valueMin = s.valueMax = value;
+              s.bboxMin = s.bboxMax = p;
+              continue;
+            }
+            s.valueMin = std::min(s.valueMin, value);
+            s.valueMax = std::max(s.valueMax, value);
+            for (int a = 0; a < 3; ++a) {
+              s.bboxMin[a] = std::min(s.bboxMin[a], p[a]);
+              s.bboxMax[a] = std::max(s.bboxMax[a], p[a]);
+            }
           }
-          s.valueMin = std::min(s.valueMin, value);
-          s.valueMax = std::max(s.valueMax, value);
-          const std::array<int32_t, 3> p{x, y, z};
-          for (int a = 0; a < 3; ++a) {
-            s.bboxMin[a] = std::min(s.bboxMin[a], p[a]);
-            s.bboxMax[a] = std::max(s.bboxMax[a], p[a]);
-          }
-        }
+      }
+    });
+  });
+  partial.combine_each([&](const Stats& stats) {
+    for (std::size_t a = 0; a < stats.size(); ++a) tree.arcs[a].stats.add(stats[a]);
+  });
+}
+
+// Fixed chunks over the vertices keep every parallel pass's output order independent of threads.
+constexpr int kChunks = 64;
+template <class F> void forEachChunk(int32_t n, F&& f) {
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    f(c, static_cast<int32_t>(int64_t(n) * c / kChunks), static_cast<int32_t>(int64_t(n) * (c + 1) / kChunks));
   });
 }
 
@@ -59,71 +80,85 @@ Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const Vertex
   const int32_t* rank = vo.rank.data();
   Tree tree;
   tree.type = type;
+  auto edgeEnds = [&](int32_t v, int32_t& lo, int32_t& hi) {
+    const int32_t u = neighbor[v];
+    if (u < 0) return false;
+    lo = rank[v] < rank[u] ? v : u;
+    hi = lo == v ? u : v;
+    return true;
+  };
 
   // Degrees of every vertex.
   LargeVector<uint8_t> down(n, 0), up(n, 0);
-  for (int32_t v = 0; v < n; ++v) {
-    const int32_t u = neighbor[v];
-    if (u < 0) continue;
-    const bool vLower = rank[v] < rank[u];
-    ++up[vLower ? v : u];
-    ++down[vLower ? u : v];
-  }
+  tbb::parallel_for(int32_t(0), n, [&](int32_t v) {
+    int32_t lo, hi;
+    if (!edgeEnds(v, lo, hi)) return;
+    std::atomic_ref<uint8_t>(up[lo]).fetch_add(1, std::memory_order_relaxed);
+    std::atomic_ref<uint8_t>(down[hi]).fetch_add(1, std::memory_order_relaxed);
+  });
   auto isNode = [&](int32_t v) { return !(down[v] == 1 && up[v] == 1); };
 
-  // link[v]: for a regular vertex its neighbour below; for a node -(node index + 1).
-  LargeVector<int32_t> link(n, 0);
-  for (int32_t i = 0; i < n; ++i) {
-    const int32_t v = vo.order[i];
-    if (!isNode(v)) continue;
-    link[v] = -static_cast<int32_t>(tree.nodes.size()) - 1;
-    tree.nodes.push_back({v, i, volume.valueAt(v), classifyNode(down[v], up[v]), down[v], up[v]});
-  }
-  auto nodeOf = [&](int32_t v) { return -link[v] - 1; };
-  for (int32_t v = 0; v < n; ++v) {
-    const int32_t u = neighbor[v];
-    if (u < 0) continue;
-    const int32_t lo = rank[v] < rank[u] ? v : u, hi = lo == v ? u : v;
-    if (!isNode(hi)) link[hi] = lo;
-  }
-
-  // Regular vertices take the arc of their neighbour below, in rising order; an arc starts above a node.
-  tree.vertexArc.assign(n, -1);
-  for (int32_t i = 0; i < n; ++i) {
-    const int32_t v = vo.order[i];
-    if (isNode(v)) continue;
-    const int32_t lo = link[v];
-    if (isNode(lo)) {
-      tree.vertexArc[v] = static_cast<int32_t>(tree.arcs.size());
-      tree.arcs.push_back({nodeOf(lo), -1, 0, {}});
-    } else {
-      tree.vertexArc[v] = tree.vertexArc[lo];
+  // Nodes in vertex order. below[v] is a regular vertex's neighbour below, -(index + 1) for a node.
+  LargeVector<int32_t> below(n), above(n);
+  std::vector<int32_t> nodesBefore(kChunks + 1, 0);
+  forEachChunk(n, [&](int c, int32_t begin, int32_t end) {
+    for (int32_t i = begin; i < end; ++i) nodesBefore[c + 1] += isNode(vo.order[i]);
+  });
+  std::partial_sum(nodesBefore.begin(), nodesBefore.end(), nodesBefore.begin());
+  tree.nodes.resize(nodesBefore.back());
+  forEachChunk(n, [&](int c, int32_t begin, int32_t end) {
+    int32_t k = nodesBefore[c];
+    for (int32_t i = begin; i < end; ++i) {
+      const int32_t v = vo.order[i];
+      if (!isNode(v)) continue;
+      below[v] = -k - 1;
+      tree.nodes[k++] = {v, i, volume.valueAt(v), classifyNode(down[v], up[v]), down[v], up[v]};
     }
-    ++tree.arcs[tree.vertexArc[v]].regularCount;
-  }
-  // Close arcs at their upper node; an edge between two nodes is an arc of its own.
-  for (int32_t v = 0; v < n; ++v) {
-    const int32_t u = neighbor[v];
-    if (u < 0) continue;
-    const int32_t lo = rank[v] < rank[u] ? v : u, hi = lo == v ? u : v;
-    if (!isNode(hi)) continue;
-    if (isNode(lo))
-      tree.arcs.push_back({nodeOf(lo), nodeOf(hi), 0, {}});
-    else
-      tree.arcs[tree.vertexArc[lo]].upperNode = nodeOf(hi);
-  }
+  });
+  auto nodeOf = [&](int32_t v) { return -below[v] - 1; };
+
+  // A regular vertex has one edge below and one above: each is written once.
+  tbb::parallel_for(int32_t(0), n, [&](int32_t v) {
+    int32_t lo, hi;
+    if (!edgeEnds(v, lo, hi)) return;
+    if (!isNode(hi)) below[hi] = lo;
+    if (!isNode(lo)) above[lo] = hi;
+  });
+
+  // Arcs start at the edges leaving a node upwards, in vertex-id order of the edge's owner.
+  std::vector<std::vector<std::array<int32_t, 2>>> starts(kChunks);
+  forEachChunk(n, [&](int c, int32_t begin, int32_t end) {
+    for (int32_t v = begin; v < end; ++v) {
+      int32_t lo, hi;
+      if (edgeEnds(v, lo, hi) && isNode(lo)) starts[c].push_back({lo, hi});
+    }
+  });
+  for (const auto& chunk : starts)
+    for (const auto& [lo, hi] : chunk) tree.arcs.push_back({nodeOf(lo), -1, 0, {}});
+  // Each arc climbs its chain of regular vertices to the node above; chains are disjoint.
+  tree.vertexArc.resize(n);
+  std::vector<int32_t> firstArc(kChunks + 1, 0);
+  for (int c = 0; c < kChunks; ++c) firstArc[c + 1] = firstArc[c] + static_cast<int32_t>(starts[c].size());
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    for (std::size_t k = 0; k < starts[c].size(); ++k) {
+      const int32_t arc = firstArc[c] + static_cast<int32_t>(k);
+      int32_t v = starts[c][k][1];
+      int64_t regular = 0;
+      for (; !isNode(v); v = above[v], ++regular) tree.vertexArc[v] = arc;
+      tree.arcs[arc].upperNode = nodeOf(v);
+      tree.arcs[arc].regularCount = regular;
+    }
+  });
   // Each node's own arc: its one arc below, else its arc above with the lowest upper node, else
   // its arc below with the lowest lower node (see Tree::vertexArc).
   std::vector<int32_t> nodeArc(tree.nodes.size(), -1);
-  auto rankOf = [&](int32_t arc, bool byUpper) {
-    return byUpper ? tree.arcs[arc].upperNode : tree.arcs[arc].lowerNode;
-  };
+  auto endOf = [&](int32_t arc, bool upper) { return upper ? tree.arcs[arc].upperNode : tree.arcs[arc].lowerNode; };
   auto offer = [&](int32_t node, int32_t arc, bool arcIsAbove) {
     const TreeNode& nd = tree.nodes[node];
     const bool wanted = nd.downDegree == 1 ? !arcIsAbove : (nd.upDegree > 0) == arcIsAbove;
     if (!wanted) return;
     int32_t& mine = nodeArc[node];
-    if (mine < 0 || rankOf(arc, arcIsAbove) < rankOf(mine, arcIsAbove)) mine = arc;
+    if (mine < 0 || endOf(arc, arcIsAbove) < endOf(mine, arcIsAbove)) mine = arc;
   };
   for (int32_t a = 0; a < static_cast<int32_t>(tree.arcs.size()); ++a) {
     offer(tree.arcs[a].lowerNode, a, true);

@@ -71,25 +71,54 @@ void radixPass(const LargeVector<K>& keys, const LargeVector<int32_t>& ids, Larg
   });
 }
 
-template <class T> LargeVector<int32_t> sortedIds(const T* values, int64_t n) {
-  using K = decltype(orderedKey(T{}));
-  LargeVector<K> keys(n), tmpKeys(n);
-  LargeVector<int32_t> ids(n), tmpIds(n);
-  tbb::parallel_for(int64_t(0), n, [&](int64_t i) {
-    keys[i] = orderedKey(values[i]);
-    ids[i] = static_cast<int32_t>(i);
+// 8- and 16-bit values: one stable counting sort of the ids, straight from the values.
+template <class T> LargeVector<int32_t> countingSortedIds(const T* values, int64_t n) {
+  using U = std::make_unsigned_t<T>;
+  const std::size_t bins = std::size_t(1) << (sizeof(T) * 8);
+  std::vector<int64_t> next(kChunks * bins, 0);
+  auto chunkBegin = [n](int c) { return n * c / kChunks; };
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    int64_t* h = &next[c * bins];
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) ++h[static_cast<U>(orderedKey(values[i]))];
   });
-  const int keyBits = static_cast<int>(sizeof(K) * 8);
-  const int digitBits = keyBits <= 16 ? keyBits : 11;
-  for (int shift = 0; shift < keyBits; shift += digitBits) {
-    bool skipped = false;
-    radixPass(keys, ids, tmpKeys, tmpIds, shift, std::min(digitBits, keyBits - shift), skipped);
-    if (!skipped) {
-      keys.swap(tmpKeys);
-      ids.swap(tmpIds);
+  int64_t offset = 0;
+  for (std::size_t b = 0; b < bins; ++b)
+    for (int c = 0; c < kChunks; ++c) {
+      const int64_t count = next[c * bins + b];
+      next[c * bins + b] = offset;
+      offset += count;
     }
-  }
+  LargeVector<int32_t> ids(n);
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    int64_t* h = &next[c * bins];
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i)
+      ids[h[static_cast<U>(orderedKey(values[i]))]++] = static_cast<int32_t>(i);
+  });
   return ids;
+}
+
+template <class T> LargeVector<int32_t> sortedIds(const T* values, int64_t n) {
+  if constexpr (sizeof(T) <= 2) {
+    return countingSortedIds(values, n);
+  } else {
+    using K = decltype(orderedKey(T{}));
+    LargeVector<K> keys(n), tmpKeys(n);
+    LargeVector<int32_t> ids(n), tmpIds(n);
+    tbb::parallel_for(int64_t(0), n, [&](int64_t i) {
+      keys[i] = orderedKey(values[i]);
+      ids[i] = static_cast<int32_t>(i);
+    });
+    constexpr int keyBits = static_cast<int>(sizeof(K) * 8), digitBits = 11;
+    for (int shift = 0; shift < keyBits; shift += digitBits) {
+      bool skipped = false;
+      radixPass(keys, ids, tmpKeys, tmpIds, shift, std::min(digitBits, keyBits - shift), skipped);
+      if (!skipped) {
+        keys.swap(tmpKeys);
+        ids.swap(tmpIds);
+      }
+    }
+    return ids;
+  }
 }
 
 }  // namespace
