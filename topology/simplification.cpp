@@ -35,7 +35,6 @@ class PruningState {
       ++up_[arc.lowerNode];
       ++down_[arc.upperNode];
       h.arcEnds.push_back({arc.lowerNode, arc.upperNode});
-      h.arcBornAt.push_back(-1);
     }
     live_.assign(tree.arcs.size(), 1);
     absorbedBy_.resize(tree.arcs.size());
@@ -95,7 +94,6 @@ class PruningState {
     forEachLiveArc(node, [&](int32_t a) { (upper(a) == node ? below : above) = a; });
     const int32_t merged = static_cast<int32_t>(h_.arcEnds.size());
     h_.arcEnds.push_back({lower(below), upper(above)});
-    h_.arcBornAt.push_back(static_cast<int32_t>(h_.events.size()));
     live_.push_back(1);
     absorbedBy_.push_back(merged);
     live_[below] = live_[above] = 0;
@@ -157,10 +155,16 @@ SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree) {
     return lowerLeaves && state.canPruneLower(a) && state.lower(a) != 0;
   };
 
+  // An arc's height never changes (merging makes a new arc), and a leaf that cannot be pruned
+  // now never can be: each arc enters the queue once at most.
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue;
+  std::vector<uint8_t> queued;
   auto offer = [&](int32_t a) {
+    if (static_cast<std::size_t>(a) >= queued.size()) queued.resize(a + 1, 0);
     bool upperLeaf;
-    if (state.live(a) && prunable(a, upperLeaf)) queue.push({state.height(a), state.rankHeight(a), a});
+    if (queued[a] || !state.live(a) || !prunable(a, upperLeaf)) return;
+    queued[a] = 1;
+    queue.push({state.height(a), state.rankHeight(a), a});
   };
   for (int32_t a = 0; a < h.treeArcCount; ++a) offer(a);
   double key = 0;
@@ -204,23 +208,22 @@ Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy&
     return a;
   };
 
-  // Segments are the arcs alive after the applied events.
-  std::vector<int32_t> liveArcs;
-  for (int32_t a = 0; a < arcCount; ++a)
-    if (into[a] == a && h.arcBornAt[a] < applied) liveArcs.push_back(a);
-  std::sort(liveArcs.begin(), liveArcs.end(), [&](int32_t a, int32_t b) { return h.arcEnds[a] < h.arcEnds[b]; });
+  // Segments are the arcs alive after the applied events, numbered in the order of their first
+  // tree arc (so at threshold 0 segment k is arc k).
   std::vector<int32_t> segmentOf(arcCount, -1);
+  s.segments.reserve(h.treeArcCount);
   std::vector<uint8_t> up(tree.nodes.size(), 0), down(tree.nodes.size(), 0);
-  for (std::size_t k = 0; k < liveArcs.size(); ++k) {
-    const int32_t a = liveArcs[k];
-    segmentOf[a] = static_cast<int32_t>(k);
-    s.segments.push_back({h.arcEnds[a][0], h.arcEnds[a][1], NodeType::Minimum, NodeType::Maximum, {}});
-    ++up[h.arcEnds[a][0]];
-    ++down[h.arcEnds[a][1]];
-  }
   s.arcSegment.resize(h.treeArcCount);
   for (int32_t a = 0; a < h.treeArcCount; ++a) {
-    s.arcSegment[a] = segmentOf[find(a)];
+    const int32_t live = find(a);
+    if (segmentOf[live] < 0) {
+      segmentOf[live] = static_cast<int32_t>(s.segments.size());
+      const auto& [lower, upper] = h.arcEnds[live];
+      s.segments.push_back({lower, upper, NodeType::Minimum, NodeType::Maximum, {}});
+      ++up[lower];
+      ++down[upper];
+    }
+    s.arcSegment[a] = segmentOf[live];
     s.segments[s.arcSegment[a]].stats.add(tree.arcs[a].stats);
   }
   // Node types in the simplified tree.

@@ -22,7 +22,6 @@ struct SimplificationEvent {
 struct SimplificationHierarchy {
   int32_t treeArcCount = 0;
   std::vector<std::array<int32_t, 2>> arcEnds;  // lower and upper node of every arc
-  std::vector<int32_t> arcBornAt;               // index of the first event into a made arc; -1 for tree arcs
   std::vector<SimplificationEvent> events;      // keys never decrease
 };
 
@@ -42,7 +41,7 @@ struct Segment {
 
 struct Segmentation {
   double threshold = 0;
-  std::vector<Segment> segments;       // dense ids, sorted by (lower node, upper node)
+  std::vector<Segment> segments;       // dense ids, in the order of each segment's first tree arc
   std::vector<int32_t> arcSegment;     // tree arc -> segment
   LargeVector<uint32_t> voxelSegment;  // per voxel, when asked for
 };

@@ -18,6 +18,7 @@
 #include <tbb/global_control.h>
 
 #include "topology/generate.h"
+#include "topology/large_vector.h"
 #include "topology/raw_io.h"
 #include "topology/topology.h"
 
@@ -61,6 +62,7 @@ double stdSortSeconds(const Volume& v) {
 }
 
 void runOnce(const std::function<Volume()>& load, Figures& f, bool baseline) {
+  releaseCachedBlocks();  // blocks kept from the previous run would count as this run's memory
   resetPeakMemory();
   auto t = Clock::now();
   const Volume v = load();
