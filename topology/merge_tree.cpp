@@ -48,15 +48,16 @@ AugmentedMergeTree sweep(const Volume& volume, const T* values, const VertexOrde
   const int32_t n = mesh.vertexCount();
   const int32_t* rank = vo.rank.data();
   AugmentedMergeTree t;
-  t.parent.assign(n, -1);
+  t.parent.resize(n);
   t.childXor.assign(n, 0);
   t.childCount.assign(n, 0);
   ComponentForest components(n);
-  // The oldest leaf of each component, kept at its root (elder rule).
-  LargeVector<int32_t> elder(n);
+  // The oldest leaf of each component (elder rule) waits in the parent slot of the component's
+  // top, which stays unused until the top gets its parent: -(leaf + 2) there.
+  auto elderOf = [&](int32_t top) { return -t.parent[top] - 2; };
   auto older = [rank](int32_t a, int32_t b) { return Upwards ? rank[a] < rank[b] : rank[a] > rank[b]; };
   // -0.0 == +0.0 here as in the sort.
-  auto below = [values](int32_t a, T va, int32_t b, T vb) { return va < vb || (va == vb && a < b); };
+  auto below = [](int32_t a, T va, int32_t b, T vb) { return va < vb || (va == vb && a < b); };
 
   for (int32_t step = 0; step < n; ++step) {
     const int32_t v = vo.order[Upwards ? step : n - 1 - step];
@@ -69,15 +70,16 @@ AugmentedMergeTree sweep(const Volume& volume, const T* values, const VertexOrde
       const int32_t other = components.find(u);
       if (other == root) return;  // already joined through another neighbour
       const int32_t top = components.top(other);
+      const int32_t leaf = elderOf(top);
+      elders[count++] = leaf;
+      if (oldest < 0 || older(leaf, oldest)) oldest = leaf;
       t.parent[top] = v;
       t.childXor[v] ^= top;
-      elders[count++] = elder[other];
-      if (oldest < 0 || older(elder[other], oldest)) oldest = elder[other];
       root = components.unite(root, other);
     });
     components.setTop(root, v);
     t.childCount[v] = static_cast<uint8_t>(count);
-    elder[root] = count == 0 ? v : oldest;
+    t.parent[v] = -((count == 0 ? v : oldest) + 2);
     // Every younger branch dies at this saddle.
     for (int i = 0; i < count && count > 1; ++i) {
       if (elders[i] == oldest) continue;
@@ -91,7 +93,7 @@ AugmentedMergeTree sweep(const Volume& volume, const T* values, const VertexOrde
     }
   }
   t.root = vo.order[Upwards ? n - 1 : 0];
-  t.elder = elder[components.find(t.root)];
+  t.parent[t.root] = -1;
   return t;
 }
 

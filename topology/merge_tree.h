@@ -21,11 +21,10 @@ struct AugmentedMergeTree {
   LargeVector<uint8_t> childCount;
   std::vector<PersistencePair> pairs;  // elder rule: min-saddle (join) or saddle-max (split)
   int32_t root = -1;                   // global maximum (join) or minimum (split)
-  int32_t elder = -1;                  // the leaf that never dies: global minimum (join) or maximum (split)
 };
 
 // Sweeps the vertices of `volume` in `order` upwards (Join) or downwards (Split).
-// Cost: O(n * 14 * alpha(n)); memory 17 bytes a vertex while it runs.
+// Cost: O(n * 14 * alpha(n)); memory 14 bytes a vertex while it runs.
 AugmentedMergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction);
 
 }  // namespace topovol
