@@ -40,13 +40,10 @@ class ComponentForest {
   LargeVector<uint8_t> rank_;
 };
 
-// `values` decides which neighbours are swept already: (value, id) is the vertex order, and the
-// values take a quarter of the ranks' cache for 8-bit data.
 template <bool Upwards, class T>
 AugmentedMergeTree sweep(const Volume& volume, const T* values, const VertexOrder& vo) {
   const GridMesh mesh(volume.dims);
   const int32_t n = mesh.vertexCount();
-  const int32_t* rank = vo.rank.data();
   AugmentedMergeTree t;
   t.parent.resize(n);
   t.childXor.assign(n, 0);
@@ -55,9 +52,10 @@ AugmentedMergeTree sweep(const Volume& volume, const T* values, const VertexOrde
   // The oldest leaf of each component (elder rule) waits in the parent slot of the component's
   // top, which stays unused until the top gets its parent: -(leaf + 2) there.
   auto elderOf = [&](int32_t top) { return -t.parent[top] - 2; };
-  auto older = [rank](int32_t a, int32_t b) { return Upwards ? rank[a] < rank[b] : rank[a] > rank[b]; };
-  // -0.0 == +0.0 here as in the sort.
-  auto below = [](int32_t a, T va, int32_t b, T vb) { return va < vb || (va == vb && a < b); };
+  // Earlier in the sweep.
+  auto before = [values](int32_t a, int32_t b) {
+    return Upwards ? precedes(a, values[a], b, values[b]) : precedes(b, values[b], a, values[a]);
+  };
 
   for (int32_t step = 0; step < n; ++step) {
     const int32_t v = vo.order[Upwards ? step : n - 1 - step];
@@ -66,13 +64,13 @@ AugmentedMergeTree sweep(const Volume& volume, const T* values, const VertexOrde
     int32_t elders[14];
     components.start(v);
     mesh.forEachNeighbor(v, [&](int32_t u) {
-      if (Upwards ? !below(u, values[u], v, value) : !below(v, value, u, values[u])) return;  // not swept yet
+      if (Upwards ? !precedes(u, values[u], v, value) : !precedes(v, value, u, values[u])) return;  // not swept yet
       const int32_t other = components.find(u);
       if (other == root) return;  // already joined through another neighbour
       const int32_t top = components.top(other);
       const int32_t leaf = elderOf(top);
       elders[count++] = leaf;
-      if (oldest < 0 || older(leaf, oldest)) oldest = leaf;
+      if (oldest < 0 || before(leaf, oldest)) oldest = leaf;
       t.parent[top] = v;
       t.childXor[v] ^= top;
       root = components.unite(root, other);

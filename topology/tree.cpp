@@ -31,11 +31,10 @@ void RegionStats::add(const RegionStats& o) {
 namespace {
 
 // Per-arc voxel statistics, z-slabs in parallel (min, max and counts do not depend on the order).
-void computeArcStats(Tree& tree, const Volume& volume) {
-  const auto& d = volume.dims;
+template <class T> void computeArcStats(Tree& tree, const T* values, const Dims& d) {
   using Stats = std::vector<RegionStats>;
   tbb::combinable<Stats> partial([&] { return Stats(tree.arcs.size()); });
-  visitValues(volume, [&](const auto* values) {
+  {
     tbb::parallel_for(tbb::blocked_range<int32_t>(0, static_cast<int32_t>(d[2])), [&](const auto& zs) {
       Stats& stats = partial.local();
       for (int32_t z = zs.begin(); z < zs.end(); ++z) {
@@ -59,7 +58,7 @@ void computeArcStats(Tree& tree, const Volume& volume) {
           }
       }
     });
-  });
+  }
   partial.combine_each([&](const Stats& stats) {
     for (std::size_t a = 0; a < stats.size(); ++a) tree.arcs[a].stats.add(stats[a]);
   });
@@ -73,17 +72,16 @@ template <class F> void forEachChunk(int32_t n, F&& f) {
   });
 }
 
-}  // namespace
-
-Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const VertexOrder& vo, const Volume& volume) {
+template <class T>
+Tree buildTreeOf(TreeType type, const LargeVector<int32_t>& neighbor, const VertexOrder& vo, const T* values,
+                 const Dims& dims) {
   const int32_t n = static_cast<int32_t>(neighbor.size());
-  const int32_t* rank = vo.rank.data();
   Tree tree;
   tree.type = type;
   auto edgeEnds = [&](int32_t v, int32_t& lo, int32_t& hi) {
     const int32_t u = neighbor[v];
     if (u < 0) return false;
-    lo = rank[v] < rank[u] ? v : u;
+    lo = precedes(v, values[v], u, values[u]) ? v : u;
     hi = lo == v ? u : v;
     return true;
   };
@@ -112,7 +110,7 @@ Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const Vertex
       const int32_t v = vo.order[i];
       if (!isNode(v)) continue;
       below[v] = -k - 1;
-      tree.nodes[k++] = {v, i, volume.valueAt(v), classifyNode(down[v], up[v]), down[v], up[v]};
+      tree.nodes[k++] = {v, i, static_cast<double>(values[v]), classifyNode(down[v], up[v]), down[v], up[v]};
     }
   });
   auto nodeOf = [&](int32_t v) { return -below[v] - 1; };
@@ -186,8 +184,15 @@ Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const Vertex
   }
   tree.arcs.swap(sorted);
   tbb::parallel_for(int32_t(0), n, [&](int32_t v) { tree.vertexArc[v] = newId[tree.vertexArc[v]]; });
-  computeArcStats(tree, volume);
+  computeArcStats(tree, values, dims);
   return tree;
+}
+
+}  // namespace
+
+Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const VertexOrder& order, const Volume& volume) {
+  return visitValues(volume,
+                     [&](const auto* values) { return buildTreeOf(type, neighbor, order, values, volume.dims); });
 }
 
 }  // namespace topovol

@@ -127,8 +127,6 @@ VertexOrder sortVertices(const Volume& volume) {
   VertexOrder result;
   const int64_t n = volume.voxelCount();
   result.order = visitValues(volume, [n](const auto* values) { return sortedIds(values, n); });
-  result.rank.resize(n);
-  tbb::parallel_for(int64_t(0), n, [&](int64_t i) { result.rank[result.order[i]] = static_cast<int32_t>(i); });
   return result;
 }
 

@@ -11,8 +11,11 @@ namespace topovol {
 
 struct VertexOrder {
   LargeVector<int32_t> order;  // vertex ids from lowest to highest
-  LargeVector<int32_t> rank;   // rank[order[i]] == i
 };
+
+// True if vertex a (value va) comes before vertex b (value vb) in the order. Comparing values
+// instead of ranks saves a rank array, and reads a quarter of the memory for 8-bit data.
+template <class T> inline bool precedes(int32_t a, T va, int32_t b, T vb) { return va < vb || (va == vb && a < b); }
 
 // Sorts by (value, id) with a stable LSD radix sort on order-preserving integer keys: one pass
 // for 8- and 16-bit data. -0.0 and +0.0 count as equal values. Uses the TBB arena's threads; the

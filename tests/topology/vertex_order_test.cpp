@@ -22,7 +22,8 @@ template <class T> void checkAgainstStdSort(const std::vector<T>& values) {
   std::iota(expected.begin(), expected.end(), 0);
   std::stable_sort(expected.begin(), expected.end(), [&](int32_t a, int32_t b) { return values[a] < values[b]; });
   REQUIRE(std::equal(expected.begin(), expected.end(), vo.order.begin()));
-  for (std::size_t i = 0; i < values.size(); ++i) REQUIRE(vo.rank[vo.order[i]] == static_cast<int32_t>(i));
+  for (std::size_t i = 1; i < values.size(); ++i)
+    REQUIRE(precedes(vo.order[i - 1], values[vo.order[i - 1]], vo.order[i], values[vo.order[i]]));
 }
 
 template <class T> std::vector<T> randomValues(int n, T lo, T hi, unsigned seed) {
