@@ -26,6 +26,13 @@ void writePairsCsv(const Topology& t, const std::string& path) {
   });
 }
 
+void writeCurveCsv(const Topology& t, const std::string& path) {
+  writeFileAtomically(path, [&](std::ostream& out) {
+    out << "threshold,pairs\n";
+    for (const CurvePoint& p : persistenceCurve(t.pairs)) out << formatNumber(p.threshold) << ',' << p.pairCount << '\n';
+  });
+}
+
 void writeNodesCsv(const Tree& tree, const Dims& dims, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) {
     out << "node_id,vertex_id,x,y,z,value,type,n_down_arcs,n_up_arcs\n";

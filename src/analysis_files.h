@@ -10,6 +10,9 @@ namespace topovol {
 // birth_vertex,death_vertex,birth_value,death_value,pair_type; one row per pair.
 void writePairsCsv(const Topology& topology, const std::string& path);
 
+// The persistence curve: threshold,pairs, where `pairs` have persistence >= threshold.
+void writeCurveCsv(const Topology& topology, const std::string& path);
+
 // The unsimplified tree in TTK's layout: nodes (node_id,vertex_id,x,y,z,value,type,n_down_arcs,
 // n_up_arcs) and arcs (arc_id,lower_vertex,upper_vertex,lower_value,upper_value,n_regular_vertices).
 void writeNodesCsv(const Tree& tree, const Dims& dims, const std::string& path);

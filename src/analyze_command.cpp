@@ -43,7 +43,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   auto seconds = [](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
   if (o.persistence < 0 || (o.relative && o.persistence > 1))
     throw InputError("--persistence must be >= 0" + std::string(o.relative ? " and <= 1 with --relative" : ""));
-  for (const std::string* out : {&o.pairsCsv, &o.treeJson, &o.segmentsRaw, &o.nodesCsv, &o.arcsCsv})
+  for (const std::string* out : {&o.pairsCsv, &o.curveCsv, &o.treeJson, &o.segmentsRaw, &o.nodesCsv, &o.arcsCsv})
     if (!out->empty()) checkOutputPath(*out);
   auto start = Clock::now();
   const Volume volume = loadVolumeFile(o.volumePath, o.volumeFile);
@@ -68,6 +68,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   std::cout.unsetf(std::ios::floatfield);
 
   if (!o.pairsCsv.empty()) writePairsCsv(topology, o.pairsCsv);
+  if (!o.curveCsv.empty()) writeCurveCsv(topology, o.curveCsv);
   if (!o.treeJson.empty()) writeTreeJson(topology, segmentation, volume, o.histogramBins, o.treeJson);
   if (!o.nodesCsv.empty()) writeNodesCsv(topology.tree, volume.dims, o.nodesCsv);
   if (!o.arcsCsv.empty()) writeArcsCsv(topology.tree, o.arcsCsv);

@@ -20,7 +20,7 @@ struct AnalyzeOptions {
   TreeType tree = TreeType::Contour;
   double persistence = 0;
   bool relative = false;
-  std::string pairsCsv, treeJson, segmentsRaw, nodesCsv, arcsCsv;
+  std::string pairsCsv, curveCsv, treeJson, segmentsRaw, nodesCsv, arcsCsv;
   int histogramBins = 32;
 };
 int runAnalyze(const AnalyzeOptions& options);

@@ -52,6 +52,7 @@ int run(int argc, char** argv) {
   a->add_flag("--relative", analyze.relative, "--persistence is a fraction of the value range");
   a->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   a->add_option("--pairs", analyze.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)");
+  a->add_option("--curve", analyze.curveCsv, "write the persistence curve: pairs with persistence >= t (CSV)");
   a->add_option("--tree-json", analyze.treeJson, "write the simplified tree (JSON)");
   a->add_option("--segments", analyze.segmentsRaw, "write the segment id of every voxel (uint32 raw)");
   a->add_option("--nodes", analyze.nodesCsv, "write the unsimplified tree's nodes (CSV, TTK's columns)");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <malloc.h>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -63,6 +64,7 @@ double stdSortSeconds(const Volume& v) {
 
 void runOnce(const std::function<Volume()>& load, Figures& f, bool baseline) {
   releaseCachedBlocks();  // blocks kept from the previous run would count as this run's memory
+  malloc_trim(0);
   resetPeakMemory();
   auto t = Clock::now();
   const Volume v = load();

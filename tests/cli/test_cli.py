@@ -94,8 +94,9 @@ class Cli(unittest.TestCase):
         run("generate", "gaussians", "--dims", "24,20,16", "--type", "float32", "--count", "6", "--noise", "0.02",
             "-o", vol, check=0)
         n = 24 * 20 * 16
-        out = {k: self.path(k) for k in ("p.csv", "t.json", "s.raw", "n.csv", "a.csv")}
+        out = {k: self.path(k) for k in ("p.csv", "c.csv", "t.json", "s.raw", "n.csv", "a.csv")}
         p = run("analyze", vol, "--tree", "contour", "--persistence", "0.05", "--relative", "--pairs", out["p.csv"],
+                "--curve", out["c.csv"],
                 "--tree-json", out["t.json"], "--segments", out["s.raw"], "--nodes", out["n.csv"],
                 "--arcs", out["a.csv"], check=0)
         for word in ("nodes", "pairs", "segments", "time"):
@@ -106,6 +107,13 @@ class Cli(unittest.TestCase):
         self.assertEqual(sum(r["pair_type"] == "global" for r in rows), 1)
         for r in rows:
             self.assertGreaterEqual(float(r["death_value"]), float(r["birth_value"]))
+        # The curve counts the pairs at or above each threshold.
+        with open(out["c.csv"]) as f:
+            curve = [(float(r["threshold"]), int(r["pairs"])) for r in csv.DictReader(f)]
+        persistence = [float(r["death_value"]) - float(r["birth_value"]) for r in rows]
+        self.assertEqual(curve[0][1], len(rows))
+        for t, count in curve:
+            self.assertEqual(count, sum(q >= t for q in persistence))
         tree = json.loads(read(out["t.json"]))
         segments = np.fromfile(out["s.raw"], dtype="<u4")
         self.assertEqual(len(segments), n)
