@@ -13,6 +13,15 @@ target_link_libraries(topology_tests PRIVATE topovol_topology Catch2::Catch2With
 target_include_directories(topology_tests PRIVATE ${PROJECT_SOURCE_DIR})
 catch_discover_tests(topology_tests)
 
+add_executable(render_tests
+  render/scene_test.cpp
+  render/transfer_function_test.cpp
+)
+target_link_libraries(render_tests PRIVATE topovol_render Catch2::Catch2WithMain)
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(render_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(render_tests)
+
 # Real data and independent tools' outputs live in ../shared beside the checkout (CI has it too).
 set(TOPOVOL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "folder with data/ and reference/")
 if(NOT EXISTS "${TOPOVOL_SHARED_DIR}/data/MANIFEST.md")
@@ -20,6 +29,7 @@ if(NOT EXISTS "${TOPOVOL_SHARED_DIR}/data/MANIFEST.md")
                       "Set -DTOPOVOL_SHARED_DIR=... or -DBUILD_TESTING=OFF.")
 endif()
 target_compile_definitions(topology_tests PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
+target_compile_definitions(render_tests PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
 set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (see shared/notes/STACK.md)
 set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 

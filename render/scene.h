@@ -1,0 +1,78 @@
+// The scene: the one description of what is shown, read by `topovol render`, the window and the
+// export alike. Plain structs; the JSON format is documented beside its parser (scene_file.cpp)
+// and in the README.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/transfer_function.h"
+#include "render/volume_file.h"
+#include "topology/generate.h"
+#include "topology/tree_types.h"
+
+namespace topovol {
+
+struct VolumeSource {
+  std::string path;                     // resolved file, or empty with a recipe
+  VolumeFileOptions file;               // layout of an unnamed raw file, grid of a .vdb file
+  std::optional<GenerateRecipe> recipe; // a generated volume instead of a file
+  std::optional<std::array<double, 3>> spacing;  // overrides the file's voxel size
+};
+
+struct SegmentGroup {
+  std::string name;
+  std::vector<uint32_t> segments;  // segment ids at the scene's threshold
+  TransferFunction transferFunction;
+};
+
+struct Camera {
+  std::array<double, 3> eye{0, 0, 0}, target{0, 0, 0}, up{0, 0, 1};  // world units
+  double fovDegrees = 30;  // vertical
+};
+
+struct Light {
+  std::array<double, 3> direction{-1, -1, -1};  // towards which the light travels
+  double ambient = 0.3, diffuse = 0.7, specular = 0.2, shininess = 32;
+};
+
+struct RenderSettings {
+  int width = 512, height = 512;
+  double step = 1.0;  // voxels
+  int passes = 16;
+  bool shading = false;
+  Light light;
+  std::array<double, 3> background{0, 0, 0};  // sRGB
+};
+
+struct Scene {
+  std::string file;  // the scene file, for messages
+  VolumeSource volume;
+  TreeType tree = TreeType::Contour;
+  double persistence = 0;
+  bool relative = false;  // persistence is a fraction of the value range
+  TransferFunction defaultTransferFunction;  // for segments in no group
+  std::vector<SegmentGroup> groups;
+  std::vector<uint32_t> hidden;
+  std::optional<Camera> camera;  // absent: framed on the volume
+  RenderSettings render;
+};
+
+// Folders to look in for a scene's relative paths after the scene's own folder: `option` (the
+// --data argument, may be empty), then the folders of $TOPOVOL_DATA (separated by ':').
+std::vector<std::string> dataSearchPath(const std::string& option);
+
+// Reads a scene file. Relative volume paths are resolved against the scene's folder, then
+// `dataDirs`. Throws InputError naming the file and the key for malformed JSON, an unknown key, a
+// wrong type or an out-of-range value, and a volume file found nowhere (saying where it looked).
+Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs = {});
+
+// Writes a scene that loadScene reads back to the same Scene (atomically).
+void saveScene(const Scene& scene, const std::string& path);
+
+// The scene's volume: read from its file or generated.
+Volume loadSceneVolume(const Scene& scene);
+
+}  // namespace topovol

@@ -1,0 +1,383 @@
+// Scene files (JSON). Every key, with its default:
+//
+//   volume      {"path": FILE, "dims": [X,Y,Z], "type": T, "grid": NAME, "spacing": [sx,sy,sz]}
+//               or {"generate": {"name": gaussians|phantom|noise, "dims": [X,Y,Z], "type": "uint8",
+//               "seed": 1, "count": 8, "noise": 0, "levels": 4}, "spacing": ...}     (required)
+//   topology    {"tree": "contour", "persistence": 0, "relative": false}
+//   transfer_function  TF for every segment in no group                             (required)
+//   groups      [{"name": "", "segments": [ids], "transfer_function": TF}]
+//   hidden      [segment ids]
+//   camera      {"eye": [x,y,z], "target": [x,y,z], "up": [0,0,1], "fov": 30}  (default: framed)
+//   image       {"width": 512, "height": 512}
+//   render      {"step": 1, "passes": 16, "shading": false, "background": [0,0,0],
+//                "light": {"direction": [-1,-1,-1], "ambient": 0.3, "diffuse": 0.7,
+//                          "specular": 0.2, "shininess": 32}}
+//   TF          {"opacity": [[value, opacity], ...], "color": NAME | [[value, r, g, b], ...],
+//                "color_range": [lo, hi]}   NAME: grayscale, viridis, cool-warm; a named map spans
+//                color_range, by default the opacity points' values. Colours are sRGB in [0, 1].
+//
+// Any other key, a wrong type or a value out of range is an error naming the file and the key.
+#include "render/scene.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "topology/atomic_file.h"
+
+namespace topovol {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// Reads one JSON object, remembering which keys were used so that finish() can refuse the rest.
+class ObjectReader {
+ public:
+  ObjectReader(const json& object, std::string file, std::string where)
+      : object_(object), file_(std::move(file)), where_(std::move(where)) {
+    if (!object_.is_object()) fail(where_.empty() ? "the scene must be a JSON object" : where_ + " must be an object");
+  }
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
+  std::string keyPath(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+  bool has(const std::string& key) const { return object_.contains(key); }
+
+  const json& raw(const std::string& key) {
+    used_.insert(key);
+    if (!object_.contains(key)) fail("missing " + keyPath(key));
+    return object_.at(key);
+  }
+  ObjectReader object(const std::string& key) { return ObjectReader(raw(key), file_, keyPath(key)); }
+
+  double number(const std::string& key, double fallback, double lo, double hi) {
+    if (!has(key)) return fallback;
+    const json& v = raw(key);
+    if (!v.is_number()) fail(keyPath(key) + " must be a number");
+    const double x = v.get<double>();
+    if (!(x >= lo && x <= hi))
+      fail(keyPath(key) + " must be between " + format(lo) + " and " + format(hi) + " (got " + format(x) + ")");
+    return x;
+  }
+  int integer(const std::string& key, int fallback, int lo, int hi) {
+    if (!has(key)) return fallback;
+    const json& v = raw(key);
+    if (!v.is_number_integer()) fail(keyPath(key) + " must be a whole number");
+    const int64_t x = v.get<int64_t>();
+    if (x < lo || x > hi)
+      fail(keyPath(key) + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
+           std::to_string(x) + ")");
+    return static_cast<int>(x);
+  }
+  bool boolean(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const json& v = raw(key);
+    if (!v.is_boolean()) fail(keyPath(key) + " must be true or false");
+    return v.get<bool>();
+  }
+  std::string text(const std::string& key, const std::string& fallback) {
+    if (!has(key)) return fallback;
+    const json& v = raw(key);
+    if (!v.is_string()) fail(keyPath(key) + " must be a string");
+    return v.get<std::string>();
+  }
+  std::array<double, 3> vec3(const std::string& key, std::array<double, 3> fallback) {
+    if (!has(key)) return fallback;
+    const std::vector<double> v = numbers(raw(key), keyPath(key), 3);
+    return {v[0], v[1], v[2]};
+  }
+  // An array of numbers, of `count` entries if count > 0.
+  std::vector<double> numbers(const json& v, const std::string& path, std::size_t count) const {
+    if (!v.is_array() || (count > 0 && v.size() != count))
+      fail(path + " must be an array of " + (count > 0 ? std::to_string(count) + " " : "") + "numbers");
+    std::vector<double> out;
+    for (const json& x : v) {
+      if (!x.is_number() || !std::isfinite(x.get<double>())) fail(path + " must hold finite numbers");
+      out.push_back(x.get<double>());
+    }
+    return out;
+  }
+  std::vector<uint32_t> segmentIds(const std::string& key) {
+    std::vector<uint32_t> ids;
+    if (!has(key)) return ids;
+    const json& v = raw(key);
+    if (!v.is_array()) fail(keyPath(key) + " must be an array of segment ids");
+    for (const json& x : v) {
+      if (!x.is_number_integer() || x.get<int64_t>() < 0 || x.get<int64_t>() > UINT32_MAX)
+        fail(keyPath(key) + " must hold segment ids (whole numbers >= 0)");
+      ids.push_back(x.get<uint32_t>());
+    }
+    return ids;
+  }
+
+  // Refuses every key that was not read.
+  void finish() const {
+    for (const auto& [key, value] : object_.items())
+      if (!used_.count(key)) fail("unknown key " + keyPath(key));
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::string format(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+  }
+
+  const json& object_;
+  std::string file_, where_;
+  std::set<std::string> used_;
+};
+
+std::string resolvePath(const std::string& path, const std::string& sceneFile, const std::vector<std::string>& dirs) {
+  if (fs::path(path).is_absolute()) return path;
+  std::vector<fs::path> tried{fs::path(sceneFile).parent_path() / path};
+  for (const std::string& d : dirs) tried.push_back(fs::path(d) / path);
+  for (const fs::path& p : tried)
+    if (fs::exists(p)) return p.string();
+  std::string where;
+  for (const fs::path& p : tried) where += (where.empty() ? "" : ", ") + p.string();
+  throw InputError(sceneFile + ": volume.path " + path + " is in none of: " + where);
+}
+
+Dims dimsFrom(ObjectReader& r, const std::string& key) {
+  const std::vector<double> d = r.numbers(r.raw(key), r.keyPath(key), 3);
+  Dims dims{};
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] != std::floor(d[i]) || d[i] < 1 || d[i] > 1e9) r.fail(r.keyPath(key) + " must be three whole numbers >= 1");
+    dims[i] = static_cast<int64_t>(d[i]);
+  }
+  return dims;
+}
+
+ScalarType typeFrom(ObjectReader& r, const std::string& key, const std::string& fallback) {
+  ScalarType t;
+  const std::string name = r.text(key, fallback);
+  if (!parseScalarType(name, t)) r.fail(r.keyPath(key) + ": unknown value type '" + name + "'");
+  return t;
+}
+
+VolumeSource readVolume(ObjectReader r, const std::vector<std::string>& dirs) {
+  VolumeSource v;
+  if (r.has("spacing")) {
+    v.spacing = r.vec3("spacing", {1, 1, 1});
+    for (double s : *v.spacing)
+      if (!(s > 0)) r.fail(r.keyPath("spacing") + " must be positive");
+  }
+  if (r.has("generate") == r.has("path")) r.fail(r.keyPath("path") + " or " + r.keyPath("generate") + ", one of them");
+  if (r.has("generate")) {
+    ObjectReader g = r.object("generate");
+    GenerateRecipe recipe;
+    recipe.name = g.text("name", recipe.name);
+    if (g.has("dims")) recipe.dims = dimsFrom(g, "dims");
+    recipe.type = typeFrom(g, "type", "uint8");
+    recipe.seed = static_cast<uint64_t>(g.number("seed", 1, 0, 9.007e15));
+    recipe.count = g.integer("count", recipe.count, 1, 100000);
+    recipe.noise = g.number("noise", 0, 0, 1);
+    recipe.levels = g.integer("levels", recipe.levels, 1, 1 << 30);
+    g.finish();
+    v.recipe = recipe;
+  } else {
+    v.path = resolvePath(r.text("path", ""), r.file(), dirs);
+    if (r.has("dims") || r.has("type")) v.file.layout = RawLayout{dimsFrom(r, "dims"), typeFrom(r, "type", "")};
+    v.file.gridName = r.text("grid", "");
+  }
+  r.finish();
+  return v;
+}
+
+TransferFunction readTransferFunction(ObjectReader r) {
+  TransferFunction tf;
+  const json& opacity = r.raw("opacity");
+  if (!opacity.is_array()) r.fail(r.keyPath("opacity") + " must be an array of [value, opacity]");
+  for (std::size_t i = 0; i < opacity.size(); ++i) {
+    const auto p = r.numbers(opacity[i], r.keyPath("opacity") + "[" + std::to_string(i) + "]", 2);
+    tf.opacity.push_back({p[0], p[1]});
+  }
+  const json& color = r.raw("color");
+  if (color.is_string()) {
+    tf.colorMapName = color.get<std::string>();
+    std::array<double, 2> range{0, 1};
+    if (!tf.opacity.empty()) range = {tf.opacity.front().value, tf.opacity.back().value};
+    if (r.has("color_range")) {
+      const auto c = r.numbers(r.raw("color_range"), r.keyPath("color_range"), 2);
+      range = {c[0], c[1]};
+    }
+    if (!namedColorMap(tf.colorMapName, range[0], range[1], tf.color))
+      r.fail(r.keyPath("color") + ": unknown colour map '" + tf.colorMapName + "' (grayscale, viridis, cool-warm)");
+  } else if (color.is_array()) {
+    for (std::size_t i = 0; i < color.size(); ++i) {
+      const auto p = r.numbers(color[i], r.keyPath("color") + "[" + std::to_string(i) + "]", 4);
+      tf.color.push_back({p[0], {p[1], p[2], p[3]}});
+    }
+  } else {
+    r.fail(r.keyPath("color") + " must be a colour map name or an array of [value, r, g, b]");
+  }
+  if (const std::string e = validateTransferFunction(tf); !e.empty()) r.fail(r.keyPath("") + e);
+  r.finish();
+  return tf;
+}
+
+Scene readScene(const json& doc, const std::string& file, const std::vector<std::string>& dirs) {
+  ObjectReader r(doc, file, "");
+  Scene s;
+  s.file = file;
+  s.volume = readVolume(r.object("volume"), dirs);
+  if (r.has("topology")) {
+    ObjectReader t = r.object("topology");
+    const std::string tree = t.text("tree", "contour");
+    if (!parseTreeType(tree, s.tree)) t.fail(t.keyPath("tree") + ": unknown tree '" + tree + "' (join, split, contour)");
+    s.relative = t.boolean("relative", false);
+    s.persistence = t.number("persistence", 0, 0, s.relative ? 1 : 1e308);
+    t.finish();
+  }
+  s.defaultTransferFunction = readTransferFunction(r.object("transfer_function"));
+  if (r.has("groups")) {
+    const json& groups = r.raw("groups");
+    if (!groups.is_array()) r.fail("groups must be an array");
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      ObjectReader g(groups[i], file, "groups[" + std::to_string(i) + "]");
+      SegmentGroup group;
+      group.name = g.text("name", "");
+      group.segments = g.segmentIds("segments");
+      group.transferFunction = readTransferFunction(g.object("transfer_function"));
+      g.finish();
+      s.groups.push_back(std::move(group));
+    }
+  }
+  s.hidden = r.segmentIds("hidden");
+  if (r.has("camera")) {
+    ObjectReader c = r.object("camera");
+    Camera cam;
+    cam.eye = c.vec3("eye", cam.eye);
+    cam.target = c.vec3("target", cam.target);
+    cam.up = c.vec3("up", cam.up);
+    cam.fovDegrees = c.number("fov", cam.fovDegrees, 1e-3, 179);
+    c.finish();
+    if (cam.eye == cam.target) c.fail(c.keyPath("eye") + " and " + c.keyPath("target") + " must differ");
+    const std::array<double, 3> d{cam.target[0] - cam.eye[0], cam.target[1] - cam.eye[1], cam.target[2] - cam.eye[2]};
+    const std::array<double, 3> x{d[1] * cam.up[2] - d[2] * cam.up[1], d[2] * cam.up[0] - d[0] * cam.up[2],
+                                  d[0] * cam.up[1] - d[1] * cam.up[0]};
+    if (x[0] == 0 && x[1] == 0 && x[2] == 0) c.fail(c.keyPath("up") + " must not be parallel to the view direction");
+    s.camera = cam;
+  }
+  if (r.has("image")) {
+    ObjectReader i = r.object("image");
+    s.render.width = i.integer("width", s.render.width, 1, 16384);
+    s.render.height = i.integer("height", s.render.height, 1, 16384);
+    i.finish();
+  }
+  if (r.has("render")) {
+    ObjectReader o = r.object("render");
+    s.render.step = o.number("step", s.render.step, 1e-6, 1e6);
+    s.render.passes = o.integer("passes", s.render.passes, 1, 1 << 16);
+    s.render.shading = o.boolean("shading", s.render.shading);
+    s.render.background = o.vec3("background", s.render.background);
+    for (double c : s.render.background)
+      if (!(c >= 0 && c <= 1)) o.fail(o.keyPath("background") + " components must be in [0, 1]");
+    if (o.has("light")) {
+      ObjectReader l = o.object("light");
+      Light& light = s.render.light;
+      light.direction = l.vec3("direction", light.direction);
+      if (light.direction == std::array<double, 3>{0, 0, 0}) l.fail(l.keyPath("direction") + " must not be zero");
+      light.ambient = l.number("ambient", light.ambient, 0, 1);
+      light.diffuse = l.number("diffuse", light.diffuse, 0, 1);
+      light.specular = l.number("specular", light.specular, 0, 1);
+      light.shininess = l.number("shininess", light.shininess, 1, 1e4);
+      l.finish();
+    }
+    o.finish();
+  }
+  r.finish();
+  return s;
+}
+
+json toJson(const TransferFunction& tf) {
+  json t;
+  t["opacity"] = json::array();
+  for (const auto& p : tf.opacity) t["opacity"].push_back({p.value, p.opacity});
+  if (!tf.colorMapName.empty()) {
+    t["color"] = tf.colorMapName;
+    t["color_range"] = {tf.color.front().value, tf.color.back().value};
+  } else {
+    t["color"] = json::array();
+    for (const auto& p : tf.color) t["color"].push_back({p.value, p.srgb[0], p.srgb[1], p.srgb[2]});
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<std::string> dataSearchPath(const std::string& option) {
+  std::vector<std::string> dirs;
+  if (!option.empty()) dirs.push_back(option);
+  if (const char* env = std::getenv("TOPOVOL_DATA")) {
+    std::stringstream list(env);
+    for (std::string dir; std::getline(list, dir, ':');)
+      if (!dir.empty()) dirs.push_back(dir);
+  }
+  return dirs;
+}
+
+Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the scene file");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": not valid JSON: " + e.what());
+  }
+  return readScene(doc, path, dataDirs);
+}
+
+void saveScene(const Scene& s, const std::string& path) {
+  json volume;
+  if (s.volume.recipe) {
+    const GenerateRecipe& r = *s.volume.recipe;
+    volume["generate"] = {{"name", r.name}, {"dims", r.dims}, {"type", scalarTypeName(r.type)}, {"seed", r.seed},
+                          {"count", r.count}, {"noise", r.noise}, {"levels", r.levels}};
+  } else {
+    volume["path"] = fs::absolute(s.volume.path).string();
+    if (s.volume.file.layout) {
+      volume["dims"] = s.volume.file.layout->dims;
+      volume["type"] = scalarTypeName(s.volume.file.layout->type);
+    }
+    if (!s.volume.file.gridName.empty()) volume["grid"] = s.volume.file.gridName;
+  }
+  if (s.volume.spacing) volume["spacing"] = *s.volume.spacing;
+  json doc = {{"volume", volume},
+              {"topology", {{"tree", treeTypeName(s.tree)}, {"persistence", s.persistence}, {"relative", s.relative}}},
+              {"transfer_function", toJson(s.defaultTransferFunction)},
+              {"hidden", s.hidden},
+              {"image", {{"width", s.render.width}, {"height", s.render.height}}}};
+  doc["groups"] = json::array();
+  for (const SegmentGroup& g : s.groups)
+    doc["groups"].push_back({{"name", g.name}, {"segments", g.segments}, {"transfer_function", toJson(g.transferFunction)}});
+  if (s.camera)
+    doc["camera"] = {{"eye", s.camera->eye}, {"target", s.camera->target}, {"up", s.camera->up}, {"fov", s.camera->fovDegrees}};
+  const Light& l = s.render.light;
+  doc["render"] = {{"step", s.render.step},
+                   {"passes", s.render.passes},
+                   {"shading", s.render.shading},
+                   {"background", s.render.background},
+                   {"light",
+                    {{"direction", l.direction}, {"ambient", l.ambient}, {"diffuse", l.diffuse}, {"specular", l.specular},
+                     {"shininess", l.shininess}}}};
+  writeFileAtomically(path, [&](std::ostream& out) { out << doc.dump(2) << '\n'; });
+}
+
+Volume loadSceneVolume(const Scene& s) {
+  Volume v = s.volume.recipe ? generateVolume(*s.volume.recipe) : loadVolumeFile(s.volume.path, s.volume.file);
+  if (s.volume.spacing) v.spacing = *s.volume.spacing;
+  return v;
+}
+
+}  // namespace topovol

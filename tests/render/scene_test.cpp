@@ -1,0 +1,185 @@
+// Scene files: every key read, defaults, paths resolved against the scene and the data search
+// path, every mistake named with its file and key, and save/load round trips.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "render/scene.h"
+#include "topology/topology.h"
+
+using namespace topovol;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct SceneDir {
+  fs::path path = fs::temp_directory_path() / ("topovol_scene_" + std::to_string(::getpid()));
+  SceneDir() { fs::create_directories(path / "data"); }
+  ~SceneDir() { fs::remove_all(path); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name) << text;
+    return (path / name).string();
+  }
+};
+
+const char* kMinimal = R"({
+  "volume": {"generate": {"name": "phantom", "dims": [8, 8, 8]}},
+  "transfer_function": {"opacity": [[0, 0], [255, 1]], "color": "viridis"}
+})";
+
+std::string errorOf(const std::string& path, const std::vector<std::string>& dirs = {}) {
+  try {
+    loadScene(path, dirs);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A minimal scene with `key: value` added at the top level.
+std::string withTopLevel(const std::string& key, const std::string& value) {
+  std::string s = kMinimal;
+  return s.insert(s.find('{') + 1, "\"" + key + "\": " + value + ",");
+}
+
+}  // namespace
+
+TEST_CASE("a minimal scene takes the documented defaults", "[render][scene]") {
+  SceneDir dir;
+  const Scene s = loadScene(dir.write("s.json", kMinimal));
+  REQUIRE(s.volume.recipe);
+  CHECK(s.volume.recipe->dims == Dims{8, 8, 8});
+  CHECK(s.tree == TreeType::Contour);
+  CHECK(s.persistence == 0);
+  CHECK_FALSE(s.camera);
+  CHECK(s.render.width == 512);
+  CHECK(s.render.step == 1.0);
+  CHECK(s.defaultTransferFunction.colorMapName == "viridis");
+  CHECK(s.defaultTransferFunction.color.back().value == 255);  // the map spans the opacity points
+  CHECK(loadSceneVolume(s).voxelCount() == 512);
+}
+
+TEST_CASE("volume paths resolve against the scene's folder, then the data path", "[render][scene]") {
+  SceneDir dir;
+  const std::string volume = (dir.path / "data" / "v_2x2x2_uint8.raw").string();
+  std::ofstream(volume) << "abcdefgh";
+  const std::string scene = dir.write("s.json", R"({"volume": {"path": "v_2x2x2_uint8.raw"},
+      "transfer_function": {"opacity": [[0, 1]], "color": [[0, 1, 0.5, 0]]}})");
+  CHECK_THAT(errorOf(scene), Catch::Contains("v_2x2x2_uint8.raw is in none of"));
+  const Scene s = loadScene(scene, {(dir.path / "elsewhere").string(), (dir.path / "data").string()});
+  CHECK(fs::equivalent(s.volume.path, volume));
+  CHECK(loadSceneVolume(s).voxelCount() == 8);
+  const std::string local = dir.write("t.json", R"({"volume": {"path": "data/v_2x2x2_uint8.raw", "spacing": [1, 2, 0.5]},
+      "transfer_function": {"opacity": [[0, 1]], "color": "grayscale"}})");
+  CHECK(loadSceneVolume(loadScene(local)).spacing == std::array<double, 3>{1, 2, 0.5});
+  ::setenv("TOPOVOL_DATA", "/nowhere:/also/nowhere", 1);
+  CHECK(dataSearchPath("here") == std::vector<std::string>{"here", "/nowhere", "/also/nowhere"});
+  ::unsetenv("TOPOVOL_DATA");
+}
+
+TEST_CASE("mistakes name the file and the key", "[render][scene]") {
+  SceneDir dir;
+  auto check = [&](const std::string& text, const std::string& says) {
+    const std::string path = dir.write("bad.json", text);
+    const std::string error = errorOf(path);
+    INFO(text);
+    CHECK_THAT(error, Catch::Contains("bad.json") && Catch::Contains(says));
+  };
+  check("{not json", "not valid JSON");
+  check("[1, 2]", "must be a JSON object");
+  check(withTopLevel("colour", "1"), "unknown key colour");
+  check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "zoom": 2})"), "unknown key camera.zoom");
+  check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "fov": "wide"})"), "camera.fov must be a number");
+  check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 5]})"), "must differ");
+  check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 0, 2]})"), "parallel");
+  check(withTopLevel("camera", R"({"eye": [0, 0], "target": [0, 0, 0]})"), "camera.eye must be an array of 3 numbers");
+  check(withTopLevel("image", R"({"width": 0})"), "image.width must be between 1 and 16384 (got 0)");
+  check(withTopLevel("image", R"({"width": 2.5})"), "image.width must be a whole number");
+  check(withTopLevel("render", R"({"step": -1})"), "render.step must be between");
+  check(withTopLevel("render", R"({"passes": 0})"), "render.passes");
+  check(withTopLevel("render", R"({"shading": 1})"), "render.shading must be true or false");
+  check(withTopLevel("render", R"({"background": [0, 0, 2]})"), "render.background components");
+  check(withTopLevel("render", R"({"light": {"direction": [0, 0, 0]}})"), "render.light.direction must not be zero");
+  check(withTopLevel("topology", R"({"tree": "forest"})"), "topology.tree: unknown tree 'forest'");
+  check(withTopLevel("topology", R"({"persistence": 2, "relative": true})"), "topology.persistence must be between 0 and 1");
+  check(withTopLevel("hidden", "[1, -2]"), "hidden must hold segment ids");
+  check(withTopLevel("groups", R"([{"segments": [1], "transfer_function": {"opacity": [], "color": "viridis"}}])"),
+        "groups[0].transfer_function.opacity has no points");
+  check(withTopLevel("groups", R"([{"segments": [1], "transfer_function": {"opacity": [[0, 1]], "color": "jet"}}])"),
+        "unknown colour map 'jet'");
+  check(withTopLevel("groups", R"([{"segments": [1], "tf": {}}])"), "missing groups[0].transfer_function");
+  check(R"({"transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})", "missing volume");
+  check(R"({"volume": {"path": "a.raw", "generate": {}}, "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})",
+        "one of them");
+  check(R"({"volume": {"generate": {"name": "phantom", "dims": [8, 0, 8]}},
+            "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})", "volume.generate.dims must be three whole numbers");
+  check(R"({"volume": {"generate": {"name": "phantom", "type": "uint7"}},
+            "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})", "unknown value type 'uint7'");
+  check(R"({"volume": {"generate": {"name": "phantom"}},
+            "transfer_function": {"opacity": [[0, 1.5]], "color": "viridis"}})", "transfer_function.opacity point 0");
+  CHECK_THAT(errorOf((dir.path / "missing.json").string()), Catch::Contains("missing.json"));
+}
+
+TEST_CASE("a saved scene loads back the same", "[render][scene]") {
+  SceneDir dir;
+  const std::string text = withTopLevel("groups", R"([{"name": "pocket", "segments": [3, 4],
+      "transfer_function": {"opacity": [[10, 0], [80, 0.7]], "color": [[10, 1, 0, 0], [80, 0, 0, 1]]}}],
+      "hidden": [0], "camera": {"eye": [40, -90, 30], "target": [4, 4, 4], "up": [0, 0, 1], "fov": 25},
+      "image": {"width": 320, "height": 200}, "topology": {"tree": "join", "persistence": 0.05, "relative": true},
+      "render": {"step": 0.5, "passes": 8, "shading": true, "background": [0.1, 0.2, 0.3],
+                 "light": {"direction": [1, 0, -1], "ambient": 0.2, "diffuse": 0.6, "specular": 0.4, "shininess": 16}})");
+  const Scene a = loadScene(dir.write("a.json", text));
+  saveScene(a, (dir.path / "b.json").string());
+  const Scene b = loadScene((dir.path / "b.json").string());
+  CHECK(b.tree == TreeType::Join);
+  CHECK(b.persistence == a.persistence);
+  CHECK(b.relative);
+  REQUIRE(b.groups.size() == 1);
+  CHECK(b.groups[0].name == "pocket");
+  CHECK(b.groups[0].segments == std::vector<uint32_t>{3, 4});
+  CHECK(b.groups[0].transferFunction.color[1].srgb[2] == 1.0);
+  CHECK(b.hidden == a.hidden);
+  REQUIRE(b.camera);
+  CHECK(b.camera->eye == a.camera->eye);
+  CHECK(b.camera->fovDegrees == 25);
+  CHECK(b.render.width == 320);
+  CHECK(b.render.step == 0.5);
+  CHECK(b.render.light.shininess == 16);
+  CHECK(b.render.background == a.render.background);
+  CHECK(b.defaultTransferFunction.colorMapName == "viridis");
+  CHECK(b.defaultTransferFunction.color.size() == a.defaultTransferFunction.color.size());
+  CHECK(b.volume.recipe->dims == a.volume.recipe->dims);
+}
+
+TEST_CASE("every bundled scene loads", "[render][scene]") {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(TOPOVOL_SOURCE_DIR) / "scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    INFO(entry.path());
+    const Scene s = loadScene(entry.path().string(), {std::string(TOPOVOL_SHARED_DIR) + "/data"});
+    CHECK(validateTransferFunction(s.defaultTransferFunction).empty());
+    ++count;
+  }
+  CHECK(count >= 1);
+}
+
+TEST_CASE("the default scene's groups are the phantom's cavity and shell", "[render][scene]") {
+  const Scene s = loadScene(std::string(TOPOVOL_SOURCE_DIR) + "/scenes/default.json");
+  const Volume v = loadSceneVolume(s);
+  const Topology t = computeTopology(v, s.tree);
+  const Segmentation seg = segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, s.persistence), false);
+  REQUIRE(seg.segments.size() == 3);
+  const RegionStats &background = seg.segments[0].stats, &cavity = seg.segments[1].stats, &shell = seg.segments[2].stats;
+  CHECK(s.hidden == std::vector<uint32_t>{0});
+  CHECK(background.bboxMin == std::array<int32_t, 3>{0, 0, 0});  // touches the volume's boundary
+  for (int a = 0; a < 3; ++a) {
+    CHECK(cavity.bboxMin[a] > shell.bboxMin[a]);  // inside the shell
+    CHECK(cavity.bboxMax[a] < shell.bboxMax[a]);
+  }
+  CHECK(cavity.valueMin == background.valueMin);  // the Tooth problem: the same values
+  CHECK(shell.valueMin > cavity.valueMin + 50);
+  CHECK(s.groups[0].segments == std::vector<uint32_t>{1});
+  CHECK(s.groups[1].segments == std::vector<uint32_t>{2});
+}
