@@ -1,23 +1,34 @@
-// Leaf-peeling merge of join and split trees.
+// Node-level leaf peeling of join and split trees, and the augmentation by claims.
 #include "topology/contour_tree.h"
 
+#include <algorithm>
+#include <atomic>
+#include <climits>
 #include <stdexcept>
+#include <unordered_map>
+
+#include <tbb/parallel_for.h>
 
 namespace topovol {
 
 namespace {
 
-// One side of the merge: the tree whose parent is the contour-tree arc of a leaf removed from it,
-// and the other tree, in which the removed vertex is spliced out of a chain.
-struct TreeView {
-  int32_t* parent;
-  int32_t* childXor;
-  uint8_t* childCount;
+// A tree over the nodes (compact ids in vertex order): each node's parent, its number of
+// children, and the xor of their ids (which names the child when one is left).
+struct NodeTree {
+  std::vector<int32_t> parent, childXor;
+  std::vector<uint8_t> childCount;
+  explicit NodeTree(std::size_t m) : parent(m, -1), childXor(m, 0), childCount(m, 0) {}
+  void link(int32_t child, int32_t to) {
+    parent[child] = to;
+    childXor[to] ^= child;
+    ++childCount[to];
+  }
 };
 
-// Removes leaf v (no child here) from `from`, and splices v (one child) out of `other`.
-// Returns v's parent in `from`: the other end of v's contour-tree arc.
-int32_t peel(int32_t v, TreeView from, TreeView other) {
+// Removes leaf v (no child in `from`) and splices v (one child) out of `other`; returns v's
+// parent in `from`, the other end of v's contour-tree arc.
+int32_t peel(int32_t v, NodeTree& from, NodeTree& other) {
   const int32_t p = from.parent[v];
   --from.childCount[p];
   from.childXor[p] ^= v;
@@ -28,44 +39,152 @@ int32_t peel(int32_t v, TreeView from, TreeView other) {
   return p;
 }
 
+template <class T> class Merger {
+ public:
+  Merger(MergeTree&& join, MergeTree&& split, const VertexOrder& vo, const T* values)
+      : join_(std::move(join)), split_(std::move(split)), values_(values) {
+    isNode_.assign(join_.vertexArc.size(), 0);
+    for (const auto* arcs : {&join_.arcs, &split_.arcs})
+      for (const auto& [lo, hi] : *arcs) isNode_[lo] = isNode_[hi] = 1;
+    for (const auto& [position, v] : selectInOrder(isNode_, vo)) nodes_.push_back(v);
+    compactOf_.reserve(nodes_.size());
+    for (int32_t k = 0; k < static_cast<int32_t>(nodes_.size()); ++k) compactOf_.emplace(nodes_[k], k);
+  }
+
+  ContourTreeArcs run() {
+    const auto m = static_cast<int32_t>(nodes_.size());
+    ContourTreeArcs out;
+    if (m <= 1) {  // one vertex
+      out.vertexArc = std::move(join_.vertexArc);
+      return out;
+    }
+    // Both trees over all nodes, each arc cut at the other tree's nodes on it.
+    // The other tree's nodes on each arc, in vertex order, with their values at hand for searching.
+    struct Cut {
+      T value;
+      int32_t vertex, node;
+    };
+    std::vector<std::vector<Cut>> onJoinArc(join_.arcs.size()), onSplitArc(split_.arcs.size());
+    std::vector<uint8_t> inJoin(m, 0), inSplit(m, 0);
+    for (const auto& [lo, hi] : join_.arcs) inJoin[compact(lo)] = inJoin[compact(hi)] = 1;
+    for (const auto& [lo, hi] : split_.arcs) inSplit[compact(lo)] = inSplit[compact(hi)] = 1;
+    for (int32_t k = 0; k < m; ++k) {
+      const Cut cut{values_[nodes_[k]], nodes_[k], k};
+      if (!inJoin[k]) onJoinArc[join_.vertexArc[nodes_[k]]].push_back(cut);
+      if (!inSplit[k]) onSplitArc[split_.vertexArc[nodes_[k]]].push_back(cut);
+    }
+    NodeTree J(m), S(m);
+    for (std::size_t a = 0; a < join_.arcs.size(); ++a) {
+      int32_t below = compact(join_.arcs[a][0]);
+      for (const Cut& c : onJoinArc[a]) J.link(std::exchange(below, c.node), c.node);
+      J.link(below, compact(join_.arcs[a][1]));
+    }
+    for (std::size_t a = 0; a < split_.arcs.size(); ++a) {
+      int32_t above = compact(split_.arcs[a][1]);
+      for (auto it = onSplitArc[a].rbegin(); it != onSplitArc[a].rend(); ++it)
+        S.link(std::exchange(above, it->node), it->node);
+      S.link(above, compact(split_.arcs[a][0]));
+    }
+    const std::vector<int32_t> joinUp = J.parent, splitDown = S.parent;
+
+    // Peel leaves; each peeled arc claims the sub-arcs it runs along (a sub-arc is named by the
+    // node at its start: below for the join tree, above for the split tree).
+    std::vector<int32_t> claimJoin(m, INT_MAX), claimSplit(m, INT_MAX);
+    auto isLower = [&](int32_t v) { return J.childCount[v] == 0 && S.childCount[v] == 1; };
+    auto isUpper = [&](int32_t v) { return S.childCount[v] == 0 && J.childCount[v] == 1; };
+    std::vector<int32_t> leaves;
+    for (int32_t k = 0; k < m; ++k)
+      if (isLower(k) || isUpper(k)) leaves.push_back(k);
+    std::vector<uint8_t> removed(m, 0);
+    while (static_cast<int32_t>(out.arcs.size()) < m - 1) {
+      if (leaves.empty()) throw std::logic_error("mergeContourTree: join and split trees are inconsistent");
+      const int32_t v = leaves.back();
+      leaves.pop_back();
+      if (removed[v]) continue;
+      const bool lower = isLower(v);
+      if (!lower && !isUpper(v)) continue;
+      const int32_t p = lower ? peel(v, J, S) : peel(v, S, J);
+      const auto arc = static_cast<int32_t>(out.arcs.size());
+      const std::vector<int32_t>& path = lower ? joinUp : splitDown;
+      std::vector<int32_t>& claims = lower ? claimJoin : claimSplit;
+      for (int32_t x = v; x != p; x = path[x])
+        if (claims[x] == INT_MAX) claims[x] = arc;
+      out.arcs.push_back({nodes_[std::min(v, p)], nodes_[std::max(v, p)]});
+      removed[v] = 1;
+      if (isLower(p) || isUpper(p)) leaves.push_back(p);
+    }
+
+    // Every regular vertex takes the first claim of its two sub-arcs; nodes follow Tree's rule.
+    out.vertexArc = std::move(join_.vertexArc);
+    LargeVector<int32_t>& vertexArc = out.vertexArc;
+    const LargeVector<int32_t>& splitArc = split_.vertexArc;
+    std::vector<int32_t> joinArcStart(join_.arcs.size()), splitArcStart(split_.arcs.size());
+    for (std::size_t a = 0; a < join_.arcs.size(); ++a) joinArcStart[a] = compact(join_.arcs[a][0]);
+    for (std::size_t a = 0; a < split_.arcs.size(); ++a) splitArcStart[a] = compact(split_.arcs[a][1]);
+    std::atomic<bool> consistent = true;
+    tbb::parallel_for(int32_t(0), static_cast<int32_t>(vertexArc.size()), [&](int32_t w) {
+      if (isNode_[w]) return;
+      const std::vector<Cut>& joinCuts = onJoinArc[vertexArc[w]];
+      const std::vector<Cut>& splitCuts = onSplitArc[splitArc[w]];
+      // The cut just below w on its join arc, and just above it on its split arc.
+      const T value = values_[w];
+      auto firstAbove = [&](const std::vector<Cut>& cuts) {
+        return std::upper_bound(cuts.begin(), cuts.end(), w,
+                                [&](int32_t x, const Cut& c) { return precedes(x, value, c.vertex, c.value); });
+      };
+      const auto j = firstAbove(joinCuts), s = firstAbove(splitCuts);
+      const int32_t joinSub = j == joinCuts.begin() ? joinArcStart[vertexArc[w]] : (j - 1)->node;
+      const int32_t splitSub = s == splitCuts.end() ? splitArcStart[splitArc[w]] : s->node;
+      const int32_t arc = std::min(claimJoin[joinSub], claimSplit[splitSub]);
+      if (arc == INT_MAX) consistent = false;
+      vertexArc[w] = arc;
+    });
+    if (!consistent) throw std::logic_error("mergeContourTree: a vertex lies on no claimed sub-arc");
+    assignNodes(out);
+    return out;
+  }
+
+ private:
+  int32_t compact(int32_t vertex) const { return compactOf_.at(vertex); }
+
+  // A node's arc: its one arc below, else its arc above with the lowest upper node, else its arc
+  // below with the lowest lower node (Tree::vertexArc).
+  void assignNodes(ContourTreeArcs& out) const {
+    const auto m = nodes_.size();
+    std::vector<int32_t> down(m, 0), up(m, 0), chosen(m, -1);
+    for (const auto& [lo, hi] : out.arcs) {
+      ++up[compact(lo)];
+      ++down[compact(hi)];
+    }
+    auto offer = [&](int32_t node, int32_t arc, bool arcIsAbove) {
+      const bool wanted = down[node] == 1 ? !arcIsAbove : (up[node] > 0) == arcIsAbove;
+      if (!wanted) return;
+      const int32_t other = arcIsAbove ? 1 : 0;  // the arc's far end decides
+      if (chosen[node] < 0 || precedes(out.arcs[arc][other], values_[out.arcs[arc][other]],
+                                       out.arcs[chosen[node]][other], values_[out.arcs[chosen[node]][other]]))
+        chosen[node] = arc;
+    };
+    for (int32_t a = 0; a < static_cast<int32_t>(out.arcs.size()); ++a) {
+      offer(compact(out.arcs[a][0]), a, true);
+      offer(compact(out.arcs[a][1]), a, false);
+    }
+    for (std::size_t k = 0; k < m; ++k) out.vertexArc[nodes_[k]] = chosen[k];
+  }
+
+  MergeTree join_, split_;
+  const T* values_;
+  LargeVector<uint8_t> isNode_;
+  std::vector<int32_t> nodes_;  // node vertices in vertex order; index = compact id
+  std::unordered_map<int32_t, int32_t> compactOf_;
+};
+
 }  // namespace
 
-LargeVector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeTree&& split) {
-  const int32_t n = static_cast<int32_t>(join.parent.size());
-  const TreeView J{join.parent.data(), join.childXor.data(), join.childCount.data()};
-  const TreeView S{split.parent.data(), split.childXor.data(), split.childCount.data()};
-  // A removed vertex's join-tree child xor is never read again: it holds the vertex's arc end.
-  LargeVector<int32_t> neighbor = std::move(join.childXor);
-  auto isLower = [&](int32_t v) { return J.childCount[v] == 0 && S.childCount[v] == 1; };
-  auto isUpper = [&](int32_t v) { return S.childCount[v] == 0 && J.childCount[v] == 1; };
-
-  std::vector<int32_t> leaves;
-  for (int32_t v = 0; v < n; ++v)
-    if (isLower(v) || isUpper(v)) leaves.push_back(v);
-  // A removed vertex is marked by a join-tree child count no vertex has.
-  constexpr uint8_t kRemoved = 0xff;
-  auto removed = [&](int32_t v) { return J.childCount[v] == kRemoved; };
-  int32_t removedCount = 0;
-  while (removedCount < n - 1) {
-    if (leaves.empty()) throw std::logic_error("mergeContourTree: join and split trees are inconsistent");
-    const int32_t v = leaves.back();
-    leaves.pop_back();
-    if (removed(v)) continue;
-    int32_t p;
-    if (isLower(v))
-      p = peel(v, J, S);
-    else if (isUpper(v))
-      p = peel(v, S, J);
-    else
-      continue;
-    neighbor[v] = p;
-    J.childCount[v] = kRemoved;
-    ++removedCount;
-    if (isLower(p) || isUpper(p)) leaves.push_back(p);
-  }
-  for (int32_t v = 0; v < n; ++v)
-    if (!removed(v)) neighbor[v] = -1;
-  return neighbor;
+ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const VertexOrder& order, const Volume& volume) {
+  return visitValues(volume, [&](const auto* values) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
+    return Merger<T>(std::move(join), std::move(split), order, values).run();
+  });
 }
 
 }  // namespace topovol

@@ -1,6 +1,8 @@
-// The contour tree from the augmented join and split trees (Carr, Snoeyink and Axen 2003).
+// The contour tree from the join and split trees (Carr, Snoeyink and Axen 2003), merged at node
+// level and then augmented with every vertex in one parallel pass.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -8,11 +10,18 @@
 
 namespace topovol {
 
-// Merges the two augmented trees by repeatedly removing a leaf of the contour tree: a vertex with
-// no join-tree child and one split-tree child is a lower leaf, its contour-tree arc goes to its
-// join-tree parent; an upper leaf likewise. Consumes both trees (their arrays are reused).
-// Returns one contour-tree edge per vertex (to neighbor[v]; -1 for the last vertex), for buildTree.
-// Cost: O(n), serial.
-LargeVector<int32_t> mergeContourTree(AugmentedMergeTree&& join, AugmentedMergeTree&& split);
+struct ContourTreeArcs {
+  LargeVector<int32_t> vertexArc;            // per vertex, Tree::vertexArc's rule for nodes
+  std::vector<std::array<int32_t, 2>> arcs;  // lower and upper vertex of each arc
+};
+
+// The nodes are the join tree's and the split tree's. Each join-tree arc is cut at the split-tree
+// nodes on it and vice versa, so both trees hold every node; their leaves are then peeled: a node
+// with no join-tree child and one split-tree child is a lower leaf whose contour-tree arc goes to
+// its join-tree parent, an upper leaf likewise. A peeled arc claims the sub-arcs it runs along in
+// the tree it came from, unless an earlier arc claimed them; a regular vertex lies on one join and
+// one split sub-arc and belongs to whichever of their claims came first. Consumes both trees.
+// Cost: O(n) for the vertices, in parallel, plus O(m log m) for m nodes.
+ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const VertexOrder& order, const Volume& volume);
 
 }  // namespace topovol

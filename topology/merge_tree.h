@@ -2,29 +2,27 @@
 // join tree and downwards for the split tree (libtourtre's ct_sweep).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
-#include "topology/grid_mesh.h"
 #include "topology/large_vector.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
 
 namespace topovol {
 
-// A merge tree augmented with every vertex: each vertex's neighbour towards the root, and, for the
-// contour-tree merge, how many children it has and the xor of their ids (which names the child
-// when only one is left).
-struct AugmentedMergeTree {
-  LargeVector<int32_t> parent;      // -1 at the root
-  LargeVector<int32_t> childXor;
-  LargeVector<uint8_t> childCount;
-  std::vector<PersistencePair> pairs;  // elder rule: min-saddle (join) or saddle-max (split)
-  int32_t root = -1;                   // global maximum (join) or minimum (split)
+// A merge tree from one sweep: its arcs, and the arc of every vertex. A node's arc follows
+// Tree::vertexArc's rule: a minimum's or join saddle's is the arc above it in a join tree, a
+// maximum's or split saddle's the arc below it in a split tree, the root's its arc.
+struct MergeTree {
+  LargeVector<int32_t> vertexArc;
+  std::vector<std::array<int32_t, 2>> arcs;  // lower and upper vertex of each arc
+  std::vector<PersistencePair> pairs;        // elder rule: min-saddle (join) or saddle-max (split)
 };
 
 // Sweeps the vertices of `volume` in `order` upwards (Join) or downwards (Split).
-// Cost: O(n * 14 * alpha(n)); memory 14 bytes a vertex while it runs.
-AugmentedMergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction);
+// Cost: O(n * 14 * alpha(n)); memory 9 bytes a vertex while it runs.
+MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction);
 
 }  // namespace topovol

@@ -35,8 +35,8 @@ Topology computeTopology(const Volume& volume, TreeType type) {
   const VertexOrder vo = sortVertices(volume);
   t.times.sort = secondsSince(start);
 
-  AugmentedMergeTree join, split;
-  auto sweep = [&](TreeType direction, AugmentedMergeTree& out, double& seconds) {
+  MergeTree join, split;
+  auto sweep = [&](TreeType direction, MergeTree& out, double& seconds) {
     const auto begin = Clock::now();
     out = sweepMergeTree(volume, vo, direction);
     seconds = secondsSince(begin);
@@ -54,18 +54,16 @@ Topology computeTopology(const Volume& volume, TreeType type) {
   if (type == TreeType::Contour) t.pairs.push_back(globalPair(volume, vo));
   sortPairs(t.pairs);
 
-  LargeVector<int32_t> neighbor;
   start = Clock::now();
-  if (type == TreeType::Contour)
-    neighbor = mergeContourTree(std::move(join), std::move(split));
-  else
-    neighbor = std::move(type == TreeType::Join ? join.parent : split.parent);
-  t.times.merge = secondsSince(start);
-  join = {};
-  split = {};
-
-  start = Clock::now();
-  t.tree = buildTree(type, neighbor, vo, volume);
+  if (type == TreeType::Contour) {
+    ContourTreeArcs contour = mergeContourTree(std::move(join), std::move(split), vo, volume);
+    t.times.merge = secondsSince(start);
+    start = Clock::now();
+    t.tree = buildTree(type, std::move(contour.vertexArc), contour.arcs, vo, volume);
+  } else {
+    MergeTree& merge = type == TreeType::Join ? join : split;
+    t.tree = buildTree(type, std::move(merge.vertexArc), merge.arcs, vo, volume);
+  }
   t.times.build = secondsSince(start);
   start = Clock::now();
   t.hierarchy = buildSimplificationHierarchy(t.tree);

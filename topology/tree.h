@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 #include <cstdint>
 #include <vector>
 
@@ -43,9 +44,10 @@ struct Tree {
                                    // arc above, else its lowest-numbered arc above.
 };
 
-// Builds the node-level tree from an augmented one given as one edge per vertex, from v to
-// neighbor[v] (-1 for the one vertex without). Nodes are the vertices without exactly one
-// edge below and one above. A one-vertex volume gives one node and one arc from it to itself.
-Tree buildTree(TreeType type, const LargeVector<int32_t>& neighbor, const VertexOrder& order, const Volume& volume);
+// Builds the node-level tree from each vertex's arc and each arc's lower and upper vertex, as the
+// sweeps and the contour-tree merge give them (in any arc order). Nodes are the arcs' ends. A
+// one-vertex volume gives one node and one arc from it to itself.
+Tree buildTree(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
+               const VertexOrder& order, const Volume& volume);
 
 }  // namespace topovol

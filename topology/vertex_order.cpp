@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <numeric>
 #include <type_traits>
 
 #include <tbb/parallel_for.h>
@@ -122,6 +123,23 @@ template <class T> LargeVector<int32_t> sortedIds(const T* values, int64_t n) {
 }
 
 }  // namespace
+
+std::vector<std::pair<int32_t, int32_t>> selectInOrder(const LargeVector<uint8_t>& selected, const VertexOrder& vo) {
+  const int64_t n = static_cast<int64_t>(vo.order.size());
+  auto chunkBegin = [n](int c) { return n * c / kChunks; };
+  std::vector<int64_t> before(kChunks + 1, 0);
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) before[c + 1] += selected[vo.order[i]];
+  });
+  std::partial_sum(before.begin(), before.end(), before.begin());
+  std::vector<std::pair<int32_t, int32_t>> out(before.back());
+  tbb::parallel_for(0, kChunks, [&](int c) {
+    int64_t k = before[c];
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i)
+      if (const int32_t v = vo.order[i]; selected[v]) out[k++] = {static_cast<int32_t>(i), v};
+  });
+  return out;
+}
 
 VertexOrder sortVertices(const Volume& volume) {
   VertexOrder result;

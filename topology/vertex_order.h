@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "topology/large_vector.h"
@@ -12,6 +13,10 @@ namespace topovol {
 struct VertexOrder {
   LargeVector<int32_t> order;  // vertex ids from lowest to highest
 };
+
+// The vertices with selected[v] != 0, in vertex order, as (position in the order, vertex).
+// Parallel; the result does not depend on the thread count.
+std::vector<std::pair<int32_t, int32_t>> selectInOrder(const LargeVector<uint8_t>& selected, const VertexOrder& order);
 
 // True if vertex a (value va) comes before vertex b (value vb) in the order. Comparing values
 // instead of ranks saves a rank array, and reads a quarter of the memory for 8-bit data.
