@@ -5,7 +5,8 @@
 #include <atomic>
 #include <climits>
 #include <stdexcept>
-#include <unordered_map>
+#include <numeric>
+#include <span>
 
 #include <tbb/parallel_for.h>
 
@@ -47,8 +48,8 @@ template <class T> class Merger {
     for (const auto* arcs : {&join_.arcs, &split_.arcs})
       for (const auto& [lo, hi] : *arcs) isNode_[lo] = isNode_[hi] = 1;
     for (const auto& [position, v] : selectInOrder(isNode_, vo)) nodes_.push_back(v);
-    compactOf_.reserve(nodes_.size());
-    for (int32_t k = 0; k < static_cast<int32_t>(nodes_.size()); ++k) compactOf_.emplace(nodes_[k], k);
+    compactOf_.resize(join_.vertexArc.size());  // read only at nodes
+    for (int32_t k = 0; k < static_cast<int32_t>(nodes_.size()); ++k) compactOf_[nodes_[k]] = k;
   }
 
   ContourTreeArcs run() {
@@ -59,30 +60,20 @@ template <class T> class Merger {
       return out;
     }
     // Both trees over all nodes, each arc cut at the other tree's nodes on it.
-    // The other tree's nodes on each arc, in vertex order, with their values at hand for searching.
-    struct Cut {
-      T value;
-      int32_t vertex, node;
-    };
-    std::vector<std::vector<Cut>> onJoinArc(join_.arcs.size()), onSplitArc(split_.arcs.size());
     std::vector<uint8_t> inJoin(m, 0), inSplit(m, 0);
     for (const auto& [lo, hi] : join_.arcs) inJoin[compact(lo)] = inJoin[compact(hi)] = 1;
     for (const auto& [lo, hi] : split_.arcs) inSplit[compact(lo)] = inSplit[compact(hi)] = 1;
-    for (int32_t k = 0; k < m; ++k) {
-      const Cut cut{values_[nodes_[k]], nodes_[k], k};
-      if (!inJoin[k]) onJoinArc[join_.vertexArc[nodes_[k]]].push_back(cut);
-      if (!inSplit[k]) onSplitArc[split_.vertexArc[nodes_[k]]].push_back(cut);
-    }
+    const CutLists onJoinArc = cutLists(join_, inJoin), onSplitArc = cutLists(split_, inSplit);
     NodeTree J(m), S(m);
     for (std::size_t a = 0; a < join_.arcs.size(); ++a) {
       int32_t below = compact(join_.arcs[a][0]);
-      for (const Cut& c : onJoinArc[a]) J.link(std::exchange(below, c.node), c.node);
+      for (const Cut& c : onJoinArc.of(a)) J.link(std::exchange(below, c.node), c.node);
       J.link(below, compact(join_.arcs[a][1]));
     }
     for (std::size_t a = 0; a < split_.arcs.size(); ++a) {
       int32_t above = compact(split_.arcs[a][1]);
-      for (auto it = onSplitArc[a].rbegin(); it != onSplitArc[a].rend(); ++it)
-        S.link(std::exchange(above, it->node), it->node);
+      const auto cuts = onSplitArc.of(a);
+      for (auto it = cuts.rbegin(); it != cuts.rend(); ++it) S.link(std::exchange(above, it->node), it->node);
       S.link(above, compact(split_.arcs[a][0]));
     }
     const std::vector<int32_t> joinUp = J.parent, splitDown = S.parent;
@@ -124,11 +115,11 @@ template <class T> class Merger {
     std::atomic<bool> consistent = true;
     tbb::parallel_for(int32_t(0), static_cast<int32_t>(vertexArc.size()), [&](int32_t w) {
       if (isNode_[w]) return;
-      const std::vector<Cut>& joinCuts = onJoinArc[vertexArc[w]];
-      const std::vector<Cut>& splitCuts = onSplitArc[splitArc[w]];
+      const auto joinCuts = onJoinArc.of(vertexArc[w]);
+      const auto splitCuts = onSplitArc.of(splitArc[w]);
       // The cut just below w on its join arc, and just above it on its split arc.
       const T value = values_[w];
-      auto firstAbove = [&](const std::vector<Cut>& cuts) {
+      auto firstAbove = [&](std::span<const Cut> cuts) {
         return std::upper_bound(cuts.begin(), cuts.end(), w,
                                 [&](int32_t x, const Cut& c) { return precedes(x, value, c.vertex, c.value); });
       };
@@ -145,7 +136,33 @@ template <class T> class Merger {
   }
 
  private:
-  int32_t compact(int32_t vertex) const { return compactOf_.at(vertex); }
+  // The other tree's nodes on each arc of a tree, in vertex order, with their values at hand for
+  // searching; all arcs' lists in one array.
+  struct Cut {
+    T value;
+    int32_t vertex, node;
+  };
+  struct CutLists {
+    std::vector<int32_t> begin;  // per arc, and one past the last
+    std::vector<Cut> cuts;
+    std::span<const Cut> of(int32_t arc) const {
+      return {cuts.data() + begin[arc], static_cast<std::size_t>(begin[arc + 1] - begin[arc])};
+    }
+  };
+  CutLists cutLists(const MergeTree& tree, const std::vector<uint8_t>& isTreeNode) const {
+    CutLists lists;
+    lists.begin.assign(tree.arcs.size() + 1, 0);
+    for (std::size_t k = 0; k < nodes_.size(); ++k)
+      if (!isTreeNode[k]) ++lists.begin[tree.vertexArc[nodes_[k]] + 1];
+    std::partial_sum(lists.begin.begin(), lists.begin.end(), lists.begin.begin());
+    lists.cuts.resize(lists.begin.back());
+    std::vector<int32_t> next(lists.begin.begin(), lists.begin.end() - 1);
+    for (int32_t k = 0; k < static_cast<int32_t>(nodes_.size()); ++k)
+      if (!isTreeNode[k]) lists.cuts[next[tree.vertexArc[nodes_[k]]]++] = {values_[nodes_[k]], nodes_[k], k};
+    return lists;
+  }
+
+  int32_t compact(int32_t vertex) const { return compactOf_[vertex]; }
 
   // A node's arc: its one arc below, else its arc above with the lowest upper node, else its arc
   // below with the lowest lower node (Tree::vertexArc).
@@ -175,7 +192,7 @@ template <class T> class Merger {
   const T* values_;
   LargeVector<uint8_t> isNode_;
   std::vector<int32_t> nodes_;  // node vertices in vertex order; index = compact id
-  std::unordered_map<int32_t, int32_t> compactOf_;
+  LargeVector<int32_t> compactOf_;  // per vertex, the node's compact id (set for nodes only)
 };
 
 }  // namespace

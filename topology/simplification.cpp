@@ -197,7 +197,7 @@ Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy&
       std::lower_bound(h.events.begin(), h.events.end(), threshold,
                        [](const SimplificationEvent& e, double t) { return e.key < t; }) -
       h.events.begin());
-  std::vector<int32_t> into(arcCount);
+  LargeVector<int32_t> into(arcCount);
   std::iota(into.begin(), into.end(), 0);
   for (int32_t e = 0; e < applied; ++e) into[h.events[e].absorbed] = h.events[e].into;
   auto find = [&](int32_t a) {
@@ -210,9 +210,9 @@ Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy&
 
   // Segments are the arcs alive after the applied events, numbered in the order of their first
   // tree arc (so at threshold 0 segment k is arc k).
-  std::vector<int32_t> segmentOf(arcCount, -1);
+  LargeVector<int32_t> segmentOf(arcCount, -1);
   s.segments.reserve(h.treeArcCount);
-  std::vector<uint8_t> up(tree.nodes.size(), 0), down(tree.nodes.size(), 0);
+  LargeVector<uint8_t> up(tree.nodes.size(), 0), down(tree.nodes.size(), 0);
   s.arcSegment.resize(h.treeArcCount);
   for (int32_t a = 0; a < h.treeArcCount; ++a) {
     const int32_t live = find(a);

@@ -41,8 +41,10 @@ struct Segment {
 
 struct Segmentation {
   double threshold = 0;
-  std::vector<Segment> segments;       // dense ids, in the order of each segment's first tree arc
-  std::vector<int32_t> arcSegment;     // tree arc -> segment
+  // Large arrays reuse the blocks of the previous segmentation: moving a threshold slider faults in
+  // no fresh memory.
+  LargeVector<Segment> segments;       // dense ids, in the order of each segment's first tree arc
+  LargeVector<int32_t> arcSegment;     // tree arc -> segment
   LargeVector<uint32_t> voxelSegment;  // per voxel, when asked for
 };
 
