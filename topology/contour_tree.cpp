@@ -53,36 +53,52 @@ template <class T> class Merger {
   }
 
   ContourTreeArcs run() {
-    const auto m = static_cast<int32_t>(nodes_.size());
     ContourTreeArcs out;
-    if (m <= 1) {  // one vertex
+    if (nodes_.size() <= 1) {  // one vertex
       out.vertexArc = std::move(join_.vertexArc);
       return out;
     }
-    // Both trees over all nodes, each arc cut at the other tree's nodes on it.
+    buildNodeTrees();
+    peelLeaves(out);
+    assignRegularVertices(out);
+    assignNodes(out);
+    return out;
+  }
+
+ private:
+  // Both trees over all nodes, each arc cut at the other tree's nodes on it.
+  void buildNodeTrees() {
+    const auto m = nodes_.size();
     std::vector<uint8_t> inJoin(m, 0), inSplit(m, 0);
     for (const auto& [lo, hi] : join_.arcs) inJoin[compact(lo)] = inJoin[compact(hi)] = 1;
     for (const auto& [lo, hi] : split_.arcs) inSplit[compact(lo)] = inSplit[compact(hi)] = 1;
-    const CutLists onJoinArc = cutLists(join_, inJoin), onSplitArc = cutLists(split_, inSplit);
-    NodeTree J(m), S(m);
+    onJoinArc_ = cutLists(join_, inJoin);
+    onSplitArc_ = cutLists(split_, inSplit);
+    J_ = NodeTree(m);
+    S_ = NodeTree(m);
     for (std::size_t a = 0; a < join_.arcs.size(); ++a) {
       int32_t below = compact(join_.arcs[a][0]);
-      for (const Cut& c : onJoinArc.of(a)) J.link(std::exchange(below, c.node), c.node);
-      J.link(below, compact(join_.arcs[a][1]));
+      for (const Cut& c : onJoinArc_.of(a)) J_.link(std::exchange(below, c.node), c.node);
+      J_.link(below, compact(join_.arcs[a][1]));
     }
     for (std::size_t a = 0; a < split_.arcs.size(); ++a) {
       int32_t above = compact(split_.arcs[a][1]);
-      const auto cuts = onSplitArc.of(a);
-      for (auto it = cuts.rbegin(); it != cuts.rend(); ++it) S.link(std::exchange(above, it->node), it->node);
-      S.link(above, compact(split_.arcs[a][0]));
+      const auto cuts = onSplitArc_.of(a);
+      for (auto it = cuts.rbegin(); it != cuts.rend(); ++it) S_.link(std::exchange(above, it->node), it->node);
+      S_.link(above, compact(split_.arcs[a][0]));
     }
-    const std::vector<int32_t> joinUp = J.parent, splitDown = S.parent;
+  }
 
-    // Peel leaves; each peeled arc claims the sub-arcs it runs along (a sub-arc is named by the
-    // node at its start: below for the join tree, above for the split tree).
-    std::vector<int32_t> claimJoin(m, INT_MAX), claimSplit(m, INT_MAX);
-    auto isLower = [&](int32_t v) { return J.childCount[v] == 0 && S.childCount[v] == 1; };
-    auto isUpper = [&](int32_t v) { return S.childCount[v] == 0 && J.childCount[v] == 1; };
+  // Peels leaves; each peeled arc claims the sub-arcs it runs along in its tree as it was before
+  // peeling (a sub-arc is named by the node at its start: below in the join tree, above in the
+  // split tree), unless an earlier arc claimed them.
+  void peelLeaves(ContourTreeArcs& out) {
+    const auto m = static_cast<int32_t>(nodes_.size());
+    const std::vector<int32_t> joinUp = J_.parent, splitDown = S_.parent;
+    claimJoin_.assign(m, INT_MAX);
+    claimSplit_.assign(m, INT_MAX);
+    auto isLower = [&](int32_t v) { return J_.childCount[v] == 0 && S_.childCount[v] == 1; };
+    auto isUpper = [&](int32_t v) { return S_.childCount[v] == 0 && J_.childCount[v] == 1; };
     std::vector<int32_t> leaves;
     for (int32_t k = 0; k < m; ++k)
       if (isLower(k) || isUpper(k)) leaves.push_back(k);
@@ -94,19 +110,21 @@ template <class T> class Merger {
       if (removed[v]) continue;
       const bool lower = isLower(v);
       if (!lower && !isUpper(v)) continue;
-      const int32_t p = lower ? peel(v, J, S) : peel(v, S, J);
+      const int32_t p = lower ? peel(v, J_, S_) : peel(v, S_, J_);
       const auto arc = static_cast<int32_t>(out.arcs.size());
       const std::vector<int32_t>& path = lower ? joinUp : splitDown;
-      std::vector<int32_t>& claims = lower ? claimJoin : claimSplit;
+      std::vector<int32_t>& claims = lower ? claimJoin_ : claimSplit_;
       for (int32_t x = v; x != p; x = path[x])
         if (claims[x] == INT_MAX) claims[x] = arc;
       out.arcs.push_back({nodes_[std::min(v, p)], nodes_[std::max(v, p)]});
       removed[v] = 1;
       if (isLower(p) || isUpper(p)) leaves.push_back(p);
     }
+  }
 
-    // Every regular vertex takes the first claim of its two sub-arcs; nodes follow Tree's rule.
-    out.vertexArc = std::move(join_.vertexArc);
+  // Every regular vertex takes the first claim of the join and split sub-arcs it lies on.
+  void assignRegularVertices(ContourTreeArcs& out) {
+    out.vertexArc = std::move(join_.vertexArc);  // read as the join arcs, written as the result
     LargeVector<int32_t>& vertexArc = out.vertexArc;
     const LargeVector<int32_t>& splitArc = split_.vertexArc;
     std::vector<int32_t> joinArcStart(join_.arcs.size()), splitArcStart(split_.arcs.size());
@@ -115,8 +133,8 @@ template <class T> class Merger {
     std::atomic<bool> consistent = true;
     tbb::parallel_for(int32_t(0), static_cast<int32_t>(vertexArc.size()), [&](int32_t w) {
       if (isNode_[w]) return;
-      const auto joinCuts = onJoinArc.of(vertexArc[w]);
-      const auto splitCuts = onSplitArc.of(splitArc[w]);
+      const auto joinCuts = onJoinArc_.of(vertexArc[w]);
+      const auto splitCuts = onSplitArc_.of(splitArc[w]);
       // The cut just below w on its join arc, and just above it on its split arc.
       const T value = values_[w];
       auto firstAbove = [&](std::span<const Cut> cuts) {
@@ -126,16 +144,13 @@ template <class T> class Merger {
       const auto j = firstAbove(joinCuts), s = firstAbove(splitCuts);
       const int32_t joinSub = j == joinCuts.begin() ? joinArcStart[vertexArc[w]] : (j - 1)->node;
       const int32_t splitSub = s == splitCuts.end() ? splitArcStart[splitArc[w]] : s->node;
-      const int32_t arc = std::min(claimJoin[joinSub], claimSplit[splitSub]);
+      const int32_t arc = std::min(claimJoin_[joinSub], claimSplit_[splitSub]);
       if (arc == INT_MAX) consistent = false;
       vertexArc[w] = arc;
     });
     if (!consistent) throw std::logic_error("mergeContourTree: a vertex lies on no claimed sub-arc");
-    assignNodes(out);
-    return out;
   }
 
- private:
   // The other tree's nodes on each arc of a tree, in vertex order, with their values at hand for
   // searching; all arcs' lists in one array.
   struct Cut {
@@ -193,6 +208,9 @@ template <class T> class Merger {
   LargeVector<uint8_t> isNode_;
   std::vector<int32_t> nodes_;  // node vertices in vertex order; index = compact id
   LargeVector<int32_t> compactOf_;  // per vertex, the node's compact id (set for nodes only)
+  NodeTree J_{0}, S_{0};            // join and split trees over the nodes
+  CutLists onJoinArc_, onSplitArc_;
+  std::vector<int32_t> claimJoin_, claimSplit_;  // the first arc to claim each sub-arc
 };
 
 }  // namespace
