@@ -197,16 +197,12 @@ Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy&
       std::lower_bound(h.events.begin(), h.events.end(), threshold,
                        [](const SimplificationEvent& e, double t) { return e.key < t; }) -
       h.events.begin());
-  LargeVector<int32_t> into(arcCount);
-  std::iota(into.begin(), into.end(), 0);
-  for (int32_t e = 0; e < applied; ++e) into[h.events[e].absorbed] = h.events[e].into;
-  auto find = [&](int32_t a) {
-    while (into[a] != a) {
-      into[a] = into[into[a]];
-      a = into[a];
-    }
-    return a;
-  };
+  // Each arc is absorbed once at most, into an arc that lives longer: walking the events backwards,
+  // an arc absorbed by an applied event lives on as whatever its absorber lives on as.
+  LargeVector<int32_t> liveAs(arcCount);
+  std::iota(liveAs.begin(), liveAs.end(), 0);
+  for (int32_t e = applied - 1; e >= 0; --e) liveAs[h.events[e].absorbed] = liveAs[h.events[e].into];
+  auto find = [&](int32_t a) { return liveAs[a]; };
 
   // Segments are the arcs alive after the applied events, numbered in the order of their first
   // tree arc (so at threshold 0 segment k is arc k).

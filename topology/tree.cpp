@@ -12,21 +12,6 @@
 
 namespace topovol {
 
-void RegionStats::add(const RegionStats& o) {
-  if (o.voxelCount == 0) return;
-  if (voxelCount == 0) {
-    *this = o;
-    return;
-  }
-  voxelCount += o.voxelCount;
-  valueMin = std::min(valueMin, o.valueMin);
-  valueMax = std::max(valueMax, o.valueMax);
-  for (int a = 0; a < 3; ++a) {
-    bboxMin[a] = std::min(bboxMin[a], o.bboxMin[a]);
-    bboxMax[a] = std::max(bboxMax[a], o.bboxMax[a]);
-  }
-}
-
 namespace {
 
 // Per-arc voxel statistics, z-slabs in parallel (min, max and counts do not depend on the order).

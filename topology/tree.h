@@ -1,6 +1,7 @@
 // A join, split or contour tree at node level, augmented: every vertex belongs to exactly one arc.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <utility>
 #include <cstdint>
@@ -26,7 +27,20 @@ struct RegionStats {
   int64_t voxelCount = 0;
   double valueMin = 0, valueMax = 0;
   std::array<int32_t, 3> bboxMin{0, 0, 0}, bboxMax{0, 0, 0};  // inclusive voxel coordinates
-  void add(const RegionStats& other);
+  void add(const RegionStats& other) {  // inline: re-thresholding calls it once per tree arc
+    if (other.voxelCount == 0) return;
+    if (voxelCount == 0) {
+      *this = other;
+      return;
+    }
+    voxelCount += other.voxelCount;
+    valueMin = std::min(valueMin, other.valueMin);
+    valueMax = std::max(valueMax, other.valueMax);
+    for (int a = 0; a < 3; ++a) {
+      bboxMin[a] = std::min(bboxMin[a], other.bboxMin[a]);
+      bboxMax[a] = std::max(bboxMax[a], other.bboxMax[a]);
+    }
+  }
 };
 
 struct TreeArc {
