@@ -69,12 +69,9 @@ Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc, const std::vecto
   for (const auto& [lo, hi] : arcEnds) isNode[lo] = isNode[hi] = 1;
   for (const auto& [position, v] : selectInOrder(isNode, vo))
     tree.nodes.push_back({v, position, static_cast<double>(values[v])});
-  auto nodeOf = [&](int32_t v) {
-    const auto it = std::lower_bound(tree.nodes.begin(), tree.nodes.end(), v, [&](const TreeNode& a, int32_t b) {
-      return precedes(a.vertex, values[a.vertex], b, values[b]);
-    });
-    return static_cast<int32_t>(it - tree.nodes.begin());
-  };
+  LargeVector<int32_t> nodeIndex(n);  // read only at nodes
+  for (int32_t k = 0; k < static_cast<int32_t>(tree.nodes.size()); ++k) nodeIndex[tree.nodes[k].vertex] = k;
+  auto nodeOf = [&](int32_t v) { return nodeIndex[v]; };
 
   // Arcs by (lower node, upper node), so that ids do not depend on how the tree was built.
   std::vector<TreeArc> arcs(arcEnds.size());
