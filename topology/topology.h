@@ -27,7 +27,7 @@ struct Topology {
 // Computes the augmented tree of `type`, its pairs (join: min-saddle; split: saddle-max;
 // contour: both and the global min-max pair) and its simplification hierarchy. The join and
 // split sweeps of a contour tree run in parallel. Threads come from the TBB arena; results do
-// not depend on their number. Peak memory about 50 bytes a voxel for a contour tree.
+// not depend on their number. Peak memory about 27 bytes a voxel for a contour tree of 8-bit data.
 Topology computeTopology(const Volume& volume, TreeType type);
 
 // The absolute threshold for a fraction of the value range.

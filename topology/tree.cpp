@@ -1,4 +1,4 @@
-// From an augmented tree (an edge per vertex) to nodes, arcs and each vertex's arc.
+// From each vertex's arc and the arcs' end vertices to the node-level tree with per-arc statistics.
 #include "topology/tree.h"
 
 #include <algorithm>
