@@ -58,7 +58,7 @@ class PruningState {
       if (live_[slots_[s]]) f(slots_[s]);
   }
 
-  // Removes leaf `arc` hanging from `inner`; returns the nodes whose arcs may now be leaves.
+  // Removes leaf `arc` from its inner node; returns the arc made if that node was merged away, else -1.
   int32_t prune(int32_t arc, bool upperLeaf, double key) {
     const int32_t inner = upperLeaf ? lower(arc) : upper(arc);
     live_[arc] = 0;
