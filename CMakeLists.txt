@@ -25,6 +25,13 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB 10 REQUIRED)
+find_package(embree 3.13 CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# OpenImageIO's target names /usr/include/opencv4, which exists only with libopencv-dev installed
+# (see shared/notes/STACK.md): drop it, or CMake's generate step fails.
+get_target_property(oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER oiio_includes EXCLUDE REGEX "opencv4")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_includes}")
 
 add_subdirectory(topology)
 add_subdirectory(render)

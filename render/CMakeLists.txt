@@ -1,9 +1,20 @@
-# The render library: everything OpenVDB (and later Embree and the ray marcher) touches.
+# The render library: segment grids (OpenVDB), brick bounds (Embree), the ray marcher (TBB) and
+# image files (OpenImageIO). Heavy headers stay in the few .cpp files that need them.
 add_library(topovol_render
-  transfer_function.cpp
+  brick_bvh.cpp
+  camera.cpp
+  image_file.cpp
+  ray_marcher.cpp
+  renderer.cpp
+  scene_data.cpp
   scene_file.cpp
+  segment_volume.cpp
+  transfer_function.cpp
+  transfer_table.cpp
   vdb_volume.cpp
   volume_file.cpp
 )
 target_include_directories(topovol_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(topovol_render PUBLIC topovol_topology PRIVATE OpenVDB::openvdb nlohmann_json::nlohmann_json)
+target_link_libraries(topovol_render
+  PUBLIC topovol_topology
+  PRIVATE OpenVDB::openvdb embree OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json TBB::tbb)

@@ -43,6 +43,7 @@ struct RenderSettings {
   double step = 1.0;  // voxels
   int passes = 16;
   bool shading = false;
+  double termination = 0.99;  // a ray stops once its opacity reaches this
   Light light;
   std::array<double, 3> background{0, 0, 0};  // sRGB
 };

@@ -4,6 +4,7 @@ add_executable(topovol
   analyze_command.cpp
   generate_command.cpp
   main.cpp
+  render_command.cpp
 )
 target_include_directories(topovol PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(topovol PRIVATE topovol_topology topovol_render CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -31,4 +31,11 @@ struct GenerateOptions {
 };
 int runGenerate(const GenerateOptions& options);
 
+struct RenderOptions {
+  std::string scenePath, output, dataDir;
+  std::optional<int> passes, width, height;  // override the scene's
+  std::optional<double> step;
+};
+int runRender(const RenderOptions& options);
+
 }  // namespace topovol

@@ -77,6 +77,20 @@ int run(int argc, char** argv) {
   g->add_option("--noise", gen.recipe.noise, "noise amplitude, fraction of the value range")->capture_default_str();
   g->add_option("--levels", gen.recipe.levels, "noise: number of distinct values")->capture_default_str();
 
+  // render
+  RenderOptions render;
+  int passes = 0, width = 0, height = 0;
+  double step = 0;
+  CLI::App* r = app.add_subcommand("render", "render a scene (JSON) to a PNG (8-bit sRGB) or EXR (float) image");
+  r->add_option("scene", render.scenePath, "scene file (see README, \"Scenes\")")->required();
+  r->add_option("-o,--output", render.output, "image to write: .png or .exr")->required();
+  r->add_option("--passes", passes, "jittered passes averaged (default: the scene's)")->check(CLI::Range(1, 1 << 16));
+  r->add_option("--width", width, "image width (default: the scene's)")->check(CLI::Range(1, 16384));
+  r->add_option("--height", height, "image height (default: the scene's)")->check(CLI::Range(1, 16384));
+  r->add_option("--step", step, "sample distance in voxels (default: the scene's)")->check(CLI::Range(1e-6, 1e6));
+  r->add_option("--data", render.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
+  r->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -92,6 +106,13 @@ int run(int argc, char** argv) {
     analyze.volumeFile.gridName = grid;
     analyze.tree = treeFrom(tree);
     return runAnalyze(analyze);
+  }
+  if (*r) {
+    if (passes > 0) render.passes = passes;
+    if (width > 0) render.width = width;
+    if (height > 0) render.height = height;
+    if (step > 0) render.step = step;
+    return runRender(render);
   }
   if (!genDims.empty() && size >= 0) throw InputError("generate: give --dims or --size, not both");
   if (size >= 0) gen.recipe.dims = {size, size, size};

@@ -7,18 +7,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include "topology/hash.h"
+
 namespace topovol {
 
 namespace {
-
-// splitmix64: a hash that is the same everywhere, unlike std:: distributions.
-uint64_t mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-double unit(uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }  // [0, 1)
 
 struct Bump {
   double cx, cy, cz, sigma, height;
@@ -28,7 +21,7 @@ std::vector<Bump> randomBumps(const GenerateRecipe& r) {
   std::vector<Bump> bumps;
   const double size = static_cast<double>(*std::min_element(r.dims.begin(), r.dims.end()));
   for (int k = 0; k < r.count; ++k) {
-    auto u = [&](int i) { return unit(mix(r.seed * 1000003ull + static_cast<uint64_t>(k) * 16 + i)); };
+    auto u = [&](int i) { return unitInterval(mixBits(r.seed * 1000003ull + static_cast<uint64_t>(k) * 16 + i)); };
     bumps.push_back({(0.15 + 0.7 * u(0)) * r.dims[0], (0.15 + 0.7 * u(1)) * r.dims[1],
                      (0.15 + 0.7 * u(2)) * r.dims[2], (0.05 + 0.12 * u(3)) * size, 0.4 + 0.6 * u(4)});
   }
@@ -62,7 +55,7 @@ template <class T> void fill(Volume& v, const GenerateRecipe& r, const std::vect
   tbb::parallel_for(int64_t(0), v.voxelCount(), [&](int64_t i) {
     const double x = static_cast<double>(i % X), y = static_cast<double>((i / X) % Y),
                  z = static_cast<double>(i / (X * Y));
-    const double jitter = unit(mix(r.seed ^ (static_cast<uint64_t>(i) * 0x2545f4914f6cdd1dull)));
+    const double jitter = unitInterval(mixBits(r.seed ^ (static_cast<uint64_t>(i) * 0x2545f4914f6cdd1dull)));
     double f = 0;
     if (r.name == "noise") {
       out[i] = static_cast<T>(std::floor(jitter * r.levels) * (r.levels > 1 ? top / (r.levels - 1) : 0));

@@ -1,0 +1,168 @@
+// Embree user geometry for bricks. The intersect callback records every box the ray crosses and
+// leaves the ray's tfar alone, so traversal goes on past it (see shared/notes/STACK.md).
+#include "render/brick_bvh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <embree3/rtcore.h>
+
+namespace topovol {
+
+namespace {
+
+// A segment's bricks as Embree's primitives, copied next to each other: the callback reads one
+// compact record instead of chasing an index into the pool.
+struct BrickBox {
+  std::array<float, 3> lo, hi;  // widened by kBoxMargin
+  uint32_t cell;
+};
+struct SegmentGeometry {
+  std::vector<BrickBox> boxes;  // by primitive id
+};
+
+// The intersect context Embree hands back to the callback (the base must come first).
+struct CollectContext {
+  RTCIntersectContext base;
+  std::array<float, 3> inverseDir;
+  RayHits* hits;
+};
+
+void brickBounds(const RTCBoundsFunctionArguments* args) {
+  const auto* g = static_cast<const SegmentGeometry*>(args->geometryUserPtr);
+  const BrickBox& b = g->boxes[args->primID];
+  RTCBounds* out = args->bounds_o;
+  out->lower_x = b.lo[0], out->lower_y = b.lo[1], out->lower_z = b.lo[2];
+  out->upper_x = b.hi[0], out->upper_y = b.hi[1], out->upper_z = b.hi[2];
+}
+
+void recordBrick(const RTCIntersectFunctionNArguments* args) {
+  const auto* g = static_cast<const SegmentGeometry*>(args->geometryUserPtr);
+  auto* context = reinterpret_cast<CollectContext*>(args->context);
+  const BrickBox& b = g->boxes[args->primID];
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (!args->valid[i]) continue;
+    const std::array<float, 3> org{RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i),
+                                   RTCRayN_org_z(ray, args->N, i)};
+    float enter = RTCRayN_tnear(ray, args->N, i), leave = RTCRayN_tfar(ray, args->N, i);
+    for (int a = 0; a < 3; ++a) {
+      const float inv = context->inverseDir[a];
+      float t0 = (b.lo[a] - org[a]) * inv;
+      float t1 = (b.hi[a] - org[a]) * inv;
+      if (t0 > t1) std::swap(t0, t1);
+      if (!(t0 <= t1)) t0 = -INFINITY, t1 = INFINITY;  // a zero direction component inside the slab: 0 * inf
+      enter = std::max(enter, t0);
+      leave = std::min(leave, t1);
+    }
+    if (!(enter < leave)) continue;
+    RayHits& hits = *context->hits;
+    int32_t& slot = hits.slot[b.cell];
+    if (slot < 0) {
+      slot = int32_t(hits.cells.size());
+      hits.cells.push_back({enter, leave, b.cell});
+    } else {
+      CellHit& h = hits.cells[slot];
+      h.enter = std::min(h.enter, enter);
+      h.exit = std::max(h.exit, leave);
+    }
+  }
+}
+
+}  // namespace
+
+struct BrickBvh::Impl {
+  const BrickPool* pool = nullptr;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<SegmentGeometry> geometries;  // by segment id
+  std::vector<char> hasBricks, enabled;     // by segment id
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+  void check(const char* what) const {
+    const RTCError e = rtcGetDeviceError(device);
+    if (e != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree: ") + what + " failed (error " + std::to_string(e) + ")");
+  }
+};
+
+BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.pool = &pool;
+  m.device = rtcNewDevice(nullptr);
+  if (!m.device) throw std::runtime_error("Embree: no device");
+  m.scene = rtcNewScene(m.device);
+  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);  // conservative traversal: no box is missed
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+  const uint32_t segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
+  m.geometries.resize(segmentCount);
+  m.hasBricks.assign(segmentCount, 0);
+  const float margin = kBoxMargin;
+  for (uint32_t i = 0; i < pool.bricks.size(); ++i) {
+    if (!include[i]) continue;
+    const Brick& b = pool.bricks[i];
+    m.geometries[b.segment].boxes.push_back(
+        {{b.boxMin[0] - margin, b.boxMin[1] - margin, b.boxMin[2] - margin},
+         {b.boxMax[0] + margin, b.boxMax[1] + margin, b.boxMax[2] + margin},
+         b.cell});
+  }
+  for (uint32_t s = 0; s < segmentCount; ++s) {
+    SegmentGeometry& g = m.geometries[s];
+    if (g.boxes.empty()) continue;
+    RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geometry, unsigned(g.boxes.size()));
+    rtcSetGeometryUserData(geometry, &g);
+    rtcSetGeometryBoundsFunction(geometry, brickBounds, nullptr);
+    rtcSetGeometryIntersectFunction(geometry, recordBrick);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometryByID(m.scene, geometry, s);  // geometry id = segment id
+    rtcReleaseGeometry(geometry);
+    m.hasBricks[s] = 1;
+  }
+  m.enabled = m.hasBricks;
+  rtcCommitScene(m.scene);
+  m.check("building the brick hierarchy");
+}
+
+BrickBvh::BrickBvh(BrickBvh&&) noexcept = default;
+BrickBvh& BrickBvh::operator=(BrickBvh&&) noexcept = default;
+BrickBvh::~BrickBvh() = default;
+
+void BrickBvh::setVisible(const std::vector<char>& visible) {
+  Impl& m = *impl_;
+  bool changed = false;
+  for (uint32_t s = 0; s < m.hasBricks.size(); ++s) {
+    const char want = m.hasBricks[s] && s < visible.size() && visible[s];
+    if (want == m.enabled[s]) continue;
+    RTCGeometry geometry = rtcGetGeometry(m.scene, s);
+    want ? rtcEnableGeometry(geometry) : rtcDisableGeometry(geometry);
+    m.enabled[s] = want;
+    changed = true;
+  }
+  if (changed) rtcCommitScene(m.scene);
+  m.check("switching segments");
+}
+
+void BrickBvh::collect(const std::array<float, 3>& org, const std::array<float, 3>& dir, float tnear, float tfar,
+                       RayHits& hits) const {
+  if (hits.slot.size() != impl_->pool->cells.size()) hits.slot.assign(impl_->pool->cells.size(), -1);
+  hits.clear();
+  CollectContext context;
+  rtcInitIntersectContext(&context.base);
+  context.inverseDir = {1.0f / dir[0], 1.0f / dir[1], 1.0f / dir[2]};
+  context.hits = &hits;
+  RTCRayHit rayhit{};
+  rayhit.ray.org_x = org[0], rayhit.ray.org_y = org[1], rayhit.ray.org_z = org[2];
+  rayhit.ray.dir_x = dir[0], rayhit.ray.dir_y = dir[1], rayhit.ray.dir_z = dir[2];
+  rayhit.ray.tnear = tnear;
+  rayhit.ray.tfar = tfar;
+  rayhit.ray.mask = ~0u;
+  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context.base, &rayhit);
+}
+
+}  // namespace topovol

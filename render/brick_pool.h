@@ -1,0 +1,53 @@
+// The ray marcher's view of the segment volume. The volume is cut into cells of 8^3 voxels
+// (OpenVDB's leaf nodes); every cell holding a shown voxel keeps a dense copy of the values around
+// it and the segment id of each of its voxels, so that a sample costs plain array reads. A brick is
+// one segment's part of one cell: the box around that segment's voxels in it, which Embree bounds.
+//
+// Coordinates are index space: voxel (i, j, k) is the point (i, j, k) and owns the cell within half
+// a voxel of it; the volume spans [-0.5, dims - 0.5] on each axis.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace topovol {
+
+constexpr int kBrickSide = 8;  // OpenVDB's leaf node
+constexpr int kCellVoxels = kBrickSide * kBrickSide * kBrickSide;
+constexpr uint32_t kNoSegment = UINT32_MAX;  // a voxel of no shown segment
+
+struct BrickCell {
+  std::array<int32_t, 3> origin{0, 0, 0};  // first voxel
+  float lo = 0, hi = 0;                    // range of the cell's value block
+};
+
+struct Brick {
+  uint32_t cell = 0;
+  uint32_t segment = 0;
+  std::array<float, 3> boxMin{0, 0, 0}, boxMax{0, 0, 0};  // the cells of the segment's voxels in it
+};
+
+struct BrickPool {
+  // Values kept beyond a cell on each side: 1 for trilinear interpolation anywhere in the cell's
+  // voxels' cells, 2 when gradients (central differences) are needed too.
+  int border = 1;
+  std::array<int64_t, 3> dims{0, 0, 0};  // of the volume
+  std::vector<BrickCell> cells;
+  std::vector<float> values;     // per cell, blockSide()^3 values, x fastest
+  std::vector<uint32_t> labels;  // per cell, kCellVoxels segment ids, x fastest (kNoSegment: not shown)
+  std::vector<Brick> bricks;     // grouped by segment, in ascending segment order
+
+  int blockSide() const { return kBrickSide + 2 * border; }
+  int64_t blockSize() const { return int64_t{blockSide()} * blockSide() * blockSide(); }
+  const float* block(uint32_t cell) const { return values.data() + cell * blockSize(); }
+  uint32_t label(uint32_t cell, int x, int y, int z) const {
+    return labels[size_t(cell) * kCellVoxels + x + kBrickSide * (y + kBrickSide * z)];
+  }
+  int64_t bytes() const {
+    return int64_t(cells.size() * sizeof(BrickCell) + values.size() * sizeof(float) +
+                   labels.size() * sizeof(uint32_t) + bricks.size() * sizeof(Brick));
+  }
+};
+
+}  // namespace topovol

@@ -1,0 +1,76 @@
+#include "render/image_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include "render/transfer_function.h"
+#include "topology/atomic_file.h"
+#include "topology/volume.h"
+
+namespace topovol {
+
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+std::vector<uint8_t> srgbBytes(const Image& image) {
+  std::vector<uint8_t> bytes(image.rgb.size());
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    const float v = std::clamp(image.rgb[i], 0.0f, 1.0f);  // NaN would stay NaN: the marcher makes none
+    bytes[i] = uint8_t(std::lround(linearToSrgb(v) * 255.0f));
+  }
+  return bytes;
+}
+
+}  // namespace
+
+void checkImagePath(const std::string& path) {
+  const std::string e = extensionOf(path);
+  if (e != ".png" && e != ".exr") throw InputError(path + ": the image must be .png or .exr");
+  checkOutputPath(path);
+}
+
+void writeImage(const Image& image, const std::string& path) {
+  checkImagePath(path);
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  // The temporary name keeps the extension: OpenImageIO picks the format by it.
+  const fs::path temp = target.parent_path() / ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
+                                                target.extension().string());
+  const bool png = extensionOf(path) == ".png";
+  auto fail = [&](const std::string& why) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw InputError(path + ": cannot write the image (" + why + ")");
+  };
+  auto out = OIIO::ImageOutput::create(temp.string());
+  if (!out) fail(OIIO::geterror());
+  OIIO::ImageSpec spec(image.width, image.height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:ColorSpace", png ? "sRGB" : "Linear");
+  spec.attribute("Software", "TopoVol");
+  bool ok = out->open(temp.string(), spec);
+  if (ok) {
+    if (png) {
+      const std::vector<uint8_t> bytes = srgbBytes(image);
+      ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    } else {
+      ok = out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
+    }
+    ok = out->close() && ok;
+  }
+  if (!ok) fail(out->geterror());
+  std::error_code e;
+  fs::rename(temp, target, e);
+  if (e) fail(e.message());
+}
+
+}  // namespace topovol

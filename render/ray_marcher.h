@@ -1,0 +1,52 @@
+// One ray through the bricks: emission-absorption compositing, front to back, of samples taken
+// every `step` along the ray at fixed positions (k + offset) * step, so that which bricks are
+// crossed never shifts where samples fall.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "render/brick_bvh.h"
+#include "render/brick_pool.h"
+#include "render/camera.h"
+#include "render/transfer_table.h"
+
+namespace topovol {
+
+constexpr uint32_t kHiddenSegment = UINT32_MAX;
+
+struct MarchSettings {
+  double step = 1;             // world units
+  float stepVoxels = 1;        // the same in voxels: the opacity correction's step ratio
+  float termination = 0.99f;   // stop once the ray's opacity reaches it
+  bool shading = false;        // Blinn-Phong from central-difference gradients
+  Vec3 towardsLight{1, 1, 1};  // unit
+  float ambient = 0.3f, diffuse = 0.7f, specular = 0.2f, shininess = 32;
+  std::array<float, 3> background{0, 0, 0};  // linear
+};
+
+// What the marcher reads; it owns nothing.
+struct MarchScene {
+  const BrickPool* pool = nullptr;
+  const BrickBvh* bvh = nullptr;
+  const std::vector<TransferTable>* tables = nullptr;
+  const std::vector<uint32_t>* segmentTable = nullptr;  // segment id -> index into tables, or kHiddenSegment
+  Vec3 origin{0, 0, 0}, spacing{1, 1, 1};               // index to world
+  MarchSettings settings;
+};
+
+// Per-thread buffers, reused from ray to ray.
+struct MarchScratch {
+  RayHits hits;
+  std::vector<uint32_t> open, openCells;
+  int64_t samples = 0;  // samples taken inside a shown segment, summed over rays
+  int64_t cells = 0;    // cells with visible bricks crossed, summed over rays
+};
+
+// The colour (linear RGB, composited over the background) of the ray from `eye` (world) along
+// the unit vector `dir`; `offset` in [0, 1) shifts the sample positions by a fraction of a step.
+std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset,
+                              MarchScratch& scratch);
+
+}  // namespace topovol

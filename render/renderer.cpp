@@ -1,0 +1,252 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include "render/brick_bvh.h"
+#include "render/camera.h"
+#include "render/ray_marcher.h"
+#include "render/segment_volume.h"
+#include "topology/hash.h"
+
+namespace topovol {
+
+namespace {
+
+constexpr int kTile = 16;
+constexpr int kPreviewFactor = 4;
+
+// The segment -> transfer function table of a scene: 0 the default, g + 1 for groups[g]. Throws
+// InputError for an id that does not exist or a segment in two groups.
+std::vector<uint32_t> groupTables(const Scene& scene, size_t segmentCount) {
+  auto check = [&](uint32_t id, const std::string& where) {
+    if (id >= segmentCount)
+      throw InputError(scene.file + ": " + where + ": segment " + std::to_string(id) + " does not exist (" +
+                       std::to_string(segmentCount) + " segments at this threshold)");
+  };
+  std::vector<uint32_t> table(segmentCount, 0);
+  for (size_t g = 0; g < scene.groups.size(); ++g)
+    for (uint32_t id : scene.groups[g].segments) {
+      const std::string where = "groups[" + std::to_string(g) + "].segments";
+      check(id, where);
+      if (table[id] != 0 && table[id] != g + 1)
+        throw InputError(scene.file + ": " + where + ": segment " + std::to_string(id) + " is already in groups[" +
+                         std::to_string(table[id] - 1) + "]");
+      table[id] = uint32_t(g + 1);
+    }
+  for (uint32_t id : scene.hidden) check(id, "hidden");
+  return table;
+}
+
+std::vector<char> shownSegments(const Scene& scene, size_t segmentCount) {
+  std::vector<char> shown(segmentCount, 1);
+  for (uint32_t id : scene.hidden)
+    if (id < segmentCount) shown[id] = 0;
+  return shown;
+}
+
+// Jitter of pixel `pixel` in pass `pass` along dimension `dim` (0, 1: sub-pixel; 2: ray start).
+double jitter(uint64_t pixel, int pass, int dim) {
+  return unitInterval(mixBits((uint64_t(pass) << 40) ^ (pixel << 2) ^ uint64_t(dim)));
+}
+
+// Calls shadePixel(x, y, scratch) for every pixel of a width x height image, in parallel over tiles.
+template <class F> PassStats forEachPixel(int width, int height, F&& shadePixel) {
+  std::atomic<int64_t> samples{0}, cells{0};
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
+                    [&](const tbb::blocked_range2d<int>& r) {
+                      MarchScratch scratch;
+                      for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+                        for (int x = r.cols().begin(); x < r.cols().end(); ++x) shadePixel(x, y, scratch);
+                      samples += scratch.samples;
+                      cells += scratch.cells;
+                    },
+                    tbb::simple_partitioner());
+  PassStats stats;
+  stats.rays = int64_t(width) * height;
+  stats.samples = samples;
+  stats.cells = cells;
+  return stats;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+struct Renderer::State {
+  std::string sceneFile;
+  size_t segmentCount = 0;
+  std::vector<char> built;  // segments with bricks
+  double lo = 0, hi = 0;    // value range, as stored (float)
+  double minSpacing = 1;
+  Camera framed;            // used when a scene has no camera
+  BrickPool pool;
+  std::vector<char> bricksMarched;  // bricks the transfer functions do not make transparent
+  std::unique_ptr<BrickBvh> bvh;
+  RenderMemory memory;
+
+  std::vector<TransferTable> tables;
+  std::vector<uint32_t> segmentTable;
+  MarchScene march;
+  Camera camera;
+  int width = 0, height = 0;
+  Image sum, preview;
+  int passes = 0;
+};
+
+Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const Scene& scene, RendererOptions options)
+    : state_(std::make_unique<State>()) {
+  State& st = *state_;
+  st.sceneFile = scene.file;
+  st.segmentCount = segmentation.segments.size();
+  groupTables(scene, st.segmentCount);  // fail on bad ids before the heavy work
+  st.built = options.allSegments ? std::vector<char>(st.segmentCount, 1) : shownSegments(scene, st.segmentCount);
+  const int border = (scene.render.shading || options.gradients) ? 2 : 1;
+  {
+    const SegmentVolume segmentVolume(volume, segmentation, st.built, border);
+    const GridInfo values = segmentVolume.valueGrid(), segments = segmentVolume.segmentGrid();
+    st.memory.grids = values.bytes + segments.bytes;
+    st.memory.gridLeaves = values.leaves + segments.leaves;
+    st.memory.activeVoxels = segments.activeVoxels;
+    st.pool = segmentVolume.bricks();  // the grids go; the marcher reads only the bricks
+  }
+  st.memory.bricks = st.pool.bytes();
+  st.memory.brickCount = int64_t(st.pool.bricks.size());
+  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  const auto range = valueRange(volume);
+  st.lo = std::clamp(range[0], -kFloatMax, kFloatMax);
+  st.hi = std::clamp(range[1], -kFloatMax, kFloatMax);
+  st.minSpacing = *std::min_element(volume.spacing.begin(), volume.spacing.end());
+  st.framed = frameVolume(volume);
+  st.march.pool = &st.pool;
+  st.march.tables = &st.tables;
+  st.march.segmentTable = &st.segmentTable;
+  st.march.origin = volume.origin;
+  st.march.spacing = volume.spacing;
+  setScene(scene);
+}
+
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+bool Renderer::canApply(const Scene& scene) const {
+  const State& st = *state_;
+  if (scene.render.shading && st.pool.border < 2) return false;
+  const std::vector<char> shown = shownSegments(scene, st.segmentCount);
+  for (size_t s = 0; s < st.segmentCount; ++s)
+    if (shown[s] && !st.built[s]) return false;
+  return true;
+}
+
+void Renderer::setScene(const Scene& scene) {
+  if (!canApply(scene)) throw std::logic_error("Renderer::setScene: the scene needs a rebuild");
+  State& st = *state_;
+  const std::vector<uint32_t> groups = groupTables(scene, st.segmentCount);
+  st.segmentTable = groups;
+  for (uint32_t id : scene.hidden) st.segmentTable[id] = kHiddenSegment;
+  const RenderSettings& r = scene.render;
+  const float stepVoxels = float(r.step);
+  st.tables.clear();
+  st.tables.emplace_back(scene.defaultTransferFunction, st.lo, st.hi, stepVoxels);
+  for (const SegmentGroup& g : scene.groups) st.tables.emplace_back(g.transferFunction, st.lo, st.hi, stepVoxels);
+  // Bricks only their own segment's transfer function can colour: with new functions the set of
+  // transparent bricks changes, and only then is the Embree scene rebuilt.
+  std::vector<char> marched(st.pool.bricks.size());
+  for (size_t b = 0; b < marched.size(); ++b) {
+    const Brick& brick = st.pool.bricks[b];
+    const BrickCell& cell = st.pool.cells[brick.cell];
+    marched[b] = !st.tables[groups[brick.segment]].transparentOver(cell.lo, cell.hi);
+  }
+  if (!st.bvh || marched != st.bricksMarched) {
+    st.bvh.reset();
+    st.bvh = std::make_unique<BrickBvh>(st.pool, marched);
+    st.bricksMarched = std::move(marched);
+    st.march.bvh = st.bvh.get();
+  }
+  st.bvh->setVisible(shownSegments(scene, st.segmentCount));
+
+  MarchSettings& m = st.march.settings;
+  m.step = r.step * st.minSpacing;
+  m.stepVoxels = stepVoxels;
+  m.termination = float(r.termination);
+  m.shading = r.shading;
+  const auto& l = r.light.direction;
+  const double n = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  m.towardsLight = {-l[0] / n, -l[1] / n, -l[2] / n};
+  m.ambient = float(r.light.ambient);
+  m.diffuse = float(r.light.diffuse);
+  m.specular = float(r.light.specular);
+  m.shininess = float(r.light.shininess);
+  for (int c = 0; c < 3; ++c) m.background[c] = srgbToLinear(float(r.background[c]));
+
+  st.camera = scene.camera ? *scene.camera : st.framed;
+  st.width = r.width;
+  st.height = r.height;
+  st.sum = Image(st.width, st.height);
+  st.preview = Image((st.width + kPreviewFactor - 1) / kPreviewFactor, (st.height + kPreviewFactor - 1) / kPreviewFactor);
+  st.passes = 0;
+  st.memory.frame = int64_t((st.sum.rgb.size() + st.preview.rgb.size()) * sizeof(float));
+}
+
+PassStats Renderer::renderPreview() {
+  State& st = *state_;
+  const auto start = std::chrono::steady_clock::now();
+  const PinholeCamera camera(st.camera, st.width, st.height);
+  PassStats stats = forEachPixel(st.preview.width, st.preview.height, [&](int x, int y, MarchScratch& scratch) {
+    const double px = std::min((x + 0.5) * kPreviewFactor, double(st.width)), py = std::min((y + 0.5) * kPreviewFactor, double(st.height));
+    const auto rgb = marchRay(st.march, camera.eye(), camera.direction(px, py), 0.5, scratch);
+    std::copy(rgb.begin(), rgb.end(), st.preview.pixel(x, y));
+  });
+  stats.seconds = secondsSince(start);
+  return stats;
+}
+
+PassStats Renderer::renderPass() {
+  State& st = *state_;
+  const auto start = std::chrono::steady_clock::now();
+  const PinholeCamera camera(st.camera, st.width, st.height);
+  const int pass = ++st.passes;
+  PassStats stats = forEachPixel(st.width, st.height, [&](int x, int y, MarchScratch& scratch) {
+    const uint64_t pixel = uint64_t(y) * uint64_t(st.width) + uint64_t(x);
+    const Vec3 dir = camera.direction(x + jitter(pixel, pass, 0), y + jitter(pixel, pass, 1));
+    const auto rgb = marchRay(st.march, camera.eye(), dir, jitter(pixel, pass, 2), scratch);
+    float* sum = st.sum.pixel(x, y);
+    for (int c = 0; c < 3; ++c) sum[c] += rgb[c];
+  });
+  stats.seconds = secondsSince(start);
+  return stats;
+}
+
+int Renderer::passes() const { return state_->passes; }
+
+Image Renderer::image() const {
+  const State& st = *state_;
+  Image out = st.sum;
+  if (st.passes > 0)
+    for (float& v : out.rgb) v /= float(st.passes);
+  return out;
+}
+
+Image Renderer::previewImage() const {
+  const State& st = *state_;
+  Image out(st.width, st.height);
+  for (int y = 0; y < st.height; ++y)
+    for (int x = 0; x < st.width; ++x)
+      std::copy_n(st.preview.pixel(x / kPreviewFactor, y / kPreviewFactor), 3, out.pixel(x, y));
+  return out;
+}
+
+const Camera& Renderer::camera() const { return state_->camera; }
+
+RenderMemory Renderer::memory() const { return state_->memory; }
+
+}  // namespace topovol

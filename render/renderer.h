@@ -1,0 +1,70 @@
+// The renderer a command or a window drives: built once from a volume, its segmentation and a
+// scene, then asked for passes. A pass is one jittered sample per pixel added to a running mean;
+// after k passes the image depends on the scene and k alone, never on threads or tile order.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "render/image.h"
+#include "render/scene.h"
+#include "topology/simplification.h"
+#include "topology/volume.h"
+
+namespace topovol {
+
+struct RendererOptions {
+  bool allSegments = false;  // grids for hidden segments too, so that showing one needs no rebuild
+  bool gradients = false;    // keep what shading needs even when the scene does not shade
+};
+
+struct PassStats {
+  double seconds = 0;
+  int64_t rays = 0;
+  int64_t samples = 0;  // taken inside shown segments
+  int64_t cells = 0;    // cells with visible bricks the rays crossed
+};
+
+struct RenderMemory {
+  int64_t grids = 0, gridLeaves = 0, activeVoxels = 0;  // the OpenVDB segment grids
+  int64_t bricks = 0, brickCount = 0;                   // the marcher's bricks and value blocks
+  int64_t frame = 0;                                    // accumulation buffers
+};
+
+class Renderer {
+ public:
+  // Builds the grids, bricks and Embree geometries for the segments the scene shows (see
+  // RendererOptions). Throws InputError naming the scene file if a group or `hidden` names a
+  // segment that does not exist at the scene's threshold.
+  Renderer(const Volume& volume, const Segmentation& segmentation, const Scene& scene, RendererOptions options = {});
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  ~Renderer();
+
+  // Whether setScene(scene) can apply `scene` without a rebuild: it shows no segment without a
+  // grid and shades only if gradients were kept.
+  bool canApply(const Scene& scene) const;
+  // Takes the camera, transfer functions, hidden segments, image size and render settings of
+  // `scene` (same volume and threshold) and restarts the passes. Hiding or showing a segment only
+  // switches its Embree geometry. Requires canApply(scene).
+  void setScene(const Scene& scene);
+
+  // A cheap preview: one ray per 4x4 pixels, shown until the first full pass is done.
+  PassStats renderPreview();
+  // One more full pass.
+  PassStats renderPass();
+
+  int passes() const;
+  Image image() const;         // the mean of the passes so far (black before the first)
+  Image previewImage() const;  // the preview, at full size
+  const Camera& camera() const;
+  RenderMemory memory() const;
+
+  struct State;
+
+ private:
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace topovol

@@ -1,0 +1,183 @@
+// The segment volume's grids from per-voxel segment ids, and the marcher's cells and bricks from
+// the grids.
+#include "render/segment_volume.h"
+
+#include <algorithm>
+#include <limits>
+
+#include <openvdb/openvdb.h>
+#include <tbb/parallel_for.h>
+
+namespace topovol {
+
+using ValueLeaf = openvdb::FloatTree::LeafNodeType;
+using SegmentLeaf = openvdb::Int32Tree::LeafNodeType;
+
+struct SegmentVolume::Impl {
+  int border = 1;
+  Dims dims{0, 0, 0};
+  openvdb::FloatGrid::Ptr values;
+  openvdb::Int32Grid::Ptr segments;
+};
+
+namespace {
+
+float storedValue(double v) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return static_cast<float>(std::clamp(v, -kMax, kMax));
+}
+
+int leafOffset(int x, int y, int z) { return (x << 6) | (y << 3) | z; }  // OpenVDB's order in a leaf
+
+struct CellLeaves {
+  std::unique_ptr<ValueLeaf> values;      // if a shown voxel is within the border of the cell
+  std::unique_ptr<SegmentLeaf> segments;  // if the cell holds a shown voxel
+};
+
+CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxelSegment, const std::vector<char>& shown,
+                        int border, const openvdb::Coord& origin) {
+  const Dims& d = volume.dims;
+  auto index = [&](int64_t x, int64_t y, int64_t z) { return x + d[0] * (y + d[1] * z); };
+  bool near = false;
+  for (int64_t z = std::max<int64_t>(0, origin.z() - border); !near && z < std::min<int64_t>(d[2], origin.z() + kBrickSide + border); ++z)
+    for (int64_t y = std::max<int64_t>(0, origin.y() - border); !near && y < std::min<int64_t>(d[1], origin.y() + kBrickSide + border); ++y)
+      for (int64_t x = std::max<int64_t>(0, origin.x() - border); x < std::min<int64_t>(d[0], origin.x() + kBrickSide + border); ++x)
+        if (shown[voxelSegment[index(x, y, z)]]) {
+          near = true;
+          break;
+        }
+  CellLeaves out;
+  if (!near) return out;
+  out.values = std::make_unique<ValueLeaf>(origin, 0.0f, false);
+  visitValues(volume, [&](const auto* v) {
+    for (int lx = 0; lx < kBrickSide; ++lx)
+      for (int ly = 0; ly < kBrickSide; ++ly)
+        for (int lz = 0; lz < kBrickSide; ++lz) {
+          // Past the volume's far faces (a partial cell) the outermost voxels repeat, inactive.
+          const int64_t x = origin.x() + lx, y = origin.y() + ly, z = origin.z() + lz;
+          const float value = storedValue(double(v[index(std::min(x, d[0] - 1), std::min(y, d[1] - 1), std::min(z, d[2] - 1))]));
+          out.values->setValueOnly(leafOffset(lx, ly, lz), value);
+          if (x >= d[0] || y >= d[1] || z >= d[2]) continue;
+          const uint32_t s = voxelSegment[index(x, y, z)];
+          if (!shown[s]) continue;
+          out.values->setValueOn(leafOffset(lx, ly, lz));
+          if (!out.segments) out.segments = std::make_unique<SegmentLeaf>(origin, -1, false);
+          out.segments->setValueOn(leafOffset(lx, ly, lz), int32_t(s));
+        }
+  });
+  return out;
+}
+
+openvdb::math::Transform::Ptr worldTransform(const Volume& volume) {
+  auto transform = openvdb::math::Transform::createLinearTransform(1.0);
+  transform->preScale(openvdb::Vec3d(volume.spacing[0], volume.spacing[1], volume.spacing[2]));
+  transform->postTranslate(openvdb::Vec3d(volume.origin[0], volume.origin[1], volume.origin[2]));
+  return transform;
+}
+
+template <class GridT> GridInfo infoOf(const GridT& grid) {
+  return {int64_t(grid.tree().activeVoxelCount()), int64_t(grid.tree().leafCount()), int64_t(grid.memUsage())};
+}
+
+}  // namespace
+
+SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentation, const std::vector<char>& shown,
+                             int border)
+    : impl_(std::make_unique<Impl>()) {
+  openvdb::initialize();
+  if (segmentation.voxelSegment.size() != static_cast<size_t>(volume.voxelCount()))
+    throw std::logic_error("SegmentVolume: the segmentation has no per-voxel ids for this volume");
+  if (shown.size() != segmentation.segments.size()) throw std::logic_error("SegmentVolume: one flag per segment");
+  impl_->border = border;
+  impl_->dims = volume.dims;
+  const Dims& d = volume.dims;
+  const std::array<int64_t, 3> cells{(d[0] + 7) / 8, (d[1] + 7) / 8, (d[2] + 7) / 8};
+  std::vector<CellLeaves> perCell(cells[0] * cells[1] * cells[2]);
+  tbb::parallel_for(int64_t{0}, int64_t(perCell.size()), [&](int64_t c) {
+    const openvdb::Coord origin(int(c % cells[0]) * 8, int(c / cells[0] % cells[1]) * 8, int(c / (cells[0] * cells[1])) * 8);
+    perCell[c] = leavesOfCell(volume, segmentation.voxelSegment, shown, border, origin);
+  });
+  impl_->values = openvdb::FloatGrid::create(0.0f);
+  impl_->values->setName("value");
+  impl_->segments = openvdb::Int32Grid::create(-1);
+  impl_->segments->setName("segment");
+  for (auto* grid : {static_cast<openvdb::GridBase*>(impl_->values.get()), static_cast<openvdb::GridBase*>(impl_->segments.get())})
+    grid->setTransform(worldTransform(volume));
+  for (CellLeaves& c : perCell) {
+    if (c.values) impl_->values->tree().addLeaf(c.values.release());
+    if (c.segments) impl_->segments->tree().addLeaf(c.segments.release());
+  }
+}
+
+SegmentVolume::SegmentVolume(SegmentVolume&&) noexcept = default;
+SegmentVolume& SegmentVolume::operator=(SegmentVolume&&) noexcept = default;
+SegmentVolume::~SegmentVolume() = default;
+
+GridInfo SegmentVolume::valueGrid() const { return infoOf(*impl_->values); }
+GridInfo SegmentVolume::segmentGrid() const { return infoOf(*impl_->segments); }
+
+BrickPool SegmentVolume::bricks() const {
+  BrickPool pool;
+  pool.border = impl_->border;
+  pool.dims = impl_->dims;
+  std::vector<const SegmentLeaf*> leaves;
+  for (auto leaf = impl_->segments->tree().cbeginLeaf(); leaf; ++leaf) leaves.push_back(leaf.getLeaf());
+  pool.cells.resize(leaves.size());
+  pool.values.resize(leaves.size() * pool.blockSize());
+  pool.labels.resize(leaves.size() * kCellVoxels);
+  std::vector<std::vector<Brick>> cellBricks(leaves.size());
+  const Dims& d = impl_->dims;
+  const int side = pool.blockSide(), border = pool.border;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size()), [&](const tbb::blocked_range<size_t>& r) {
+    auto values = impl_->values->getConstAccessor();
+    for (size_t c = r.begin(); c < r.end(); ++c) {
+      const openvdb::Coord o = leaves[c]->origin();
+      BrickCell& cell = pool.cells[c];
+      cell.origin = {o.x(), o.y(), o.z()};
+      // Clamped coordinates: sampling at the volume's faces repeats the outermost voxels.
+      float* out = pool.values.data() + c * pool.blockSize();
+      float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+      for (int z = 0; z < side; ++z)
+        for (int y = 0; y < side; ++y)
+          for (int x = 0; x < side; ++x) {
+            const openvdb::Coord at(int(std::clamp<int64_t>(o.x() + x - border, 0, d[0] - 1)),
+                                    int(std::clamp<int64_t>(o.y() + y - border, 0, d[1] - 1)),
+                                    int(std::clamp<int64_t>(o.z() + z - border, 0, d[2] - 1)));
+            const float v = values.getValue(at);
+            *out++ = v;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+          }
+      cell.lo = lo;
+      cell.hi = hi;
+      std::vector<Brick>& bricks = cellBricks[c];
+      uint32_t* labels = pool.labels.data() + c * kCellVoxels;
+      for (int z = 0; z < kBrickSide; ++z)
+        for (int y = 0; y < kBrickSide; ++y)
+          for (int x = 0; x < kBrickSide; ++x) {
+            const int32_t s = leaves[c]->getValue(leafOffset(x, y, z));
+            *labels++ = s < 0 ? kNoSegment : uint32_t(s);
+            if (s < 0) continue;
+            auto b = std::find_if(bricks.begin(), bricks.end(), [&](const Brick& k) { return k.segment == uint32_t(s); });
+            const std::array<float, 3> at{float(o.x() + x), float(o.y() + y), float(o.z() + z)};
+            if (b == bricks.end()) {
+              bricks.push_back({uint32_t(c), uint32_t(s), at, at});
+              b = bricks.end() - 1;
+            }
+            for (int a = 0; a < 3; ++a) {
+              b->boxMin[a] = std::min(b->boxMin[a], at[a]);
+              b->boxMax[a] = std::max(b->boxMax[a], at[a]);
+            }
+          }
+      for (Brick& b : bricks)
+        for (int a = 0; a < 3; ++a) b.boxMin[a] -= 0.5f, b.boxMax[a] += 0.5f;
+    }
+  });
+  for (auto& bricks : cellBricks) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
+  std::sort(pool.bricks.begin(), pool.bricks.end(), [](const Brick& a, const Brick& b) {
+    return a.segment != b.segment ? a.segment < b.segment : a.cell < b.cell;
+  });
+  return pool;
+}
+
+}  // namespace topovol

@@ -1,0 +1,51 @@
+// The part of a volume a scene shows, as two sparse OpenVDB grids: `value` (float) and `segment`
+// (int32 segment ids), both active exactly at the voxels of shown segments; the value grid also
+// keeps the leaves around them that trilinear interpolation (and gradients) at a segment's border
+// read. Hidden segments' voxels are inactive, and leaves with nothing shown are absent.
+//
+// Why not one float grid per segment: each OpenVDB grid carries its own internal nodes (about
+// 270 KB for the standard 5-4-3 tree) and each segment touching a leaf duplicates its 2 KB of
+// values. On bonsai at 5 % persistence (18649 segments) that took 8.5 GiB, against tens of MiB here;
+// the renderer still keeps one Embree geometry per segment (see BrickBvh). OpenVDB stays inside
+// segment_volume.cpp.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "render/brick_pool.h"
+#include "topology/simplification.h"
+#include "topology/volume.h"
+
+namespace topovol {
+
+struct GridInfo {
+  int64_t activeVoxels = 0;
+  int64_t leaves = 0;  // with or without active voxels
+  int64_t bytes = 0;   // OpenVDB's own memUsage()
+};
+
+class SegmentVolume {
+ public:
+  // The voxels of segments s with shown[s] (one flag per segment), from the per-voxel ids of
+  // `segmentation`. `border`: see BrickPool::border. Values are stored as float (float64 volumes
+  // are clamped to float's range). Runs in parallel; the result does not depend on the thread count.
+  SegmentVolume(const Volume& volume, const Segmentation& segmentation, const std::vector<char>& shown, int border);
+  SegmentVolume(SegmentVolume&&) noexcept;
+  SegmentVolume& operator=(SegmentVolume&&) noexcept;
+  ~SegmentVolume();
+
+  GridInfo valueGrid() const;
+  GridInfo segmentGrid() const;
+
+  // The cells and bricks of the shown voxels (see BrickPool).
+  BrickPool bricks() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace topovol

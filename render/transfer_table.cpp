@@ -1,0 +1,31 @@
+#include "render/transfer_table.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace topovol {
+
+TransferTable::TransferTable(const TransferFunction& tf, double lo, double hi, float stepRatio, int size) : lo_(lo) {
+  const double span = hi - lo;  // may be 0 (a constant volume) but never overflows: hi, lo are floats' range
+  scale_ = span > 0 ? (size - 1) / span : 0;
+  last_ = size - 1;
+  entries_.resize(size + 1);
+  for (int i = 0; i < size; ++i) {
+    const double value = size > 1 ? lo + span * i / (size - 1) : lo;
+    Rgba e = evaluate(tf, value);
+    e.alpha = correctOpacity(e.alpha, stepRatio);
+    entries_[i] = e;
+  }
+  entries_[size] = entries_[size - 1];
+  opaqueBefore_.assign(entries_.size() + 1, 0);
+  for (size_t i = 0; i < entries_.size(); ++i) opaqueBefore_[i + 1] = opaqueBefore_[i] + (entries_[i].alpha > 0);
+}
+
+bool TransferTable::transparentOver(double lo, double hi) const {
+  auto position = [&](double v) { return std::clamp((v - lo_) * scale_, 0.0, last_); };
+  // lookup() interpolates between neighbouring entries, so the entries around both ends count.
+  const int first = static_cast<int>(position(lo)), last = static_cast<int>(std::ceil(position(hi)));
+  return opaqueBefore_[last + 1] - opaqueBefore_[first] == 0;
+}
+
+}  // namespace topovol

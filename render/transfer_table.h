@@ -1,0 +1,42 @@
+// A transfer function sampled once per frame setting into a table, so that a ray sample costs one
+// interpolated lookup instead of two binary searches: colours linear, opacities already corrected
+// for the step.
+#pragma once
+
+#include <vector>
+
+#include "render/transfer_function.h"
+
+namespace topovol {
+
+class TransferTable {
+ public:
+  // `size` entries spanning the values [lo, hi] (the volume's range); `stepRatio` is the step over
+  // the unit step the opacities are given for. With 4096 entries over an 8-bit range the table
+  // matches evaluate() + correctOpacity() to within 1e-4 (tested).
+  TransferTable(const TransferFunction& tf, double lo, double hi, float stepRatio, int size = 4096);
+
+  Rgba lookup(double value) const {
+    double x = (value - lo_) * scale_;
+    x = x < 0 ? 0 : (x > last_ ? last_ : x);
+    const int i = static_cast<int>(x);
+    const float f = static_cast<float>(x - i);
+    const Rgba& a = entries_[i];
+    const Rgba& b = entries_[i + 1];
+    Rgba out;
+    for (int c = 0; c < 3; ++c) out.rgb[c] = a.rgb[c] * (1 - f) + b.rgb[c] * f;
+    out.alpha = a.alpha * (1 - f) + b.alpha * f;
+    return out;
+  }
+
+  // Whether lookup() gives opacity 0 for every value in [lo, hi]: a region whose values all lie
+  // there is invisible and need not be marched. O(1).
+  bool transparentOver(double lo, double hi) const;
+
+ private:
+  double lo_ = 0, scale_ = 0, last_ = 0;
+  std::vector<Rgba> entries_;  // size + 1: the last repeated, so lookup never reads past the end
+  std::vector<int> opaqueBefore_;  // entries with opacity > 0 before each index
+};
+
+}  // namespace topovol

@@ -1,0 +1,81 @@
+// topovol render: a scene to an image, through the same Renderer the window uses.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+
+#include <unistd.h>
+
+#include "render/image_file.h"
+#include "render/renderer.h"
+#include "render/scene_data.h"
+#include "src/commands.h"
+
+namespace topovol {
+
+namespace {
+
+void applyOverrides(const RenderOptions& o, Scene& scene) {
+  if (o.passes) scene.render.passes = *o.passes;
+  if (o.width) scene.render.width = *o.width;
+  if (o.height) scene.render.height = *o.height;
+  if (o.step) scene.render.step = *o.step;
+}
+
+void printProgress(int done, int total, double msPerPass) {
+  constexpr int kBar = 30;
+  const int filled = done * kBar / total;
+  std::fprintf(stderr, "\rrender [%s%s] %d/%d passes, %.1f ms/pass", std::string(filled, '#').c_str(),
+               std::string(kBar - filled, ' ').c_str(), done, total, msPerPass);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+double mebibytes(int64_t bytes) { return double(bytes) / (1 << 20); }
+
+}  // namespace
+
+int runRender(const RenderOptions& o) {
+  checkImagePath(o.output);
+  Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
+  applyOverrides(o, scene);
+  const auto start = std::chrono::steady_clock::now();
+  const SceneData data = prepareScene(scene);
+  const double topologySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Renderer renderer(data.volume, data.segmentation, scene);
+  const RenderMemory m = renderer.memory();
+  std::cout << "scene     " << o.scenePath << ": " << data.segmentation.segments.size() << " segments, "
+            << scene.hidden.size() << " hidden, topology " << std::fixed << std::setprecision(2) << topologySeconds
+            << " s\n";
+  std::cout << "memory    segment grids " << mebibytes(m.grids) << " MiB (" << m.activeVoxels << " active voxels, "
+            << m.gridLeaves << " leaves), bricks " << mebibytes(m.bricks) << " MiB (" << m.brickCount << ")\n";
+
+  const PassStats preview = renderer.renderPreview();
+  const bool terminal = isatty(STDERR_FILENO);
+  std::vector<double> passSeconds;
+  int64_t samples = 0, cells = 0;
+  for (int p = 0; p < scene.render.passes; ++p) {
+    const PassStats s = renderer.renderPass();
+    passSeconds.push_back(s.seconds);
+    samples += s.samples;
+    cells += s.cells;
+    if (terminal) printProgress(p + 1, scene.render.passes, 1e3 * median(passSeconds));
+  }
+  writeImage(renderer.image(), o.output);
+  const double perPass = median(passSeconds);
+  std::cout << "render    " << scene.render.width << "x" << scene.render.height << ", step " << scene.render.step
+            << ", preview " << std::setprecision(1) << 1e3 * preview.seconds << " ms, " << scene.render.passes
+            << " passes, median " << 1e3 * perPass << " ms/pass, "
+            << std::setprecision(1) << double(samples) / scene.render.passes / std::max(perPass, 1e-9) / 1e6
+            << " M samples/s, " << double(cells) / scene.render.passes / (double(scene.render.width) * scene.render.height) << " cells/ray\n";
+  std::cout << "wrote     " << o.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace topovol
