@@ -5,16 +5,16 @@
 
 namespace topovol {
 
-TransferTable::TransferTable(const TransferFunction& tf, double lo, double hi, float stepRatio, int size) : lo_(lo) {
-  const double span = hi - lo;  // may be 0 (a constant volume) but never overflows: hi, lo are floats' range
+TransferTable::TransferTable(const TransferFunction& tf, double lo, double hi, float stepRatio, int size)
+    : lo_(lo), stepRatio_(stepRatio) {
+  const double span = hi - lo;  // 0 for a constant volume
   scale_ = span > 0 ? (size - 1) / span : 0;
   last_ = size - 1;
   entries_.resize(size + 1);
   for (int i = 0; i < size; ++i) {
     const double value = size > 1 ? lo + span * i / (size - 1) : lo;
-    Rgba e = evaluate(tf, value);
-    e.alpha = correctOpacity(e.alpha, stepRatio);
-    entries_[i] = e;
+    const Rgba e = evaluate(tf, value);
+    entries_[i] = {e.rgb, correctOpacity(e.alpha, stepRatio), e.alpha};
   }
   entries_[size] = entries_[size - 1];
   opaqueBefore_.assign(entries_.size() + 1, 0);

@@ -3,6 +3,8 @@
 // for the step.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <vector>
 
 #include "render/transfer_function.h"
@@ -10,10 +12,18 @@
 namespace topovol {
 
 class TransferTable {
+  struct Entry {
+    std::array<float, 3> rgb;
+    float alpha, rawAlpha;  // corrected for the step, and as the transfer function gives it
+  };
+  static constexpr float kExactAbove = 0.9f;
+
  public:
   // `size` entries spanning the values [lo, hi] (the volume's range); `stepRatio` is the step over
-  // the unit step the opacities are given for. With 4096 entries over an 8-bit range the table
-  // matches evaluate() + correctOpacity() to within 1e-4 (tested).
+  // the unit step the opacities are given for. Exact at the entries; between them, colours and
+  // opacities are interpolated linearly (with 4096 entries over an 8-bit range the largest
+  // difference from evaluate() + correctOpacity() is 5e-3, at a ramp from 0 to 0.9 over one value;
+  // tested).
   TransferTable(const TransferFunction& tf, double lo, double hi, float stepRatio, int size = 4096);
 
   Rgba lookup(double value) const {
@@ -21,11 +31,15 @@ class TransferTable {
     x = x < 0 ? 0 : (x > last_ ? last_ : x);
     const int i = static_cast<int>(x);
     const float f = static_cast<float>(x - i);
-    const Rgba& a = entries_[i];
-    const Rgba& b = entries_[i + 1];
+    const Entry& a = entries_[i];
+    const Entry& b = entries_[i + 1];
     Rgba out;
     for (int c = 0; c < 3; ++c) out.rgb[c] = a.rgb[c] * (1 - f) + b.rgb[c] * f;
-    out.alpha = a.alpha * (1 - f) + b.alpha * f;
+    // Corrected opacity climbs like (1 - alpha)^ratio: steeper than any table near alpha = 1 when
+    // the step is below the unit one. There it is computed from the uncorrected opacity instead.
+    const float raw = a.rawAlpha * (1 - f) + b.rawAlpha * f;
+    out.alpha = std::max(a.rawAlpha, b.rawAlpha) > kExactAbove ? correctOpacity(raw, stepRatio_)
+                                                                : a.alpha * (1 - f) + b.alpha * f;
     return out;
   }
 
@@ -35,7 +49,8 @@ class TransferTable {
 
  private:
   double lo_ = 0, scale_ = 0, last_ = 0;
-  std::vector<Rgba> entries_;  // size + 1: the last repeated, so lookup never reads past the end
+  float stepRatio_ = 1;
+  std::vector<Entry> entries_;  // size + 1: the last repeated, so lookup never reads past the end
   std::vector<int> opaqueBefore_;  // entries with opacity > 0 before each index
 };
 

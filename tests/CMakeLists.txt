@@ -14,10 +14,11 @@ target_include_directories(topology_tests PRIVATE ${PROJECT_SOURCE_DIR})
 catch_discover_tests(topology_tests)
 
 add_executable(render_tests
+  render/renderer_test.cpp
   render/scene_test.cpp
   render/transfer_function_test.cpp
 )
-target_link_libraries(render_tests PRIVATE topovol_render Catch2::Catch2WithMain)
+target_link_libraries(render_tests PRIVATE topovol_render TBB::tbb Catch2::Catch2WithMain)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(render_tests)

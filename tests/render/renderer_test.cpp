@@ -1,0 +1,318 @@
+// The renderer's promises: the same bits for any thread count, hiding a segment changes only the
+// pixels that see it, segmentation with one shared transfer function changes nothing, and no
+// extreme input gives a NaN or infinite pixel.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include "render/renderer.h"
+#include "render/transfer_table.h"
+#include "topology/topology.h"
+#include "../topology/test_volumes.h"
+
+using namespace topovol;
+using topovol::test::floatVolume;
+using topovol::test::gaussian;
+
+namespace {
+
+TransferFunction ramp(double lo, double hi, double opacity) {
+  TransferFunction tf;
+  tf.opacity = {{lo, 0}, {hi, opacity}};
+  namedColorMap("viridis", lo, hi, tf.color);
+  tf.colorMapName = "viridis";
+  return tf;
+}
+
+Scene sceneFor(const Volume& v, double opacity = 0.3) {
+  const auto range = valueRange(v);
+  Scene s;
+  s.file = "test scene";
+  s.defaultTransferFunction = ramp(range[0], range[1], opacity);
+  s.render.width = 40;
+  s.render.height = 32;
+  s.render.step = 0.7;
+  return s;
+}
+
+// Two bumps: the contour tree at 10 % keeps the two peaks apart from the rest.
+Volume twoBumps() {
+  return floatVolume({24, 20, 18}, [](int x, int y, int z) {
+    return gaussian(x, y, z, 7, 9, 9, 3.5) + 0.8 * gaussian(x, y, z, 16, 10, 8, 3);
+  });
+}
+
+struct Segmented {
+  Topology topology;
+  Segmentation segmentation;
+};
+
+Segmented segment(const Volume& v, const Scene& s) {
+  Segmented out{computeTopology(v, s.tree), {}};
+  const double threshold = s.relative ? absoluteThreshold(out.topology, s.persistence) : s.persistence;
+  out.segmentation = segmentAtThreshold(out.topology.tree, out.topology.hierarchy, threshold, true);
+  return out;
+}
+
+Image render(const Volume& v, const Scene& s, int passes = 2, int threads = 2) {
+  const Segmented seg = segment(v, s);
+  Image image;
+  // Raising the limit lets 16 threads really run on a 2-core machine (oversubscribed).
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  tbb::task_arena(threads).execute([&] {
+    Renderer r(v, seg.segmentation, s);
+    for (int p = 0; p < passes; ++p) r.renderPass();
+    image = r.image();
+  });
+  return image;
+}
+
+bool allFinite(const Image& image) {
+  for (float c : image.rgb)
+    if (!std::isfinite(c) || c < 0) return false;
+  return true;
+}
+
+int differingPixels(const Image& a, const Image& b, float tolerance = 0) {
+  int n = 0;
+  for (size_t p = 0; p < a.rgb.size(); p += 3)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(a.rgb[p + c] - b.rgb[p + c]) > tolerance) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+// Pixels that are not black (the scenes here have a black background).
+int litPixels(const Image& image) { return differingPixels(image, Image(image.width, image.height)); }
+
+// The largest segment that ends at a maximum: one of the bumps.
+uint32_t peakSegment(const Segmentation& seg) {
+  int64_t best = -1;
+  for (uint32_t s = 0; s < seg.segments.size(); ++s)
+    if (seg.segments[s].upperType == NodeType::Maximum &&
+        (best < 0 || seg.segments[s].stats.voxelCount > seg.segments[best].stats.voxelCount))
+      best = s;
+  REQUIRE(best >= 0);
+  return uint32_t(best);
+}
+
+}  // namespace
+
+TEST_CASE("after k passes the image is the same bits for 1, 2 and 16 threads", "[renderer]") {
+  const Volume v = twoBumps();
+  Scene s = sceneFor(v);
+  s.persistence = 0.1;
+  s.relative = true;
+  s.render.shading = true;
+  const Image one = render(v, s, 3, 1);
+  CHECK(litPixels(one) > 100);
+  CHECK(one.rgb == render(v, s, 3, 2).rgb);
+  CHECK(one.rgb == render(v, s, 3, 16).rgb);
+}
+
+TEST_CASE("hiding a segment changes only pixels whose rays reach its voxels", "[renderer]") {
+  const Volume v = twoBumps();
+  Scene s = sceneFor(v);
+  s.persistence = 0.1;
+  s.relative = true;
+  const Segmented seg = segment(v, s);
+  REQUIRE(seg.segmentation.segments.size() >= 3);
+  const uint32_t peak = peakSegment(seg.segmentation);
+
+  const Image all = render(v, s);
+  Scene hidden = s;
+  hidden.hidden = {peak};
+  const Image without = render(v, hidden);
+  // Where the peak's voxels are: the peak alone, every value visible.
+  Scene alone = s;
+  alone.defaultTransferFunction.opacity = {{0, 0.5}};
+  for (uint32_t id = 0; id < seg.segmentation.segments.size(); ++id)
+    if (id != peak) alone.hidden.push_back(id);
+  const Image footprint = render(v, alone);
+
+  const int changed = differingPixels(all, without);
+  CHECK(changed > 20);
+  int outside = 0;
+  for (size_t p = 0; p < all.rgb.size(); p += 3) {
+    const bool differs = all.rgb[p] != without.rgb[p] || all.rgb[p + 1] != without.rgb[p + 1] || all.rgb[p + 2] != without.rgb[p + 2];
+    const bool seen = footprint.rgb[p] > 0 || footprint.rgb[p + 1] > 0 || footprint.rgb[p + 2] > 0;
+    if (differs && !seen) ++outside;
+  }
+  CHECK(outside == 0);
+  CHECK(changed < all.width * all.height);
+}
+
+TEST_CASE("hiding through setScene equals building with the segment hidden", "[renderer]") {
+  const Volume v = twoBumps();
+  Scene s = sceneFor(v);
+  s.persistence = 0.1;
+  s.relative = true;
+  const Segmented seg = segment(v, s);
+  Scene hidden = s;
+  hidden.hidden = {peakSegment(seg.segmentation)};
+  Renderer r(v, seg.segmentation, s);
+  REQUIRE(r.canApply(hidden));
+  r.setScene(hidden);
+  r.renderPass();
+  r.renderPass();
+  CHECK(r.image().rgb == render(v, hidden).rgb);
+  // A renderer built without the segment cannot show it again without a rebuild.
+  Renderer without(v, seg.segmentation, hidden);
+  CHECK_FALSE(without.canApply(s));
+  RendererOptions all;
+  all.allSegments = true;
+  CHECK(Renderer(v, seg.segmentation, hidden, all).canApply(s));
+}
+
+TEST_CASE("segments sharing one transfer function render as the unsegmented volume", "[renderer]") {
+  const Volume v = twoBumps();
+  Scene whole = sceneFor(v);
+  whole.persistence = 1e9;  // one segment
+  Scene parts = whole;
+  parts.persistence = 0;  // every arc its own segment
+  const Segmented seg = segment(v, parts);
+  REQUIRE(seg.segmentation.segments.size() > 5);
+  SegmentGroup group{"all", {}, parts.defaultTransferFunction};
+  for (uint32_t id = 0; id < seg.segmentation.segments.size(); id += 2) group.segments.push_back(id);
+  parts.groups = {group};
+  for (bool shading : {false, true}) {
+    whole.render.shading = parts.render.shading = shading;
+    const Image a = render(v, whole), b = render(v, parts);
+    CHECK(litPixels(a) > 100);
+    CHECK(differingPixels(a, b, 1e-6f) == 0);
+  }
+}
+
+TEST_CASE("the transfer table follows evaluate and correctOpacity", "[renderer]") {
+  TransferFunction tf = ramp(0, 255, 0.8);
+  tf.opacity = {{0, 0}, {40, 0}, {41, 0.9}, {200, 0.2}, {255, 1}};
+  for (float ratio : {0.25f, 1.0f, 4.0f}) {
+    const TransferTable table(tf, 0, 255, ratio);
+    double worst = 0;
+    for (double v = -10; v <= 265; v += 0.013) {
+      const Rgba exact = evaluate(tf, v), fast = table.lookup(v);
+      // Within one table entry of a kink the table interpolates across it.
+      const bool nearKink = std::abs(v - 40) < 0.07 || std::abs(v - 41) < 0.07 || std::abs(v - 200) < 0.07;
+      if (nearKink) continue;
+      worst = std::max(worst, double(std::abs(correctOpacity(exact.alpha, ratio) - fast.alpha)));
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(exact.rgb[c] - fast.rgb[c])));
+    }
+    CHECK(worst < 5e-3);
+    for (int i = 0; i < 4096; i += 7) {  // exact at the entries
+      const double v = 255.0 * i / 4095;
+      CHECK(table.lookup(v).alpha == Approx(correctOpacity(evaluate(tf, v).alpha, ratio)).margin(1e-6));
+    }
+    CHECK(table.transparentOver(0, 39.9));
+    CHECK_FALSE(table.transparentOver(0, 40.5));
+  }
+}
+
+TEST_CASE("the preview is a reduced pass of the same view", "[renderer]") {
+  const Volume v = twoBumps();
+  const Scene s = sceneFor(v);
+  const Segmented seg = segment(v, s);
+  Renderer r(v, seg.segmentation, s);
+  const PassStats preview = r.renderPreview();
+  CHECK(preview.rays == 10 * 8);
+  const PassStats pass = r.renderPass();
+  CHECK(pass.rays == 40 * 32);
+  const Image p = r.previewImage(), full = r.image();
+  REQUIRE(p.width == full.width);
+  REQUIRE(allFinite(p));
+  CHECK(litPixels(p) > 100);
+}
+
+TEST_CASE("extreme inputs give finite pixels", "[renderer]") {
+  const Volume bumps = twoBumps();
+  SECTION("camera inside the volume") {
+    Scene s = sceneFor(bumps);
+    s.camera = Camera{{11, 9.5, 8.5}, {30, 9.5, 8.5}, {0, 0, 1}, 90};
+    const Image image = render(bumps, s);
+    CHECK(allFinite(image));
+    CHECK(litPixels(image) > 0.9 * image.width * image.height);
+  }
+  SECTION("rays grazing the volume's faces") {
+    Scene s = sceneFor(bumps, 1.0);
+    s.camera = Camera{{-0.5, -40, -0.5}, {-0.5, 0, -0.5}, {0, 0, 1}, 20};
+    CHECK(allFinite(render(bumps, s)));
+  }
+  SECTION("tiny and huge steps") {
+    const Volume small = floatVolume({6, 5, 4}, [](int x, int y, int z) { return x + y + z; });
+    for (double step : {1e-4, 100.0}) {
+      Scene s = sceneFor(small);
+      s.render.width = s.render.height = 8;
+      s.render.step = step;
+      const Image image = render(small, s, 1);
+      CHECK(allFinite(image));
+      if (step < 1) CHECK(litPixels(image) > 0);  // at 100 voxels most rays take no sample at all
+    }
+  }
+  SECTION("opacity 1 everywhere stops at the first sample") {
+    Scene s = sceneFor(bumps, 1.0);
+    s.defaultTransferFunction.opacity = {{0, 1}};
+    s.render.termination = 1;
+    const Image image = render(bumps, s);
+    CHECK(allFinite(image));
+    CHECK(litPixels(image) > 100);
+  }
+  SECTION("volumes of one voxel and one slice") {
+    for (Dims d : {Dims{1, 1, 1}, Dims{1, 9, 7}, Dims{9, 1, 1}}) {
+      const Volume v = floatVolume(d, [](int x, int y, int z) { return x + 2 * y + 3 * z; });
+      Scene s = sceneFor(v, 0.8);
+      s.defaultTransferFunction.opacity = {{0, 0.8}};
+      s.render.shading = true;
+      const Image image = render(v, s);
+      CHECK(allFinite(image));
+      CHECK(litPixels(image) > 0);
+    }
+  }
+  SECTION("values at float's limits, shaded") {
+    const float big = std::numeric_limits<float>::max();
+    const Volume v = floatVolume({9, 8, 7}, [&](int x, int y, int z) { return ((x + y + z) % 2 ? big : -big); });
+    Scene s = sceneFor(v, 0.5);
+    s.render.shading = true;
+    const Image image = render(v, s);
+    CHECK(allFinite(image));
+    CHECK(litPixels(image) > 0);
+  }
+  SECTION("anisotropic spacing keeps the world-space shape") {
+    Volume v = floatVolume({16, 16, 4}, [](int x, int y, int z) { return 1.0; });
+    v.spacing = {1, 1, 4};  // a 16 x 16 x 16 cube in world units
+    Scene s = sceneFor(v);
+    s.defaultTransferFunction.opacity = {{0, 1}};
+    s.render.width = s.render.height = 33;
+    s.camera = Camera{{7.5, -60, 6}, {7.5, 7.5, 6}, {0, 0, 1}, 30};  // looking along +y
+    const Image image = render(v, s, 1);
+    REQUIRE(allFinite(image));
+    // The footprint is as tall as it is wide.
+    int minX = 99, maxX = -1, minY = 99, maxY = -1;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x)
+        if (image.pixel(x, y)[0] + image.pixel(x, y)[1] + image.pixel(x, y)[2] > 0) {
+          minX = std::min(minX, x), maxX = std::max(maxX, x), minY = std::min(minY, y), maxY = std::max(maxY, y);
+        }
+    CHECK(maxX - minX > 5);
+    CHECK(std::abs((maxX - minX) - (maxY - minY)) <= 1);
+  }
+}
+
+TEST_CASE("a scene naming segments that do not exist is an error naming the scene", "[renderer]") {
+  const Volume v = twoBumps();
+  Scene s = sceneFor(v);
+  s.file = "my_scene.json";
+  const Segmented seg = segment(v, s);
+  const auto count = uint32_t(seg.segmentation.segments.size());
+  Scene bad = s;
+  bad.hidden = {count};
+  CHECK_THROWS_WITH(Renderer(v, seg.segmentation, bad),
+                    Catch::Contains("my_scene.json") && Catch::Contains("hidden") && Catch::Contains("does not exist"));
+  bad = s;
+  bad.groups = {{"a", {0}, s.defaultTransferFunction}, {"b", {0}, s.defaultTransferFunction}};
+  CHECK_THROWS_WITH(Renderer(v, seg.segmentation, bad), Catch::Contains("groups[1]") && Catch::Contains("already in groups[0]"));
+}
