@@ -35,6 +35,23 @@ set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (se
 set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 
 add_test(NAME cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:topovol>)
+add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:topovol>
+                                 ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
+
+# Golden images of the bundled scenes: compared by the tests, rewritten only by `update_golden`.
+set(golden_scenes default nucleon neghip tooth)
+set(golden_args $<TARGET_FILE:topovol> ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data
+                ${CMAKE_CURRENT_SOURCE_DIR}/golden ${CMAKE_CURRENT_BINARY_DIR}/golden_out)
+foreach(scene IN LISTS golden_scenes)
+  add_test(NAME golden_${scene} COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/golden.py check ${golden_args} ${scene})
+endforeach()
+add_test(NAME golden_tolerance_tells_images_apart
+         COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/golden.py differ
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden/default.png ${CMAKE_CURRENT_SOURCE_DIR}/golden/tooth.png)
+add_custom_target(update_golden
+  COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/golden.py update ${golden_args} ${golden_scenes}
+  DEPENDS topovol
+  COMMENT "Rewriting the golden images in tests/golden/")
 
 # Trees and pairs identical to TTK's, for every volume TTK's outputs are given for.
 file(GLOB ttk_dirs LIST_DIRECTORIES true "${TOPOVOL_SHARED_DIR}/reference/ttk/*")

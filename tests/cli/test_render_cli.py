@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""topovol render from the command line: images written (PNG 8-bit sRGB, EXR float) and readable
+by OpenImageIO's own iinfo, the same bytes at any thread count, and bad input named with a non-zero
+exit status and no partial or damaged output.
+
+usage: test_render_cli.py TOPOVOL SCENES_DIR DATA_DIR
+"""
+import json, os, shutil, subprocess, sys, tempfile, unittest
+
+TOPOVOL = SCENES = DATA = None
+
+SMALL = ["--width", "48", "--height", "40", "--passes", "2"]
+
+
+def run(*args, check=None):
+    p = subprocess.run([TOPOVOL, *map(str, args)], capture_output=True, text=True)
+    if check is not None and p.returncode != check:
+        raise AssertionError(f"topovol {' '.join(map(str, args))}: exit {p.returncode}, wanted {check}\n{p.stderr}")
+    return p
+
+
+def iinfo(path):
+    return subprocess.run(["iinfo", "-v", path], capture_output=True, text=True, check=True).stdout
+
+
+class RenderCli(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="topovol_render_")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def scene(self, name, **changes):
+        with open(os.path.join(SCENES, "default.json")) as f:
+            s = json.load(f)
+        s.update(changes)
+        with open(self.path(name), "w") as f:
+            json.dump(s, f)
+        return self.path(name)
+
+    def assert_bad_input(self, *args, says=()):
+        p = run(*args)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        for text in says:
+            self.assertIn(text, p.stderr)
+        self.assertNotIn("internal error", p.stderr)
+        return p
+
+    def test_png_and_exr(self):
+        default = os.path.join(SCENES, "default.json")
+        p = run("render", default, "-o", self.path("a.png"), *SMALL, check=0)
+        self.assertIn("ms/pass", p.stdout)
+        self.assertIn("segment grids", p.stdout)
+        self.assertNotIn("passes,", p.stderr)  # no progress bar when stderr is not a terminal
+        info = iinfo(self.path("a.png"))
+        self.assertIn("48 x   40, 3 channel, uint8 png", info)
+        run("render", default, "-o", self.path("a.exr"), *SMALL, check=0)
+        self.assertIn("3 channel, float openexr", iinfo(self.path("a.exr")))
+        self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".")], [])  # no temporary left
+
+    def test_same_pixels_for_any_thread_count(self):
+        default = os.path.join(SCENES, "default.json")
+        pngs = []
+        for threads in (1, 2, 5):
+            run("render", default, "-o", self.path(f"t{threads}.png"), *SMALL, "--threads", threads, check=0)
+            with open(self.path(f"t{threads}.png"), "rb") as f:
+                pngs.append(f.read())
+            run("render", default, "-o", self.path(f"t{threads}.exr"), *SMALL, "--threads", threads, check=0)
+        self.assertEqual(pngs[0], pngs[1])
+        self.assertEqual(pngs[0], pngs[2])
+        # EXR files carry their writing time; their floats must be equal bit for bit.
+        for threads in (2, 5):
+            subprocess.run(["idiff", "-fail", "0", "-hardfail", "0", self.path("t1.exr"), self.path(f"t{threads}.exr")],
+                           check=True, capture_output=True)
+
+    def test_bad_output_and_scene(self):
+        default = os.path.join(SCENES, "default.json")
+        self.assert_bad_input("render", default, "-o", self.path("a.jpg"), says=("a.jpg", ".png or .exr"))
+        self.assert_bad_input("render", default, "-o", self.path("no/such/dir/a.png"), says=("a.png",))
+        self.assert_bad_input("render", self.path("none.json"), "-o", self.path("a.png"), says=("none.json",))
+        bad = self.scene("bad.json", hidden=[99])
+        self.assert_bad_input("render", bad, "-o", self.path("a.png"), says=("bad.json", "segment 99", "does not exist"))
+        missing = self.scene("missing.json", volume={"path": "nowhere_8x8x8_uint8.raw"})
+        self.assert_bad_input("render", missing, "-o", self.path("a.png"), "--data", self.dir,
+                              says=("missing.json", "nowhere_8x8x8_uint8.raw"))
+        self.assertEqual(run("render", default, "-o", self.path("a.png"), "--step", "0").returncode, 2)
+        self.assertEqual(run("render", default, "-o", self.path("a.png"), "--passes", "0").returncode, 2)
+
+    def test_failure_keeps_an_existing_image(self):
+        out = self.path("keep.png")
+        with open(out, "wb") as f:
+            f.write(b"old")
+        self.assert_bad_input("render", self.scene("bad.json", hidden=[99]), "-o", out)
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(), b"old")
+
+    def test_bundled_scenes_find_the_shared_data(self):
+        for name in ("nucleon", "neghip", "tooth"):
+            out = self.path(name + ".png")
+            p = run("render", os.path.join(SCENES, name + ".json"), "-o", out, "--data", DATA,
+                    "--width", "32", "--height", "32", "--passes", "1", check=0)
+            self.assertIn("segments", p.stdout)
+            self.assertTrue(os.path.getsize(out) > 0)
+
+
+if __name__ == "__main__":
+    TOPOVOL, SCENES, DATA = (os.path.abspath(a) for a in sys.argv[1:4])
+    del sys.argv[1:4]
+    unittest.main(verbosity=2)
