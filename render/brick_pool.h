@@ -37,6 +37,8 @@ struct BrickPool {
   std::vector<float> values;     // per cell, blockSide()^3 values, x fastest
   std::vector<uint32_t> labels;  // per cell, kCellVoxels segment ids, x fastest (kNoSegment: not shown)
   std::vector<Brick> bricks;     // grouped by segment, in ascending segment order
+  std::array<int64_t, 3> cellDims{0, 0, 0};  // cells along each axis
+  std::vector<int32_t> cellIndex;            // per 8^3 region of the volume: its cell, or -1
 
   int blockSide() const { return kBrickSide + 2 * border; }
   int64_t blockSize() const { return int64_t{blockSide()} * blockSide() * blockSide(); }
@@ -46,7 +48,7 @@ struct BrickPool {
   }
   int64_t bytes() const {
     return int64_t(cells.size() * sizeof(BrickCell) + values.size() * sizeof(float) +
-                   labels.size() * sizeof(uint32_t) + bricks.size() * sizeof(Brick));
+                   labels.size() * sizeof(uint32_t) + bricks.size() * sizeof(Brick) + cellIndex.size() * sizeof(int32_t));
   }
 };
 

@@ -53,6 +53,30 @@ std::array<float, 3> shade(const std::array<float, 3>& color, const Vec3& gradie
   return {color[0] * diffuse + specular, color[1] * diffuse + specular, color[2] * diffuse + specular};
 }
 
+constexpr double kChunkVoxels = 64;
+
+// The spans of [ta, tb) to march, sorted: the union of the visible bricks' boxes, or all of it.
+void collectSpans(const MarchScene& scene, const Vec3& org, const Vec3& d, double ta, double tb, MarchScratch& scratch) {
+  std::vector<std::array<double, 2>>& spans = scratch.spans;
+  spans.clear();
+  if (!scene.settings.skipping) {
+    spans.push_back({ta, tb});
+    return;
+  }
+  scene.bvh->collect({float(org[0]), float(org[1]), float(org[2])}, {float(d[0]), float(d[1]), float(d[2])},
+                     float(ta), float(tb), scratch.hits);
+  std::vector<CellHit>& hits = scratch.hits.cells;
+  scratch.cells += int64_t(hits.size());
+  std::sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) {
+    return a.enter != b.enter ? a.enter < b.enter : a.cell < b.cell;
+  });
+  for (const CellHit& h : hits)
+    if (!spans.empty() && h.enter <= spans.back()[1])
+      spans.back()[1] = std::max(spans.back()[1], double(h.exit));
+    else
+      spans.push_back({h.enter, h.exit});
+}
+
 }  // namespace
 
 std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset,
@@ -68,13 +92,6 @@ std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Ve
   float alpha = 0;
   double t0, t1;
   if (clipToVolume(org, d, pool.dims, t0, t1)) {
-    scene.bvh->collect({float(org[0]), float(org[1]), float(org[2])}, {float(d[0]), float(d[1]), float(d[2])},
-                       float(t0), float(t1), scratch.hits);
-    std::vector<CellHit>& hits = scratch.hits.cells;
-    scratch.cells += int64_t(hits.size());
-    std::sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) {
-      return a.enter != b.enter ? a.enter < b.enter : a.cell < b.cell;
-    });
     Vec3 halfway{0, 0, 0};
     if (s.shading) {
       Vec3 h{s.towardsLight[0] - dir[0], s.towardsLight[1] - dir[1], s.towardsLight[2] - dir[2]};
@@ -82,39 +99,22 @@ std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Ve
       halfway = n > 0 ? Vec3{h[0] / n, h[1] / n, h[2] / n} : s.towardsLight;
     }
     const int side = pool.blockSide();
-    std::vector<uint32_t>& open = scratch.open;  // indices into hits of the cells holding t
-    std::vector<uint32_t>& openCells = scratch.openCells;  // those cells
-    open.clear();
-    size_t next = 0;
-    int64_t k = 0;
-    while (alpha < s.termination) {
-      if (open.empty()) {  // jump over the gap to the next box
-        if (next == hits.size()) break;
-        k = std::max(k, int64_t(std::ceil(hits[next].enter / s.step - offset)));
-      }
-      const double t = (double(k) + offset) * s.step;
-      ++k;
-      const size_t firstNew = next;
-      while (next < hits.size() && hits[next].enter <= t) open.push_back(uint32_t(next++));
-      const bool closed = std::erase_if(open, [&](uint32_t h) { return !(t < hits[h].exit); }) > 0;
-      if (closed || next != firstNew) {
-        openCells.clear();
-        for (uint32_t h : open) openCells.push_back(hits[h].cell);
-      }
-      if (open.empty()) continue;  // t fell just short of the next box
+    const uint32_t* segmentTable = scene.segmentTable->data();
+    const TransferTable* tables = scene.tables->data();
+    // Composites the sample at t.
+    auto addSample = [&](double t) {
       const Vec3 p{org[0] + t * d[0], org[1] + t * d[1], org[2] + t * d[2]};
-      const SampleOwner owner = nearestVoxelOwner(pool, p, openCells.data(), int(openCells.size()));
-      if (owner.segment == kNoSegment) continue;
-      const uint32_t table = (*scene.segmentTable)[owner.segment];
-      if (table == kHiddenSegment) continue;
+      const SampleOwner owner = nearestVoxelOwner(pool, p);
+      if (owner.segment == kNoSegment) return;
+      const uint32_t table = segmentTable[owner.segment];
+      if (table == kHiddenSegment) return;
       const BrickCell& cell = pool.cells[owner.cell];
       const float* block = pool.block(uint32_t(owner.cell));
       const Vec3 q{p[0] - (cell.origin[0] - pool.border), p[1] - (cell.origin[1] - pool.border),
                    p[2] - (cell.origin[2] - pool.border)};
-      const float value = trilinear(block, side, q[0], q[1], q[2]);
-      const Rgba sample = (*scene.tables)[table].lookup(value);
+      const Rgba sample = tables[table].lookup(trilinear(block, side, q[0], q[1], q[2]));
       ++scratch.samples;
-      if (!(sample.alpha > 0)) continue;
+      if (!(sample.alpha > 0)) return;
       std::array<float, 3> rgb = sample.rgb;
       if (s.shading) {
         Vec3 gradient;  // world units; in double, as differences of values near float's limits overflow
@@ -130,6 +130,23 @@ std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Ve
       const float weight = (1 - alpha) * sample.alpha;
       for (int c = 0; c < 3; ++c) color[c] += weight * rgb[c];
       alpha += weight;
+    };
+    // Samples sit at (k + offset) * step whatever the spans, so skipping moves none of them: outside
+    // the spans no sample has a visible owner, and the image is the same with skipping off. The ray
+    // is collected a chunk at a time: most rays stop (opaque) long before they leave the volume.
+    const double chunk = kChunkVoxels / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    int64_t k = 0;
+    for (double ta = t0; ta < t1 && alpha < s.termination;) {
+      const double tb = std::min(t1, ta + chunk);
+      collectSpans(scene, org, d, ta, tb, scratch);
+      for (const auto& [enter, exit] : scratch.spans) {
+        k = std::max(k, int64_t(std::ceil(enter / s.step - offset)));
+        for (double t = (double(k) + offset) * s.step; t < exit && alpha < s.termination;
+             t = (double(++k) + offset) * s.step)
+          addSample(t);
+        if (alpha >= s.termination) break;
+      }
+      ta = tb;
     }
   }
   for (int c = 0; c < 3; ++c) color[c] += (1 - alpha) * s.background[c];

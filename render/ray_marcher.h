@@ -21,6 +21,7 @@ struct MarchSettings {
   float stepVoxels = 1;        // the same in voxels: the opacity correction's step ratio
   float termination = 0.99f;   // stop once the ray's opacity reaches it
   bool shading = false;        // Blinn-Phong from central-difference gradients
+  bool skipping = true;        // only inside the bricks Embree finds; else every cell on the ray
   Vec3 towardsLight{1, 1, 1};  // unit
   float ambient = 0.3f, diffuse = 0.7f, specular = 0.2f, shininess = 32;
   std::array<float, 3> background{0, 0, 0};  // linear
@@ -39,7 +40,7 @@ struct MarchScene {
 // Per-thread buffers, reused from ray to ray.
 struct MarchScratch {
   RayHits hits;
-  std::vector<uint32_t> open, openCells;
+  std::vector<std::array<double, 2>> spans;
   int64_t samples = 0;  // samples taken inside a shown segment, summed over rays
   int64_t cells = 0;    // cells with visible bricks crossed, summed over rays
 };

@@ -179,6 +179,7 @@ void Renderer::setScene(const Scene& scene) {
   m.stepVoxels = stepVoxels;
   m.termination = float(r.termination);
   m.shading = r.shading;
+  m.skipping = r.skipping;
   const auto& l = r.light.direction;
   const double n = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
   m.towardsLight = {-l[0] / n, -l[1] / n, -l[2] / n};

@@ -44,6 +44,7 @@ struct RenderSettings {
   int passes = 16;
   bool shading = false;
   double termination = 0.99;  // a ray stops once its opacity reaches this
+  bool skipping = true;       // march only inside bricks (false: everywhere; the same image, slower)
   Light light;
   std::array<double, 3> background{0, 0, 0};  // sRGB
 };

@@ -9,7 +9,8 @@
 //   hidden      [segment ids]
 //   camera      {"eye": [x,y,z], "target": [x,y,z], "up": [0,0,1], "fov": 30}  (default: framed)
 //   image       {"width": 512, "height": 512}
-//   render      {"step": 1, "passes": 16, "shading": false, "termination": 0.99, "background": [0,0,0],
+//   render      {"step": 1, "passes": 16, "shading": false, "termination": 0.99, "skipping": true,
+//                "background": [0,0,0],
 //                "light": {"direction": [-1,-1,-1], "ambient": 0.3, "diffuse": 0.7,
 //                          "specular": 0.2, "shininess": 32}}
 //   TF          {"opacity": [[value, opacity], ...], "color": NAME | [[value, r, g, b], ...],
@@ -280,6 +281,7 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     s.render.passes = o.integer("passes", s.render.passes, 1, 1 << 16);
     s.render.shading = o.boolean("shading", s.render.shading);
     s.render.termination = o.number("termination", s.render.termination, 1e-3, 1);
+    s.render.skipping = o.boolean("skipping", s.render.skipping);
     s.render.background = o.vec3("background", s.render.background);
     for (double c : s.render.background)
       if (!(c >= 0 && c <= 1)) o.fail(o.keyPath("background") + " components must be in [0, 1]");
@@ -369,6 +371,7 @@ void saveScene(const Scene& s, const std::string& path) {
                    {"passes", s.render.passes},
                    {"shading", s.render.shading},
                    {"termination", s.render.termination},
+                   {"skipping", s.render.skipping},
                    {"background", s.render.background},
                    {"light",
                     {{"direction", l.direction}, {"ambient", l.ambient}, {"diffuse", l.diffuse}, {"specular", l.specular},

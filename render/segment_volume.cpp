@@ -122,6 +122,12 @@ BrickPool SegmentVolume::bricks() const {
   pool.dims = impl_->dims;
   std::vector<const SegmentLeaf*> leaves;
   for (auto leaf = impl_->segments->tree().cbeginLeaf(); leaf; ++leaf) leaves.push_back(leaf.getLeaf());
+  pool.cellDims = {(pool.dims[0] + 7) / 8, (pool.dims[1] + 7) / 8, (pool.dims[2] + 7) / 8};
+  pool.cellIndex.assign(pool.cellDims[0] * pool.cellDims[1] * pool.cellDims[2], -1);
+  for (size_t c = 0; c < leaves.size(); ++c) {
+    const openvdb::Coord o = leaves[c]->origin();
+    pool.cellIndex[o.x() / 8 + pool.cellDims[0] * (o.y() / 8 + pool.cellDims[1] * (o.z() / 8))] = int32_t(c);
+  }
   pool.cells.resize(leaves.size());
   pool.values.resize(leaves.size() * pool.blockSize());
   pool.labels.resize(leaves.size() * kCellVoxels);
