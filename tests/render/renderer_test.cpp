@@ -189,6 +189,24 @@ TEST_CASE("segments sharing one transfer function render as the unsegmented volu
   }
 }
 
+TEST_CASE("skipping empty space moves no sample: the image is the same with it off", "[renderer]") {
+  const Volume v = twoBumps();
+  Scene s = sceneFor(v);
+  s.persistence = 0.1;
+  s.relative = true;
+  s.defaultTransferFunction.opacity = {{0, 0}, {0.3, 0}, {0.6, 0.2}, {1.2, 0.6}};  // much is transparent
+  const Segmented seg = segment(v, s);
+  s.hidden = {peakSegment(seg.segmentation)};
+  for (bool shading : {false, true}) {
+    s.render.shading = shading;
+    Scene off = s;
+    off.render.skipping = false;
+    const Image a = render(v, s, 3), b = render(v, off, 3);
+    CHECK(litPixels(a) > 100);
+    CHECK(a.rgb == b.rgb);
+  }
+}
+
 TEST_CASE("the transfer table follows evaluate and correctOpacity", "[renderer]") {
   TransferFunction tf = ramp(0, 255, 0.8);
   tf.opacity = {{0, 0}, {40, 0}, {41, 0.9}, {200, 0.2}, {255, 1}};
