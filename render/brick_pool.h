@@ -19,13 +19,15 @@ constexpr uint32_t kNoSegment = UINT32_MAX;  // a voxel of no shown segment
 
 struct BrickCell {
   std::array<int32_t, 3> origin{0, 0, 0};  // first voxel
-  float lo = 0, hi = 0;                    // range of the cell's value block
 };
 
 struct Brick {
   uint32_t cell = 0;
   uint32_t segment = 0;
   std::array<float, 3> boxMin{0, 0, 0}, boxMax{0, 0, 0};  // the cells of the segment's voxels in it
+  // The values its samples can take (those within one voxel of its voxels): where the segment's
+  // transfer function is 0 over them all, the brick is left out of Embree's scene.
+  float lo = 0, hi = 0;
 };
 
 struct BrickPool {

@@ -163,8 +163,7 @@ void Renderer::setScene(const Scene& scene) {
   std::vector<char> marched(st.pool.bricks.size());
   for (size_t b = 0; b < marched.size(); ++b) {
     const Brick& brick = st.pool.bricks[b];
-    const BrickCell& cell = st.pool.cells[brick.cell];
-    marched[b] = !st.tables[groups[brick.segment]].transparentOver(cell.lo, cell.hi);
+    marched[b] = !st.tables[groups[brick.segment]].transparentOver(brick.lo, brick.hi);
   }
   if (!st.bvh || marched != st.bricksMarched) {
     st.bvh.reset();

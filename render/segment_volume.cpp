@@ -68,6 +68,83 @@ CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxel
   return out;
 }
 
+// The values of a cell and `pool.border` voxels around it; clamped coordinates, so that sampling at
+// the volume's faces repeats the outermost voxels.
+void fillBlock(openvdb::FloatGrid::ConstAccessor& values, const Dims& d, const BrickPool& pool, const openvdb::Coord& o,
+               float* block) {
+  const int side = pool.blockSide(), border = pool.border;
+  for (int z = 0; z < side; ++z)
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x) {
+        const openvdb::Coord at(int(std::clamp<int64_t>(o.x() + x - border, 0, d[0] - 1)),
+                                int(std::clamp<int64_t>(o.y() + y - border, 0, d[1] - 1)),
+                                int(std::clamp<int64_t>(o.z() + z - border, 0, d[2] - 1)));
+        *block++ = values.getValue(at);
+      }
+}
+
+// For each voxel of a cell, the range of the values within one voxel of it (x fastest): every
+// sample the voxel owns interpolates only those. Separable: a running min/max per axis.
+void neighbourhoodRanges(const float* block, const BrickPool& pool, std::array<float, kCellVoxels>& lo,
+                         std::array<float, kCellVoxels>& hi) {
+  const int side = pool.blockSide(), b = pool.border;
+  const int64_t size = pool.blockSize();
+  std::vector<float> mn(block, block + size), mx(block, block + size), tmn(size), tmx(size);
+  const int64_t stride[3] = {1, side, int64_t(side) * side};
+  for (int a = 0; a < 3; ++a) {
+    for (int64_t i = 0; i < size; ++i) {
+      const int64_t coordinate = i / stride[a] % side;
+      float l = mn[i], h = mx[i];
+      if (coordinate > 0) l = std::min(l, mn[i - stride[a]]), h = std::max(h, mx[i - stride[a]]);
+      if (coordinate + 1 < side) l = std::min(l, mn[i + stride[a]]), h = std::max(h, mx[i + stride[a]]);
+      tmn[i] = l;
+      tmx[i] = h;
+    }
+    mn.swap(tmn);
+    mx.swap(tmx);
+  }
+  for (int z = 0; z < kBrickSide; ++z)
+    for (int y = 0; y < kBrickSide; ++y)
+      for (int x = 0; x < kBrickSide; ++x) {
+        const int64_t i = (x + b) + side * ((y + b) + int64_t(side) * (z + b));
+        lo[x + kBrickSide * (y + kBrickSide * z)] = mn[i];
+        hi[x + kBrickSide * (y + kBrickSide * z)] = mx[i];
+      }
+}
+
+// The cell's labels (x fastest) and one brick per shown segment in it: the box of its voxels'
+// cells and the range of the values its samples can take.
+std::vector<Brick> bricksOfCell(const SegmentLeaf& leaf, uint32_t cell, const BrickPool& pool, const float* block,
+                                uint32_t* labels) {
+  std::array<float, kCellVoxels> lo, hi;
+  neighbourhoodRanges(block, pool, lo, hi);
+  const openvdb::Coord o = leaf.origin();
+  std::vector<Brick> bricks;
+  for (int z = 0; z < kBrickSide; ++z)
+    for (int y = 0; y < kBrickSide; ++y)
+      for (int x = 0; x < kBrickSide; ++x) {
+        const int32_t s = leaf.getValue(leafOffset(x, y, z));
+        *labels++ = s < 0 ? kNoSegment : uint32_t(s);
+        if (s < 0) continue;
+        const int local = x + kBrickSide * (y + kBrickSide * z);
+        const std::array<float, 3> at{float(o.x() + x), float(o.y() + y), float(o.z() + z)};
+        auto b = std::find_if(bricks.begin(), bricks.end(), [&](const Brick& k) { return k.segment == uint32_t(s); });
+        if (b == bricks.end()) {
+          bricks.push_back({cell, uint32_t(s), at, at, lo[local], hi[local]});
+          b = bricks.end() - 1;
+        }
+        for (int a = 0; a < 3; ++a) {
+          b->boxMin[a] = std::min(b->boxMin[a], at[a]);
+          b->boxMax[a] = std::max(b->boxMax[a], at[a]);
+        }
+        b->lo = std::min(b->lo, lo[local]);
+        b->hi = std::max(b->hi, hi[local]);
+      }
+  for (Brick& b : bricks)
+    for (int a = 0; a < 3; ++a) b.boxMin[a] -= 0.5f, b.boxMax[a] += 0.5f;
+  return bricks;
+}
+
 openvdb::math::Transform::Ptr worldTransform(const Volume& volume) {
   auto transform = openvdb::math::Transform::createLinearTransform(1.0);
   transform->preScale(openvdb::Vec3d(volume.spacing[0], volume.spacing[1], volume.spacing[2]));
@@ -132,51 +209,14 @@ BrickPool SegmentVolume::bricks() const {
   pool.values.resize(leaves.size() * pool.blockSize());
   pool.labels.resize(leaves.size() * kCellVoxels);
   std::vector<std::vector<Brick>> cellBricks(leaves.size());
-  const Dims& d = impl_->dims;
-  const int side = pool.blockSide(), border = pool.border;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size()), [&](const tbb::blocked_range<size_t>& r) {
     auto values = impl_->values->getConstAccessor();
     for (size_t c = r.begin(); c < r.end(); ++c) {
       const openvdb::Coord o = leaves[c]->origin();
-      BrickCell& cell = pool.cells[c];
-      cell.origin = {o.x(), o.y(), o.z()};
-      // Clamped coordinates: sampling at the volume's faces repeats the outermost voxels.
-      float* out = pool.values.data() + c * pool.blockSize();
-      float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
-      for (int z = 0; z < side; ++z)
-        for (int y = 0; y < side; ++y)
-          for (int x = 0; x < side; ++x) {
-            const openvdb::Coord at(int(std::clamp<int64_t>(o.x() + x - border, 0, d[0] - 1)),
-                                    int(std::clamp<int64_t>(o.y() + y - border, 0, d[1] - 1)),
-                                    int(std::clamp<int64_t>(o.z() + z - border, 0, d[2] - 1)));
-            const float v = values.getValue(at);
-            *out++ = v;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-          }
-      cell.lo = lo;
-      cell.hi = hi;
-      std::vector<Brick>& bricks = cellBricks[c];
-      uint32_t* labels = pool.labels.data() + c * kCellVoxels;
-      for (int z = 0; z < kBrickSide; ++z)
-        for (int y = 0; y < kBrickSide; ++y)
-          for (int x = 0; x < kBrickSide; ++x) {
-            const int32_t s = leaves[c]->getValue(leafOffset(x, y, z));
-            *labels++ = s < 0 ? kNoSegment : uint32_t(s);
-            if (s < 0) continue;
-            auto b = std::find_if(bricks.begin(), bricks.end(), [&](const Brick& k) { return k.segment == uint32_t(s); });
-            const std::array<float, 3> at{float(o.x() + x), float(o.y() + y), float(o.z() + z)};
-            if (b == bricks.end()) {
-              bricks.push_back({uint32_t(c), uint32_t(s), at, at});
-              b = bricks.end() - 1;
-            }
-            for (int a = 0; a < 3; ++a) {
-              b->boxMin[a] = std::min(b->boxMin[a], at[a]);
-              b->boxMax[a] = std::max(b->boxMax[a], at[a]);
-            }
-          }
-      for (Brick& b : bricks)
-        for (int a = 0; a < 3; ++a) b.boxMin[a] -= 0.5f, b.boxMax[a] += 0.5f;
+      pool.cells[c].origin = {o.x(), o.y(), o.z()};
+      float* block = pool.values.data() + c * pool.blockSize();
+      fillBlock(values, impl_->dims, pool, o, block);
+      cellBricks[c] = bricksOfCell(*leaves[c], uint32_t(c), pool, block, pool.labels.data() + c * kCellVoxels);
     }
   });
   for (auto& bricks : cellBricks) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());

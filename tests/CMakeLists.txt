@@ -100,3 +100,9 @@ add_executable(topology_bench bench/topology_bench.cpp)
 target_link_libraries(topology_bench PRIVATE topovol_topology)
 target_include_directories(topology_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(topology_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
+
+add_executable(render_bench bench/render_bench.cpp)
+target_link_libraries(render_bench PRIVATE topovol_render)
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(render_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}"
+                                                TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

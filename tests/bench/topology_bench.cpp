@@ -18,34 +18,16 @@
 
 #include <tbb/global_control.h>
 
+#include "bench_util.h"
 #include "topology/generate.h"
 #include "topology/large_vector.h"
 #include "topology/raw_io.h"
 #include "topology/topology.h"
 
 using namespace topovol;
-using Clock = std::chrono::steady_clock;
+using namespace topovol::bench;
 
 namespace {
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Peak resident memory since the last reset, in MiB (Linux: VmHWM, reset through clear_refs).
-void resetPeakMemory() {
-  std::ofstream("/proc/self/clear_refs") << "5";
-}
-double peakMemoryMiB() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
 
 struct Figures {
   std::vector<double> load, sort, join, split, merge, build, hierarchy, segment, total, resimplify, resimplifyMax,

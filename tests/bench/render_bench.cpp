@@ -1,0 +1,231 @@
+// Renderer benchmark. Per volume (tooth, bonsai, aneurism from the shared data, with their bundled
+// scenes) and image size: the preview pass, one full pass at one sample per voxel (median of
+// several), samples per second, and the same with Embree's skipping off, with all segments shown
+// and with one small segment shown; VTK's CPU ray caster on the same view in the same run. Then the
+// speed/accuracy table: steps x passes against a reference at step 1/16 and 256 passes.
+//
+// usage: render_bench [--data DIR] [--scenes DIR] [--runs N] [--sizes 512,1024] [--only NAME]
+//                     [--vtk SCRIPT] [--accuracy] [--accuracy-size N] [--reference-passes N]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench_util.h"
+#include "render/renderer.h"
+#include "render/scene_data.h"
+#include "render/transfer_function.h"
+
+using namespace topovol;
+using namespace topovol::bench;
+
+namespace {
+
+struct Options {
+  std::string data = std::string(TOPOVOL_SHARED_DIR) + "/data";
+  std::string scenes = std::string(TOPOVOL_SOURCE_DIR) + "/scenes";
+  std::string vtkScript;
+  int runs = 5;
+  std::vector<int> sizes{512, 1024};
+  std::string only;
+  bool accuracy = false;
+  int accuracySize = 256;
+  int referencePasses = 256;
+};
+
+struct PassFigures {
+  double ms = 0, samplesPerSecond = 0;
+};
+
+// Median of `runs` full passes (and of the samples per second they reach).
+PassFigures timePasses(Renderer& r, int runs) {
+  std::vector<double> ms, rate;
+  for (int i = 0; i < runs; ++i) {
+    const PassStats s = r.renderPass();
+    ms.push_back(1e3 * s.seconds);
+    rate.push_back(double(s.samples) / s.seconds);
+  }
+  return {median(ms), median(rate)};
+}
+
+double medianPreviewMs(Renderer& r, int runs) {
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) ms.push_back(1e3 * r.renderPreview().seconds);
+  return median(ms);
+}
+
+// The smallest segment with at least 0.1 % of the voxels (and 1000): "one small segment".
+uint32_t smallSegment(const Segmentation& seg, int64_t voxels) {
+  const int64_t floor = std::max<int64_t>(1000, voxels / 1000);
+  int64_t best = -1;
+  for (uint32_t s = 0; s < seg.segments.size(); ++s) {
+    const int64_t n = seg.segments[s].stats.voxelCount;
+    if (n >= floor && (best < 0 || n < seg.segments[best].stats.voxelCount)) best = s;
+  }
+  return uint32_t(std::max<int64_t>(best, 0));
+}
+
+// Runs VTK's ray caster on the view `r` shows, through the Python script; -1 if it failed.
+double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const Camera& camera, int size, int runs) {
+  if (o.vtkScript.empty() || v.type != ScalarType::UInt8 || scene.volume.path.empty()) return -1;
+  const std::string job = (std::filesystem::temp_directory_path() / "topovol_vtk_job.json").string();
+  {
+    std::ofstream f(job);
+    auto vec = [](const auto& a) { return "[" + std::to_string(a[0]) + "," + std::to_string(a[1]) + "," + std::to_string(a[2]) + "]"; };
+    f << "{\"raw\": \"" << scene.volume.path << "\", \"dims\": " << vec(v.dims) << ", \"spacing\": " << vec(v.spacing)
+      << ", \"eye\": " << vec(camera.eye) << ", \"target\": " << vec(camera.target) << ", \"up\": " << vec(camera.up)
+      << ", \"fov\": " << camera.fovDegrees << ", \"size\": " << size << ", \"step\": " << scene.render.step * v.spacing[0]
+      << ", \"runs\": " << runs << ", \"opacity\": [";
+    const TransferFunction& tf = scene.defaultTransferFunction;
+    for (size_t i = 0; i < tf.opacity.size(); ++i)
+      f << (i ? "," : "") << "[" << tf.opacity[i].value << "," << tf.opacity[i].opacity << "]";
+    f << "], \"color\": [";
+    for (size_t i = 0; i < tf.color.size(); ++i)
+      f << (i ? "," : "") << "[" << tf.color[i].value << "," << tf.color[i].srgb[0] << "," << tf.color[i].srgb[1] << ","
+        << tf.color[i].srgb[2] << "]";
+    f << "]}\n";
+  }
+  const std::string command = "xvfb-run -a -s '-screen 0 1280x1280x24' /usr/bin/python3 " + o.vtkScript + " " + job + " 2>/dev/null";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  double seconds = -1;
+  char line[256];
+  while (pipe && fgets(line, sizeof line, pipe.get()))
+    if (std::strncmp(line, "vtk_seconds ", 12) == 0) seconds = std::atof(line + 12);
+  return seconds;
+}
+
+void speedTable(const Options& o, const std::string& name) {
+  Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
+  scene.render.step = 1;  // one sample per voxel, as VTK's frame
+  scene.render.shading = false;
+  scene.hidden.clear();   // every segment shown, with the default transfer function, as VTK's
+  scene.groups.clear();
+  resetPeakMemory();
+  auto start = Clock::now();
+  const SceneData data = prepareScene(scene);
+  const double topologySeconds = since(start);
+  const uint32_t small = smallSegment(data.segmentation, data.volume.voxelCount());
+  for (int size : o.sizes) {
+    scene.render.width = scene.render.height = size;
+    RendererOptions all;
+    all.allSegments = true;
+    start = Clock::now();
+    Renderer r(data.volume, data.segmentation, scene, all);
+    const double buildSeconds = since(start);
+    const double previewMs = medianPreviewMs(r, o.runs);
+    const PassFigures shown = timePasses(r, o.runs);
+    Scene s = scene;
+    s.render.skipping = false;
+    r.setScene(s);
+    const PassFigures shownNoSkip = timePasses(r, o.runs);
+    Scene one = scene;
+    for (uint32_t id = 0; id < data.segmentation.segments.size(); ++id)
+      if (id != small) one.hidden.push_back(id);
+    r.setScene(one);
+    const PassFigures oneShown = timePasses(r, o.runs);
+    one.render.skipping = false;
+    r.setScene(one);
+    const PassFigures oneNoSkip = timePasses(r, o.runs);
+    const double vtk = vtkSeconds(o, scene, data.volume, r.camera(), size, o.runs);
+    const RenderMemory m = r.memory();
+    std::printf("%-9s %5d  %6zu seg  topo %5.2f s  build %5.2f s  preview %6.1f ms  pass %7.1f ms (%5.1f Ms/s)  "
+                "no-skip %7.1f ms  | one segment (%lld vox): %6.1f ms, no-skip %7.1f ms (%4.1fx)  | VTK %s  | "
+                "grids %.0f MiB, bricks %.0f MiB, peak %.0f MiB\n",
+                name.c_str(), size, data.segmentation.segments.size(), topologySeconds, buildSeconds, previewMs,
+                shown.ms, shown.samplesPerSecond / 1e6, shownNoSkip.ms,
+                (long long)data.segmentation.segments[small].stats.voxelCount, oneShown.ms, oneNoSkip.ms,
+                oneNoSkip.ms / oneShown.ms,
+                vtk < 0 ? "n/a" : (std::to_string(int(std::lround(vtk * 1e3))) + " ms, ours " +
+                                   std::to_string(vtk * 1e3 / shown.ms).substr(0, 4) + "x faster").c_str(),
+                double(m.grids) / (1 << 20), double(m.bricks) / (1 << 20), peakMemoryMiB());
+    std::fflush(stdout);
+  }
+}
+
+// RMSE of the sRGB-encoded, clamped images (what a viewer shows), and PSNR in dB.
+std::pair<double, double> imageError(const Image& a, const Image& b) {
+  double sum = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) {
+    const double d = linearToSrgb(std::clamp(a.rgb[i], 0.0f, 1.0f)) - linearToSrgb(std::clamp(b.rgb[i], 0.0f, 1.0f));
+    sum += d * d;
+  }
+  const double rmse = std::sqrt(sum / double(a.rgb.size()));
+  return {rmse, rmse > 0 ? 20 * std::log10(1 / rmse) : INFINITY};
+}
+
+void accuracyTable(const Options& o, const std::string& name) {
+  Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
+  scene.render.width = scene.render.height = o.accuracySize;
+  const SceneData data = prepareScene(scene);
+  Scene reference = scene;
+  reference.render.step = 1.0 / 16;
+  Renderer r(data.volume, data.segmentation, reference);
+  auto start = Clock::now();
+  for (int p = 0; p < o.referencePasses; ++p) r.renderPass();
+  const Image truth = r.image();
+  std::printf("\n%s %dx%d, reference: step 1/16, %d passes (%.0f s)\n", name.c_str(), o.accuracySize, o.accuracySize,
+              o.referencePasses, since(start));
+  std::printf("step  passes   time (ms)    RMSE     PSNR (dB)\n");
+  for (double step : {2.0, 1.0, 0.5, 0.25}) {
+    Scene s = scene;
+    s.render.step = step;
+    r.setScene(s);
+    double seconds = 0;
+    int done = 0;
+    for (int passes : {1, 4, 16, 64}) {
+      for (; done < passes; ++done) seconds += r.renderPass().seconds;
+      const auto [rmse, psnr] = imageError(r.image(), truth);
+      std::printf("%4.2f  %6d  %10.1f  %9.5f  %8.2f\n", step, passes, 1e3 * seconds, rmse, psnr);
+    }
+  }
+}
+
+std::vector<int> parseSizes(const std::string& text) {
+  std::vector<int> sizes;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) sizes.push_back(std::stoi(item));
+  return sizes;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--data") o.data = value();
+    else if (a == "--scenes") o.scenes = value();
+    else if (a == "--runs") o.runs = std::stoi(value());
+    else if (a == "--sizes") o.sizes = parseSizes(value());
+    else if (a == "--only") o.only = value();
+    else if (a == "--vtk") o.vtkScript = value();
+    else if (a == "--accuracy") o.accuracy = true;
+    else if (a == "--accuracy-size") o.accuracySize = std::stoi(value());
+    else if (a == "--reference-passes") o.referencePasses = std::stoi(value());
+    else {
+      std::fprintf(stderr, "unknown option %s (see the comment at the top of render_bench.cpp)\n", a.c_str());
+      return 2;
+    }
+  }
+  try {
+    for (const char* name : {"tooth", "bonsai", "aneurism"})
+      if (o.only.empty() || o.only == name) speedTable(o, name);
+    if (o.accuracy) accuracyTable(o, o.only.empty() ? "tooth" : o.only);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render_bench: %s\n", e.what());
+    return 1;
+  }
+}
