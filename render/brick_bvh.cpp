@@ -26,8 +26,9 @@ struct SegmentGeometry {
 // The intersect context Embree hands back to the callback (the base must come first).
 struct CollectContext {
   RTCIntersectContext base;
-  std::array<float, 3> inverseDir;
-  RayHits* hits;
+  const RayPacket* packet;
+  std::array<std::array<float, 3>, kPacketSize> inverseDir;
+  RayHits* hits;  // one per lane
 };
 
 void brickBounds(const RTCBoundsFunctionArguments* args) {
@@ -45,29 +46,20 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   for (unsigned i = 0; i < args->N; ++i) {
     if (!args->valid[i]) continue;
-    const std::array<float, 3> org{RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i),
-                                   RTCRayN_org_z(ray, args->N, i)};
+    // The lane travels in the ray id: Embree may trace a packet's rays one by one.
+    const unsigned lane = RTCRayN_id(ray, args->N, i);
+    const std::array<float, 3>& org = context->packet->org[lane];
+    const std::array<float, 3>& inverseDir = context->inverseDir[lane];
     float enter = RTCRayN_tnear(ray, args->N, i), leave = RTCRayN_tfar(ray, args->N, i);
     for (int a = 0; a < 3; ++a) {
-      const float inv = context->inverseDir[a];
-      float t0 = (b.lo[a] - org[a]) * inv;
-      float t1 = (b.hi[a] - org[a]) * inv;
+      float t0 = (b.lo[a] - org[a]) * inverseDir[a];
+      float t1 = (b.hi[a] - org[a]) * inverseDir[a];
       if (t0 > t1) std::swap(t0, t1);
       if (!(t0 <= t1)) t0 = -INFINITY, t1 = INFINITY;  // a zero direction component inside the slab: 0 * inf
       enter = std::max(enter, t0);
       leave = std::min(leave, t1);
     }
-    if (!(enter < leave)) continue;
-    RayHits& hits = *context->hits;
-    int32_t& slot = hits.slot[b.cell];
-    if (slot < 0) {
-      slot = int32_t(hits.cells.size());
-      hits.cells.push_back({enter, leave, b.cell});
-    } else {
-      CellHit& h = hits.cells[slot];
-      h.enter = std::min(h.enter, enter);
-      h.exit = std::max(h.exit, leave);
-    }
+    if (enter < leave) context->hits[lane].add(b.cell, enter, leave);
   }
 }
 
@@ -147,22 +139,48 @@ void BrickBvh::setVisible(const std::vector<char>& visible) {
   m.check("switching segments");
 }
 
-void BrickBvh::collect(const std::array<float, 3>& org, const std::array<float, 3>& dir, float tnear, float tfar,
-                       RayHits& hits) const {
-  if (hits.slot.size() != impl_->pool->cells.size()) hits.slot.assign(impl_->pool->cells.size(), -1);
-  hits.clear();
+void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   CollectContext context;
   rtcInitIntersectContext(&context.base);
-  context.inverseDir = {1.0f / dir[0], 1.0f / dir[1], 1.0f / dir[2]};
-  context.hits = &hits;
-  RTCRayHit rayhit{};
-  rayhit.ray.org_x = org[0], rayhit.ray.org_y = org[1], rayhit.ray.org_z = org[2];
-  rayhit.ray.dir_x = dir[0], rayhit.ray.dir_y = dir[1], rayhit.ray.dir_z = dir[2];
-  rayhit.ray.tnear = tnear;
-  rayhit.ray.tfar = tfar;
-  rayhit.ray.mask = ~0u;
-  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &context.base, &rayhit);
+  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels
+  context.packet = &packet;
+  context.hits = hits;
+  alignas(32) RTCRayHit8 rays{};
+  alignas(32) int valid[kPacketSize];
+  for (int i = 0; i < kPacketSize; ++i) {
+    valid[i] = packet.active[i] ? -1 : 0;
+    if (!packet.active[i]) continue;
+    hits[i].clear();
+    for (int a = 0; a < 3; ++a) context.inverseDir[i][a] = 1.0f / packet.dir[i][a];
+    rays.ray.org_x[i] = packet.org[i][0], rays.ray.org_y[i] = packet.org[i][1], rays.ray.org_z[i] = packet.org[i][2];
+    rays.ray.dir_x[i] = packet.dir[i][0], rays.ray.dir_y[i] = packet.dir[i][1], rays.ray.dir_z[i] = packet.dir[i][2];
+    rays.ray.tnear[i] = packet.tnear[i];
+    rays.ray.tfar[i] = packet.tfar[i];
+    rays.ray.mask[i] = ~0u;
+    rays.ray.id[i] = unsigned(i);
+    rays.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect8(valid, impl_->scene, &context.base, &rays);
+}
+
+void RayHits::add(uint32_t cell, float enter, float exit) {
+  auto merge = [&](CellHit& c) {
+    c.enter = std::min(c.enter, enter);
+    c.exit = std::max(c.exit, exit);
+  };
+  if (cells.size() >= kSlots / 2) {  // more cells than the hash holds (never with chunks of 64 voxels)
+    auto it = std::find_if(cells.begin(), cells.end(), [&](const CellHit& c) { return c.cell == cell; });
+    it == cells.end() ? cells.push_back({enter, exit, cell}) : merge(*it);
+    return;
+  }
+  for (uint32_t h = (cell * 2654435761u) >> 24;; h = (h + 1) % kSlots) {  // Knuth's multiplicative hash
+    if (stamp_[h] != generation_) {  // a free slot: the cell is new
+      stamp_[h] = generation_, key_[h] = cell, index_[h] = uint32_t(cells.size());
+      cells.push_back({enter, exit, cell});
+      return;
+    }
+    if (key_[h] == cell) return merge(cells[index_[h]]);
+  }
 }
 
 }  // namespace topovol

@@ -19,14 +19,31 @@ struct CellHit {
 
 // What one ray collects: each cell once, however many segments' bricks it crosses there (a cell
 // of a noisy field holds dozens). Reused from ray to ray, so collecting allocates nothing.
-struct RayHits {
+class RayHits {
+ public:
   std::vector<CellHit> cells;
-  std::vector<int32_t> slot;  // per pool cell: its index in `cells`, or -1
 
   void clear() {
-    for (const CellHit& h : cells) slot[h.cell] = -1;
     cells.clear();
+    if (++generation_ == 0) stamp_.fill(0), generation_ = 1;  // after 2^32 rays
   }
+  // Adds [enter, exit) to the cell's interval.
+  void add(uint32_t cell, float enter, float exit);
+
+ private:
+  // A small hash from cell to its index in `cells`; entries of earlier rays have older stamps.
+  static constexpr uint32_t kSlots = 256;
+  std::array<uint32_t, kSlots> key_{}, index_{}, stamp_{};
+  uint32_t generation_ = 1;
+};
+
+constexpr int kPacketSize = 8;  // rays traced together (Embree's 8-wide packets)
+
+// Up to kPacketSize rays to collect together; inactive lanes are skipped.
+struct RayPacket {
+  std::array<std::array<float, 3>, kPacketSize> org{}, dir{};
+  std::array<float, kPacketSize> tnear{}, tfar{};
+  std::array<bool, kPacketSize> active{};
 };
 
 class BrickBvh {
@@ -43,11 +60,11 @@ class BrickBvh {
   // and segments without bricks are ignored). Not thread-safe against collect().
   void setVisible(const std::vector<char>& visible);
 
-  // Clears `hits`, then collects every visible brick whose box the ray org + t dir crosses for t
-  // in [tnear, tfar], clipped to that range, merged by cell. Boxes are widened by kBoxMargin so
-  // that float rounding never loses a sample at a brick's face. Order unspecified. Thread-safe.
-  void collect(const std::array<float, 3>& org, const std::array<float, 3>& dir, float tnear, float tfar,
-               RayHits& hits) const;
+  // For each active ray of the packet, clears hits[i], then collects every visible brick whose box
+  // the ray org + t dir crosses for t in [tnear, tfar], clipped to that range, merged by cell.
+  // Boxes are widened by kBoxMargin so that float rounding never loses a sample at a brick's face.
+  // Order unspecified; the same hits as tracing the ray alone. Thread-safe.
+  void collect(const RayPacket& packet, RayHits* hits) const;
 
   static constexpr float kBoxMargin = 1e-3f;  // voxels
 

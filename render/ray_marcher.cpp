@@ -55,18 +55,40 @@ std::array<float, 3> shade(const std::array<float, 3>& color, const Vec3& gradie
 
 constexpr double kChunkVoxels = 64;
 
-// The spans of [ta, tb) to march, sorted: the union of the visible bricks' boxes, or all of it.
-void collectSpans(const MarchScene& scene, const Vec3& org, const Vec3& d, double ta, double tb, MarchScratch& scratch) {
-  std::vector<std::array<double, 2>>& spans = scratch.spans;
-  spans.clear();
-  if (!scene.settings.skipping) {
-    spans.push_back({ta, tb});
-    return;
+// One ray's progress through the volume, a chunk of kChunkVoxels at a time: most rays stop
+// (opaque) long before they leave the volume, so the rest of them is never collected.
+struct RayState {
+  Vec3 org{}, d{};      // index space; t stays the world distance from the eye
+  Vec3 halfway{};       // Blinn-Phong's half vector (shading only)
+  double offset = 0;    // samples at (k + offset) * step
+  double ta = 0, t1 = 0, chunk = 0;
+  int64_t k = 0;
+  std::array<float, 3> color{0, 0, 0};
+  float alpha = 0;
+  bool active = false;
+};
+
+RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset) {
+  const MarchSettings& s = scene.settings;
+  RayState r;
+  for (int a = 0; a < 3; ++a) {
+    r.org[a] = (eye[a] - scene.origin[a]) / scene.spacing[a];
+    r.d[a] = dir[a] / scene.spacing[a];
   }
-  scene.bvh->collect({float(org[0]), float(org[1]), float(org[2])}, {float(d[0]), float(d[1]), float(d[2])},
-                     float(ta), float(tb), scratch.hits);
-  std::vector<CellHit>& hits = scratch.hits.cells;
-  scratch.cells += int64_t(hits.size());
+  r.offset = offset;
+  r.active = clipToVolume(r.org, r.d, scene.pool->dims, r.ta, r.t1);
+  r.chunk = kChunkVoxels / std::sqrt(r.d[0] * r.d[0] + r.d[1] * r.d[1] + r.d[2] * r.d[2]);
+  if (s.shading) {
+    const Vec3 h{s.towardsLight[0] - dir[0], s.towardsLight[1] - dir[1], s.towardsLight[2] - dir[2]};
+    const double n = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    r.halfway = n > 0 ? Vec3{h[0] / n, h[1] / n, h[2] / n} : s.towardsLight;
+  }
+  return r;
+}
+
+// The collected cells as sorted, disjoint spans to march.
+void spansOf(std::vector<CellHit>& hits, std::vector<std::array<double, 2>>& spans) {
+  spans.clear();
   std::sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) {
     return a.enter != b.enter ? a.enter < b.enter : a.cell < b.cell;
   });
@@ -77,44 +99,33 @@ void collectSpans(const MarchScene& scene, const Vec3& org, const Vec3& d, doubl
       spans.push_back({h.enter, h.exit});
 }
 
-}  // namespace
-
-std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset,
-                              MarchScratch& scratch) {
+// Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
+// spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
+// image is the same with skipping off. Returns the samples taken inside shown segments.
+int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans) {
   const BrickPool& pool = *scene.pool;
   const MarchSettings& s = scene.settings;
-  Vec3 org, d;  // index space; t stays the world distance from the eye
-  for (int a = 0; a < 3; ++a) {
-    org[a] = (eye[a] - scene.origin[a]) / scene.spacing[a];
-    d[a] = dir[a] / scene.spacing[a];
-  }
-  std::array<float, 3> color{0, 0, 0};
-  float alpha = 0;
-  double t0, t1;
-  if (clipToVolume(org, d, pool.dims, t0, t1)) {
-    Vec3 halfway{0, 0, 0};
-    if (s.shading) {
-      Vec3 h{s.towardsLight[0] - dir[0], s.towardsLight[1] - dir[1], s.towardsLight[2] - dir[2]};
-      const double n = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-      halfway = n > 0 ? Vec3{h[0] / n, h[1] / n, h[2] / n} : s.towardsLight;
-    }
-    const int side = pool.blockSide();
-    const uint32_t* segmentTable = scene.segmentTable->data();
-    const TransferTable* tables = scene.tables->data();
-    // Composites the sample at t.
-    auto addSample = [&](double t) {
+  const int side = pool.blockSide();
+  const uint32_t* segmentTable = scene.segmentTable->data();
+  const TransferTable* tables = scene.tables->data();
+  int64_t samples = 0;
+  const Vec3 &org = r.org, &d = r.d;
+  for (const auto& [enter, exit] : spans) {
+    r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
+    for (double t = (double(r.k) + r.offset) * s.step; t < exit && r.alpha < s.termination;
+         t = (double(++r.k) + r.offset) * s.step) {
       const Vec3 p{org[0] + t * d[0], org[1] + t * d[1], org[2] + t * d[2]};
       const SampleOwner owner = nearestVoxelOwner(pool, p);
-      if (owner.segment == kNoSegment) return;
+      if (owner.segment == kNoSegment) continue;
       const uint32_t table = segmentTable[owner.segment];
-      if (table == kHiddenSegment) return;
+      if (table == kHiddenSegment) continue;
       const BrickCell& cell = pool.cells[owner.cell];
       const float* block = pool.block(uint32_t(owner.cell));
       const Vec3 q{p[0] - (cell.origin[0] - pool.border), p[1] - (cell.origin[1] - pool.border),
                    p[2] - (cell.origin[2] - pool.border)};
       const Rgba sample = tables[table].lookup(trilinear(block, side, q[0], q[1], q[2]));
-      ++scratch.samples;
-      if (!(sample.alpha > 0)) return;
+      ++samples;
+      if (!(sample.alpha > 0)) continue;
       std::array<float, 3> rgb = sample.rgb;
       if (s.shading) {
         Vec3 gradient;  // world units; in double, as differences of values near float's limits overflow
@@ -125,32 +136,55 @@ std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Ve
           gradient[a] = (double(trilinear(block, side, qa[0], qa[1], qa[2])) -
                          double(trilinear(block, side, qb[0], qb[1], qb[2]))) / (2 * scene.spacing[a]);
         }
-        rgb = shade(rgb, gradient, halfway, s);
+        rgb = shade(rgb, gradient, r.halfway, s);
       }
-      const float weight = (1 - alpha) * sample.alpha;
-      for (int c = 0; c < 3; ++c) color[c] += weight * rgb[c];
-      alpha += weight;
-    };
-    // Samples sit at (k + offset) * step whatever the spans, so skipping moves none of them: outside
-    // the spans no sample has a visible owner, and the image is the same with skipping off. The ray
-    // is collected a chunk at a time: most rays stop (opaque) long before they leave the volume.
-    const double chunk = kChunkVoxels / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    int64_t k = 0;
-    for (double ta = t0; ta < t1 && alpha < s.termination;) {
-      const double tb = std::min(t1, ta + chunk);
-      collectSpans(scene, org, d, ta, tb, scratch);
-      for (const auto& [enter, exit] : scratch.spans) {
-        k = std::max(k, int64_t(std::ceil(enter / s.step - offset)));
-        for (double t = (double(k) + offset) * s.step; t < exit && alpha < s.termination;
-             t = (double(++k) + offset) * s.step)
-          addSample(t);
-        if (alpha >= s.termination) break;
+      const float weight = (1 - r.alpha) * sample.alpha;
+      for (int c = 0; c < 3; ++c) r.color[c] += weight * rgb[c];
+      r.alpha += weight;
+    }
+    if (r.alpha >= s.termination) break;
+  }
+  return samples;
+}
+
+}  // namespace
+
+void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, const double* offsets, int count,
+                 std::array<float, 3>* colors, MarchScratch& scratch) {
+  const MarchSettings& s = scene.settings;
+  std::array<RayState, kPacketSize> rays;
+  for (int i = 0; i < count; ++i) rays[i] = startRay(scene, eye, dirs[i], offsets[i]);
+  while (true) {
+    RayPacket packet;
+    bool any = false;
+    for (int i = 0; i < count; ++i) {
+      RayState& r = rays[i];
+      r.active = r.active && r.ta < r.t1 && r.alpha < s.termination;
+      packet.active[i] = r.active;
+      any |= r.active;
+      if (!r.active) continue;
+      for (int a = 0; a < 3; ++a) packet.org[i][a] = float(r.org[a]), packet.dir[i][a] = float(r.d[a]);
+      packet.tnear[i] = float(r.ta);
+      packet.tfar[i] = float(std::min(r.t1, r.ta + r.chunk));
+    }
+    if (!any) break;
+    if (s.skipping) scene.bvh->collect(packet, scratch.hits.data());
+    for (int i = 0; i < count; ++i) {
+      if (!packet.active[i]) continue;
+      RayState& r = rays[i];
+      const double tb = std::min(r.t1, r.ta + r.chunk);
+      if (s.skipping) {
+        scratch.cells += int64_t(scratch.hits[i].cells.size());
+        spansOf(scratch.hits[i].cells, scratch.spans);
+      } else {
+        scratch.spans.assign(1, {r.ta, tb});
       }
-      ta = tb;
+      scratch.samples += marchSpans(scene, r, scratch.spans);
+      r.ta = tb;
     }
   }
-  for (int c = 0; c < 3; ++c) color[c] += (1 - alpha) * s.background[c];
-  return color;
+  for (int i = 0; i < count; ++i)
+    for (int c = 0; c < 3; ++c) colors[i][c] = rays[i].color[c] + (1 - rays[i].alpha) * s.background[c];
 }
 
 }  // namespace topovol

@@ -39,15 +39,17 @@ struct MarchScene {
 
 // Per-thread buffers, reused from ray to ray.
 struct MarchScratch {
-  RayHits hits;
+  std::array<RayHits, kPacketSize> hits;
   std::vector<std::array<double, 2>> spans;
   int64_t samples = 0;  // samples taken inside a shown segment, summed over rays
   int64_t cells = 0;    // cells with visible bricks crossed, summed over rays
 };
 
-// The colour (linear RGB, composited over the background) of the ray from `eye` (world) along
-// the unit vector `dir`; `offset` in [0, 1) shifts the sample positions by a fraction of a step.
-std::array<float, 3> marchRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset,
-                              MarchScratch& scratch);
+// The colours (linear RGB, composited over the background) of `count` (<= kPacketSize) rays from
+// `eye` (world) along the unit vectors `dirs`; `offsets` in [0, 1) shift each ray's sample
+// positions by a fraction of a step. The rays are traced as one packet, best for neighbouring
+// pixels; each colour is what that ray alone would give.
+void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, const double* offsets, int count,
+                 std::array<float, 3>* colors, MarchScratch& scratch);
 
 }  // namespace topovol

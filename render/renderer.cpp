@@ -56,14 +56,16 @@ double jitter(uint64_t pixel, int pass, int dim) {
   return unitInterval(mixBits((uint64_t(pass) << 40) ^ (pixel << 2) ^ uint64_t(dim)));
 }
 
-// Calls shadePixel(x, y, scratch) for every pixel of a width x height image, in parallel over tiles.
-template <class F> PassStats forEachPixel(int width, int height, F&& shadePixel) {
+// Calls shade(y, x0, n, scratch) for every run of n <= kPacketSize pixels x0.. of row y of a
+// width x height image, in parallel over tiles.
+template <class F> PassStats forEachPacket(int width, int height, F&& shade) {
   std::atomic<int64_t> samples{0}, cells{0};
   tbb::parallel_for(tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
                     [&](const tbb::blocked_range2d<int>& r) {
                       MarchScratch scratch;
                       for (int y = r.rows().begin(); y < r.rows().end(); ++y)
-                        for (int x = r.cols().begin(); x < r.cols().end(); ++x) shadePixel(x, y, scratch);
+                        for (int x = r.cols().begin(); x < r.cols().end(); x += kPacketSize)
+                          shade(y, x, std::min(kPacketSize, r.cols().end() - x), scratch);
                       samples += scratch.samples;
                       cells += scratch.cells;
                     },
@@ -201,10 +203,18 @@ PassStats Renderer::renderPreview() {
   State& st = *state_;
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
-  PassStats stats = forEachPixel(st.preview.width, st.preview.height, [&](int x, int y, MarchScratch& scratch) {
-    const double px = std::min((x + 0.5) * kPreviewFactor, double(st.width)), py = std::min((y + 0.5) * kPreviewFactor, double(st.height));
-    const auto rgb = marchRay(st.march, camera.eye(), camera.direction(px, py), 0.5, scratch);
-    std::copy(rgb.begin(), rgb.end(), st.preview.pixel(x, y));
+  PassStats stats = forEachPacket(st.preview.width, st.preview.height, [&](int y, int x0, int n, MarchScratch& scratch) {
+    std::array<Vec3, kPacketSize> dirs;
+    std::array<double, kPacketSize> offsets;
+    std::array<std::array<float, 3>, kPacketSize> colors;
+    for (int i = 0; i < n; ++i) {
+      const double px = std::min((x0 + i + 0.5) * kPreviewFactor, double(st.width));
+      const double py = std::min((y + 0.5) * kPreviewFactor, double(st.height));
+      dirs[i] = camera.direction(px, py);
+      offsets[i] = 0.5;
+    }
+    marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
+    for (int i = 0; i < n; ++i) std::copy(colors[i].begin(), colors[i].end(), st.preview.pixel(x0 + i, y));
   });
   stats.seconds = secondsSince(start);
   return stats;
@@ -215,12 +225,20 @@ PassStats Renderer::renderPass() {
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
   const int pass = ++st.passes;
-  PassStats stats = forEachPixel(st.width, st.height, [&](int x, int y, MarchScratch& scratch) {
-    const uint64_t pixel = uint64_t(y) * uint64_t(st.width) + uint64_t(x);
-    const Vec3 dir = camera.direction(x + jitter(pixel, pass, 0), y + jitter(pixel, pass, 1));
-    const auto rgb = marchRay(st.march, camera.eye(), dir, jitter(pixel, pass, 2), scratch);
-    float* sum = st.sum.pixel(x, y);
-    for (int c = 0; c < 3; ++c) sum[c] += rgb[c];
+  PassStats stats = forEachPacket(st.width, st.height, [&](int y, int x0, int n, MarchScratch& scratch) {
+    std::array<Vec3, kPacketSize> dirs;
+    std::array<double, kPacketSize> offsets;
+    std::array<std::array<float, 3>, kPacketSize> colors;
+    for (int i = 0; i < n; ++i) {
+      const uint64_t pixel = uint64_t(y) * uint64_t(st.width) + uint64_t(x0 + i);
+      dirs[i] = camera.direction(x0 + i + jitter(pixel, pass, 0), y + jitter(pixel, pass, 1));
+      offsets[i] = jitter(pixel, pass, 2);
+    }
+    marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
+    for (int i = 0; i < n; ++i) {
+      float* sum = st.sum.pixel(x0 + i, y);
+      for (int c = 0; c < 3; ++c) sum[c] += colors[i][c];
+    }
   });
   stats.seconds = secondsSince(start);
   return stats;
