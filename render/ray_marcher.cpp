@@ -11,9 +11,9 @@ namespace {
 
 // Trilinear interpolation in a brick's block at block coordinates q (all within the block).
 // a * (1 - f) + b * f rather than a + f * (b - a): b - a overflows for values near float's limits.
-[[gnu::always_inline]] inline float trilinear(const float* block, int side, double qx, double qy, double qz) {
+[[gnu::always_inline]] inline float trilinear(const float* block, int side, float qx, float qy, float qz) {
   const int ix = int(qx), iy = int(qy), iz = int(qz);  // q >= 0
-  const float fx = float(qx - ix), fy = float(qy - iy), fz = float(qz - iz);
+  const float fx = qx - float(ix), fy = qy - float(iy), fz = qz - float(iz);
   const float* c = block + ix + side * (iy + side * iz);
   const int dy = side, dz = side * side;
   auto lerp = [](float a, float b, float f) { return a * (1 - f) + b * f; };
@@ -121,8 +121,9 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       if (table == kHiddenSegment) continue;
       const BrickCell& cell = pool.cells[owner.cell];
       const float* block = pool.block(uint32_t(owner.cell));
-      const Vec3 q{p[0] - (cell.origin[0] - pool.border), p[1] - (cell.origin[1] - pool.border),
-                   p[2] - (cell.origin[2] - pool.border)};
+      // Within the block, float holds the position to 1e-6 voxels.
+      const std::array<float, 3> q{float(p[0] - (cell.origin[0] - pool.border)), float(p[1] - (cell.origin[1] - pool.border)),
+                                   float(p[2] - (cell.origin[2] - pool.border))};
       const Rgba sample = tables[table].lookup(trilinear(block, side, q[0], q[1], q[2]));
       ++samples;
       if (!(sample.alpha > 0)) continue;
@@ -130,7 +131,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       if (s.shading) {
         Vec3 gradient;  // world units; in double, as differences of values near float's limits overflow
         for (int a = 0; a < 3; ++a) {
-          Vec3 qa = q, qb = q;
+          std::array<float, 3> qa = q, qb = q;
           qa[a] += 1;
           qb[a] -= 1;
           gradient[a] = (double(trilinear(block, side, qa[0], qa[1], qa[2])) -
