@@ -110,20 +110,33 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   const TransferTable* tables = scene.tables->data();
   int64_t samples = 0;
   const Vec3 &org = r.org, &d = r.d;
+  // The cell of the last sample, and what reading it needs: consecutive samples mostly share one.
+  std::array<int64_t, 3> cellAt{-1, -1, -1};
+  int32_t cell = -1;
+  Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
+  const float* block = nullptr;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     for (double t = (double(r.k) + r.offset) * s.step; t < exit && r.alpha < s.termination;
          t = (double(++r.k) + r.offset) * s.step) {
       const Vec3 p{org[0] + t * d[0], org[1] + t * d[1], org[2] + t * d[2]};
-      const SampleOwner owner = nearestVoxelOwner(pool, p);
-      if (owner.segment == kNoSegment) continue;
-      const uint32_t table = segmentTable[owner.segment];
+      const std::array<int64_t, 3> v = nearestVoxel(pool, p);
+      if ((v[0] >> 3) != cellAt[0] || (v[1] >> 3) != cellAt[1] || (v[2] >> 3) != cellAt[2]) {
+        cellAt = {v[0] >> 3, v[1] >> 3, v[2] >> 3};
+        cell = cellOf(pool, v);
+        if (cell >= 0) {
+          const BrickCell& c = pool.cells[cell];
+          for (int a = 0; a < 3; ++a) base[a] = double(c.origin[a] - pool.border);
+          block = pool.block(uint32_t(cell));
+        }
+      }
+      if (cell < 0) continue;
+      const uint32_t segment = nearestVoxelSegment(pool, uint32_t(cell), v);
+      if (segment == kNoSegment) continue;
+      const uint32_t table = segmentTable[segment];
       if (table == kHiddenSegment) continue;
-      const BrickCell& cell = pool.cells[owner.cell];
-      const float* block = pool.block(uint32_t(owner.cell));
       // Within the block, float holds the position to 1e-6 voxels.
-      const std::array<float, 3> q{float(p[0] - (cell.origin[0] - pool.border)), float(p[1] - (cell.origin[1] - pool.border)),
-                                   float(p[2] - (cell.origin[2] - pool.border))};
+      const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
       const Rgba sample = tables[table].lookup(trilinear(block, side, q[0], q[1], q[2]));
       ++samples;
       if (!(sample.alpha > 0)) continue;
