@@ -115,6 +115,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   int32_t cell = -1;
   Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
   const float* block = nullptr;
+  uint32_t cellTable = kMixedCell;  // the table of a cell all of one segment (kHiddenSegment: skip)
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     for (double t = (double(r.k) + r.offset) * s.step; t < exit && r.alpha < s.termination;
@@ -128,13 +129,19 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           const BrickCell& c = pool.cells[cell];
           for (int a = 0; a < 3; ++a) base[a] = double(c.origin[a] - pool.border);
           block = pool.block(uint32_t(cell));
+          cellTable = c.uniform == kMixedCell ? kMixedCell
+                      : c.uniform == kNoSegment ? kHiddenSegment
+                                                : segmentTable[c.uniform];
         }
       }
-      if (cell < 0) continue;
-      const uint32_t segment = nearestVoxelSegment(pool, uint32_t(cell), v);
-      if (segment == kNoSegment) continue;
-      const uint32_t table = segmentTable[segment];
-      if (table == kHiddenSegment) continue;
+      if (cell < 0 || cellTable == kHiddenSegment) continue;
+      uint32_t table = cellTable;
+      if (table == kMixedCell) {
+        const uint32_t segment = nearestVoxelSegment(pool, uint32_t(cell), v);
+        if (segment == kNoSegment) continue;
+        table = segmentTable[segment];
+        if (table == kHiddenSegment) continue;
+      }
       // Within the block, float holds the position to 1e-6 voxels.
       const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
       const Rgba sample = tables[table].lookup(trilinear(block, side, q[0], q[1], q[2]));

@@ -34,6 +34,7 @@ class TransferTable {
     const Entry& a = entries_[i];
     const Entry& b = entries_[i + 1];
     Rgba out;
+    if (a.rawAlpha == 0 && b.rawAlpha == 0) return out;  // transparent: most samples, often
     for (int c = 0; c < 3; ++c) out.rgb[c] = a.rgb[c] * (1 - f) + b.rgb[c] * f;
     // Corrected opacity climbs like (1 - alpha)^ratio: steeper than any table near alpha = 1 when
     // the step is below the unit one. There it is computed from the uncorrected opacity instead.

@@ -219,6 +219,7 @@ TEST_CASE("the transfer table follows evaluate and correctOpacity", "[renderer]"
       const bool nearKink = std::abs(v - 40) < 0.07 || std::abs(v - 41) < 0.07 || std::abs(v - 200) < 0.07;
       if (nearKink) continue;
       worst = std::max(worst, double(std::abs(correctOpacity(exact.alpha, ratio) - fast.alpha)));
+      if (exact.alpha == 0) continue;  // a transparent sample's colour is never used (the table skips it)
       for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(exact.rgb[c] - fast.rgb[c])));
     }
     CHECK(worst < 5e-3);
