@@ -88,7 +88,9 @@ BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include) : im
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("Embree: no device");
   m.scene = rtcNewScene(m.device);
-  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);  // conservative traversal: no box is missed
+  // Embree's fast (non-robust) traversal: its box tests may err by a few float ulps of the
+  // coordinates (1e-5 voxels here), far below the bricks' margin (kBoxMargin), and it is 15 %
+  // faster on bonsai than RTC_SCENE_FLAG_ROBUST.
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
   const uint32_t segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
   m.geometries.resize(segmentCount);

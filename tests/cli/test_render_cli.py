@@ -97,6 +97,21 @@ class RenderCli(unittest.TestCase):
         with open(out, "rb") as f:
             self.assertEqual(f.read(), b"old")
 
+    def test_skipping_changes_no_pixel_on_real_data(self):
+        with open(os.path.join(SCENES, "tooth.json")) as f:
+            scene = json.load(f)
+        images = []
+        for skipping in (True, False):
+            scene["render"]["skipping"] = skipping
+            path = self.path(f"tooth_{skipping}.json")
+            with open(path, "w") as f:
+                json.dump(scene, f)
+            out = self.path(f"tooth_{skipping}.png")
+            run("render", path, "-o", out, "--data", DATA, "--width", "96", "--height", "96", "--passes", "2", check=0)
+            with open(out, "rb") as f:
+                images.append(f.read())
+        self.assertEqual(images[0], images[1])
+
     def test_bundled_scenes_find_the_shared_data(self):
         for name in ("nucleon", "neghip", "tooth"):
             out = self.path(name + ".png")
