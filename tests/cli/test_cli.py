@@ -4,11 +4,13 @@ outputs, determinism across thread counts, and the files analyze writes.
 
 usage: test_cli.py TOPOVOL
 """
-import csv, json, os, shutil, subprocess, sys, tempfile, unittest
+import csv, json, os, sys, unittest
 
 import numpy as np
 
-TOPOVOL = None
+import cli_case
+from cli_case import CliCase, run
+
 
 
 def read(path, mode="r"):
@@ -16,33 +18,10 @@ def read(path, mode="r"):
         return f.read()
 
 
-def run(*args, check=None):
-    p = subprocess.run([TOPOVOL, *map(str, args)], capture_output=True, text=True)
-    if check is not None and p.returncode != check:
-        raise AssertionError(f"topovol {' '.join(map(str, args))}: exit {p.returncode}, wanted {check}\n{p.stderr}")
-    return p
-
-
-class Cli(unittest.TestCase):
-    def setUp(self):
-        self.dir = tempfile.mkdtemp(prefix="topovol_cli_")
-
-    def tearDown(self):
-        shutil.rmtree(self.dir)
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class Cli(CliCase):
     def write(self, name, array):
         array.tofile(self.path(name))
         return self.path(name)
-
-    def assert_bad_input(self, *args, says=()):
-        p = run(*args)
-        self.assertEqual(p.returncode, 2, p.stderr)
-        for text in says:
-            self.assertIn(text, p.stderr)
-        return p
 
     def test_help_and_usage(self):
         self.assertIn("analyze", run("--help", check=0).stdout)
@@ -186,5 +165,5 @@ class Cli(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    TOPOVOL = os.path.abspath(sys.argv.pop(1))
+    cli_case.TOPOVOL = os.path.abspath(sys.argv.pop(1))
     unittest.main(verbosity=2)

@@ -5,34 +5,21 @@ exit status and no partial or damaged output.
 
 usage: test_render_cli.py TOPOVOL SCENES_DIR DATA_DIR
 """
-import json, os, shutil, subprocess, sys, tempfile, unittest
+import json, os, subprocess, sys, unittest
 
-TOPOVOL = SCENES = DATA = None
+import cli_case
+from cli_case import CliCase, run
+
+SCENES = DATA = None
 
 SMALL = ["--width", "48", "--height", "40", "--passes", "2"]
-
-
-def run(*args, check=None):
-    p = subprocess.run([TOPOVOL, *map(str, args)], capture_output=True, text=True)
-    if check is not None and p.returncode != check:
-        raise AssertionError(f"topovol {' '.join(map(str, args))}: exit {p.returncode}, wanted {check}\n{p.stderr}")
-    return p
 
 
 def iinfo(path):
     return subprocess.run(["iinfo", "-v", path], capture_output=True, text=True, check=True).stdout
 
 
-class RenderCli(unittest.TestCase):
-    def setUp(self):
-        self.dir = tempfile.mkdtemp(prefix="topovol_render_")
-
-    def tearDown(self):
-        shutil.rmtree(self.dir)
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class RenderCli(CliCase):
     def scene(self, name, **changes):
         with open(os.path.join(SCENES, "default.json")) as f:
             s = json.load(f)
@@ -40,14 +27,6 @@ class RenderCli(unittest.TestCase):
         with open(self.path(name), "w") as f:
             json.dump(s, f)
         return self.path(name)
-
-    def assert_bad_input(self, *args, says=()):
-        p = run(*args)
-        self.assertEqual(p.returncode, 2, p.stderr)
-        for text in says:
-            self.assertIn(text, p.stderr)
-        self.assertNotIn("internal error", p.stderr)
-        return p
 
     def test_png_and_exr(self):
         default = os.path.join(SCENES, "default.json")
@@ -122,6 +101,6 @@ class RenderCli(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    TOPOVOL, SCENES, DATA = (os.path.abspath(a) for a in sys.argv[1:4])
+    cli_case.TOPOVOL, SCENES, DATA = (os.path.abspath(a) for a in sys.argv[1:4])
     del sys.argv[1:4]
     unittest.main(verbosity=2)

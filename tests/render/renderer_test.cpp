@@ -46,6 +46,14 @@ Volume twoBumps() {
   });
 }
 
+// The scene at 10 % persistence: the peaks apart from the rest.
+Scene segmentedScene(const Volume& v) {
+  Scene s = sceneFor(v);
+  s.persistence = 0.1;
+  s.relative = true;
+  return s;
+}
+
 struct Segmented {
   Topology topology;
   Segmentation segmentation;
@@ -106,9 +114,7 @@ uint32_t peakSegment(const Segmentation& seg) {
 
 TEST_CASE("after k passes the image is the same bits for 1, 2 and 16 threads", "[renderer]") {
   const Volume v = twoBumps();
-  Scene s = sceneFor(v);
-  s.persistence = 0.1;
-  s.relative = true;
+  Scene s = segmentedScene(v);
   s.render.shading = true;
   const Image one = render(v, s, 3, 1);
   CHECK(litPixels(one) > 100);
@@ -118,9 +124,7 @@ TEST_CASE("after k passes the image is the same bits for 1, 2 and 16 threads", "
 
 TEST_CASE("hiding a segment changes only pixels whose rays reach its voxels", "[renderer]") {
   const Volume v = twoBumps();
-  Scene s = sceneFor(v);
-  s.persistence = 0.1;
-  s.relative = true;
+  Scene s = segmentedScene(v);
   const Segmented seg = segment(v, s);
   REQUIRE(seg.segmentation.segments.size() >= 3);
   const uint32_t peak = peakSegment(seg.segmentation);
@@ -150,9 +154,7 @@ TEST_CASE("hiding a segment changes only pixels whose rays reach its voxels", "[
 
 TEST_CASE("hiding through setScene equals building with the segment hidden", "[renderer]") {
   const Volume v = twoBumps();
-  Scene s = sceneFor(v);
-  s.persistence = 0.1;
-  s.relative = true;
+  Scene s = segmentedScene(v);
   const Segmented seg = segment(v, s);
   Scene hidden = s;
   hidden.hidden = {peakSegment(seg.segmentation)};
@@ -191,9 +193,7 @@ TEST_CASE("segments sharing one transfer function render as the unsegmented volu
 
 TEST_CASE("skipping empty space moves no sample: the image is the same with it off", "[renderer]") {
   const Volume v = twoBumps();
-  Scene s = sceneFor(v);
-  s.persistence = 0.1;
-  s.relative = true;
+  Scene s = segmentedScene(v);
   s.defaultTransferFunction.opacity = {{0, 0}, {0.3, 0}, {0.6, 0.2}, {1.2, 0.6}};  // much is transparent
   const Segmented seg = segment(v, s);
   s.hidden = {peakSegment(seg.segmentation)};
