@@ -8,9 +8,11 @@ add_library(topovol_render
   renderer.cpp
   scene_data.cpp
   scene_file.cpp
+  scene_segments.cpp
   segment_volume.cpp
   transfer_function.cpp
   transfer_table.cpp
+  vdb_export.cpp
   vdb_volume.cpp
   volume_file.cpp
 )

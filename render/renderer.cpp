@@ -12,6 +12,7 @@
 #include "render/brick_bvh.h"
 #include "render/camera.h"
 #include "render/ray_marcher.h"
+#include "render/scene_segments.h"
 #include "render/segment_volume.h"
 #include "topology/hash.h"
 
@@ -21,35 +22,6 @@ namespace {
 
 constexpr int kTile = 16;
 constexpr int kPreviewFactor = 4;
-
-// The segment -> transfer function table of a scene: 0 the default, g + 1 for groups[g]. Throws
-// InputError for an id that does not exist or a segment in two groups.
-std::vector<uint32_t> groupTables(const Scene& scene, size_t segmentCount) {
-  auto check = [&](uint32_t id, const std::string& where) {
-    if (id >= segmentCount)
-      throw InputError(scene.file + ": " + where + ": segment " + std::to_string(id) + " does not exist (" +
-                       std::to_string(segmentCount) + " segments at this threshold)");
-  };
-  std::vector<uint32_t> table(segmentCount, 0);
-  for (size_t g = 0; g < scene.groups.size(); ++g)
-    for (uint32_t id : scene.groups[g].segments) {
-      const std::string where = "groups[" + std::to_string(g) + "].segments";
-      check(id, where);
-      if (table[id] != 0 && table[id] != g + 1)
-        throw InputError(scene.file + ": " + where + ": segment " + std::to_string(id) + " is already in groups[" +
-                         std::to_string(table[id] - 1) + "]");
-      table[id] = uint32_t(g + 1);
-    }
-  for (uint32_t id : scene.hidden) check(id, "hidden");
-  return table;
-}
-
-std::vector<char> shownSegments(const Scene& scene, size_t segmentCount) {
-  std::vector<char> shown(segmentCount, 1);
-  for (uint32_t id : scene.hidden)
-    if (id < segmentCount) shown[id] = 0;
-  return shown;
-}
 
 // Jitter of pixel `pixel` in pass `pass` along dimension `dim` (0, 1: sub-pixel; 2: ray start).
 double jitter(uint64_t pixel, int pass, int dim) {
@@ -109,7 +81,7 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   State& st = *state_;
   st.sceneFile = scene.file;
   st.segmentCount = segmentation.segments.size();
-  groupTables(scene, st.segmentCount);  // fail on bad ids before the heavy work
+  segmentGroups(scene, st.segmentCount);  // fail on bad ids before the heavy work
   st.built = options.allSegments ? std::vector<char>(st.segmentCount, 1) : shownSegments(scene, st.segmentCount);
   const int border = (scene.render.shading || options.gradients) ? 2 : 1;
   {
@@ -152,14 +124,14 @@ bool Renderer::canApply(const Scene& scene) const {
 void Renderer::setScene(const Scene& scene) {
   if (!canApply(scene)) throw std::logic_error("Renderer::setScene: the scene needs a rebuild");
   State& st = *state_;
-  const std::vector<uint32_t> groups = groupTables(scene, st.segmentCount);
+  const std::vector<uint32_t> groups = segmentGroups(scene, st.segmentCount);
   st.segmentTable = groups;
   for (uint32_t id : scene.hidden) st.segmentTable[id] = kHiddenSegment;
   const RenderSettings& r = scene.render;
   const float stepVoxels = float(r.step);
   st.tables.clear();
-  st.tables.emplace_back(scene.defaultTransferFunction, st.lo, st.hi, stepVoxels);
-  for (const SegmentGroup& g : scene.groups) st.tables.emplace_back(g.transferFunction, st.lo, st.hi, stepVoxels);
+  for (uint32_t g = 0; g <= scene.groups.size(); ++g)
+    st.tables.emplace_back(groupTransferFunction(scene, g), st.lo, st.hi, stepVoxels);
   // Bricks only their own segment's transfer function can colour: with new functions the set of
   // transparent bricks changes, and only then is the Embree scene rebuilt.
   std::vector<char> marched(st.pool.bricks.size());

@@ -74,6 +74,12 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& dataDir
 // Writes a scene that loadScene reads back to the same Scene (atomically).
 void saveScene(const Scene& scene, const std::string& path);
 
+// JSON text with each shown segment's group name and transfer function (`groups` and `shown` as
+// segmentGroups and shownSegments give them), for the metadata of exported files:
+// {"segments": [{"id": 1, "group": "cavity", "transfer_function": {...}}, ...]}.
+std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<uint32_t>& groups,
+                                         const std::vector<char>& shown);
+
 // The scene's volume: read from its file or generated.
 Volume loadSceneVolume(const Scene& scene);
 

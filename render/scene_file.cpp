@@ -379,6 +379,18 @@ void saveScene(const Scene& s, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) { out << doc.dump(2) << '\n'; });
 }
 
+std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<uint32_t>& groups,
+                                         const std::vector<char>& shown) {
+  json segments = json::array();
+  for (uint32_t id = 0; id < groups.size(); ++id) {
+    if (!shown[id]) continue;
+    const uint32_t g = groups[id];
+    const TransferFunction& tf = g == 0 ? scene.defaultTransferFunction : scene.groups[g - 1].transferFunction;
+    segments.push_back({{"id", id}, {"group", g == 0 ? "" : scene.groups[g - 1].name}, {"transfer_function", toJson(tf)}});
+  }
+  return json{{"segments", segments}}.dump();
+}
+
 Volume loadSceneVolume(const Scene& s) {
   Volume v = s.volume.recipe ? generateVolume(*s.volume.recipe) : loadVolumeFile(s.volume.path, s.volume.file);
   if (s.volume.spacing) v.spacing = *s.volume.spacing;

@@ -1,24 +1,17 @@
 // The segment volume's grids from per-voxel segment ids, and the marcher's cells and bricks from
 // the grids.
 #include "render/segment_volume.h"
+#include "render/segment_volume_grids.h"
 
 #include <algorithm>
 #include <limits>
 
-#include <openvdb/openvdb.h>
 #include <tbb/parallel_for.h>
 
 namespace topovol {
 
 using ValueLeaf = openvdb::FloatTree::LeafNodeType;
 using SegmentLeaf = openvdb::Int32Tree::LeafNodeType;
-
-struct SegmentVolume::Impl {
-  int border = 1;
-  Dims dims{0, 0, 0};
-  openvdb::FloatGrid::Ptr values;
-  openvdb::Int32Grid::Ptr segments;
-};
 
 namespace {
 
@@ -189,6 +182,8 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
 SegmentVolume::SegmentVolume(SegmentVolume&&) noexcept = default;
 SegmentVolume& SegmentVolume::operator=(SegmentVolume&&) noexcept = default;
 SegmentVolume::~SegmentVolume() = default;
+
+const SegmentVolume::Impl& SegmentVolume::grids() const { return *impl_; }
 
 GridInfo SegmentVolume::valueGrid() const { return infoOf(*impl_->values); }
 GridInfo SegmentVolume::segmentGrid() const { return infoOf(*impl_->segments); }

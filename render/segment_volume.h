@@ -42,7 +42,8 @@ class SegmentVolume {
   // The cells and bricks of the shown voxels (see BrickPool).
   BrickPool bricks() const;
 
-  struct Impl;
+  struct Impl;  // the grids themselves: render/segment_volume_grids.h
+  const Impl& grids() const;
 
  private:
   std::unique_ptr<Impl> impl_;

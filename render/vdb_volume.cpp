@@ -38,6 +38,9 @@ Volume readVdbVolume(const std::string& path, const std::string& gridName) {
     openvdb::io::File file(path);
     file.open(false);
     std::string chosen = gridName;
+    // TopoVol's own exports keep the raw scalar in `value`, beside density and colour grids.
+    if (chosen.empty() && file.hasGrid("value") && file.readGridMetadata("value")->isType<openvdb::FloatGrid>())
+      chosen = "value";
     if (chosen.empty()) {
       for (auto it = file.beginName(); it != file.endName(); ++it) {
         const auto meta = file.readGridMetadata(it.gridName());

@@ -7,7 +7,8 @@
 
 namespace topovol {
 
-// Reads the float (or double) grid `gridName`, or the first such grid if the name is empty, over
+// Reads the float (or double) grid `gridName`; if the name is empty, a float grid `value` (what
+// `topovol export` writes the raw scalar to), else the first float or double grid; over
 // its active bounding box; inactive voxels take the grid's background value. Spacing and origin
 // come from the grid's transform. Throws InputError naming the file for a file that is not VDB,
 // a missing grid, an empty grid, or NaN/Inf values.

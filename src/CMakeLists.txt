@@ -2,6 +2,7 @@
 add_executable(topovol
   analysis_files.cpp
   analyze_command.cpp
+  export_command.cpp
   generate_command.cpp
   main.cpp
   render_command.cpp

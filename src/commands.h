@@ -38,4 +38,10 @@ struct RenderOptions {
 };
 int runRender(const RenderOptions& options);
 
+struct ExportCommandOptions {
+  std::string scenePath, output, dataDir;
+  bool perSegment = false;
+};
+int runExport(const ExportCommandOptions& options);
+
 }  // namespace topovol

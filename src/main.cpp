@@ -91,6 +91,15 @@ int run(int argc, char** argv) {
   r->add_option("--data", render.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   r->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
 
+  // export
+  ExportCommandOptions exportOptions;
+  CLI::App* x = app.add_subcommand("export", "write what a scene shows as an OpenVDB file (for Blender)");
+  x->add_option("scene", exportOptions.scenePath, "scene file (see README, \"Scene files\")")->required();
+  x->add_option("-o,--output", exportOptions.output, ".vdb file to write")->required();
+  x->add_flag("--per-segment", exportOptions.perSegment, "also a float mask grid segment_<id> per shown segment");
+  x->add_option("--data", exportOptions.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
+  x->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -107,6 +116,7 @@ int run(int argc, char** argv) {
     analyze.tree = treeFrom(tree);
     return runAnalyze(analyze);
   }
+  if (*x) return runExport(exportOptions);
   if (*r) {
     if (passes > 0) render.passes = passes;
     if (width > 0) render.width = width;

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""topovol render from the command line: images written (PNG 8-bit sRGB, EXR float) and readable
-by OpenImageIO's own iinfo, the same bytes at any thread count, and bad input named with a non-zero
-exit status and no partial or damaged output.
+"""topovol render and export from the command line: images written (PNG 8-bit sRGB, EXR float) and
+readable by OpenImageIO's own iinfo, the same bytes at any thread count, and bad input named with
+a non-zero exit status and no partial or damaged output (the export's grids are checked by
+tests/tools/check_export.py).
 
 usage: test_render_cli.py TOPOVOL SCENES_DIR DATA_DIR
 """
@@ -90,6 +91,21 @@ class RenderCli(CliCase):
             with open(out, "rb") as f:
                 images.append(f.read())
         self.assertEqual(images[0], images[1])
+
+    def test_export_is_atomic_and_names_bad_input(self):
+        default = os.path.join(SCENES, "default.json")
+        out = self.path("a.vdb")
+        p = run("export", default, "-o", out, check=0)
+        self.assertIn("grid      density: ", p.stdout)
+        self.assertTrue(os.path.getsize(out) > 0)
+        self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".")], [])
+        with open(out, "rb") as f:
+            before = f.read()
+        self.assert_bad_input("export", self.scene("bad.json", hidden=[99]), "-o", out, says=("bad.json", "segment 99"))
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(), before)
+        self.assert_bad_input("export", default, "-o", self.path("no/such/dir/a.vdb"), says=("a.vdb",))
+        self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".")], [])
 
     def test_bundled_scenes_find_the_shared_data(self):
         for name in ("nucleon", "neghip", "tooth"):

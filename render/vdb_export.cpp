@@ -1,0 +1,132 @@
+#include "render/vdb_export.h"
+
+#include <filesystem>
+
+#include <openvdb/tools/Prune.h>
+#include <openvdb/tree/LeafManager.h>
+#include <unistd.h>
+
+#include "render/scene_segments.h"
+#include "render/segment_volume_grids.h"
+#include "topology/atomic_file.h"
+
+namespace topovol {
+
+namespace {
+
+// A grid of `GridT` with the active voxels of `topology`, each set to f(coord), where
+// f = makeF() is made once per leaf (so that it can hold accessors of its own).
+template <class GridT, class MakeF>
+typename GridT::Ptr gridOverShownVoxels(const openvdb::Int32Grid& topology, const std::string& name, MakeF&& makeF) {
+  auto grid = GridT::create(typename GridT::ValueType(0));
+  grid->setName(name);
+  grid->setTransform(topology.transform().copy());
+  grid->tree().topologyUnion(topology.tree());
+  openvdb::tree::LeafManager<typename GridT::TreeType> leaves(grid->tree());
+  leaves.foreach([&](typename GridT::TreeType::LeafNodeType& leaf, size_t) {
+    auto f = makeF();
+    for (auto v = leaf.beginValueOn(); v; ++v) v.setValue(f(v.getCoord()));
+  });
+  return grid;
+}
+
+// One mask grid (1 at its voxels) per segment with a voxel in `segments`.
+openvdb::GridPtrVec segmentMasks(const openvdb::Int32Grid& segments, const std::vector<char>& shown) {
+  std::vector<openvdb::FloatGrid::Ptr> masks(shown.size());
+  std::vector<openvdb::FloatGrid::Accessor> accessors;
+  std::vector<int32_t> accessorOf(shown.size(), -1);
+  for (auto v = segments.cbeginValueOn(); v; ++v) {
+    const int32_t s = *v;
+    if (accessorOf[s] < 0) {
+      masks[s] = openvdb::FloatGrid::create(0.0f);
+      masks[s]->setName("segment_" + std::to_string(s));
+      masks[s]->setTransform(segments.transform().copy());
+      accessorOf[s] = int32_t(accessors.size());
+      accessors.push_back(masks[s]->getAccessor());
+    }
+    accessors[accessorOf[s]].setValueOn(v.getCoord(), 1.0f);
+  }
+  openvdb::GridPtrVec out;
+  for (auto& m : masks)
+    if (m) {
+      openvdb::tools::prune(m->tree());
+      out.push_back(m);
+    }
+  return out;
+}
+
+void writeAtomically(const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  try {
+    openvdb::io::File file(temp.string());
+    file.write(grids, meta);
+    file.close();
+    fs::rename(temp, target);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw InputError(path + ": cannot write the OpenVDB file (" + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, const std::string& path,
+                                    const ExportOptions& options) {
+  checkOutputPath(path);
+  const size_t segmentCount = data.segmentation.segments.size();
+  const std::vector<uint32_t> groups = segmentGroups(scene, segmentCount);
+  const std::vector<char> shown = shownSegments(scene, segmentCount);
+  const SegmentVolume volume(data.volume, data.segmentation, shown, 0);
+  const openvdb::FloatGrid& values = *volume.grids().values;
+  const openvdb::Int32Grid& segments = *volume.grids().segments;
+
+  // Per leaf: the value and the transfer function of the segment at each voxel.
+  auto sampler = [&] {
+    return [&, v = values.getConstAccessor(), s = segments.getConstAccessor()](const openvdb::Coord& c) mutable {
+      return std::pair{v.getValue(c), &groupTransferFunction(scene, groups[s.getValue(c)])};
+    };
+  };
+  auto value = gridOverShownVoxels<openvdb::FloatGrid>(segments, "value", [&] {
+    return [f = sampler()](const openvdb::Coord& c) mutable { return f(c).first; };
+  });
+  auto density = gridOverShownVoxels<openvdb::FloatGrid>(segments, "density", [&] {
+    return [f = sampler()](const openvdb::Coord& c) mutable {
+      const auto [v, tf] = f(c);
+      return evaluate(*tf, v).alpha;
+    };
+  });
+  density->setGridClass(openvdb::GRID_FOG_VOLUME);
+  auto color = gridOverShownVoxels<openvdb::Vec3SGrid>(segments, "color", [&] {
+    return [f = sampler()](const openvdb::Coord& c) mutable {
+      const auto [v, tf] = f(c);
+      const Rgba x = evaluate(*tf, v);
+      return openvdb::Vec3s(x.rgb[0], x.rgb[1], x.rgb[2]);
+    };
+  });
+  openvdb::tools::prune(value->tree());
+  openvdb::tools::prune(density->tree(), 1e-6f);
+  // Not tolerance-pruned: OpenVDB's tolerance test on vectors compares them lexicographically, so a
+  // leaf whose red is constant would become one colour.
+  openvdb::tools::pruneInactive(color->tree());
+  openvdb::GridPtrVec grids{value, density, color};
+  if (options.perSegment)
+    for (auto& mask : segmentMasks(segments, shown)) grids.push_back(mask);
+
+  openvdb::MetaMap meta;
+  meta.insertMeta("topovol:tree", openvdb::StringMetadata(std::string(treeTypeName(scene.tree))));
+  meta.insertMeta("topovol:threshold", openvdb::DoubleMetadata(data.threshold));
+  meta.insertMeta("topovol:persistence", openvdb::DoubleMetadata(scene.persistence));
+  meta.insertMeta("topovol:relative", openvdb::BoolMetadata(scene.relative));
+  meta.insertMeta("topovol:volume", openvdb::StringMetadata(data.volume.source));
+  meta.insertMeta("topovol:transfer_functions", openvdb::StringMetadata(segmentTransferFunctionsJson(scene, groups, shown)));
+  writeAtomically(grids, meta, path);
+
+  std::vector<ExportedGrid> out;
+  for (const auto& g : grids) out.push_back({g->getName(), int64_t(g->activeVoxelCount())});
+  return out;
+}
+
+}  // namespace topovol

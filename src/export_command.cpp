@@ -1,0 +1,24 @@
+// topovol export: the scene's classification as an OpenVDB file for Blender.
+#include <iostream>
+
+#include "render/vdb_export.h"
+#include "src/commands.h"
+#include "topology/atomic_file.h"
+
+namespace topovol {
+
+int runExport(const ExportCommandOptions& o) {
+  checkOutputPath(o.output);
+  const Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
+  const SceneData data = prepareScene(scene);
+  ExportOptions options;
+  options.perSegment = o.perSegment;
+  const std::vector<ExportedGrid> grids = exportVdb(scene, data, o.output, options);
+  std::cout << "scene     " << o.scenePath << ": " << data.segmentation.segments.size() << " segments, "
+            << scene.hidden.size() << " hidden\n";
+  for (const ExportedGrid& g : grids) std::cout << "grid      " << g.name << ": " << g.activeVoxels << " active voxels\n";
+  std::cout << "wrote     " << o.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace topovol
