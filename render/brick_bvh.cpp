@@ -16,9 +16,23 @@ namespace {
 // A segment's bricks as Embree's primitives, copied next to each other: the callback reads one
 // compact record instead of chasing an index into the pool.
 struct BrickBox {
-  std::array<float, 3> lo, hi;  // widened by kBoxMargin
+  std::array<float, 3> lo, hi;          // the brick, widened by kBoxMargin
+  std::array<float, 3> cellLo, cellHi;  // its whole cell, widened the same
   uint32_t cell;
 };
+
+// The ray interval inside [lo, hi], within [enter, leave] (empty: enter >= leave).
+void slab(const std::array<float, 3>& lo, const std::array<float, 3>& hi, const std::array<float, 3>& org,
+          const std::array<float, 3>& inverseDir, float& enter, float& leave) {
+  for (int a = 0; a < 3; ++a) {
+    float t0 = (lo[a] - org[a]) * inverseDir[a];
+    float t1 = (hi[a] - org[a]) * inverseDir[a];
+    if (t0 > t1) std::swap(t0, t1);
+    if (!(t0 <= t1)) t0 = -INFINITY, t1 = INFINITY;  // a zero direction component inside the slab: 0 * inf
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+  }
+}
 struct SegmentGeometry {
   std::vector<BrickBox> boxes;  // by primitive id
 };
@@ -50,16 +64,17 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
     const unsigned lane = RTCRayN_id(ray, args->N, i);
     const std::array<float, 3>& org = context->packet->org[lane];
     const std::array<float, 3>& inverseDir = context->inverseDir[lane];
-    float enter = RTCRayN_tnear(ray, args->N, i), leave = RTCRayN_tfar(ray, args->N, i);
-    for (int a = 0; a < 3; ++a) {
-      float t0 = (b.lo[a] - org[a]) * inverseDir[a];
-      float t1 = (b.hi[a] - org[a]) * inverseDir[a];
-      if (t0 > t1) std::swap(t0, t1);
-      if (!(t0 <= t1)) t0 = -INFINITY, t1 = INFINITY;  // a zero direction component inside the slab: 0 * inf
-      enter = std::max(enter, t0);
-      leave = std::min(leave, t1);
-    }
-    if (enter < leave) context->hits[lane].add(b.cell, enter, leave);
+    RayHits& hits = context->hits[lane];
+    // A cell of a noisy field holds dozens of bricks: the first one a ray crosses records the
+    // whole cell (the marcher finds each sample's segment itself), the others cost a lookup.
+    if (hits.contains(b.cell)) continue;
+    const float tnear = RTCRayN_tnear(ray, args->N, i), tfar = RTCRayN_tfar(ray, args->N, i);
+    float enter = tnear, leave = tfar;
+    slab(b.lo, b.hi, org, inverseDir, enter, leave);
+    if (!(enter < leave)) continue;
+    enter = tnear, leave = tfar;
+    slab(b.cellLo, b.cellHi, org, inverseDir, enter, leave);
+    hits.add(b.cell, enter, leave);
   }
 }
 
@@ -99,9 +114,12 @@ BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include) : im
   for (uint32_t i = 0; i < pool.bricks.size(); ++i) {
     if (!include[i]) continue;
     const Brick& b = pool.bricks[i];
+    const std::array<int32_t, 3>& o = pool.cells[b.cell].origin;
     m.geometries[b.segment].boxes.push_back(
         {{b.boxMin[0] - margin, b.boxMin[1] - margin, b.boxMin[2] - margin},
          {b.boxMax[0] + margin, b.boxMax[1] + margin, b.boxMax[2] + margin},
+         {o[0] - 0.5f - margin, o[1] - 0.5f - margin, o[2] - 0.5f - margin},
+         {o[0] + kBrickSide - 0.5f + margin, o[1] + kBrickSide - 0.5f + margin, o[2] + kBrickSide - 0.5f + margin},
          b.cell});
   }
   for (uint32_t s = 0; s < segmentCount; ++s) {
@@ -163,6 +181,15 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
     rays.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
   }
   rtcIntersect8(valid, impl_->scene, &context.base, &rays);
+}
+
+bool RayHits::contains(uint32_t cell) const {
+  if (cells.size() >= kSlots / 2)
+    return std::any_of(cells.begin(), cells.end(), [&](const CellHit& c) { return c.cell == cell; });
+  for (uint32_t h = (cell * 2654435761u) >> 24;; h = (h + 1) % kSlots) {
+    if (stamp_[h] != generation_) return false;
+    if (key_[h] == cell) return true;
+  }
 }
 
 void RayHits::add(uint32_t cell, float enter, float exit) {

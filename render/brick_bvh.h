@@ -29,6 +29,7 @@ class RayHits {
   }
   // Adds [enter, exit) to the cell's interval.
   void add(uint32_t cell, float enter, float exit);
+  bool contains(uint32_t cell) const;
 
  private:
   // A small hash from cell to its index in `cells`; entries of earlier rays have older stamps.
