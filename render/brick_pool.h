@@ -15,12 +15,10 @@ namespace topovol {
 
 constexpr int kBrickSide = 8;  // OpenVDB's leaf node
 constexpr int kCellVoxels = kBrickSide * kBrickSide * kBrickSide;
-constexpr uint32_t kNoSegment = UINT32_MAX;      // a voxel of no shown segment
-constexpr uint32_t kMixedCell = UINT32_MAX - 1;  // a cell whose voxels are not all of one segment
+constexpr uint32_t kNoSegment = UINT32_MAX;  // a voxel of no shown segment
 
 struct BrickCell {
   std::array<int32_t, 3> origin{0, 0, 0};  // first voxel
-  uint32_t uniform = kMixedCell;           // the segment (or kNoSegment) of all its voxels
 };
 
 struct Brick {

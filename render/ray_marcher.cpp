@@ -108,6 +108,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   const int side = pool.blockSide();
   const uint32_t* segmentTable = scene.segmentTable->data();
   const TransferTable* tables = scene.tables->data();
+  const uint32_t* cellTables = scene.cellTable->data();
   int64_t samples = 0;
   const Vec3 &org = r.org, &d = r.d;
   // The cell of the last sample, and what reading it needs: consecutive samples mostly share one.
@@ -115,7 +116,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   int32_t cell = -1;
   Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
   const float* block = nullptr;
-  uint32_t cellTable = kMixedCell;  // the table of a cell all of one segment (kHiddenSegment: skip)
+  uint32_t cellTable = kMixedCell;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     for (double t = (double(r.k) + r.offset) * s.step; t < exit && r.alpha < s.termination;
@@ -129,9 +130,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           const BrickCell& c = pool.cells[cell];
           for (int a = 0; a < 3; ++a) base[a] = double(c.origin[a] - pool.border);
           block = pool.block(uint32_t(cell));
-          cellTable = c.uniform == kMixedCell ? kMixedCell
-                      : c.uniform == kNoSegment ? kHiddenSegment
-                                                : segmentTable[c.uniform];
+          cellTable = cellTables[cell];
         }
       }
       if (cell < 0 || cellTable == kHiddenSegment) continue;

@@ -15,6 +15,7 @@
 namespace topovol {
 
 constexpr uint32_t kHiddenSegment = UINT32_MAX;
+constexpr uint32_t kMixedCell = UINT32_MAX - 1;  // a cell whose voxels take different tables
 
 struct MarchSettings {
   double step = 1;             // world units
@@ -33,6 +34,9 @@ struct MarchScene {
   const BrickBvh* bvh = nullptr;
   const std::vector<TransferTable>* tables = nullptr;
   const std::vector<uint32_t>* segmentTable = nullptr;  // segment id -> index into tables, or kHiddenSegment
+  // Per cell, the table all its voxels take (kHiddenSegment: none is shown), or kMixedCell: then
+  // the segment rule decides sample by sample.
+  const std::vector<uint32_t>* cellTable = nullptr;
   Vec3 origin{0, 0, 0}, spacing{1, 1, 1};               // index to world
   MarchSettings settings;
 };

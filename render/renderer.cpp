@@ -23,6 +23,18 @@ namespace {
 constexpr int kTile = 16;
 constexpr int kPreviewFactor = 4;
 
+// Per cell, the table all its voxels take (kHiddenSegment for none shown), else kMixedCell.
+std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32_t>& segmentTable) {
+  std::vector<uint32_t> out(pool.cells.size());
+  tbb::parallel_for(size_t{0}, out.size(), [&](size_t c) {
+    const uint32_t* labels = pool.labels.data() + c * kCellVoxels;
+    auto tableOf = [&](uint32_t label) { return label == kNoSegment ? kHiddenSegment : segmentTable[label]; };
+    const uint32_t first = tableOf(labels[0]);
+    out[c] = std::all_of(labels, labels + kCellVoxels, [&](uint32_t l) { return tableOf(l) == first; }) ? first : kMixedCell;
+  });
+  return out;
+}
+
 // Jitter of pixel `pixel` in pass `pass` along dimension `dim` (0, 1: sub-pixel; 2: ray start).
 double jitter(uint64_t pixel, int pass, int dim) {
   return unitInterval(mixBits((uint64_t(pass) << 40) ^ (pixel << 2) ^ uint64_t(dim)));
@@ -69,6 +81,7 @@ struct Renderer::State {
 
   std::vector<TransferTable> tables;
   std::vector<uint32_t> segmentTable;
+  std::vector<uint32_t> cellTable;
   MarchScene march;
   Camera camera;
   int width = 0, height = 0;
@@ -103,6 +116,7 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   st.march.pool = &st.pool;
   st.march.tables = &st.tables;
   st.march.segmentTable = &st.segmentTable;
+  st.march.cellTable = &st.cellTable;
   st.march.origin = volume.origin;
   st.march.spacing = volume.spacing;
   setScene(scene);
@@ -125,8 +139,12 @@ void Renderer::setScene(const Scene& scene) {
   if (!canApply(scene)) throw std::logic_error("Renderer::setScene: the scene needs a rebuild");
   State& st = *state_;
   const std::vector<uint32_t> groups = segmentGroups(scene, st.segmentCount);
-  st.segmentTable = groups;
-  for (uint32_t id : scene.hidden) st.segmentTable[id] = kHiddenSegment;
+  std::vector<uint32_t> segmentTable = groups;
+  for (uint32_t id : scene.hidden) segmentTable[id] = kHiddenSegment;
+  if (segmentTable != st.segmentTable || st.cellTable.empty()) {  // not on a camera move
+    st.segmentTable = std::move(segmentTable);
+    st.cellTable = cellTables(st.pool, st.segmentTable);
+  }
   const RenderSettings& r = scene.render;
   const float stepVoxels = float(r.step);
   st.tables.clear();

@@ -29,8 +29,7 @@ inline int32_t cellOf(const BrickPool& pool, const std::array<int64_t, 3>& v) {
 // The nearest-voxel rule of the original TopoVol: a sample takes the segment of the voxel nearest
 // to it, `v`, which lies in `cell`.
 inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t cell, const std::array<int64_t, 3>& v) {
-  const uint32_t uniform = pool.cells[cell].uniform;
-  return uniform != kMixedCell ? uniform : pool.label(cell, int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
+  return pool.label(cell, int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
 }
 
 }  // namespace topovol

@@ -211,10 +211,7 @@ BrickPool SegmentVolume::bricks() const {
       pool.cells[c].origin = {o.x(), o.y(), o.z()};
       float* block = pool.values.data() + c * pool.blockSize();
       fillBlock(values, impl_->dims, pool, o, block);
-      const uint32_t* labels = pool.labels.data() + c * kCellVoxels;
       cellBricks[c] = bricksOfCell(*leaves[c], uint32_t(c), pool, block, pool.labels.data() + c * kCellVoxels);
-      const bool uniform = std::all_of(labels, labels + kCellVoxels, [&](uint32_t l) { return l == labels[0]; });
-      pool.cells[c].uniform = uniform ? labels[0] : kMixedCell;
     }
   });
   for (auto& bricks : cellBricks) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
