@@ -40,16 +40,24 @@ double jitter(uint64_t pixel, int pass, int dim) {
   return unitInterval(mixBits((uint64_t(pass) << 40) ^ (pixel << 2) ^ uint64_t(dim)));
 }
 
-// Calls shade(y, x0, n, scratch) for every run of n <= kPacketSize pixels x0.. of row y of a
-// width x height image, in parallel over tiles.
+using Pixels = std::array<std::array<int, 2>, kPacketSize>;  // x, y
+
+// Calls shade(pixels, n, scratch) for every block of n <= kPacketSize pixels (4 wide, 2 high: rays
+// that stay close together, as Embree's packets like) of a width x height image, in parallel over
+// tiles.
 template <class F> PassStats forEachPacket(int width, int height, F&& shade) {
   std::atomic<int64_t> samples{0}, cells{0};
   tbb::parallel_for(tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
                     [&](const tbb::blocked_range2d<int>& r) {
                       MarchScratch scratch;
-                      for (int y = r.rows().begin(); y < r.rows().end(); ++y)
-                        for (int x = r.cols().begin(); x < r.cols().end(); x += kPacketSize)
-                          shade(y, x, std::min(kPacketSize, r.cols().end() - x), scratch);
+                      for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += 2)
+                        for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kPacketSize / 2) {
+                          Pixels pixels;
+                          int n = 0;
+                          for (int y = y0; y < std::min(y0 + 2, r.rows().end()); ++y)
+                            for (int x = x0; x < std::min(x0 + kPacketSize / 2, r.cols().end()); ++x) pixels[n++] = {x, y};
+                          shade(pixels, n, scratch);
+                        }
                       samples += scratch.samples;
                       cells += scratch.cells;
                     },
@@ -193,18 +201,18 @@ PassStats Renderer::renderPreview() {
   State& st = *state_;
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
-  PassStats stats = forEachPacket(st.preview.width, st.preview.height, [&](int y, int x0, int n, MarchScratch& scratch) {
+  PassStats stats = forEachPacket(st.preview.width, st.preview.height, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
     std::array<Vec3, kPacketSize> dirs;
     std::array<double, kPacketSize> offsets;
     std::array<std::array<float, 3>, kPacketSize> colors;
     for (int i = 0; i < n; ++i) {
-      const double px = std::min((x0 + i + 0.5) * kPreviewFactor, double(st.width));
-      const double py = std::min((y + 0.5) * kPreviewFactor, double(st.height));
+      const double px = std::min((pixels[i][0] + 0.5) * kPreviewFactor, double(st.width));
+      const double py = std::min((pixels[i][1] + 0.5) * kPreviewFactor, double(st.height));
       dirs[i] = camera.direction(px, py);
       offsets[i] = 0.5;
     }
     marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
-    for (int i = 0; i < n; ++i) std::copy(colors[i].begin(), colors[i].end(), st.preview.pixel(x0 + i, y));
+    for (int i = 0; i < n; ++i) std::copy(colors[i].begin(), colors[i].end(), st.preview.pixel(pixels[i][0], pixels[i][1]));
   });
   stats.seconds = secondsSince(start);
   return stats;
@@ -215,18 +223,19 @@ PassStats Renderer::renderPass() {
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
   const int pass = ++st.passes;
-  PassStats stats = forEachPacket(st.width, st.height, [&](int y, int x0, int n, MarchScratch& scratch) {
+  PassStats stats = forEachPacket(st.width, st.height, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
     std::array<Vec3, kPacketSize> dirs;
     std::array<double, kPacketSize> offsets;
     std::array<std::array<float, 3>, kPacketSize> colors;
     for (int i = 0; i < n; ++i) {
-      const uint64_t pixel = uint64_t(y) * uint64_t(st.width) + uint64_t(x0 + i);
-      dirs[i] = camera.direction(x0 + i + jitter(pixel, pass, 0), y + jitter(pixel, pass, 1));
+      const auto [x, y] = pixels[i];
+      const uint64_t pixel = uint64_t(y) * uint64_t(st.width) + uint64_t(x);
+      dirs[i] = camera.direction(x + jitter(pixel, pass, 0), y + jitter(pixel, pass, 1));
       offsets[i] = jitter(pixel, pass, 2);
     }
     marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
     for (int i = 0; i < n; ++i) {
-      float* sum = st.sum.pixel(x0 + i, y);
+      float* sum = st.sum.pixel(pixels[i][0], pixels[i][1]);
       for (int c = 0; c < 3; ++c) sum[c] += colors[i][c];
     }
   });
