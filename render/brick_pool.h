@@ -37,6 +37,9 @@ struct BrickPool {
   std::array<int64_t, 3> dims{0, 0, 0};  // of the volume
   std::vector<BrickCell> cells;
   std::vector<float> values;     // per cell, blockSide()^3 values, x fastest
+  // The same as bytes when every value is an integer in [0, 255] (8-bit scans): exact, and a
+  // quarter of the memory traffic; `values` is then empty.
+  std::vector<uint8_t> bytes8;
   std::vector<uint32_t> labels;  // per cell, kCellVoxels segment ids, x fastest (kNoSegment: not shown)
   std::vector<Brick> bricks;     // grouped by segment, in ascending segment order
   std::array<int64_t, 3> cellDims{0, 0, 0};  // cells along each axis
@@ -44,12 +47,11 @@ struct BrickPool {
 
   int blockSide() const { return kBrickSide + 2 * border; }
   int64_t blockSize() const { return int64_t{blockSide()} * blockSide() * blockSide(); }
-  const float* block(uint32_t cell) const { return values.data() + cell * blockSize(); }
   uint32_t label(uint32_t cell, int x, int y, int z) const {
     return labels[size_t(cell) * kCellVoxels + x + kBrickSide * (y + kBrickSide * z)];
   }
   int64_t bytes() const {
-    return int64_t(cells.size() * sizeof(BrickCell) + values.size() * sizeof(float) +
+    return int64_t(cells.size() * sizeof(BrickCell) + values.size() * sizeof(float) + bytes8.size() +
                    labels.size() * sizeof(uint32_t) + bricks.size() * sizeof(Brick) + cellIndex.size() * sizeof(int32_t));
   }
 };

@@ -11,14 +11,15 @@ namespace {
 
 // Trilinear interpolation in a brick's block at block coordinates q (all within the block).
 // a * (1 - f) + b * f rather than a + f * (b - a): b - a overflows for values near float's limits.
-[[gnu::always_inline]] inline float trilinear(const float* block, int side, float qx, float qy, float qz) {
+template <class T>
+[[gnu::always_inline]] inline float trilinear(const T* block, int side, float qx, float qy, float qz) {
   const int ix = int(qx), iy = int(qy), iz = int(qz);  // q >= 0
   const float fx = qx - float(ix), fy = qy - float(iy), fz = qz - float(iz);
-  const float* c = block + ix + side * (iy + side * iz);
+  const T* c = block + ix + side * (iy + side * iz);
   const int dy = side, dz = side * side;
   auto lerp = [](float a, float b, float f) { return a * (1 - f) + b * f; };
-  const float x00 = lerp(c[0], c[1], fx), x10 = lerp(c[dy], c[dy + 1], fx);
-  const float x01 = lerp(c[dz], c[dz + 1], fx), x11 = lerp(c[dz + dy], c[dz + dy + 1], fx);
+  const float x00 = lerp(float(c[0]), float(c[1]), fx), x10 = lerp(float(c[dy]), float(c[dy + 1]), fx);
+  const float x01 = lerp(float(c[dz]), float(c[dz + 1]), fx), x11 = lerp(float(c[dz + dy]), float(c[dz + dy + 1]), fx);
   return lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz);
 }
 
@@ -102,7 +103,9 @@ void spansOf(std::vector<CellHit>& hits, std::vector<std::array<double, 2>>& spa
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
 // image is the same with skipping off. Returns the samples taken inside shown segments.
-int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans) {
+template <class T>
+int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans,
+                   const T* blocks) {
   const BrickPool& pool = *scene.pool;
   const MarchSettings& s = scene.settings;
   const int side = pool.blockSide();
@@ -115,7 +118,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   std::array<int64_t, 3> cellAt{-1, -1, -1};
   int32_t cell = -1;
   Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
-  const float* block = nullptr;
+  const T* block = nullptr;
   uint32_t cellTable = kMixedCell;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
@@ -129,7 +132,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
         if (cell >= 0) {
           const BrickCell& c = pool.cells[cell];
           for (int a = 0; a < 3; ++a) base[a] = double(c.origin[a] - pool.border);
-          block = pool.block(uint32_t(cell));
+          block = blocks + int64_t(cell) * pool.blockSize();
           cellTable = cellTables[cell];
         }
       }
@@ -199,7 +202,9 @@ void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, con
       } else {
         scratch.spans.assign(1, {r.ta, tb});
       }
-      scratch.samples += marchSpans(scene, r, scratch.spans);
+      const BrickPool& pool = *scene.pool;
+      scratch.samples += pool.bytes8.empty() ? marchSpans(scene, r, scratch.spans, pool.values.data())
+                                             : marchSpans(scene, r, scratch.spans, pool.bytes8.data());
       r.ta = tb;
     }
   }

@@ -4,6 +4,7 @@
 #include "render/segment_volume_grids.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <tbb/parallel_for.h>
@@ -215,6 +216,10 @@ BrickPool SegmentVolume::bricks() const {
     }
   });
   for (auto& bricks : cellBricks) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
+  if (std::all_of(pool.values.begin(), pool.values.end(), [](float v) { return v >= 0 && v <= 255 && v == std::floor(v); })) {
+    pool.bytes8.assign(pool.values.begin(), pool.values.end());
+    pool.values = {};
+  }
   std::sort(pool.bricks.begin(), pool.bricks.end(), [](const Brick& a, const Brick& b) {
     return a.segment != b.segment ? a.segment < b.segment : a.cell < b.cell;
   });
