@@ -10,6 +10,7 @@
 #include <tbb/task_arena.h>
 
 #include "render/renderer.h"
+#include "render/segment_volume.h"
 #include "render/transfer_table.h"
 #include "topology/topology.h"
 #include "../topology/test_volumes.h"
@@ -205,6 +206,30 @@ TEST_CASE("skipping empty space moves no sample: the image is the same with it o
     CHECK(litPixels(a) > 100);
     CHECK(a.rgb == b.rgb);
   }
+}
+
+TEST_CASE("blocks are bytes exactly when every value is one, and render the same", "[renderer]") {
+  const Volume f = floatVolume({20, 17, 15}, [](int x, int y, int z) { return std::round(200 * gaussian(x, y, z, 9, 8, 7, 4)); });
+  Volume b = makeVolume(f.dims, ScalarType::UInt8, "bytes");
+  for (int64_t i = 0; i < f.voxelCount(); ++i) b.data<uint8_t>()[i] = uint8_t(f.data<float>()[i]);
+  Scene s = segmentedScene(f);
+  s.render.shading = true;
+  const Image bytes = render(b, s);
+  CHECK(litPixels(bytes) > 100);
+  CHECK(bytes.rgb == render(f, s).rgb);
+
+  const Segmented seg = segment(b, s);
+  const std::vector<char> all(seg.segmentation.segments.size(), 1);
+  const BrickPool pool = SegmentVolume(b, seg.segmentation, all, 2).bricks();
+  CHECK(pool.values.empty());
+  CHECK(pool.bytes8.size() == pool.cells.size() * pool.blockSize());
+  Volume fractional = f;
+  fractional.data<float>()[0] = 0.5f;
+  const Segmented seg2 = segment(fractional, s);
+  const std::vector<char> all2(seg2.segmentation.segments.size(), 1);
+  const BrickPool floats = SegmentVolume(fractional, seg2.segmentation, all2, 2).bricks();
+  CHECK(floats.bytes8.empty());
+  CHECK(floats.values.size() == floats.cells.size() * floats.blockSize());
 }
 
 TEST_CASE("the transfer table follows evaluate and correctOpacity", "[renderer]") {
