@@ -35,6 +35,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 
 add_subdirectory(topology)
 add_subdirectory(render)
+add_subdirectory(ui)
 add_subdirectory(src)
 
 include(CTest)

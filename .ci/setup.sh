@@ -10,7 +10,8 @@ packages=(cmake ninja-build ccache g++ pkgconf
           libembree-dev libopenimageio-dev libglfw3-dev libimgui-dev libgl-dev
           catch2 nlohmann-json3-dev libcli11-dev)
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(python3 python3-numpy python3-gudhi python3-openvdb libopenvdb-tools openimageio-tools blender)
+  packages+=(python3 python3-numpy python3-gudhi python3-openvdb libopenvdb-tools openimageio-tools blender
+             xvfb xauth libgl1-mesa-dri)
 fi
 
 missing=()

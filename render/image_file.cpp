@@ -39,7 +39,10 @@ void checkImagePath(const std::string& path) {
   checkOutputPath(path);
 }
 
-void writeImage(const Image& image, const std::string& path) {
+namespace {
+
+// Writes width x height x 3 values of `type` to `path` through a temporary file beside it.
+void writeAtomically(int width, int height, OIIO::TypeDesc type, const void* pixels, bool srgb, const std::string& path) {
   checkImagePath(path);
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -54,23 +57,31 @@ void writeImage(const Image& image, const std::string& path) {
   };
   auto out = OIIO::ImageOutput::create(temp.string());
   if (!out) fail(OIIO::geterror());
-  OIIO::ImageSpec spec(image.width, image.height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  spec.attribute("oiio:ColorSpace", png ? "sRGB" : "Linear");
+  OIIO::ImageSpec spec(width, height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:ColorSpace", srgb || png ? "sRGB" : "Linear");
   spec.attribute("Software", "TopoVol");
   bool ok = out->open(temp.string(), spec);
-  if (ok) {
-    if (png) {
-      const std::vector<uint8_t> bytes = srgbBytes(image);
-      ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-    } else {
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
-    }
-    ok = out->close() && ok;
-  }
+  if (ok) ok = out->write_image(type, pixels);
+  ok = out->close() && ok;
   if (!ok) fail(out->geterror());
   std::error_code e;
   fs::rename(temp, target, e);
   if (e) fail(e.message());
+}
+
+}  // namespace
+
+void writeImage(const Image& image, const std::string& path) {
+  if (extensionOf(path) == ".png") {
+    const std::vector<uint8_t> bytes = srgbBytes(image);
+    writeAtomically(image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data(), true, path);
+  } else {
+    writeAtomically(image.width, image.height, OIIO::TypeDesc::FLOAT, image.rgb.data(), false, path);
+  }
+}
+
+void writeSrgbBytes(int width, int height, const std::vector<uint8_t>& rgb, const std::string& path) {
+  writeAtomically(width, height, OIIO::TypeDesc::UINT8, rgb.data(), true, path);
 }
 
 }  // namespace topovol

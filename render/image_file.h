@@ -1,7 +1,9 @@
 // Writing rendered images through OpenImageIO: 8-bit sRGB PNG, or float linear EXR.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "render/image.h"
 
@@ -14,5 +16,9 @@ void checkImagePath(const std::string& path);
 // neither a partial file nor a damaged old one. PNG: clamped to [0, 1], sRGB-encoded, rounded.
 // Throws InputError naming the file.
 void writeImage(const Image& image, const std::string& path);
+
+// Writes 8-bit sRGB pixels (3 per pixel, rows from the top), such as a window's screenshot, to a
+// .png or .exr file the same way.
+void writeSrgbBytes(int width, int height, const std::vector<uint8_t>& rgb, const std::string& path);
 
 }  // namespace topovol

@@ -8,4 +8,4 @@ add_executable(topovol
   render_command.cpp
 )
 target_include_directories(topovol PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(topovol PRIVATE topovol_topology topovol_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(topovol PRIVATE topovol_topology topovol_render topovol_ui CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 #include <tbb/global_control.h>
 
 #include "src/commands.h"
+#include "ui/viewer.h"
 
 namespace topovol {
 namespace {
@@ -100,6 +101,16 @@ int run(int argc, char** argv) {
   x->add_option("--data", exportOptions.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   x->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
 
+  // view
+  ViewerOptions view;
+  CLI::App* w = app.add_subcommand("view", "open the interactive window on a scene");
+  w->add_option("scene", view.scenePath, "scene file (see README, \"Scene files\")")->required();
+  w->add_option("--script", view.scriptPath, "run these steps, then quit (see ui/viewer_script.h)");
+  w->add_option("--data", view.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
+  w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
+  w->add_option("--height", view.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
+  w->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -117,6 +128,7 @@ int run(int argc, char** argv) {
     return runAnalyze(analyze);
   }
   if (*x) return runExport(exportOptions);
+  if (*w) return runViewer(view);
   if (*r) {
     if (passes > 0) render.passes = passes;
     if (width > 0) render.width = width;

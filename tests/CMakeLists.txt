@@ -42,6 +42,10 @@ add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
 add_test(NAME export_vdb COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_export.py $<TARGET_FILE:topovol>
                                  ${PROJECT_SOURCE_DIR})
 
+# The window under Xvfb, driven by a script.
+add_test(NAME viewer COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_viewer.py $<TARGET_FILE:topovol>
+                             ${PROJECT_SOURCE_DIR})
+
 # Golden images of the bundled scenes: compared by the tests, rewritten only by `update_golden`.
 set(golden_scenes default nucleon neghip tooth)
 set(golden_args $<TARGET_FILE:topovol> ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data

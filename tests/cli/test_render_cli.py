@@ -107,6 +107,20 @@ class RenderCli(CliCase):
         self.assert_bad_input("export", default, "-o", self.path("no/such/dir/a.vdb"), says=("a.vdb",))
         self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".")], [])
 
+    def test_view_names_a_bad_script_and_a_missing_display(self):
+        default = os.path.join(SCENES, "default.json")
+        script = self.path("bad.txt")
+        with open(script, "w") as f:
+            f.write("wait-passes 2\nfrobnicate 3\n")
+        self.assert_bad_input("view", default, "--script", script, says=("bad.txt:2", "unknown step 'frobnicate'"))
+        with open(script, "w") as f:
+            f.write("orbit\n")
+        self.assert_bad_input("view", default, "--script", script, says=("bad.txt:1", "orbit needs a number"))
+        env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+        p = subprocess.run([cli_case.TOPOVOL, "view", default], capture_output=True, text=True, env=env)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("no display", p.stderr)
+
     def test_bundled_scenes_find_the_shared_data(self):
         for name in ("nucleon", "neghip", "tooth"):
             out = self.path(name + ".png")

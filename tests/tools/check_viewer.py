@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""The window under Xvfb, driven by a script: its screenshots show the panels and the volume, a
+hidden segment's pixels are gone from the image, and the same script gives the same image twice.
+
+usage: check_viewer.py TOPOVOL SOURCE_DIR
+"""
+import os, shutil, subprocess, sys, tempfile
+
+import numpy as np
+
+TOPOVOL, SOURCE = (os.path.abspath(a) for a in sys.argv[1:3])
+SCENE = os.path.join(SOURCE, "scenes", "default.json")
+
+
+def run(*args):
+    p = subprocess.run([*map(str, args)], capture_output=True, text=True, timeout=300)
+    if p.returncode != 0:
+        sys.exit(f"{' '.join(map(str, args))}: exit {p.returncode}\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def pixels(png, work):
+    """A PNG as a height x width x 3 array (through OpenImageIO's oiiotool and a PPM)."""
+    ppm = os.path.join(work, os.path.basename(png) + ".ppm")
+    run("oiiotool", png, "--ch", "R,G,B", "-d", "uint8", "-o", ppm)
+    with open(ppm, "rb") as f:
+        header = f.read().split(b"\n", 3)
+    width, height = map(int, header[1].split())
+    return np.frombuffer(header[3], np.uint8).reshape(height, width, 3).astype(int)
+
+
+def view(work, name):
+    script = os.path.join(work, name + ".txt")
+    with open(script, "w") as f:
+        f.write(f"""# shown, then the shell (segment 2) hidden, then turned
+wait-passes 3
+screenshot {work}/{name}_window.png
+save-image {work}/{name}_all.png
+hide 2
+wait-passes 3
+save-image {work}/{name}_no_shell.png
+orbit 45
+wait-passes 2
+save-image {work}/{name}_turned.png
+quit
+""")
+    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", script,
+        "--width", 640, "--height", 400)
+
+
+def main():
+    work = tempfile.mkdtemp(prefix="topovol_view_")
+    try:
+        view(work, "a")
+        view(work, "b")
+        window = pixels(f"{work}/a_window.png", work)
+        assert window.shape == (400, 640, 3), window.shape
+        background = window[-1, -1]
+        panel = window[10:100, 10:340]   # the Render panel's corner (ImGui's dark grey and title bar)
+        assert (np.abs(panel - background).sum(axis=2) > 20).mean() > 0.3, "no panel in the screenshot"
+        image = pixels(f"{work}/a_all.png", work)
+        lit = np.abs(image - image[0, 0]).sum(axis=2) > 30
+        assert lit.mean() > 0.1, f"the volume is not visible ({lit.mean():.1%} of the image lit)"
+        no_shell = pixels(f"{work}/a_no_shell.png", work)
+        lit_without = np.abs(no_shell - no_shell[0, 0]).sum(axis=2) > 30
+        assert lit_without.mean() < 0.5 * lit.mean(), f"the hidden shell still shows ({lit_without.mean():.1%})"
+        assert (lit_without <= lit).mean() > 0.99, "hiding lit pixels that were dark"
+        turned = pixels(f"{work}/a_turned.png", work)
+        assert np.abs(turned - no_shell).max() > 0, "orbiting changed nothing"
+        for name in ("all", "no_shell", "turned"):
+            with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
+                assert f.read() == g.read(), f"the same script gave another {name} image"
+        print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
+    finally:
+        shutil.rmtree(work)
+
+
+main()

@@ -1,0 +1,14 @@
+# The window: GLFW + OpenGL to show the CPU image, Dear ImGui for the panels. Drives the render
+# library's API, as the command line does.
+find_package(glfw3 CONFIG REQUIRED)
+find_package(OpenGL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(topovol_ui
+  render_worker.cpp
+  viewer.cpp
+  viewer_script.cpp
+)
+target_include_directories(topovol_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(topovol_ui PUBLIC topovol_render PRIVATE glfw OpenGL::GL PkgConfig::IMGUI)

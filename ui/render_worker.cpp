@@ -1,0 +1,77 @@
+#include "ui/render_worker.h"
+
+namespace topovol {
+
+namespace {
+
+RendererOptions everything() {
+  RendererOptions o;
+  o.allSegments = true;
+  o.gradients = true;
+  return o;
+}
+
+}  // namespace
+
+RenderWorker::RenderWorker(const Volume& volume, const Segmentation& segmentation, const Scene& scene)
+    : renderer_(volume, segmentation, scene, everything()), pending_(scene) {
+  thread_ = std::thread([this] { loop(); });
+}
+
+RenderWorker::~RenderWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+uint64_t RenderWorker::update(const Scene& scene) {
+  uint64_t number;
+  {
+    std::lock_guard lock(mutex_);
+    pending_ = scene;
+    number = ++pendingNumber_;
+  }
+  wake_.notify_all();
+  return number;
+}
+
+std::optional<Frame> RenderWorker::latest(uint64_t version) const {
+  std::lock_guard lock(mutex_);
+  if (frame_.version <= version) return std::nullopt;
+  return frame_;
+}
+
+void RenderWorker::loop() {
+  while (true) {
+    std::optional<Scene> scene;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || pending_ || renderer_.passes() < targetPasses_; });
+      if (stop_) return;
+      scene.swap(pending_);
+      if (scene) renderingNumber_ = pendingNumber_;
+    }
+    Frame next;
+    if (scene) {  // a change: apply it, and show a preview at once
+      renderer_.setScene(*scene);
+      targetPasses_ = scene->render.passes;
+      const PassStats s = renderer_.renderPreview();
+      next.image = renderer_.previewImage();
+      next.msPerPass = 1e3 * s.seconds;
+    } else {
+      const PassStats s = renderer_.renderPass();
+      next.image = renderer_.image();
+      next.passes = renderer_.passes();
+      next.msPerPass = 1e3 * s.seconds;
+    }
+    std::lock_guard lock(mutex_);
+    next.version = frame_.version + 1;
+    next.scene = renderingNumber_;
+    frame_ = std::move(next);
+  }
+}
+
+}  // namespace topovol

@@ -1,0 +1,52 @@
+// The window's renderer on a thread of its own: the UI hands it scenes and takes the latest
+// finished image, and never waits for a pass.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "render/image.h"
+#include "render/renderer.h"
+
+namespace topovol {
+
+struct Frame {
+  Image image;          // linear RGB
+  int passes = 0;       // 0: the preview
+  double msPerPass = 0; // of the last pass
+  uint64_t version = 0; // increases with every published frame
+  uint64_t scene = 0;   // which update() it shows (0: the scene given at construction)
+};
+
+class RenderWorker {
+ public:
+  // Builds a renderer that can show every segment and shade (so no scene change needs a rebuild)
+  // and starts rendering `scene`.
+  RenderWorker(const Volume& volume, const Segmentation& segmentation, const Scene& scene);
+  ~RenderWorker();  // stops after the pass in progress
+
+  // Restarts the refinement with `scene` (camera, transfer functions, hidden segments, settings);
+  // returns its number, which the frames rendered from it carry.
+  uint64_t update(const Scene& scene);
+  // The latest frame if it is newer than `version`.
+  std::optional<Frame> latest(uint64_t version) const;
+
+ private:
+  void loop();
+
+  Renderer renderer_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<Scene> pending_;
+  uint64_t pendingNumber_ = 0, renderingNumber_ = 0;
+  int targetPasses_ = 0;
+  bool stop_ = false;
+  Frame frame_;
+  std::thread thread_;
+};
+
+}  // namespace topovol

@@ -1,0 +1,257 @@
+// The window: GLFW and OpenGL show the CPU image (as an ImGui background image) and Dear ImGui's
+// panels; the RenderWorker renders on its own thread.
+#include "ui/viewer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#define GL_GLEXT_PROTOTYPES
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "render/camera.h"
+#include "render/image_file.h"
+#include "render/scene_data.h"
+#include "render/transfer_function.h"
+#include "ui/render_worker.h"
+#include "ui/viewer_script.h"
+
+namespace topovol {
+
+namespace {
+
+Vec3 rotated(const Vec3& v, const Vec3& axis, double radians) {  // Rodrigues, axis a unit vector
+  const double c = std::cos(radians), s = std::sin(radians);
+  const double d = v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2];
+  const Vec3 x{axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2], axis[0] * v[1] - axis[1] * v[0]};
+  Vec3 out;
+  for (int a = 0; a < 3; ++a) out[a] = v[a] * c + x[a] * s + axis[a] * d * (1 - c);
+  return out;
+}
+
+Vec3 unit(const Vec3& v) {
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  return {v[0] / n, v[1] / n, v[2] / n};
+}
+
+// Turns the eye about the target: `azimuth` about the up axis, `elevation` about the camera's
+// right axis (kept away from the poles).
+void orbit(Camera& c, double azimuthDegrees, double elevationDegrees) {
+  Vec3 offset{c.eye[0] - c.target[0], c.eye[1] - c.target[1], c.eye[2] - c.target[2]};
+  const Vec3 up = unit(c.up);
+  offset = rotated(offset, up, azimuthDegrees * std::numbers::pi / 180);
+  const Vec3 right = unit({up[1] * offset[2] - up[2] * offset[1], up[2] * offset[0] - up[0] * offset[2],
+                           up[0] * offset[1] - up[1] * offset[0]});
+  const Vec3 raised = rotated(offset, right, elevationDegrees * std::numbers::pi / 180);
+  const Vec3 dir = unit(raised);
+  if (std::abs(dir[0] * up[0] + dir[1] * up[1] + dir[2] * up[2]) < 0.98) offset = raised;
+  for (int a = 0; a < 3; ++a) c.eye[a] = c.target[a] + offset[a];
+}
+
+void zoom(Camera& c, double factor) {
+  for (int a = 0; a < 3; ++a) c.eye[a] = c.target[a] + (c.eye[a] - c.target[a]) * factor;
+}
+
+// The image as 8-bit sRGB, rows from the top, for OpenGL and screenshots.
+std::vector<uint8_t> srgb8(const Image& image) {
+  std::vector<uint8_t> out(image.rgb.size());
+  for (size_t i = 0; i < out.size(); ++i)
+    out[i] = uint8_t(std::lround(linearToSrgb(std::clamp(image.rgb[i], 0.0f, 1.0f)) * 255));
+  return out;
+}
+
+std::vector<uint8_t> readWindow(int width, int height) {
+  std::vector<uint8_t> pixels(size_t(width) * height * 3), flipped(pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+  const size_t row = size_t(width) * 3;
+  for (int y = 0; y < height; ++y) std::copy_n(&pixels[size_t(height - 1 - y) * row], row, &flipped[size_t(y) * row]);
+  return flipped;
+}
+
+struct Viewer {
+  Scene scene;
+  SceneData data;
+  std::unique_ptr<RenderWorker> worker;
+  Frame frame;
+  GLuint texture = 0;
+  std::vector<ScriptStep> script;
+  size_t step = 0;
+  bool quit = false;
+  uint64_t sceneNumber = 0;  // of the last change handed to the worker
+
+  void changed() { sceneNumber = worker->update(scene); }
+
+  void setHidden(uint32_t id, bool hidden) {
+    auto& h = scene.hidden;
+    h.erase(std::remove(h.begin(), h.end(), id), h.end());
+    if (hidden) h.push_back(id);
+    changed();
+  }
+
+  void uploadLatest() {
+    std::optional<Frame> latest = worker->latest(frame.version);
+    if (!latest) return;
+    frame = std::move(*latest);
+    const std::vector<uint8_t> pixels = srgb8(frame.image);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, frame.image.width, frame.image.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 pixels.data());
+  }
+
+  void mouse(const ImGuiIO& io) {
+    if (io.WantCaptureMouse || !scene.camera) return;
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+      orbit(*scene.camera, -0.3 * io.MouseDelta.x, 0.3 * io.MouseDelta.y);
+      changed();
+    }
+    if (io.MouseWheel != 0) {
+      zoom(*scene.camera, std::pow(0.9, io.MouseWheel));
+      changed();
+    }
+  }
+
+  void panels() {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 90), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Render");
+    ImGui::Text("passes %d / %d, %.1f ms per pass", frame.passes, scene.render.passes, frame.msPerPass);
+    float step = float(scene.render.step);
+    if (ImGui::SliderFloat("step (voxels)", &step, 0.1f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) {
+      scene.render.step = step;
+      changed();
+    }
+    if (ImGui::Checkbox("shading", &scene.render.shading)) changed();
+    ImGui::End();
+
+    ImGui::SetNextWindowPos(ImVec2(10, 110), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 200), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Segments");
+    const auto& segments = data.segmentation.segments;
+    for (uint32_t id = 0; id < segments.size() && id < 256; ++id) {
+      bool shown = std::find(scene.hidden.begin(), scene.hidden.end(), id) == scene.hidden.end();
+      const std::string label = "segment " + std::to_string(id) + " (" + std::to_string(segments[id].stats.voxelCount) +
+                                " voxels)";
+      if (ImGui::Checkbox(label.c_str(), &shown)) setHidden(id, !shown);
+    }
+    ImGui::End();
+  }
+
+  // Runs the script's steps that can run now; a screenshot is taken after this frame is drawn.
+  std::string runScript() {
+    while (step < script.size()) {
+      const ScriptStep& s = script[step];
+      if (s.verb == "wait-passes") {
+        // Refinement stops at the scene's pass count, so the image waited for is exactly N passes.
+        const int passes = std::max(1, std::stoi(s.argument));
+        if (scene.render.passes != passes) {
+          scene.render.passes = passes;
+          changed();
+        }
+        if (frame.scene != sceneNumber || frame.passes < passes) return "";
+      } else if (s.verb == "orbit") {
+        orbit(*scene.camera, std::stod(s.argument), 0);
+        changed();
+      } else if (s.verb == "hide" || s.verb == "show") {
+        const auto id = uint32_t(std::stoul(s.argument));
+        if (id >= data.segmentation.segments.size())
+          throw InputError("script: segment " + s.argument + " does not exist");
+        setHidden(id, s.verb == "hide");
+      } else if (s.verb == "save-image") {
+        writeImage(frame.image, s.argument);
+      } else if (s.verb == "screenshot") {
+        ++step;
+        return s.argument;
+      } else if (s.verb == "quit") {
+        quit = true;
+        return "";
+      }
+      ++step;
+    }
+    return "";
+  }
+};
+
+struct Glfw {
+  Glfw() {
+    if (!glfwInit()) throw InputError("no display: cannot open a window (run under X, or xvfb-run)");
+  }
+  ~Glfw() { glfwTerminate(); }
+};
+
+}  // namespace
+
+int runViewer(const ViewerOptions& o) {
+  Viewer v;
+  v.scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
+  if (!o.scriptPath.empty()) v.script = readViewerScript(o.scriptPath);
+  Glfw glfw;  // before the long work: no display fails at once
+  v.data = prepareScene(v.scene);
+  if (!v.scene.camera) v.scene.camera = frameVolume(v.data.volume, 30);
+
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "TopoVol", nullptr, nullptr);
+  if (!window) throw InputError("cannot open an OpenGL 3.3 window");
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the same layout every run (scripts compare screenshots)
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  glGenTextures(1, &v.texture);
+  glBindTexture(GL_TEXTURE_2D, v.texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+
+  int width, height;
+  glfwGetFramebufferSize(window, &width, &height);
+  v.scene.render.width = width;
+  v.scene.render.height = height;
+  v.worker = std::make_unique<RenderWorker>(v.data.volume, v.data.segmentation, v.scene);
+
+  int status = 0;
+  while (!glfwWindowShouldClose(window) && !v.quit) {
+    glfwWaitEventsTimeout(1.0 / 60);  // at most 60 frames a second: the rest of the CPU renders
+    v.uploadLatest();
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    v.mouse(ImGui::GetIO());
+    std::string screenshot;
+    try {
+      screenshot = v.runScript();
+    } catch (const std::exception& e) {
+      std::cerr << "topovol: error: " << e.what() << "\n";
+      status = 2;
+      v.quit = true;
+    }
+    ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)),
+                                             ImVec2(0, 0), ImVec2(float(width), float(height)));
+    v.panels();
+    ImGui::Render();
+    glViewport(0, 0, width, height);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!screenshot.empty()) writeSrgbBytes(width, height, readWindow(width, height), screenshot);
+    glfwSwapBuffers(window);
+  }
+  v.worker.reset();
+  glDeleteTextures(1, &v.texture);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  return status;
+}
+
+}  // namespace topovol

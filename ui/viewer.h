@@ -1,0 +1,19 @@
+// `topovol view`: a GLFW window with the progressive CPU image and TopoVol's panels. It drives the
+// same library API (Scene, Renderer) as `topovol render`.
+#pragma once
+
+#include <string>
+
+namespace topovol {
+
+struct ViewerOptions {
+  std::string scenePath;
+  std::string dataDir;
+  std::string scriptPath;  // steps to run, then quit (see viewer_script.h); empty: interactive
+  int width = 1280, height = 720;
+};
+
+// Runs the window until it is closed (or the script quits). Returns the process exit status.
+int runViewer(const ViewerOptions& options);
+
+}  // namespace topovol

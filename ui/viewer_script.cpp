@@ -1,0 +1,39 @@
+#include "ui/viewer_script.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "topology/volume.h"
+
+namespace topovol {
+
+std::vector<ScriptStep> readViewerScript(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the script");
+  const std::set<std::string> withNumber{"orbit", "hide", "show", "wait-passes"}, withFile{"screenshot", "save-image"};
+  std::vector<ScriptStep> steps;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    ScriptStep step;
+    if (!(words >> step.verb) || step.verb[0] == '#') continue;
+    words >> step.argument;
+    auto fail = [&](const std::string& what) {
+      throw InputError(path + ":" + std::to_string(number) + ": " + what);
+    };
+    if (withNumber.count(step.verb)) {
+      std::istringstream number_(step.argument);
+      double x;
+      if (!(number_ >> x) || !number_.eof()) fail(step.verb + " needs a number");
+    } else if (withFile.count(step.verb)) {
+      if (step.argument.empty()) fail(step.verb + " needs a file");
+    } else if (step.verb != "quit") {
+      fail("unknown step '" + step.verb + "' (orbit, hide, show, wait-passes, screenshot, save-image, quit)");
+    }
+    steps.push_back(step);
+  }
+  return steps;
+}
+
+}  // namespace topovol

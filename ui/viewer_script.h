@@ -1,0 +1,26 @@
+// The viewer's scripted mode, for tests and demos: one step a line, run in order, each when the
+// previous is done:
+//   orbit DEGREES        turn the camera about the up axis through the target
+//   hide ID / show ID    a segment
+//   wait-passes N        refine to N passes (the scene's pass count) and wait for them
+//   screenshot FILE      the whole window (panels and image), .png
+//   save-image FILE      the rendered image alone, .png or .exr
+//   quit
+// Blank lines and lines starting with # are skipped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace topovol {
+
+struct ScriptStep {
+  std::string verb;
+  std::string argument;
+};
+
+// Reads a script; throws InputError naming the file and line for an unknown verb or a missing or
+// malformed argument.
+std::vector<ScriptStep> readViewerScript(const std::string& path);
+
+}  // namespace topovol
