@@ -14,7 +14,9 @@ RendererOptions everything() {
 }  // namespace
 
 RenderWorker::RenderWorker(const Volume& volume, const Segmentation& segmentation, const Scene& scene)
-    : renderer_(volume, segmentation, scene, everything()), pending_(scene) {
+    : volume_(volume),
+      renderer_(std::make_unique<Renderer>(volume, segmentation, scene, everything())),
+      pending_(scene) {
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -38,6 +40,14 @@ uint64_t RenderWorker::update(const Scene& scene) {
   return number;
 }
 
+uint64_t RenderWorker::rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene) {
+  {
+    std::lock_guard lock(mutex_);
+    pendingSegmentation_ = std::move(segmentation);
+  }
+  return update(scene);
+}
+
 std::optional<Frame> RenderWorker::latest(uint64_t version) const {
   std::lock_guard lock(mutex_);
   if (frame_.version <= version) return std::nullopt;
@@ -47,29 +57,44 @@ std::optional<Frame> RenderWorker::latest(uint64_t version) const {
 void RenderWorker::loop() {
   while (true) {
     std::optional<Scene> scene;
+    std::shared_ptr<const Segmentation> segmentation;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || pending_ || renderer_.passes() < targetPasses_; });
+      wake_.wait(lock, [&] { return stop_ || pending_ || renderer_->passes() < targetPasses_; });
       if (stop_) return;
       scene.swap(pending_);
       if (scene) renderingNumber_ = pendingNumber_;
+      segmentation.swap(pendingSegmentation_);
     }
     Frame next;
-    if (scene) {  // a change: apply it, and show a preview at once
-      renderer_.setScene(*scene);
-      targetPasses_ = scene->render.passes;
-      const PassStats s = renderer_.renderPreview();
-      next.image = renderer_.previewImage();
-      next.msPerPass = 1e3 * s.seconds;
-    } else {
-      const PassStats s = renderer_.renderPass();
-      next.image = renderer_.image();
-      next.passes = renderer_.passes();
-      next.msPerPass = 1e3 * s.seconds;
+    try {
+      if (segmentation) renderer_ = std::make_unique<Renderer>(volume_, *segmentation, *scene, everything());
+      if (scene) {  // a change: apply it, and show a preview at once
+        renderer_->setScene(*scene);
+        targetPasses_ = scene->render.passes;
+        const PassStats s = renderer_->renderPreview();
+        next.image = renderer_->previewImage();
+        next.msPerPass = 1e3 * s.seconds;
+      } else {
+        const PassStats s = renderer_->renderPass();
+        next.image = renderer_->image();
+        next.passes = renderer_->passes();
+        next.msPerPass = 1e3 * s.seconds;
+      }
+      error_.clear();
+    } catch (const std::exception& e) {  // a scene the renderer refuses: say so, keep the last image
+      error_ = e.what();
+      targetPasses_ = 0;
+      std::lock_guard lock(mutex_);
+      frame_.error = error_;
+      frame_.scene = renderingNumber_;
+      ++frame_.version;
+      continue;
     }
     std::lock_guard lock(mutex_);
     next.version = frame_.version + 1;
     next.scene = renderingNumber_;
+    next.error = error_;
     frame_ = std::move(next);
   }
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "render/image.h"
@@ -20,6 +21,7 @@ struct Frame {
   double msPerPass = 0; // of the last pass
   uint64_t version = 0; // increases with every published frame
   uint64_t scene = 0;   // which update() it shows (0: the scene given at construction)
+  std::string error;    // why the last rebuild failed (the previous segmentation stays shown)
 };
 
 class RenderWorker {
@@ -32,13 +34,19 @@ class RenderWorker {
   // Restarts the refinement with `scene` (camera, transfer functions, hidden segments, settings);
   // returns its number, which the frames rendered from it carry.
   uint64_t update(const Scene& scene);
+  // Like update(), with a new segmentation of the same volume (a new threshold): the segment
+  // volume, bricks and Embree scene are rebuilt on the render thread.
+  uint64_t rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene);
   // The latest frame if it is newer than `version`.
   std::optional<Frame> latest(uint64_t version) const;
 
  private:
   void loop();
 
-  Renderer renderer_;
+  const Volume& volume_;
+  std::unique_ptr<Renderer> renderer_;
+  std::shared_ptr<const Segmentation> pendingSegmentation_;
+  std::string error_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<Scene> pending_;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <cfloat>
+#include <memory>
 #include <numbers>
 
 #define GL_GLEXT_PROTOTYPES
@@ -83,8 +85,27 @@ struct Viewer {
   size_t step = 0;
   bool quit = false;
   uint64_t sceneNumber = 0;  // of the last change handed to the worker
+  static constexpr int kCurveSamples = 200;
+  std::vector<float> curve;  // the persistence curve, sampled for the plot
 
   void changed() { sceneNumber = worker->update(scene); }
+
+  // A new persistence threshold (a fraction of the value range): re-simplified from the
+  // hierarchy computed once, without recomputing the tree; ids in the scene that no longer exist
+  // are dropped. The render thread rebuilds the segment volume.
+  void setThreshold(double fraction) {
+    scene.persistence = std::clamp(fraction, 0.0, 1.0);
+    scene.relative = true;
+    const Topology& t = data.topology;
+    auto segmentation = std::make_shared<Segmentation>(
+        segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, scene.persistence), true));
+    const auto count = uint32_t(segmentation->segments.size());
+    auto exists = [&](uint32_t id) { return id < count; };
+    std::erase_if(scene.hidden, [&](uint32_t id) { return !exists(id); });
+    for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, [&](uint32_t id) { return !exists(id); });
+    data.segmentation = *segmentation;
+    sceneNumber = worker->rebuild(segmentation, scene);
+  }
 
   void setHidden(uint32_t id, bool hidden) {
     auto& h = scene.hidden;
@@ -127,7 +148,10 @@ struct Viewer {
       changed();
     }
     if (ImGui::Checkbox("shading", &scene.render.shading)) changed();
+    if (!frame.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", frame.error.c_str());
     ImGui::End();
+
+    persistencePanel();
 
     ImGui::SetNextWindowPos(ImVec2(10, 110), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, 200), ImGuiCond_FirstUseEver);
@@ -139,6 +163,33 @@ struct Viewer {
                                 " voxels)";
       if (ImGui::Checkbox(label.c_str(), &shown)) setHidden(id, !shown);
     }
+    ImGui::End();
+  }
+
+  // The persistence curve (pairs left above each threshold, log scale) with the threshold on it,
+  // and the slider that moves it.
+  void persistencePanel() {
+    ImGui::SetNextWindowPos(ImVec2(10, 320), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 190), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Persistence");
+    if (curve.empty()) {
+      const std::vector<CurvePoint> points = persistenceCurve(data.topology.pairs);
+      const double range = data.topology.valueRange[1] - data.topology.valueRange[0];
+      for (int i = 0; i < kCurveSamples; ++i) {  // pairs with persistence >= each fraction of the range
+        const double t = range * i / (kCurveSamples - 1);
+        auto p = std::lower_bound(points.begin(), points.end(), t,
+                                  [](const CurvePoint& c, double x) { return c.threshold < x; });
+        curve.push_back(p == points.end() ? 0.0f : float(std::log10(1.0 + double(p->pairCount))));
+      }
+    }
+    ImGui::PlotLines("##curve", curve.data(), int(curve.size()), 0, "pairs (log10) above the threshold", 0.0f,
+                     FLT_MAX, ImVec2(340, 100));
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const float x = lo.x + float(scene.relative ? scene.persistence : 0) * (hi.x - lo.x);
+    ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 200, 60, 255), 2.0f);
+    float fraction = float(scene.relative ? scene.persistence : 0);
+    if (ImGui::SliderFloat("threshold", &fraction, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) setThreshold(fraction);
+    ImGui::Text("%zu segments", data.segmentation.segments.size());
     ImGui::End();
   }
 
@@ -154,6 +205,8 @@ struct Viewer {
           changed();
         }
         if (frame.scene != sceneNumber || frame.passes < passes) return "";
+      } else if (s.verb == "threshold") {
+        setThreshold(std::stod(s.argument));
       } else if (s.verb == "orbit") {
         orbit(*scene.camera, std::stod(s.argument), 0);
         changed();

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The window under Xvfb, driven by a script: its screenshots show the panels and the volume, a
-hidden segment's pixels are gone from the image, and the same script gives the same image twice.
+hidden segment's pixels are gone from the image, moving the persistence threshold re-simplifies
+(and coming back restores the image), and the same script gives the same image twice.
 
 usage: check_viewer.py TOPOVOL SOURCE_DIR
 """
@@ -32,13 +33,20 @@ def pixels(png, work):
 def view(work, name):
     script = os.path.join(work, name + ".txt")
     with open(script, "w") as f:
-        f.write(f"""# shown, then the shell (segment 2) hidden, then turned
+        f.write(f"""# shown; the shell (segment 2) hidden; a finer threshold and back; turned
 wait-passes 3
 screenshot {work}/{name}_window.png
 save-image {work}/{name}_all.png
 hide 2
 wait-passes 3
 save-image {work}/{name}_no_shell.png
+show 2
+threshold 0.002
+wait-passes 3
+save-image {work}/{name}_fine.png
+threshold 0.1
+wait-passes 3
+save-image {work}/{name}_back.png
 orbit 45
 wait-passes 2
 save-image {work}/{name}_turned.png
@@ -66,8 +74,13 @@ def main():
         assert lit_without.mean() < 0.5 * lit.mean(), f"the hidden shell still shows ({lit_without.mean():.1%})"
         assert (lit_without <= lit).mean() > 0.99, "hiding lit pixels that were dark"
         turned = pixels(f"{work}/a_turned.png", work)
-        assert np.abs(turned - no_shell).max() > 0, "orbiting changed nothing"
-        for name in ("all", "no_shell", "turned"):
+        assert np.abs(turned - image).max() > 0, "orbiting changed nothing"
+        # A new threshold re-simplifies and changes the image; back at the scene's, the ids and the
+        # image are the original ones.
+        with open(f"{work}/a_all.png", "rb") as f, open(f"{work}/a_back.png", "rb") as g:
+            assert f.read() == g.read(), "back at the first threshold, the image differs"
+        assert np.abs(pixels(f"{work}/a_fine.png", work) - image).max() > 0, "a new threshold changed nothing"
+        for name in ("all", "no_shell", "turned", "fine", "back"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
