@@ -81,7 +81,6 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
 }  // namespace
 
 struct BrickBvh::Impl {
-  const BrickPool* pool = nullptr;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<SegmentGeometry> geometries;  // by segment id
@@ -99,7 +98,6 @@ struct BrickBvh::Impl {
 
 BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.pool = &pool;
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("Embree: no device");
   m.scene = rtcNewScene(m.device);

@@ -50,8 +50,8 @@ struct RayPacket {
 class BrickBvh {
  public:
   // One geometry per segment of the bricks b with include[b] (bricks that can add nothing, such as
-  // those the transfer function makes transparent, are left out). Keeps a reference to `pool`,
-  // which must outlive this. All segments start visible.
+  // those the transfer function makes transparent, are left out); the boxes are copied. All
+  // segments start visible.
   BrickBvh(const BrickPool& pool, const std::vector<char>& include);
   BrickBvh(BrickBvh&&) noexcept;
   BrickBvh& operator=(BrickBvh&&) noexcept;
