@@ -87,6 +87,7 @@ struct Viewer {
   uint64_t sceneNumber = 0;  // of the last change handed to the worker
   static constexpr int kCurveSamples = 200;
   std::vector<float> curve;  // the persistence curve, sampled for the plot
+  std::string sessionPath, imagePath, message;  // where the buttons save, and what they said
 
   void changed() { sceneNumber = worker->update(scene); }
 
@@ -139,7 +140,7 @@ struct Viewer {
 
   void panels() {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 90), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 130), ImGuiCond_FirstUseEver);
     ImGui::Begin("Render");
     ImGui::Text("passes %d / %d, %.1f ms per pass", frame.passes, scene.render.passes, frame.msPerPass);
     float step = float(scene.render.step);
@@ -149,11 +150,15 @@ struct Viewer {
     }
     if (ImGui::Checkbox("shading", &scene.render.shading)) changed();
     if (!frame.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", frame.error.c_str());
+    if (ImGui::Button("save scene")) saveTo(sessionPath, [&] { saveScene(scene, sessionPath); });
+    ImGui::SameLine();
+    if (ImGui::Button("save image")) saveTo(imagePath, [&] { writeImage(frame.image, imagePath); });
+    if (!message.empty()) ImGui::TextUnformatted(message.c_str());
     ImGui::End();
 
     persistencePanel();
 
-    ImGui::SetNextWindowPos(ImVec2(10, 110), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(10, 150), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, 200), ImGuiCond_FirstUseEver);
     ImGui::Begin("Segments");
     const auto& segments = data.segmentation.segments;
@@ -166,10 +171,20 @@ struct Viewer {
     ImGui::End();
   }
 
+  // Writes a file from a button: a failure is shown in the panel, the session goes on.
+  template <class F> void saveTo(const std::string& path, F&& write) {
+    try {
+      write();
+      message = "wrote " + path;
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+  }
+
   // The persistence curve (pairs left above each threshold, log scale) with the threshold on it,
   // and the slider that moves it.
   void persistencePanel() {
-    ImGui::SetNextWindowPos(ImVec2(10, 320), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(10, 360), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, 190), ImGuiCond_FirstUseEver);
     ImGui::Begin("Persistence");
     if (curve.empty()) {
@@ -217,6 +232,8 @@ struct Viewer {
         setHidden(id, s.verb == "hide");
       } else if (s.verb == "save-image") {
         writeImage(frame.image, s.argument);
+      } else if (s.verb == "save-scene") {
+        saveScene(scene, s.argument);
       } else if (s.verb == "screenshot") {
         ++step;
         return s.argument;
@@ -246,6 +263,9 @@ int runViewer(const ViewerOptions& o) {
   Glfw glfw;  // before the long work: no display fails at once
   v.data = prepareScene(v.scene);
   if (!v.scene.camera) v.scene.camera = frameVolume(v.data.volume, 30);
+  const std::string stem = o.scenePath.substr(0, o.scenePath.rfind('.'));
+  v.sessionPath = stem + ".session.json";
+  v.imagePath = stem + ".view.png";
 
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);

@@ -11,7 +11,7 @@ namespace topovol {
 std::vector<ScriptStep> readViewerScript(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the script");
-  const std::set<std::string> withNumber{"orbit", "hide", "show", "wait-passes", "threshold"}, withFile{"screenshot", "save-image"};
+  const std::set<std::string> withNumber{"orbit", "hide", "show", "wait-passes", "threshold"}, withFile{"screenshot", "save-image", "save-scene"};
   std::vector<ScriptStep> steps;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -29,7 +29,7 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
     } else if (withFile.count(step.verb)) {
       if (step.argument.empty()) fail(step.verb + " needs a file");
     } else if (step.verb != "quit") {
-      fail("unknown step '" + step.verb + "' (orbit, hide, show, threshold, wait-passes, screenshot, save-image, quit)");
+      fail("unknown step '" + step.verb + "' (orbit, hide, show, threshold, wait-passes, screenshot, save-image, save-scene, quit)");
     }
     steps.push_back(step);
   }

@@ -6,6 +6,7 @@
 //   wait-passes N        refine to N passes (the scene's pass count) and wait for them
 //   screenshot FILE      the whole window (panels and image), .png
 //   save-image FILE      the rendered image alone, .png or .exr
+//   save-scene FILE      the session as a scene file that `topovol render` reads
 //   quit
 // Blank lines and lines starting with # are skipped.
 #pragma once

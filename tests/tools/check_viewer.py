@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The window under Xvfb, driven by a script: its screenshots show the panels and the volume, a
 hidden segment's pixels are gone from the image, moving the persistence threshold re-simplifies
-(and coming back restores the image), and the same script gives the same image twice.
+(and coming back restores the image), a saved session renders the same with `topovol render`, and
+the same script gives the same image twice.
 
 usage: check_viewer.py TOPOVOL SOURCE_DIR
 """
@@ -50,6 +51,7 @@ save-image {work}/{name}_back.png
 orbit 45
 wait-passes 2
 save-image {work}/{name}_turned.png
+save-scene {work}/{name}_session.json
 quit
 """)
     run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", script,
@@ -80,6 +82,12 @@ def main():
         with open(f"{work}/a_all.png", "rb") as f, open(f"{work}/a_back.png", "rb") as g:
             assert f.read() == g.read(), "back at the first threshold, the image differs"
         assert np.abs(pixels(f"{work}/a_fine.png", work) - image).max() > 0, "a new threshold changed nothing"
+        # The saved session renders on the command line as in the window (the same scene, the same
+        # passes; within the golden images' tolerance, as the window keeps gradients for shading).
+        run(TOPOVOL, "render", f"{work}/a_session.json", "-o", f"{work}/cli.png")
+        p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
+                            f"{work}/a_turned.png", f"{work}/cli.png"], capture_output=True, text=True)
+        assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
         for name in ("all", "no_shell", "turned", "fine", "back"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
