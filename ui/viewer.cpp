@@ -88,6 +88,8 @@ struct Viewer {
   static constexpr int kCurveSamples = 200;
   std::vector<float> curve;  // the persistence curve, sampled for the plot
   std::string sessionPath, imagePath, message;  // where the buttons save, and what they said
+  static constexpr int kDiagramPairs = 4000;
+  std::vector<std::pair<float, float>> diagramPoints;  // birth, death as fractions of the range
 
   void changed() { sceneNumber = worker->update(scene); }
 
@@ -185,7 +187,7 @@ struct Viewer {
   // and the slider that moves it.
   void persistencePanel() {
     ImGui::SetNextWindowPos(ImVec2(10, 360), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 190), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 360), ImGuiCond_FirstUseEver);
     ImGui::Begin("Persistence");
     if (curve.empty()) {
       const std::vector<CurvePoint> points = persistenceCurve(data.topology.pairs);
@@ -205,7 +207,35 @@ struct Viewer {
     float fraction = float(scene.relative ? scene.persistence : 0);
     if (ImGui::SliderFloat("threshold", &fraction, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) setThreshold(fraction);
     ImGui::Text("%zu segments", data.segmentation.segments.size());
+    diagram();
     ImGui::End();
+  }
+
+  // The persistence diagram: each pair at (birth, death) over the value range, the pairs that
+  // survive the threshold above the orange line death = birth + threshold. The most persistent
+  // kDiagramPairs pairs are drawn (a noisy field has hundreds of thousands).
+  void diagram() {
+    const auto& range = data.topology.valueRange;
+    const double span = std::max(range[1] - range[0], 1e-300);
+    if (diagramPoints.empty()) {
+      std::vector<PersistencePair> pairs = data.topology.pairs;
+      const size_t n = std::min(pairs.size(), size_t(kDiagramPairs));
+      std::partial_sort(pairs.begin(), pairs.begin() + n, pairs.end(),
+                        [](const PersistencePair& a, const PersistencePair& b) { return a.persistence() > b.persistence(); });
+      for (size_t i = 0; i < n; ++i)
+        diagramPoints.push_back({float((pairs[i].birthValue - range[0]) / span), float((pairs[i].deathValue - range[0]) / span)});
+    }
+    const float size = 160;
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##diagram", ImVec2(size, size));
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    auto at = [&](float x, float y) { return ImVec2(o.x + x * size, o.y + (1 - y) * size); };
+    draw->AddRect(o, ImVec2(o.x + size, o.y + size), IM_COL32(120, 120, 130, 255));
+    draw->AddLine(at(0, 0), at(1, 1), IM_COL32(120, 120, 130, 255));
+    const float t = float(scene.relative ? scene.persistence : 0);
+    draw->AddLine(at(0, t), at(1 - t, 1), IM_COL32(255, 200, 60, 255), 2.0f);
+    for (const auto& [x, y] : diagramPoints) draw->AddRectFilled(at(x, y), ImVec2(at(x, y).x + 2, at(x, y).y + 2),
+                                                                 y - x >= t ? IM_COL32(255, 255, 255, 255) : IM_COL32(110, 110, 120, 255));
   }
 
   // Runs the script's steps that can run now; a screenshot is taken after this frame is drawn.
