@@ -3,6 +3,7 @@
 add_library(topovol_render
   brick_bvh.cpp
   camera.cpp
+  image.cpp
   image_file.cpp
   ray_marcher.cpp
   renderer.cpp

@@ -1,6 +1,8 @@
 // An image as the renderer produces it: linear RGB floats, rows from the top.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace topovol {
@@ -14,5 +16,9 @@ struct Image {
   float* pixel(int x, int y) { return rgb.data() + (size_t(y) * width + x) * 3; }
   const float* pixel(int x, int y) const { return rgb.data() + (size_t(y) * width + x) * 3; }
 };
+
+// The image as 8-bit sRGB (clamped to [0, 1]), through a 65536-entry table: within 0.03 of a level
+// of the exact curve, and fast enough for a window's every frame.
+std::vector<uint8_t> toSrgb8(const Image& image);
 
 }  // namespace topovol

@@ -22,15 +22,6 @@ std::string extensionOf(const std::string& path) {
   return e;
 }
 
-std::vector<uint8_t> srgbBytes(const Image& image) {
-  std::vector<uint8_t> bytes(image.rgb.size());
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    const float v = std::clamp(image.rgb[i], 0.0f, 1.0f);  // NaN would stay NaN: the marcher makes none
-    bytes[i] = uint8_t(std::lround(linearToSrgb(v) * 255.0f));
-  }
-  return bytes;
-}
-
 }  // namespace
 
 void checkImagePath(const std::string& path) {
@@ -73,7 +64,7 @@ void writeAtomically(int width, int height, OIIO::TypeDesc type, const void* pix
 
 void writeImage(const Image& image, const std::string& path) {
   if (extensionOf(path) == ".png") {
-    const std::vector<uint8_t> bytes = srgbBytes(image);
+    const std::vector<uint8_t> bytes = toSrgb8(image);
     writeAtomically(image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data(), true, path);
   } else {
     writeAtomically(image.width, image.height, OIIO::TypeDesc::FLOAT, image.rgb.data(), false, path);

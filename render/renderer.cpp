@@ -45,10 +45,12 @@ using Pixels = std::array<std::array<int, 2>, kPacketSize>;  // x, y
 // Calls shade(pixels, n, scratch) for every block of n <= kPacketSize pixels (4 wide, 2 high: rays
 // that stay close together, as Embree's packets like) of a width x height image, in parallel over
 // tiles.
-template <class F> PassStats forEachPacket(int width, int height, F&& shade) {
+template <class F>
+PassStats forEachPacket(int width, int height, const std::atomic<bool>* cancel, F&& shade) {
   std::atomic<int64_t> samples{0}, cells{0};
   tbb::parallel_for(tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
                     [&](const tbb::blocked_range2d<int>& r) {
+                      if (cancel && cancel->load(std::memory_order_relaxed)) return;
                       MarchScratch scratch;
                       for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += 2)
                         for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kPacketSize / 2) {
@@ -66,6 +68,7 @@ template <class F> PassStats forEachPacket(int width, int height, F&& shade) {
   stats.rays = int64_t(width) * height;
   stats.samples = samples;
   stats.cells = cells;
+  stats.cancelled = cancel && cancel->load();
   return stats;
 }
 
@@ -93,7 +96,7 @@ struct Renderer::State {
   MarchScene march;
   Camera camera;
   int width = 0, height = 0;
-  Image sum, preview;
+  Image sum, pass, preview;
   int passes = 0;
 };
 
@@ -192,16 +195,17 @@ void Renderer::setScene(const Scene& scene) {
   st.width = r.width;
   st.height = r.height;
   st.sum = Image(st.width, st.height);
+  st.pass = Image(st.width, st.height);
   st.preview = Image((st.width + kPreviewFactor - 1) / kPreviewFactor, (st.height + kPreviewFactor - 1) / kPreviewFactor);
   st.passes = 0;
-  st.memory.frame = int64_t((st.sum.rgb.size() + st.preview.rgb.size()) * sizeof(float));
+  st.memory.frame = int64_t((st.sum.rgb.size() + st.pass.rgb.size() + st.preview.rgb.size()) * sizeof(float));
 }
 
 PassStats Renderer::renderPreview() {
   State& st = *state_;
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
-  PassStats stats = forEachPacket(st.preview.width, st.preview.height, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
+  PassStats stats = forEachPacket(st.preview.width, st.preview.height, nullptr, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
     std::array<Vec3, kPacketSize> dirs;
     std::array<double, kPacketSize> offsets;
     std::array<std::array<float, 3>, kPacketSize> colors;
@@ -218,12 +222,13 @@ PassStats Renderer::renderPreview() {
   return stats;
 }
 
-PassStats Renderer::renderPass() {
+PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
   State& st = *state_;
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
-  const int pass = ++st.passes;
-  PassStats stats = forEachPacket(st.width, st.height, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
+  const int pass = st.passes + 1;
+  // Into a pass buffer first, so that a cancelled pass leaves the running mean untouched.
+  PassStats stats = forEachPacket(st.width, st.height, cancel, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
     std::array<Vec3, kPacketSize> dirs;
     std::array<double, kPacketSize> offsets;
     std::array<std::array<float, 3>, kPacketSize> colors;
@@ -234,11 +239,12 @@ PassStats Renderer::renderPass() {
       offsets[i] = jitter(pixel, pass, 2);
     }
     marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
-    for (int i = 0; i < n; ++i) {
-      float* sum = st.sum.pixel(pixels[i][0], pixels[i][1]);
-      for (int c = 0; c < 3; ++c) sum[c] += colors[i][c];
-    }
+    for (int i = 0; i < n; ++i) std::copy(colors[i].begin(), colors[i].end(), st.pass.pixel(pixels[i][0], pixels[i][1]));
   });
+  if (!stats.cancelled) {
+    for (size_t i = 0; i < st.sum.rgb.size(); ++i) st.sum.rgb[i] += st.pass.rgb[i];
+    st.passes = pass;
+  }
   stats.seconds = secondsSince(start);
   return stats;
 }

@@ -3,6 +3,7 @@
 // after k passes the image depends on the scene and k alone, never on threads or tile order.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -24,6 +25,7 @@ struct PassStats {
   int64_t rays = 0;
   int64_t samples = 0;  // taken inside shown segments
   int64_t cells = 0;    // cells with visible bricks the rays crossed
+  bool cancelled = false;
 };
 
 struct RenderMemory {
@@ -52,8 +54,9 @@ class Renderer {
 
   // A cheap preview: one ray per 4x4 pixels, shown until the first full pass is done.
   PassStats renderPreview();
-  // One more full pass.
-  PassStats renderPass();
+  // One more full pass. If *cancel turns true meanwhile, the pass stops early and counts for
+  // nothing (the image stays as it was): a window cancels it when the view changes.
+  PassStats renderPass(const std::atomic<bool>* cancel = nullptr);
 
   int passes() const;
   Image image() const;         // the mean of the passes so far (black before the first)

@@ -110,6 +110,7 @@ int run(int argc, char** argv) {
   w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
   w->add_option("--height", view.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
   w->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  w->add_flag("--stats", view.stats, "print frame rates and the time to the first image after each change");
 
   try {
     app.parse(argc, argv);

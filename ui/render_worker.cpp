@@ -35,6 +35,7 @@ uint64_t RenderWorker::update(const Scene& scene) {
     std::lock_guard lock(mutex_);
     pending_ = scene;
     number = ++pendingNumber_;
+    cancel_ = true;
   }
   wake_.notify_all();
   return number;
@@ -64,6 +65,7 @@ void RenderWorker::loop() {
       if (stop_) return;
       scene.swap(pending_);
       if (scene) renderingNumber_ = pendingNumber_;
+      cancel_ = false;
       segmentation.swap(pendingSegmentation_);
     }
     Frame next;
@@ -76,7 +78,8 @@ void RenderWorker::loop() {
         next.image = renderer_->previewImage();
         next.msPerPass = 1e3 * s.seconds;
       } else {
-        const PassStats s = renderer_->renderPass();
+        const PassStats s = renderer_->renderPass(&cancel_);
+        if (s.cancelled) continue;  // a newer view is waiting
         next.image = renderer_->image();
         next.passes = renderer_->passes();
         next.msPerPass = 1e3 * s.seconds;
@@ -91,6 +94,7 @@ void RenderWorker::loop() {
       ++frame_.version;
       continue;
     }
+    next.srgb = toSrgb8(next.image);
     std::lock_guard lock(mutex_);
     next.version = frame_.version + 1;
     next.scene = renderingNumber_;

@@ -2,6 +2,7 @@
 // finished image, and never waits for a pass.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -17,6 +18,7 @@ namespace topovol {
 
 struct Frame {
   Image image;          // linear RGB
+  std::vector<uint8_t> srgb;  // the same as 8-bit sRGB, for the screen (made on the render thread)
   int passes = 0;       // 0: the preview
   double msPerPass = 0; // of the last pass
   uint64_t version = 0; // increases with every published frame
@@ -53,6 +55,7 @@ class RenderWorker {
   uint64_t pendingNumber_ = 0, renderingNumber_ = 0;
   int targetPasses_ = 0;
   bool stop_ = false;
+  std::atomic<bool> cancel_{false};  // set by update(): the pass in progress is for an old view
   Frame frame_;
   std::thread thread_;
 };

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <iostream>
 #include <cfloat>
+#include <chrono>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <numbers>
 
@@ -18,7 +21,6 @@
 #include "render/camera.h"
 #include "render/image_file.h"
 #include "render/scene_data.h"
-#include "render/transfer_function.h"
 #include "ui/render_worker.h"
 #include "ui/viewer_script.h"
 
@@ -58,14 +60,6 @@ void zoom(Camera& c, double factor) {
   for (int a = 0; a < 3; ++a) c.eye[a] = c.target[a] + (c.eye[a] - c.target[a]) * factor;
 }
 
-// The image as 8-bit sRGB, rows from the top, for OpenGL and screenshots.
-std::vector<uint8_t> srgb8(const Image& image) {
-  std::vector<uint8_t> out(image.rgb.size());
-  for (size_t i = 0; i < out.size(); ++i)
-    out[i] = uint8_t(std::lround(linearToSrgb(std::clamp(image.rgb[i], 0.0f, 1.0f)) * 255));
-  return out;
-}
-
 std::vector<uint8_t> readWindow(int width, int height) {
   std::vector<uint8_t> pixels(size_t(width) * height * 3), flipped(pixels.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -91,7 +85,16 @@ struct Viewer {
   static constexpr int kDiagramPairs = 4000;
   std::vector<std::pair<float, float>> diagramPoints;  // birth, death as fractions of the range
 
-  void changed() { sceneNumber = worker->update(scene); }
+  // Responsiveness figures: UI frame times, and per change the time until its first image.
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> frameSeconds, firstImageSeconds;
+  std::map<uint64_t, Clock::time_point> changedAt;
+
+  void changed() { noteChange(worker->update(scene)); }
+  void noteChange(uint64_t number) {
+    sceneNumber = number;
+    changedAt[number] = Clock::now();
+  }
 
   // A new persistence threshold (a fraction of the value range): re-simplified from the
   // hierarchy computed once, without recomputing the tree; ids in the scene that no longer exist
@@ -107,7 +110,7 @@ struct Viewer {
     std::erase_if(scene.hidden, [&](uint32_t id) { return !exists(id); });
     for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, [&](uint32_t id) { return !exists(id); });
     data.segmentation = *segmentation;
-    sceneNumber = worker->rebuild(segmentation, scene);
+    noteChange(worker->rebuild(segmentation, scene));
   }
 
   void setHidden(uint32_t id, bool hidden) {
@@ -121,7 +124,11 @@ struct Viewer {
     std::optional<Frame> latest = worker->latest(frame.version);
     if (!latest) return;
     frame = std::move(*latest);
-    const std::vector<uint8_t> pixels = srgb8(frame.image);
+    if (auto c = changedAt.find(frame.scene); c != changedAt.end()) {
+      firstImageSeconds.push_back(std::chrono::duration<double>(Clock::now() - c->second).count());
+      changedAt.erase(changedAt.begin(), std::next(c));  // older changes were superseded
+    }
+    const std::vector<uint8_t>& pixels = frame.srgb;
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, frame.image.width, frame.image.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
@@ -277,6 +284,21 @@ struct Viewer {
   }
 };
 
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[size_t(p * double(v.size() - 1))];
+}
+
+void printStats(const Viewer& v) {
+  const double medianFrame = percentile(v.frameSeconds, 0.5), slowFrame = percentile(v.frameSeconds, 0.95);
+  std::printf("stats     %zu frames: median %.1f fps, 95th-percentile frame %.1f ms (%.1f fps); first image after a "
+              "change: median %.1f ms, max %.1f ms over %zu changes\n",
+              v.frameSeconds.size(), medianFrame > 0 ? 1 / medianFrame : 0, 1e3 * slowFrame,
+              slowFrame > 0 ? 1 / slowFrame : 0, 1e3 * percentile(v.firstImageSeconds, 0.5),
+              1e3 * percentile(v.firstImageSeconds, 1.0), v.firstImageSeconds.size());
+}
+
 struct Glfw {
   Glfw() {
     if (!glfwInit()) throw InputError("no display: cannot open a window (run under X, or xvfb-run)");
@@ -322,7 +344,11 @@ int runViewer(const ViewerOptions& o) {
   v.worker = std::make_unique<RenderWorker>(v.data.volume, v.data.segmentation, v.scene);
 
   int status = 0;
+  auto last = Viewer::Clock::now();
   while (!glfwWindowShouldClose(window) && !v.quit) {
+    const auto now = Viewer::Clock::now();
+    v.frameSeconds.push_back(std::chrono::duration<double>(now - last).count());
+    last = now;
     glfwWaitEventsTimeout(1.0 / 60);  // at most 60 frames a second: the rest of the CPU renders
     v.uploadLatest();
     ImGui_ImplOpenGL3_NewFrame();
@@ -349,6 +375,7 @@ int runViewer(const ViewerOptions& o) {
     glfwSwapBuffers(window);
   }
   v.worker.reset();
+  if (o.stats) printStats(v);
   glDeleteTextures(1, &v.texture);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -11,6 +11,7 @@ struct ViewerOptions {
   std::string dataDir;
   std::string scriptPath;  // steps to run, then quit (see viewer_script.h); empty: interactive
   int width = 1280, height = 720;
+  bool stats = false;  // print frame rates and the latency of the first image after each change
 };
 
 // Runs the window until it is closed (or the script quits). Returns the process exit status.
