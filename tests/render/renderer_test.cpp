@@ -257,6 +257,23 @@ TEST_CASE("the transfer table follows evaluate and correctOpacity", "[renderer]"
   }
 }
 
+TEST_CASE("a cancelled pass leaves the image as it was", "[renderer]") {
+  const Volume v = twoBumps();
+  const Scene s = sceneFor(v);
+  const Segmented seg = segment(v, s);
+  Renderer r(v, seg.segmentation, s);
+  r.renderPass();
+  const Image before = r.image();
+  const std::atomic<bool> cancel{true};
+  CHECK(r.renderPass(&cancel).cancelled);
+  CHECK(r.passes() == 1);
+  CHECK(r.image().rgb == before.rgb);
+  const std::atomic<bool> goOn{false};
+  CHECK_FALSE(r.renderPass(&goOn).cancelled);
+  CHECK(r.passes() == 2);
+  CHECK(r.image().rgb == render(v, s, 2).rgb);  // the same as two passes never interrupted
+}
+
 TEST_CASE("the preview is a reduced pass of the same view", "[renderer]") {
   const Volume v = twoBumps();
   const Scene s = sceneFor(v);
