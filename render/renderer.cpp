@@ -21,7 +21,6 @@ namespace topovol {
 namespace {
 
 constexpr int kTile = 16;
-constexpr int kPreviewFactor = 4;
 
 // Per cell, the table all its voxels take (kHiddenSegment for none shown), else kMixedCell.
 std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32_t>& segmentTable) {
@@ -80,6 +79,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 struct Renderer::State {
   std::string sceneFile;
+  int previewFactor = 4;
   size_t segmentCount = 0;
   std::vector<char> built;  // segments with bricks
   double lo = 0, hi = 0;    // value range, as stored (float)
@@ -104,6 +104,7 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
     : state_(std::make_unique<State>()) {
   State& st = *state_;
   st.sceneFile = scene.file;
+  st.previewFactor = std::max(1, options.previewFactor);
   st.segmentCount = segmentation.segments.size();
   segmentGroups(scene, st.segmentCount);  // fail on bad ids before the heavy work
   st.built = options.allSegments ? std::vector<char>(st.segmentCount, 1) : shownSegments(scene, st.segmentCount);
@@ -196,7 +197,7 @@ void Renderer::setScene(const Scene& scene) {
   st.height = r.height;
   st.sum = Image(st.width, st.height);
   st.pass = Image(st.width, st.height);
-  st.preview = Image((st.width + kPreviewFactor - 1) / kPreviewFactor, (st.height + kPreviewFactor - 1) / kPreviewFactor);
+  st.preview = Image((st.width + st.previewFactor - 1) / st.previewFactor, (st.height + st.previewFactor - 1) / st.previewFactor);
   st.passes = 0;
   st.memory.frame = int64_t((st.sum.rgb.size() + st.pass.rgb.size() + st.preview.rgb.size()) * sizeof(float));
 }
@@ -210,8 +211,8 @@ PassStats Renderer::renderPreview() {
     std::array<double, kPacketSize> offsets;
     std::array<std::array<float, 3>, kPacketSize> colors;
     for (int i = 0; i < n; ++i) {
-      const double px = std::min((pixels[i][0] + 0.5) * kPreviewFactor, double(st.width));
-      const double py = std::min((pixels[i][1] + 0.5) * kPreviewFactor, double(st.height));
+      const double px = std::min((pixels[i][0] + 0.5) * st.previewFactor, double(st.width));
+      const double py = std::min((pixels[i][1] + 0.5) * st.previewFactor, double(st.height));
       dirs[i] = camera.direction(px, py);
       offsets[i] = 0.5;
     }
@@ -264,7 +265,7 @@ Image Renderer::previewImage() const {
   Image out(st.width, st.height);
   for (int y = 0; y < st.height; ++y)
     for (int x = 0; x < st.width; ++x)
-      std::copy_n(st.preview.pixel(x / kPreviewFactor, y / kPreviewFactor), 3, out.pixel(x, y));
+      std::copy_n(st.preview.pixel(x / st.previewFactor, y / st.previewFactor), 3, out.pixel(x, y));
   return out;
 }
 

@@ -18,6 +18,7 @@ namespace topovol {
 struct RendererOptions {
   bool allSegments = false;  // grids for hidden segments too, so that showing one needs no rebuild
   bool gradients = false;    // keep what shading needs even when the scene does not shade
+  int previewFactor = 4;     // the preview casts one ray per previewFactor^2 pixels
 };
 
 struct PassStats {
@@ -52,7 +53,7 @@ class Renderer {
   // switches its Embree geometry. Requires canApply(scene).
   void setScene(const Scene& scene);
 
-  // A cheap preview: one ray per 4x4 pixels, shown until the first full pass is done.
+  // A cheap preview: one ray per previewFactor^2 pixels, shown until the first full pass is done.
   PassStats renderPreview();
   // One more full pass. If *cancel turns true meanwhile, the pass stops early and counts for
   // nothing (the image stays as it was): a window cancels it when the view changes.

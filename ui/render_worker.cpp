@@ -8,6 +8,7 @@ RendererOptions everything() {
   RendererOptions o;
   o.allSegments = true;
   o.gradients = true;
+  o.previewFactor = 8;  // while the view moves, the first image counts more than its detail
   return o;
 }
 

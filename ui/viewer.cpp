@@ -75,6 +75,7 @@ struct Viewer {
   std::unique_ptr<RenderWorker> worker;
   Frame frame;
   GLuint texture = 0;
+  int textureWidth = 0, textureHeight = 0;
   std::vector<ScriptStep> script;
   size_t step = 0;
   bool quit = false;
@@ -131,8 +132,13 @@ struct Viewer {
     const std::vector<uint8_t>& pixels = frame.srgb;
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, frame.image.width, frame.image.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 pixels.data());
+    if (frame.image.width != textureWidth || frame.image.height != textureHeight) {  // allocate once per size
+      textureWidth = frame.image.width;
+      textureHeight = frame.image.height;
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, textureWidth, textureHeight, 0, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+    } else {
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, textureWidth, textureHeight, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+    }
   }
 
   void mouse(const ImGuiIO& io) {
@@ -346,10 +352,12 @@ int runViewer(const ViewerOptions& o) {
   int status = 0;
   auto last = Viewer::Clock::now();
   while (!glfwWindowShouldClose(window) && !v.quit) {
+    // At most 60 frames a second (the rest of the CPU renders): wait what is left of 1/60 s.
+    const double drawn = std::chrono::duration<double>(Viewer::Clock::now() - last).count();
+    glfwWaitEventsTimeout(std::max(1e-3, 1.0 / 60 - drawn));
     const auto now = Viewer::Clock::now();
     v.frameSeconds.push_back(std::chrono::duration<double>(now - last).count());
     last = now;
-    glfwWaitEventsTimeout(1.0 / 60);  // at most 60 frames a second: the rest of the CPU renders
     v.uploadLatest();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
