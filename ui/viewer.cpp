@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <cfloat>
+#include <future>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -83,6 +84,7 @@ struct Viewer {
   static constexpr int kCurveSamples = 200;
   std::vector<float> curve;  // the persistence curve, sampled for the plot
   std::string sessionPath, imagePath, message;  // where the buttons save, and what they said
+  std::future<Topology> topologyJob;  // a tree being computed in the background
   static constexpr int kDiagramPairs = 4000;
   std::vector<std::pair<float, float>> diagramPoints;  // birth, death as fractions of the range
 
@@ -112,6 +114,26 @@ struct Viewer {
     for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, [&](uint32_t id) { return !exists(id); });
     data.segmentation = *segmentation;
     noteChange(worker->rebuild(segmentation, scene));
+  }
+
+  // Another tree type: computed on a thread of its own (seconds on 256^3) while the window goes on
+  // showing the current one; poll() takes it when it is done.
+  void setTree(TreeType type) {
+    if (type == scene.tree || topologyJob.valid()) return;
+    scene.tree = type;
+    topologyJob = std::async(std::launch::async, [this, type] { return computeTopology(data.volume, type); });
+  }
+
+  void pollTopology() {
+    if (!topologyJob.valid() || topologyJob.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    try {
+      data.topology = topologyJob.get();
+      curve.clear();
+      diagramPoints.clear();
+      setThreshold(scene.relative ? scene.persistence : 0);
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
   }
 
   void setHidden(uint32_t id, bool hidden) {
@@ -202,6 +224,11 @@ struct Viewer {
     ImGui::SetNextWindowPos(ImVec2(10, 360), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, 360), ImGuiCond_FirstUseEver);
     ImGui::Begin("Persistence");
+    int tree = int(scene.tree);
+    const char* trees[] = {"join", "split", "contour"};
+    static_assert(int(TreeType::Join) == 0 && int(TreeType::Split) == 1 && int(TreeType::Contour) == 2);
+    if (ImGui::Combo("tree", &tree, trees, 3)) setTree(TreeType(tree));
+    if (topologyJob.valid()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "computing the %s tree...", trees[tree]);
     if (curve.empty()) {
       const std::vector<CurvePoint> points = persistenceCurve(data.topology.pairs);
       const double range = data.topology.valueRange[1] - data.topology.valueRange[0];
@@ -255,7 +282,12 @@ struct Viewer {
   std::string runScript() {
     while (step < script.size()) {
       const ScriptStep& s = script[step];
-      if (s.verb == "wait-passes") {
+      if (topologyJob.valid()) return "";  // every step waits for a tree being computed
+      if (s.verb == "tree") {
+        TreeType type;
+        if (!parseTreeType(s.argument, type)) throw InputError("script: unknown tree '" + s.argument + "'");
+        setTree(type);
+      } else if (s.verb == "wait-passes") {
         // Refinement stops at the scene's pass count, so the image waited for is exactly N passes.
         const int passes = std::max(1, std::stoi(s.argument));
         if (scene.render.passes != passes) {
@@ -358,6 +390,7 @@ int runViewer(const ViewerOptions& o) {
     const auto now = Viewer::Clock::now();
     v.frameSeconds.push_back(std::chrono::duration<double>(now - last).count());
     last = now;
+    v.pollTopology();
     v.uploadLatest();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();

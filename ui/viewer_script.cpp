@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "topology/tree_types.h"
 #include "topology/volume.h"
 
 namespace topovol {
@@ -28,8 +29,11 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
       if (!(number_ >> x) || !number_.eof()) fail(step.verb + " needs a number");
     } else if (withFile.count(step.verb)) {
       if (step.argument.empty()) fail(step.verb + " needs a file");
+    } else if (step.verb == "tree") {
+      TreeType type;
+      if (!parseTreeType(step.argument, type)) fail("tree needs join, split or contour");
     } else if (step.verb != "quit") {
-      fail("unknown step '" + step.verb + "' (orbit, hide, show, threshold, wait-passes, screenshot, save-image, save-scene, quit)");
+      fail("unknown step '" + step.verb + "' (orbit, hide, show, threshold, tree, wait-passes, screenshot, save-image, save-scene, quit)");
     }
     steps.push_back(step);
   }

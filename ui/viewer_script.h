@@ -3,6 +3,7 @@
 //   orbit DEGREES        turn the camera about the up axis through the target
 //   hide ID / show ID    a segment
 //   threshold FRACTION   re-simplify at this fraction of the value range
+//   tree join|split|contour  compute that tree (in the background; later steps wait for it)
 //   wait-passes N        refine to N passes (the scene's pass count) and wait for them
 //   screenshot FILE      the whole window (panels and image), .png
 //   save-image FILE      the rendered image alone, .png or .exr

@@ -52,6 +52,9 @@ orbit 45
 wait-passes 2
 save-image {work}/{name}_turned.png
 save-scene {work}/{name}_session.json
+tree join
+wait-passes 2
+save-image {work}/{name}_join.png
 quit
 """)
     run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", script,
@@ -88,7 +91,9 @@ def main():
         p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
                             f"{work}/a_turned.png", f"{work}/cli.png"], capture_output=True, text=True)
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
-        for name in ("all", "no_shell", "turned", "fine", "back"):
+        # Another tree type, computed in the background: the image follows.
+        assert np.abs(pixels(f"{work}/a_join.png", work) - turned).max() > 0, "the join tree changed nothing"
+        for name in ("all", "no_shell", "turned", "fine", "back", "join"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
