@@ -85,6 +85,7 @@ struct Viewer {
   std::vector<float> curve;  // the persistence curve, sampled for the plot
   std::string sessionPath, imagePath, message;  // where the buttons save, and what they said
   std::future<Topology> topologyJob;  // a tree being computed in the background
+  int windowWidth = 1280;
   static constexpr int kDiagramPairs = 4000;
   std::vector<std::pair<float, float>> diagramPoints;  // birth, death as fractions of the range
 
@@ -93,7 +94,28 @@ struct Viewer {
   std::vector<double> frameSeconds, firstImageSeconds;
   std::map<uint64_t, Clock::time_point> changedAt;
 
-  void changed() { noteChange(worker->update(scene)); }
+  std::vector<uint32_t> selection;  // segments picked in the tree widget; empty: no filter
+
+  // What is shown: the scene, and with a selection only the selected segments.
+  Scene shownScene() const {
+    Scene s = scene;
+    if (selection.empty()) return s;
+    for (uint32_t id = 0; id < data.segmentation.segments.size(); ++id)
+      if (std::find(selection.begin(), selection.end(), id) == selection.end() &&
+          std::find(s.hidden.begin(), s.hidden.end(), id) == s.hidden.end())
+        s.hidden.push_back(id);
+    return s;
+  }
+
+  void changed() { noteChange(worker->update(shownScene())); }
+
+  void select(uint32_t id, bool add) {
+    if (!add) selection.clear();
+    auto at = std::find(selection.begin(), selection.end(), id);
+    if (at == selection.end()) selection.push_back(id);
+    else if (add) selection.erase(at);
+    changed();
+  }
   void noteChange(uint64_t number) {
     sceneNumber = number;
     changedAt[number] = Clock::now();
@@ -113,7 +135,9 @@ struct Viewer {
     std::erase_if(scene.hidden, [&](uint32_t id) { return !exists(id); });
     for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, [&](uint32_t id) { return !exists(id); });
     data.segmentation = *segmentation;
-    noteChange(worker->rebuild(segmentation, scene));
+    selection.clear();  // ids of another threshold
+    layoutTree();
+    noteChange(worker->rebuild(segmentation, shownScene()));
   }
 
   // Another tree type: computed on a thread of its own (seconds on 256^3) while the window goes on
@@ -187,13 +211,14 @@ struct Viewer {
     }
     if (ImGui::Checkbox("shading", &scene.render.shading)) changed();
     if (!frame.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", frame.error.c_str());
-    if (ImGui::Button("save scene")) saveTo(sessionPath, [&] { saveScene(scene, sessionPath); });
+    if (ImGui::Button("save scene")) saveTo(sessionPath, [&] { saveScene(shownScene(), sessionPath); });
     ImGui::SameLine();
     if (ImGui::Button("save image")) saveTo(imagePath, [&] { writeImage(frame.image, imagePath); });
     if (!message.empty()) ImGui::TextUnformatted(message.c_str());
     ImGui::End();
 
     persistencePanel();
+    treePanel();
 
     ImGui::SetNextWindowPos(ImVec2(10, 150), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, 200), ImGuiCond_FirstUseEver);
@@ -205,6 +230,117 @@ struct Viewer {
                                 " voxels)";
       if (ImGui::Checkbox(label.c_str(), &shown)) setHidden(id, !shown);
     }
+    ImGui::End();
+  }
+
+  // The simplified tree as a node-link diagram: nodes at their values (y) and at a layout position
+  // (x: leaves in depth-first order from the lowest node, inner nodes at the mean of theirs), one
+  // line per segment. Recomputed with the segmentation.
+  std::vector<std::array<float, 2>> nodeAt;  // by tree node index (x, y in [0, 1]); -1: not drawn
+  static constexpr size_t kMostDrawn = 3000, kMostLabelled = 40;
+
+  void layoutTree() {
+    const auto& segments = data.segmentation.segments;
+    const auto& nodes = data.topology.tree.nodes;
+    nodeAt.assign(nodes.size(), {-1, -1});
+    if (segments.empty() || segments.size() > kMostDrawn) return;
+    std::vector<std::vector<uint32_t>> arcsOf(nodes.size());
+    for (uint32_t s = 0; s < segments.size(); ++s) {
+      arcsOf[segments[s].lowerNode].push_back(s);
+      arcsOf[segments[s].upperNode].push_back(s);
+    }
+    int32_t root = segments[0].lowerNode;
+    for (const Segment& s : segments)
+      if (nodes[s.lowerNode].rank < nodes[root].rank) root = s.lowerNode;
+    // Iterative depth-first search: leaves get consecutive x; parents the mean of their children.
+    std::vector<char> seen(nodes.size(), 0);
+    std::vector<std::pair<int32_t, size_t>> stack{{root, 0}};
+    std::vector<double> sum(nodes.size(), 0);
+    std::vector<int> children(nodes.size(), 0);
+    int leaves = 0;
+    seen[root] = 1;
+    while (!stack.empty()) {
+      auto& [node, next] = stack.back();
+      if (next < arcsOf[node].size()) {
+        const Segment& s = segments[arcsOf[node][next++]];
+        const int32_t other = s.lowerNode == node ? s.upperNode : s.lowerNode;
+        if (!seen[other]) {
+          seen[other] = 1;
+          stack.push_back({other, 0});
+        }
+        continue;
+      }
+      const int32_t done = node;
+      stack.pop_back();
+      nodeAt[done][0] = children[done] ? float(sum[done] / children[done]) : float(leaves++);
+      if (!stack.empty()) {
+        sum[stack.back().first] += nodeAt[done][0];
+        ++children[stack.back().first];
+      }
+    }
+    const auto& range = data.topology.valueRange;
+    const double span = std::max(range[1] - range[0], 1e-300);
+    for (size_t n = 0; n < nodes.size(); ++n)
+      if (seen[n]) nodeAt[n] = {leaves > 1 ? nodeAt[n][0] / float(leaves - 1) : 0.5f, float((nodes[n].value - range[0]) / span)};
+  }
+
+  void treePanel() {
+    ImGui::SetNextWindowPos(ImVec2(float(windowWidth) - 370, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 300), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Tree");
+    const auto& segments = data.segmentation.segments;
+    if (nodeAt.empty()) layoutTree();
+    if (segments.size() > kMostDrawn) {
+      ImGui::TextWrapped("%zu segments: too many to draw; raise the threshold.", segments.size());
+      ImGui::End();
+      return;
+    }
+    const ImVec2 o = ImGui::GetCursorScreenPos(), size(340, 220);
+    ImGui::InvisibleButton("##tree", size);
+    const bool hovered = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    auto at = [&](int32_t node) {
+      return ImVec2(o.x + 8 + nodeAt[node][0] * (size.x - 80), o.y + 8 + (1 - nodeAt[node][1]) * (size.y - 16));  // room for labels
+    };
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    int64_t nearest = -1;
+    float best = 25;  // squared pixels
+    for (uint32_t s = 0; s < segments.size(); ++s) {
+      const ImVec2 a = at(segments[s].lowerNode), b = at(segments[s].upperNode);
+      const float dx = b.x - a.x, dy = b.y - a.y, len = dx * dx + dy * dy;
+      const float t = len > 0 ? std::clamp(((mouse.x - a.x) * dx + (mouse.y - a.y) * dy) / len, 0.0f, 1.0f) : 0;
+      const float ex = a.x + t * dx - mouse.x, ey = a.y + t * dy - mouse.y;
+      if (hovered && ex * ex + ey * ey < best) best = ex * ex + ey * ey, nearest = s;
+    }
+    for (uint32_t s = 0; s < segments.size(); ++s) {
+      const bool picked = std::find(selection.begin(), selection.end(), s) != selection.end();
+      const ImU32 colour = picked ? IM_COL32(255, 200, 60, 255) : s == nearest ? IM_COL32(255, 255, 255, 255)
+                                                                                : IM_COL32(140, 150, 170, 255);
+      draw->AddLine(at(segments[s].lowerNode), at(segments[s].upperNode), colour, picked || s == nearest ? 3.0f : 1.5f);
+    }
+    const auto& nodes = data.topology.tree.nodes;
+    for (uint32_t s = 0; s < segments.size(); ++s)
+      for (int32_t n : {segments[s].lowerNode, segments[s].upperNode}) {
+        draw->AddCircleFilled(at(n), 3, IM_COL32(200, 210, 230, 255));
+        if (segments.size() <= kMostLabelled) {  // type and value, as in the simplified tree
+          const NodeType type = n == segments[s].lowerNode ? segments[s].lowerType : segments[s].upperType;
+          char label[64];
+          std::snprintf(label, sizeof label, "%s %g", std::string(nodeTypeName(type)).c_str(), nodes[n].value);
+          draw->AddText(ImVec2(at(n).x + 5, at(n).y - 7), IM_COL32(170, 180, 200, 255), label);
+        }
+      }
+    if (nearest >= 0) {
+      const Segment& s = segments[nearest];
+      ImGui::SetTooltip("segment %lld: %lld voxels, values %g .. %g", (long long)nearest, (long long)s.stats.voxelCount,
+                        s.stats.valueMin, s.stats.valueMax);
+      if (clicked) select(uint32_t(nearest), ImGui::GetIO().KeyCtrl);
+    }
+    if (ImGui::Button("clear selection") && !selection.empty()) {
+      selection.clear();
+      changed();
+    }
+    ImGui::SameLine();
+    ImGui::Text("%zu selected (ctrl-click adds)", selection.size());
     ImGui::End();
   }
 
@@ -308,7 +444,15 @@ struct Viewer {
       } else if (s.verb == "save-image") {
         writeImage(frame.image, s.argument);
       } else if (s.verb == "save-scene") {
-        saveScene(scene, s.argument);
+        saveScene(shownScene(), s.argument);
+      } else if (s.verb == "select" || s.verb == "select-add") {
+        const auto id = uint32_t(std::stoul(s.argument));
+        if (id >= data.segmentation.segments.size())
+          throw InputError("script: segment " + s.argument + " does not exist");
+        select(id, s.verb == "select-add");
+      } else if (s.verb == "clear-selection") {
+        selection.clear();
+        changed();
       } else if (s.verb == "screenshot") {
         ++step;
         return s.argument;
@@ -377,6 +521,7 @@ int runViewer(const ViewerOptions& o) {
 
   int width, height;
   glfwGetFramebufferSize(window, &width, &height);
+  v.windowWidth = width;
   v.scene.render.width = width;
   v.scene.render.height = height;
   v.worker = std::make_unique<RenderWorker>(v.data.volume, v.data.segmentation, v.scene);

@@ -12,7 +12,7 @@ namespace topovol {
 std::vector<ScriptStep> readViewerScript(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the script");
-  const std::set<std::string> withNumber{"orbit", "hide", "show", "wait-passes", "threshold"}, withFile{"screenshot", "save-image", "save-scene"};
+  const std::set<std::string> withNumber{"orbit", "hide", "show", "wait-passes", "threshold", "select", "select-add"}, withFile{"screenshot", "save-image", "save-scene"};
   std::vector<ScriptStep> steps;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -32,8 +32,8 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
     } else if (step.verb == "tree") {
       TreeType type;
       if (!parseTreeType(step.argument, type)) fail("tree needs join, split or contour");
-    } else if (step.verb != "quit") {
-      fail("unknown step '" + step.verb + "' (orbit, hide, show, threshold, tree, wait-passes, screenshot, save-image, save-scene, quit)");
+    } else if (step.verb != "quit" && step.verb != "clear-selection") {
+      fail("unknown step '" + step.verb + "' (orbit, hide, show, threshold, tree, select, select-add, clear-selection, wait-passes, screenshot, save-image, save-scene, quit)");
     }
     steps.push_back(step);
   }

@@ -2,6 +2,7 @@
 // previous is done:
 //   orbit DEGREES        turn the camera about the up axis through the target
 //   hide ID / show ID    a segment
+//   select ID / select-add ID / clear-selection   the tree widget's selection (filters the image)
 //   threshold FRACTION   re-simplify at this fraction of the value range
 //   tree join|split|contour  compute that tree (in the background; later steps wait for it)
 //   wait-passes N        refine to N passes (the scene's pass count) and wait for them

@@ -48,6 +48,12 @@ save-image {work}/{name}_fine.png
 threshold 0.1
 wait-passes 3
 save-image {work}/{name}_back.png
+select 1
+wait-passes 3
+save-image {work}/{name}_selected.png
+clear-selection
+wait-passes 3
+save-image {work}/{name}_cleared.png
 orbit 45
 wait-passes 2
 save-image {work}/{name}_turned.png
@@ -85,6 +91,12 @@ def main():
         with open(f"{work}/a_all.png", "rb") as f, open(f"{work}/a_back.png", "rb") as g:
             assert f.read() == g.read(), "back at the first threshold, the image differs"
         assert np.abs(pixels(f"{work}/a_fine.png", work) - image).max() > 0, "a new threshold changed nothing"
+        # Selecting the cavity in the tree widget shows it alone (as hiding the shell does, the
+        # background being hidden by the scene); clearing the selection restores the image.
+        with open(f"{work}/a_selected.png", "rb") as f, open(f"{work}/a_no_shell.png", "rb") as g:
+            assert f.read() == g.read(), "selecting the cavity does not show it alone"
+        with open(f"{work}/a_cleared.png", "rb") as f, open(f"{work}/a_all.png", "rb") as g:
+            assert f.read() == g.read(), "clearing the selection does not restore the image"
         # The saved session renders on the command line as in the window (the same scene, the same
         # passes; within the golden images' tolerance, as the window keeps gradients for shading).
         run(TOPOVOL, "render", f"{work}/a_session.json", "-o", f"{work}/cli.png")
@@ -93,7 +105,7 @@ def main():
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
         # Another tree type, computed in the background: the image follows.
         assert np.abs(pixels(f"{work}/a_join.png", work) - turned).max() > 0, "the join tree changed nothing"
-        for name in ("all", "no_shell", "turned", "fine", "back", "join"):
+        for name in ("all", "no_shell", "turned", "fine", "back", "selected", "cleared", "join"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
