@@ -414,6 +414,12 @@ struct Viewer {
                                                                  y - x >= t ? IM_COL32(255, 255, 255, 255) : IM_COL32(110, 110, 120, 255));
   }
 
+  uint32_t segmentArgument(const ScriptStep& s) const {
+    const auto id = std::stoul(s.argument);
+    if (id >= data.segmentation.segments.size()) throw InputError("script: segment " + s.argument + " does not exist");
+    return uint32_t(id);
+  }
+
   // Runs the script's steps that can run now; a screenshot is taken after this frame is drawn.
   std::string runScript() {
     while (step < script.size()) {
@@ -437,19 +443,13 @@ struct Viewer {
         orbit(*scene.camera, std::stod(s.argument), 0);
         changed();
       } else if (s.verb == "hide" || s.verb == "show") {
-        const auto id = uint32_t(std::stoul(s.argument));
-        if (id >= data.segmentation.segments.size())
-          throw InputError("script: segment " + s.argument + " does not exist");
-        setHidden(id, s.verb == "hide");
+        setHidden(segmentArgument(s), s.verb == "hide");
       } else if (s.verb == "save-image") {
         writeImage(frame.image, s.argument);
       } else if (s.verb == "save-scene") {
         saveScene(shownScene(), s.argument);
       } else if (s.verb == "select" || s.verb == "select-add") {
-        const auto id = uint32_t(std::stoul(s.argument));
-        if (id >= data.segmentation.segments.size())
-          throw InputError("script: segment " + s.argument + " does not exist");
-        select(id, s.verb == "select-add");
+        select(segmentArgument(s), s.verb == "select-add");
       } else if (s.verb == "clear-selection") {
         selection.clear();
         changed();
