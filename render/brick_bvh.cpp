@@ -181,33 +181,35 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   rtcIntersect8(valid, impl_->scene, &context.base, &rays);
 }
 
-bool RayHits::contains(uint32_t cell) const {
-  if (cells.size() >= kSlots / 2)
-    return std::any_of(cells.begin(), cells.end(), [&](const CellHit& c) { return c.cell == cell; });
-  for (uint32_t h = (cell * 2654435761u) >> 24;; h = (h + 1) % kSlots) {
-    if (stamp_[h] != generation_) return false;
-    if (key_[h] == cell) return true;
+CellHit* RayHits::find(uint32_t cell, uint32_t& freeSlot) {
+  freeSlot = kSlots;
+  if (cells.size() >= kSlots / 2) {  // more cells than the hash holds (never with chunks of 64 voxels): search
+    auto it = std::find_if(cells.begin(), cells.end(), [&](const CellHit& c) { return c.cell == cell; });
+    return it == cells.end() ? nullptr : &*it;
+  }
+  for (uint32_t h = (cell * 2654435761u) >> 24;; h = (h + 1) % kSlots) {  // Knuth's multiplicative hash
+    if (stamp_[h] != generation_) {  // a free slot: the cell is not there
+      freeSlot = h;
+      return nullptr;
+    }
+    if (key_[h] == cell) return &cells[index_[h]];
   }
 }
 
+bool RayHits::contains(uint32_t cell) {
+  uint32_t freeSlot;
+  return find(cell, freeSlot) != nullptr;
+}
+
 void RayHits::add(uint32_t cell, float enter, float exit) {
-  auto merge = [&](CellHit& c) {
-    c.enter = std::min(c.enter, enter);
-    c.exit = std::max(c.exit, exit);
-  };
-  if (cells.size() >= kSlots / 2) {  // more cells than the hash holds (never with chunks of 64 voxels)
-    auto it = std::find_if(cells.begin(), cells.end(), [&](const CellHit& c) { return c.cell == cell; });
-    it == cells.end() ? cells.push_back({enter, exit, cell}) : merge(*it);
+  uint32_t freeSlot;
+  if (CellHit* c = find(cell, freeSlot)) {
+    c->enter = std::min(c->enter, enter);
+    c->exit = std::max(c->exit, exit);
     return;
   }
-  for (uint32_t h = (cell * 2654435761u) >> 24;; h = (h + 1) % kSlots) {  // Knuth's multiplicative hash
-    if (stamp_[h] != generation_) {  // a free slot: the cell is new
-      stamp_[h] = generation_, key_[h] = cell, index_[h] = uint32_t(cells.size());
-      cells.push_back({enter, exit, cell});
-      return;
-    }
-    if (key_[h] == cell) return merge(cells[index_[h]]);
-  }
+  if (freeSlot < kSlots) stamp_[freeSlot] = generation_, key_[freeSlot] = cell, index_[freeSlot] = uint32_t(cells.size());
+  cells.push_back({enter, exit, cell});
 }
 
 }  // namespace topovol

@@ -29,9 +29,11 @@ class RayHits {
   }
   // Adds [enter, exit) to the cell's interval.
   void add(uint32_t cell, float enter, float exit);
-  bool contains(uint32_t cell) const;
+  bool contains(uint32_t cell);
 
  private:
+  // The cell's hit, or null; then freeSlot is where the hash can take it (kSlots: it cannot).
+  CellHit* find(uint32_t cell, uint32_t& freeSlot);
   // A small hash from cell to its index in `cells`; entries of earlier rays have older stamps.
   static constexpr uint32_t kSlots = 256;
   std::array<uint32_t, kSlots> key_{}, index_{}, stamp_{};

@@ -100,10 +100,11 @@ struct Viewer {
   Scene shownScene() const {
     Scene s = scene;
     if (selection.empty()) return s;
-    for (uint32_t id = 0; id < data.segmentation.segments.size(); ++id)
-      if (std::find(selection.begin(), selection.end(), id) == selection.end() &&
-          std::find(s.hidden.begin(), s.hidden.end(), id) == s.hidden.end())
-        s.hidden.push_back(id);
+    std::vector<char> shown(data.segmentation.segments.size(), 0);
+    for (uint32_t id : selection) shown[id] = 1;
+    for (uint32_t id : s.hidden) shown[id] = 1;  // listed already
+    for (uint32_t id = 0; id < shown.size(); ++id)
+      if (!shown[id]) s.hidden.push_back(id);
     return s;
   }
 

@@ -12,6 +12,8 @@ import json, os, re, shutil, subprocess, sys, tempfile
 import numpy as np
 import pyopenvdb as vdb
 
+from png_pixels import png_pixels
+
 TOPOVOL, SOURCE = (os.path.abspath(a) for a in sys.argv[1:3])
 BLENDER = "--no-blender" not in sys.argv
 SCENE = os.path.join(SOURCE, "scenes", "default.json")
@@ -41,9 +43,7 @@ def expected_segments(work):
 
 def dense(grid):
     """A grid as a z, y, x array over the volume, and the mask of its active voxels."""
-    values = np.zeros(DIMS, np.float32 if grid.valueTypeName != "vec3s" else np.float32)
-    if grid.valueTypeName == "vec3s":
-        values = np.zeros(DIMS + (3,), np.float32)
+    values = np.zeros(DIMS + ((3,) if grid.valueTypeName == "vec3s" else ()), np.float32)
     grid.copyToArray(values, ijk=(0, 0, 0))
     active = np.zeros(DIMS, bool)
     for item in grid.iterOnValues():
@@ -93,13 +93,7 @@ def blender_image(path, png, work):
               "--", path, png, 96, 16)
     names = re.search(r"grids: (.*)", out).group(1).split()
     assert {"density", "color", "value"} <= set(names), names
-    ppm = os.path.join(work, "image.ppm")
-    run("oiiotool", png, "--ch", "R,G,B", "-d", "uint8", "-o", ppm)
-    with open(ppm, "rb") as f:
-        data = f.read()
-    header = data.split(b"\n", 3)  # P6, width height, max, pixels
-    width, height = map(int, header[1].split())
-    return np.frombuffer(header[3], np.uint8).reshape(height, width, 3).astype(int)
+    return png_pixels(png, work)
 
 
 def main():

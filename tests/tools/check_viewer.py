@@ -10,6 +10,8 @@ import os, shutil, subprocess, sys, tempfile
 
 import numpy as np
 
+from png_pixels import png_pixels
+
 TOPOVOL, SOURCE = (os.path.abspath(a) for a in sys.argv[1:3])
 SCENE = os.path.join(SOURCE, "scenes", "default.json")
 
@@ -19,16 +21,6 @@ def run(*args):
     if p.returncode != 0:
         sys.exit(f"{' '.join(map(str, args))}: exit {p.returncode}\n{p.stdout}\n{p.stderr}")
     return p
-
-
-def pixels(png, work):
-    """A PNG as a height x width x 3 array (through OpenImageIO's oiiotool and a PPM)."""
-    ppm = os.path.join(work, os.path.basename(png) + ".ppm")
-    run("oiiotool", png, "--ch", "R,G,B", "-d", "uint8", "-o", ppm)
-    with open(ppm, "rb") as f:
-        header = f.read().split(b"\n", 3)
-    width, height = map(int, header[1].split())
-    return np.frombuffer(header[3], np.uint8).reshape(height, width, 3).astype(int)
 
 
 def view(work, name):
@@ -72,25 +64,25 @@ def main():
     try:
         view(work, "a")
         view(work, "b")
-        window = pixels(f"{work}/a_window.png", work)
+        window = png_pixels(f"{work}/a_window.png", work)
         assert window.shape == (400, 640, 3), window.shape
         background = window[-1, -1]
         panel = window[10:100, 10:340]   # the Render panel's corner (ImGui's dark grey and title bar)
         assert (np.abs(panel - background).sum(axis=2) > 20).mean() > 0.3, "no panel in the screenshot"
-        image = pixels(f"{work}/a_all.png", work)
+        image = png_pixels(f"{work}/a_all.png", work)
         lit = np.abs(image - image[0, 0]).sum(axis=2) > 30
         assert lit.mean() > 0.1, f"the volume is not visible ({lit.mean():.1%} of the image lit)"
-        no_shell = pixels(f"{work}/a_no_shell.png", work)
+        no_shell = png_pixels(f"{work}/a_no_shell.png", work)
         lit_without = np.abs(no_shell - no_shell[0, 0]).sum(axis=2) > 30
         assert lit_without.mean() < 0.5 * lit.mean(), f"the hidden shell still shows ({lit_without.mean():.1%})"
         assert (lit_without <= lit).mean() > 0.99, "hiding lit pixels that were dark"
-        turned = pixels(f"{work}/a_turned.png", work)
+        turned = png_pixels(f"{work}/a_turned.png", work)
         assert np.abs(turned - image).max() > 0, "orbiting changed nothing"
         # A new threshold re-simplifies and changes the image; back at the scene's, the ids and the
         # image are the original ones.
         with open(f"{work}/a_all.png", "rb") as f, open(f"{work}/a_back.png", "rb") as g:
             assert f.read() == g.read(), "back at the first threshold, the image differs"
-        assert np.abs(pixels(f"{work}/a_fine.png", work) - image).max() > 0, "a new threshold changed nothing"
+        assert np.abs(png_pixels(f"{work}/a_fine.png", work) - image).max() > 0, "a new threshold changed nothing"
         # Selecting the cavity in the tree widget shows it alone (as hiding the shell does, the
         # background being hidden by the scene); clearing the selection restores the image.
         with open(f"{work}/a_selected.png", "rb") as f, open(f"{work}/a_no_shell.png", "rb") as g:
@@ -104,7 +96,7 @@ def main():
                             f"{work}/a_turned.png", f"{work}/cli.png"], capture_output=True, text=True)
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
         # Another tree type, computed in the background: the image follows.
-        assert np.abs(pixels(f"{work}/a_join.png", work) - turned).max() > 0, "the join tree changed nothing"
+        assert np.abs(png_pixels(f"{work}/a_join.png", work) - turned).max() > 0, "the join tree changed nothing"
         for name in ("all", "no_shell", "turned", "fine", "back", "selected", "cleared", "join"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
