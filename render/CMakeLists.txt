@@ -9,6 +9,7 @@ add_library(topovol_render
   renderer.cpp
   scene_data.cpp
   scene_file.cpp
+  scene_edit.cpp
   scene_segments.cpp
   segment_volume.cpp
   transfer_function.cpp

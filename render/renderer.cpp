@@ -91,6 +91,8 @@ struct Renderer::State {
   RenderMemory memory;
 
   std::vector<TransferTable> tables;
+  std::vector<TransferTable> previewTables;  // for the preview's step, when it differs
+  MarchScene previewMarch;                    // the preview: a step of at least a voxel
   std::vector<uint32_t> segmentTable;
   std::vector<uint32_t> cellTable;
   MarchScene march;
@@ -192,12 +194,27 @@ void Renderer::setScene(const Scene& scene) {
   m.shininess = float(r.light.shininess);
   for (int c = 0; c < 3; ++c) m.background[c] = srgbToLinear(float(r.background[c]));
 
+  // The preview marches at least a voxel a step: half the work of the scenes' finer steps, and the
+  // opacity correction keeps its look.
+  st.previewMarch = st.march;
+  if (r.step < 1) {
+    st.previewTables.clear();
+    for (uint32_t g = 0; g <= scene.groups.size(); ++g) st.previewTables.emplace_back(groupTransferFunction(scene, g), st.lo, st.hi, 1.0f);
+    st.previewMarch.tables = &st.previewTables;
+    st.previewMarch.settings.step = st.minSpacing;
+    st.previewMarch.settings.stepVoxels = 1;
+  }
+
   st.camera = scene.camera ? *scene.camera : st.framed;
   st.width = r.width;
   st.height = r.height;
-  st.sum = Image(st.width, st.height);
-  st.pass = Image(st.width, st.height);
-  st.preview = Image((st.width + st.previewFactor - 1) / st.previewFactor, (st.height + st.previewFactor - 1) / st.previewFactor);
+  if (st.sum.width != st.width || st.sum.height != st.height) {  // a camera move reuses the buffers
+    st.sum = Image(st.width, st.height);
+    st.pass = Image(st.width, st.height);
+    st.preview = Image((st.width + st.previewFactor - 1) / st.previewFactor, (st.height + st.previewFactor - 1) / st.previewFactor);
+  } else {
+    std::fill(st.sum.rgb.begin(), st.sum.rgb.end(), 0.0f);  // `pass` and `preview` are written whole
+  }
   st.passes = 0;
   st.memory.frame = int64_t((st.sum.rgb.size() + st.pass.rgb.size() + st.preview.rgb.size()) * sizeof(float));
 }
@@ -216,7 +233,7 @@ PassStats Renderer::renderPreview() {
       dirs[i] = camera.direction(px, py);
       offsets[i] = 0.5;
     }
-    marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
+    marchPacket(st.previewMarch, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
     for (int i = 0; i < n; ++i) std::copy(colors[i].begin(), colors[i].end(), st.preview.pixel(pixels[i][0], pixels[i][1]));
   });
   stats.seconds = secondsSince(start);
@@ -260,14 +277,7 @@ Image Renderer::image() const {
   return out;
 }
 
-Image Renderer::previewImage() const {
-  const State& st = *state_;
-  Image out(st.width, st.height);
-  for (int y = 0; y < st.height; ++y)
-    for (int x = 0; x < st.width; ++x)
-      std::copy_n(st.preview.pixel(x / st.previewFactor, y / st.previewFactor), 3, out.pixel(x, y));
-  return out;
-}
+const Image& Renderer::preview() const { return state_->preview; }
 
 const Camera& Renderer::camera() const { return state_->camera; }
 

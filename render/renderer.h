@@ -53,7 +53,8 @@ class Renderer {
   // switches its Embree geometry. Requires canApply(scene).
   void setScene(const Scene& scene);
 
-  // A cheap preview: one ray per previewFactor^2 pixels, shown until the first full pass is done.
+  // A cheap preview: one ray per previewFactor^2 pixels and a step of at least one voxel, shown
+  // until the first full pass is done.
   PassStats renderPreview();
   // One more full pass. If *cancel turns true meanwhile, the pass stops early and counts for
   // nothing (the image stays as it was): a window cancels it when the view changes.
@@ -61,7 +62,7 @@ class Renderer {
 
   int passes() const;
   Image image() const;         // the mean of the passes so far (black before the first)
-  Image previewImage() const;  // the preview, at full size
+  const Image& preview() const;  // the preview at its own size (1 / previewFactor)
   const Camera& camera() const;
   RenderMemory memory() const;
 

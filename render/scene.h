@@ -71,6 +71,11 @@ std::vector<std::string> dataSearchPath(const std::string& option);
 // wrong type or an out-of-range value, and a volume file found nowhere (saying where it looked).
 Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs = {});
 
+// A scene for a volume file alone (`topovol view VOLUME`): its contour tree at 2 % of the value
+// range, everything shown, framed, and no transfer function yet (the caller fits one to the values,
+// e.g. rampTransferFunction). Throws InputError if the file does not exist.
+Scene volumeScene(const std::string& path);
+
 // Writes a scene that loadScene reads back to the same Scene (atomically).
 void saveScene(const Scene& scene, const std::string& path);
 

@@ -2,10 +2,16 @@
 
 namespace topovol {
 
-SceneData prepareScene(const Scene& scene) {
+SceneData prepareScene(const Scene& scene, const std::function<void(PrepareStage)>& onStage) {
+  auto report = [&](PrepareStage stage) {
+    if (onStage) onStage(stage);
+  };
   SceneData d;
+  report(PrepareStage::ReadVolume);
   d.volume = loadSceneVolume(scene);
+  report(PrepareStage::ComputeTree);
   d.topology = computeTopology(d.volume, scene.tree);
+  report(PrepareStage::Segment);
   d.threshold = scene.relative ? absoluteThreshold(d.topology, scene.persistence) : scene.persistence;
   d.segmentation = segmentAtThreshold(d.topology.tree, d.topology.hierarchy, d.threshold, true);
   return d;

@@ -391,6 +391,16 @@ std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<u
   return json{{"segments", segments}}.dump();
 }
 
+Scene volumeScene(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw InputError(path + ": no such volume file");
+  Scene s;
+  s.file = path;
+  s.volume.path = fs::absolute(path).string();  // a saved session finds it from anywhere
+  s.relative = true;
+  s.persistence = 0.02;
+  return s;
+}
+
 Volume loadSceneVolume(const Scene& s) {
   Volume v = s.volume.recipe ? generateVolume(*s.volume.recipe) : loadVolumeFile(s.volume.path, s.volume.file);
   if (s.volume.spacing) v.spacing = *s.volume.spacing;

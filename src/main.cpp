@@ -103,8 +103,8 @@ int run(int argc, char** argv) {
 
   // view
   ViewerOptions view;
-  CLI::App* w = app.add_subcommand("view", "open the interactive window on a scene");
-  w->add_option("scene", view.scenePath, "scene file (see README, \"Scene files\")")->required();
+  CLI::App* w = app.add_subcommand("view", "open the interactive window on a scene or a volume");
+  w->add_option("path", view.path, "scene file (see README, \"Scene files\") or volume file (.raw, .vdb)");
   w->add_option("--script", view.scriptPath, "run these steps, then quit (see ui/viewer_script.h)");
   w->add_option("--data", view.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();

@@ -15,6 +15,7 @@ catch_discover_tests(topology_tests)
 
 add_executable(render_tests
   render/renderer_test.cpp
+  render/scene_edit_test.cpp
   render/scene_test.cpp
   render/transfer_function_test.cpp
 )

@@ -6,7 +6,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(topovol_ui
+  persistence_panel.cpp
   render_worker.cpp
+  transfer_function_panel.cpp
+  tree_panel.cpp
   viewer.cpp
   viewer_script.cpp
 )

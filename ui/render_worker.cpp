@@ -1,8 +1,33 @@
 #include "ui/render_worker.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <tbb/task_scheduler_observer.h>
+
 namespace topovol {
 
 namespace {
+
+// The render threads yield to the UI thread and to the software OpenGL that shows the image: on a
+// 2-core machine they would otherwise take their time slices, and every frame of the window (and
+// the first image after a change) would wait. Linux gives each thread its own nice value; raising
+// it needs no privilege.
+// Nice 10 measured best on tooth at 1280x720 under Xvfb (5: p95 frame 21 ms; 19: slower previews).
+void yieldToForeground() {
+  constexpr int kNice = 10;
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kNice);
+}
+
+class BackgroundWorkers : public tbb::task_scheduler_observer {
+ public:
+  BackgroundWorkers() { observe(true); }
+  ~BackgroundWorkers() override { observe(false); }
+  void on_scheduler_entry(bool isWorker) override {
+    if (isWorker) yieldToForeground();
+  }
+};
 
 RendererOptions everything() {
   RendererOptions o;
@@ -14,10 +39,9 @@ RendererOptions everything() {
 
 }  // namespace
 
-RenderWorker::RenderWorker(const Volume& volume, const Segmentation& segmentation, const Scene& scene)
-    : volume_(volume),
-      renderer_(std::make_unique<Renderer>(volume, segmentation, scene, everything())),
-      pending_(scene) {
+RenderWorker::RenderWorker(const Volume& volume, std::shared_ptr<const Segmentation> segmentation, const Scene& scene,
+                           std::function<void()> published)
+    : volume_(volume), published_(std::move(published)), pendingSegmentation_(std::move(segmentation)), pending_(scene) {
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -50,57 +74,59 @@ uint64_t RenderWorker::rebuild(std::shared_ptr<const Segmentation> segmentation,
   return update(scene);
 }
 
-std::optional<Frame> RenderWorker::latest(uint64_t version) const {
+std::shared_ptr<const Frame> RenderWorker::latest(uint64_t version) const {
   std::lock_guard lock(mutex_);
-  if (frame_.version <= version) return std::nullopt;
+  if (!frame_ || frame_->version <= version) return nullptr;
   return frame_;
 }
 
 void RenderWorker::loop() {
+  yieldToForeground();
+  static BackgroundWorkers workers;  // TBB's threads, shared by every worker
   while (true) {
     std::optional<Scene> scene;
     std::shared_ptr<const Segmentation> segmentation;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || pending_ || renderer_->passes() < targetPasses_; });
+      wake_.wait(lock, [&] { return stop_ || pending_ || (renderer_ && renderer_->passes() < targetPasses_); });
       if (stop_) return;
       scene.swap(pending_);
       if (scene) renderingNumber_ = pendingNumber_;
       cancel_ = false;
       segmentation.swap(pendingSegmentation_);
     }
-    Frame next;
+    auto next = std::make_shared<Frame>();
     try {
       if (segmentation) renderer_ = std::make_unique<Renderer>(volume_, *segmentation, *scene, everything());
       if (scene) {  // a change: apply it, and show a preview at once
         renderer_->setScene(*scene);
         targetPasses_ = scene->render.passes;
         const PassStats s = renderer_->renderPreview();
-        next.image = renderer_->previewImage();
-        next.msPerPass = 1e3 * s.seconds;
+        next->image = renderer_->preview();  // small: the screen's texture stretches it
+        next->msPerPass = 1e3 * s.seconds;
       } else {
         const PassStats s = renderer_->renderPass(&cancel_);
         if (s.cancelled) continue;  // a newer view is waiting
-        next.image = renderer_->image();
-        next.passes = renderer_->passes();
-        next.msPerPass = 1e3 * s.seconds;
+        next->image = renderer_->image();
+        next->passes = renderer_->passes();
+        next->msPerPass = 1e3 * s.seconds;
       }
       error_.clear();
     } catch (const std::exception& e) {  // a scene the renderer refuses: say so, keep the last image
       error_ = e.what();
       targetPasses_ = 0;
-      std::lock_guard lock(mutex_);
-      frame_.error = error_;
-      frame_.scene = renderingNumber_;
-      ++frame_.version;
-      continue;
+      if (frame_) *next = *frame_;  // the last image, with the message
+      next->error = error_;
     }
-    next.srgb = toSrgb8(next.image);
-    std::lock_guard lock(mutex_);
-    next.version = frame_.version + 1;
-    next.scene = renderingNumber_;
-    next.error = error_;
-    frame_ = std::move(next);
+    if (next->srgb.empty()) next->srgb = toSrgb8(next->image);
+    {
+      std::lock_guard lock(mutex_);
+      next->version = (frame_ ? frame_->version : 0) + 1;
+      next->scene = renderingNumber_;
+      next->error = error_;
+      frame_ = std::move(next);
+    }
+    if (published_) published_();
   }
 }
 

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -17,7 +18,7 @@
 namespace topovol {
 
 struct Frame {
-  Image image;          // linear RGB
+  Image image;          // linear RGB; the preview at its own (reduced) size
   std::vector<uint8_t> srgb;  // the same as 8-bit sRGB, for the screen (made on the render thread)
   int passes = 0;       // 0: the preview
   double msPerPass = 0; // of the last pass
@@ -28,9 +29,11 @@ struct Frame {
 
 class RenderWorker {
  public:
-  // Builds a renderer that can show every segment and shade (so no scene change needs a rebuild)
-  // and starts rendering `scene`.
-  RenderWorker(const Volume& volume, const Segmentation& segmentation, const Scene& scene);
+  // Builds, on its thread, a renderer that can show every segment and shade (so no scene change
+  // needs a rebuild) and starts rendering `scene`. `published` (if set) is called on the render
+  // thread after each new frame, e.g. to wake the UI's event loop.
+  RenderWorker(const Volume& volume, std::shared_ptr<const Segmentation> segmentation, const Scene& scene,
+               std::function<void()> published = {});
   ~RenderWorker();  // stops after the pass in progress
 
   // Restarts the refinement with `scene` (camera, transfer functions, hidden segments, settings);
@@ -39,14 +42,15 @@ class RenderWorker {
   // Like update(), with a new segmentation of the same volume (a new threshold): the segment
   // volume, bricks and Embree scene are rebuilt on the render thread.
   uint64_t rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene);
-  // The latest frame if it is newer than `version`.
-  std::optional<Frame> latest(uint64_t version) const;
+  // The latest frame if it is newer than `version`, else null.
+  std::shared_ptr<const Frame> latest(uint64_t version) const;
 
  private:
   void loop();
 
   const Volume& volume_;
-  std::unique_ptr<Renderer> renderer_;
+  const std::function<void()> published_;
+  std::unique_ptr<Renderer> renderer_;  // made on the render thread
   std::shared_ptr<const Segmentation> pendingSegmentation_;
   std::string error_;
   mutable std::mutex mutex_;
@@ -56,7 +60,7 @@ class RenderWorker {
   int targetPasses_ = 0;
   bool stop_ = false;
   std::atomic<bool> cancel_{false};  // set by update(): the pass in progress is for an old view
-  Frame frame_;
+  std::shared_ptr<const Frame> frame_;  // shared with the UI, never changed once published
   std::thread thread_;
 };
 

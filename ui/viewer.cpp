@@ -3,15 +3,17 @@
 #include "ui/viewer.h"
 
 #include <algorithm>
-#include <cmath>
-#include <iostream>
-#include <cfloat>
-#include <future>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <functional>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <sstream>
 
 #define GL_GLEXT_PROTOTYPES
 #include <GLFW/glfw3.h>
@@ -22,7 +24,12 @@
 #include "render/camera.h"
 #include "render/image_file.h"
 #include "render/scene_data.h"
+#include "render/scene_edit.h"
+#include "ui/background_job.h"
+#include "ui/persistence_panel.h"
 #include "ui/render_worker.h"
+#include "ui/transfer_function_panel.h"
+#include "ui/tree_panel.h"
 #include "ui/viewer_script.h"
 
 namespace topovol {
@@ -70,37 +77,116 @@ std::vector<uint8_t> readWindow(int width, int height) {
   return flipped;
 }
 
-struct Viewer {
+// A segmentation at a threshold with the per-segment value histograms the transfer-function panel
+// draws, made off the UI thread.
+struct Segmented {
+  double fraction = 0;
+  std::shared_ptr<const Segmentation> segmentation;
+  std::vector<int64_t> histograms;  // kHistogramBins per segment
+};
+constexpr int kHistogramBins = 128;
+
+Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Segmentation known = {}) {
+  Segmented s{fraction, nullptr, {}};
+  auto seg = known.segments.empty()
+                 ? std::make_shared<Segmentation>(segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, fraction), true))
+                 : std::make_shared<Segmentation>(std::move(known));
+  s.histograms = segmentHistograms(volume, *seg, kHistogramBins, t.valueRange[0], t.valueRange[1]);
+  s.segmentation = std::move(seg);
+  return s;
+}
+
+// Everything a newly opened scene or volume brings.
+struct Loaded {
   Scene scene;
   SceneData data;
-  std::unique_ptr<RenderWorker> worker;
-  Frame frame;
+  Segmented segmented;
+};
+
+Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs,
+                      const std::function<void(PrepareStage)>& onStage) {
+  Loaded l;
+  const bool sceneFile = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+  l.scene = sceneFile ? loadScene(path, dataDirs) : volumeScene(path);
+  l.data = prepareScene(l.scene, onStage);
+  const auto& range = l.data.topology.valueRange;
+  if (l.scene.defaultTransferFunction.opacity.empty()) l.scene.defaultTransferFunction = rampTransferFunction(range[0], range[1]);
+  if (!l.scene.camera) l.scene.camera = frameVolume(l.data.volume, 30);
+  if (!l.scene.relative) {  // the window's slider works in fractions of the value range
+    l.scene.persistence = range[1] > range[0] ? l.data.threshold / (range[1] - range[0]) : 0;
+    l.scene.relative = true;
+  }
+  l.segmented = segmentAt(l.data.volume, l.data.topology, l.scene.persistence, std::move(l.data.segmentation));
+  return l;
+}
+
+struct Viewer {
+  Scene scene;
+  SceneData data;  // its segmentation is moved into `segmentation`
+  std::shared_ptr<const Segmentation> segmentation;
+  std::vector<int64_t> histograms;
+  std::unique_ptr<RenderWorker> worker;  // exists once a scene is loaded
+  std::shared_ptr<const Frame> shownFrame;  // the latest from the worker
+  const Frame& frame() const { static const Frame none; return shownFrame ? *shownFrame : none; }
   GLuint texture = 0;
   int textureWidth = 0, textureHeight = 0;
+  int width = 1280, height = 720;  // of the window's framebuffer
+  std::vector<std::string> dataDirs;
   std::vector<ScriptStep> script;
   size_t step = 0;
   bool quit = false;
+  int status = 0;  // the exit status: 2 once something failed in scripted mode
   uint64_t sceneNumber = 0;  // of the last change handed to the worker
-  static constexpr int kCurveSamples = 200;
-  std::vector<float> curve;  // the persistence curve, sampled for the plot
   std::string sessionPath, imagePath, message;  // where the buttons save, and what they said
-  std::future<Topology> topologyJob;  // a tree being computed in the background
-  int windowWidth = 1280;
-  static constexpr int kDiagramPairs = 4000;
-  std::vector<std::pair<float, float>> diagramPoints;  // birth, death as fractions of the range
+
+  // Background work: opening a scene or volume, another tree, another threshold.
+  BackgroundJob<Loaded> loadJob;
+  std::shared_ptr<std::atomic<int>> loadStage = std::make_shared<std::atomic<int>>(0);
+  std::string loadingPath, loadError;
+  std::array<char, 1024> openField{};
+  BackgroundJob<std::pair<Topology, Segmented>> treeJob;
+  BackgroundJob<Segmented> segmentJob;
+  std::optional<double> pendingThreshold;  // asked for while segmentJob ran
+
+  PersistencePanel persistence;
+  TreePanel tree;
+  TransferFunctionPanel transferFunctions;
+  std::vector<uint32_t> selection;  // segments picked in the tree widget; empty: no filter
+  std::vector<uint32_t> histogramSegments{UINT32_MAX};  // whose values `histogram` counts
+  std::vector<float> histogram;
 
   // Responsiveness figures: UI frame times, and per change the time until its first image.
   using Clock = std::chrono::steady_clock;
-  std::vector<double> frameSeconds, firstImageSeconds;
-  std::map<uint64_t, Clock::time_point> changedAt;
+  struct Change {
+    Clock::time_point at;
+    bool cameraMove = false;
+  };
+  std::vector<double> frameSeconds, firstImageSeconds, afterMoveSeconds;
+  std::map<uint64_t, Change> changedAt;
+  std::optional<Change> changeOnScreen;  // whose first image this frame shows
 
-  std::vector<uint32_t> selection;  // segments picked in the tree widget; empty: no filter
+  // Called once the frame is swapped to the screen.
+  void shown() {
+    if (!changeOnScreen) return;
+    const double seconds = std::chrono::duration<double>(Clock::now() - changeOnScreen->at).count();
+    (changeOnScreen->cameraMove ? afterMoveSeconds : firstImageSeconds).push_back(seconds);
+    changeOnScreen.reset();
+  }
+
+  bool loaded() const { return worker != nullptr; }
+  bool busy() const { return loadJob.running() || treeJob.running() || segmentJob.running(); }
+  size_t segmentCount() const { return segmentation ? segmentation->segments.size() : 0; }
+
+  void fail(const std::string& what) {
+    std::cerr << "topovol: error: " << what << "\n";
+    if (!script.empty()) status = 2;
+  }
 
   // What is shown: the scene, and with a selection only the selected segments.
   Scene shownScene() const {
     Scene s = scene;
     if (selection.empty()) return s;
-    std::vector<char> shown(data.segmentation.segments.size(), 0);
+    std::vector<char> shown(segmentCount(), 0);
     for (uint32_t id : selection) shown[id] = 1;
     for (uint32_t id : s.hidden) shown[id] = 1;  // listed already
     for (uint32_t id = 0; id < shown.size(); ++id)
@@ -109,6 +195,11 @@ struct Viewer {
   }
 
   void changed() { noteChange(worker->update(shownScene())); }
+  void moved() { noteChange(worker->update(shownScene()), true); }  // the camera
+  void noteChange(uint64_t number, bool cameraMove = false) {
+    sceneNumber = number;
+    changedAt[number] = {Clock::now(), cameraMove};
+  }
 
   void select(uint32_t id, bool add) {
     if (!add) selection.clear();
@@ -116,49 +207,6 @@ struct Viewer {
     if (at == selection.end()) selection.push_back(id);
     else if (add) selection.erase(at);
     changed();
-  }
-  void noteChange(uint64_t number) {
-    sceneNumber = number;
-    changedAt[number] = Clock::now();
-  }
-
-  // A new persistence threshold (a fraction of the value range): re-simplified from the
-  // hierarchy computed once, without recomputing the tree; ids in the scene that no longer exist
-  // are dropped. The render thread rebuilds the segment volume.
-  void setThreshold(double fraction) {
-    scene.persistence = std::clamp(fraction, 0.0, 1.0);
-    scene.relative = true;
-    const Topology& t = data.topology;
-    auto segmentation = std::make_shared<Segmentation>(
-        segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, scene.persistence), true));
-    const auto count = uint32_t(segmentation->segments.size());
-    auto exists = [&](uint32_t id) { return id < count; };
-    std::erase_if(scene.hidden, [&](uint32_t id) { return !exists(id); });
-    for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, [&](uint32_t id) { return !exists(id); });
-    data.segmentation = *segmentation;
-    selection.clear();  // ids of another threshold
-    layoutTree();
-    noteChange(worker->rebuild(segmentation, shownScene()));
-  }
-
-  // Another tree type: computed on a thread of its own (seconds on 256^3) while the window goes on
-  // showing the current one; poll() takes it when it is done.
-  void setTree(TreeType type) {
-    if (type == scene.tree || topologyJob.valid()) return;
-    scene.tree = type;
-    topologyJob = std::async(std::launch::async, [this, type] { return computeTopology(data.volume, type); });
-  }
-
-  void pollTopology() {
-    if (!topologyJob.valid() || topologyJob.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-    try {
-      data.topology = topologyJob.get();
-      curve.clear();
-      diagramPoints.clear();
-      setThreshold(scene.relative ? scene.persistence : 0);
-    } catch (const std::exception& e) {
-      message = e.what();
-    }
   }
 
   void setHidden(uint32_t id, bool hidden) {
@@ -168,12 +216,125 @@ struct Viewer {
     changed();
   }
 
+  // Opens a scene file or a volume file in the background; the current session stays until the
+  // new one is ready, and stays if it fails.
+  void open(const std::string& path) {
+    if (loadJob.running() || treeJob.running()) return;
+    loadingPath = path;
+    std::snprintf(openField.data(), openField.size(), "%s", path.c_str());
+    loadError.clear();
+    loadStage->store(0);
+    loadJob.start([path, dirs = dataDirs, stage = loadStage] {
+      return loadForViewing(path, dirs, [stage](PrepareStage s) { stage->store(int(s)); });
+    });
+  }
+
+  void pollLoad() {
+    if (segmentJob.running()) return;  // it reads the current volume: let it finish first
+    std::optional<Loaded> l;
+    try {
+      l = loadJob.take();
+    } catch (const std::exception& e) {
+      loadError = e.what();
+      fail(loadError);
+    }
+    if (!l) return;
+    worker.reset();  // it renders the old volume
+    scene = std::move(l->scene);
+    scene.render.width = width;
+    scene.render.height = height;
+    data = std::move(l->data);
+    persistence.reset();
+    selection.clear();
+    transferFunctions = {};
+    takeSegmentation(std::move(l->segmented), false);
+    shownFrame.reset();
+    changedAt.clear();
+    worker = std::make_unique<RenderWorker>(data.volume, segmentation, scene, [] { glfwPostEmptyEvent(); });
+    const std::string stem = loadingPath.substr(0, loadingPath.rfind('.'));
+    sessionPath = stem + ".session.json";
+    imagePath = stem + ".view.png";
+  }
+
+  // A new persistence threshold (a fraction of the value range): re-simplified in the background
+  // from the hierarchy computed once, without recomputing the tree.
+  void setThreshold(double fraction) {
+    scene.persistence = std::clamp(fraction, 0.0, 1.0);
+    scene.relative = true;
+    if (segmentJob.running()) {
+      pendingThreshold = scene.persistence;  // the latest wins
+      return;
+    }
+    segmentJob.start([this, f = scene.persistence] { return segmentAt(data.volume, data.topology, f); });
+  }
+
+  void pollSegmentation() {
+    std::optional<Segmented> s;
+    try {
+      s = segmentJob.take();
+    } catch (const std::exception& e) {
+      fail(e.what());
+      message = e.what();
+    }
+    if (s) takeSegmentation(std::move(*s), true);
+    if (!segmentJob.running() && pendingThreshold) {
+      const double f = *pendingThreshold;
+      pendingThreshold.reset();
+      setThreshold(f);
+    }
+  }
+
+  // Shows a new segmentation: ids in the scene that no longer exist are dropped, the selection
+  // cleared; with `rebuild` the render thread rebuilds the segment volume.
+  void takeSegmentation(Segmented s, bool rebuild) {
+    segmentation = std::move(s.segmentation);
+    histograms = std::move(s.histograms);
+    const uint32_t count = uint32_t(segmentCount());
+    auto gone = [&](uint32_t id) { return id >= count; };
+    std::erase_if(scene.hidden, gone);
+    for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, gone);
+    selection.clear();
+    histogramSegments = {UINT32_MAX};
+    tree.layout(data.topology.tree, *segmentation, data.topology.valueRange);
+    if (rebuild) noteChange(worker->rebuild(segmentation, shownScene()));
+  }
+
+  // Another tree type: computed in the background (seconds on 256^3) while the window goes on
+  // showing the current one.
+  void setTree(TreeType type) {
+    if (type == scene.tree || busy()) return;
+    scene.tree = type;
+    treeJob.start([this, type, f = scene.persistence] {
+      Topology t = computeTopology(data.volume, type);
+      Segmented s = segmentAt(data.volume, t, f);
+      return std::pair{std::move(t), std::move(s)};
+    });
+  }
+
+  void pollTree() {
+    if (segmentJob.running()) return;
+    std::optional<std::pair<Topology, Segmented>> t;
+    try {
+      t = treeJob.take();
+    } catch (const std::exception& e) {
+      scene.tree = data.topology.type;
+      message = e.what();
+      fail(message);
+    }
+    if (!t) return;
+    data.topology = std::move(t->first);
+    persistence.reset();
+    takeSegmentation(std::move(t->second), true);
+  }
+
   void uploadLatest() {
-    std::optional<Frame> latest = worker->latest(frame.version);
+    if (!worker) return;
+    std::shared_ptr<const Frame> latest = worker->latest(frame().version);
     if (!latest) return;
-    frame = std::move(*latest);
+    shownFrame = std::move(latest);
+    const Frame& frame = *shownFrame;
     if (auto c = changedAt.find(frame.scene); c != changedAt.end()) {
-      firstImageSeconds.push_back(std::chrono::duration<double>(Clock::now() - c->second).count());
+      changeOnScreen = c->second;
       changedAt.erase(changedAt.begin(), std::next(c));  // older changes were superseded
     }
     const std::vector<uint8_t>& pixels = frame.srgb;
@@ -189,42 +350,24 @@ struct Viewer {
   }
 
   void mouse(const ImGuiIO& io) {
-    if (io.WantCaptureMouse || !scene.camera) return;
+    if (io.WantCaptureMouse || !loaded() || !scene.camera) return;
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
       orbit(*scene.camera, -0.3 * io.MouseDelta.x, 0.3 * io.MouseDelta.y);
-      changed();
+      moved();
     }
     if (io.MouseWheel != 0) {
       zoom(*scene.camera, std::pow(0.9, io.MouseWheel));
-      changed();
+      moved();
     }
   }
 
   void panels() {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 130), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Render");
-    ImGui::Text("passes %d / %d, %.1f ms per pass", frame.passes, scene.render.passes, frame.msPerPass);
-    float step = float(scene.render.step);
-    if (ImGui::SliderFloat("step (voxels)", &step, 0.1f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) {
-      scene.render.step = step;
-      changed();
-    }
-    if (ImGui::Checkbox("shading", &scene.render.shading)) changed();
-    if (!frame.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", frame.error.c_str());
-    if (ImGui::Button("save scene")) saveTo(sessionPath, [&] { saveScene(shownScene(), sessionPath); });
-    ImGui::SameLine();
-    if (ImGui::Button("save image")) saveTo(imagePath, [&] { writeImage(frame.image, imagePath); });
-    if (!message.empty()) ImGui::TextUnformatted(message.c_str());
-    ImGui::End();
-
-    persistencePanel();
-    treePanel();
-
-    ImGui::SetNextWindowPos(ImVec2(10, 150), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 200), ImGuiCond_FirstUseEver);
+    scenePanel();
+    if (!loaded()) return;
+    ImGui::SetNextWindowPos(ImVec2(10, 190), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 160), ImGuiCond_FirstUseEver);
     ImGui::Begin("Segments");
-    const auto& segments = data.segmentation.segments;
+    const auto& segments = segmentation->segments;
     for (uint32_t id = 0; id < segments.size() && id < 256; ++id) {
       bool shown = std::find(scene.hidden.begin(), scene.hidden.end(), id) == scene.hidden.end();
       const std::string label = "segment " + std::to_string(id) + " (" + std::to_string(segments[id].stats.voxelCount) +
@@ -232,116 +375,59 @@ struct Viewer {
       if (ImGui::Checkbox(label.c_str(), &shown)) setHidden(id, !shown);
     }
     ImGui::End();
+    persistencePanel();
+    treePanel();
+    transferFunctionPanel();
   }
 
-  // The simplified tree as a node-link diagram: nodes at their values (y) and at a layout position
-  // (x: leaves in depth-first order from the lowest node, inner nodes at the mean of theirs), one
-  // line per segment. Recomputed with the segmentation.
-  std::vector<std::array<float, 2>> nodeAt;  // by tree node index (x, y in [0, 1]); -1: not drawn
-  static constexpr size_t kMostDrawn = 3000, kMostLabelled = 40;
-
-  void layoutTree() {
-    const auto& segments = data.segmentation.segments;
-    const auto& nodes = data.topology.tree.nodes;
-    nodeAt.assign(nodes.size(), {-1, -1});
-    if (segments.empty() || segments.size() > kMostDrawn) return;
-    std::vector<std::vector<uint32_t>> arcsOf(nodes.size());
-    for (uint32_t s = 0; s < segments.size(); ++s) {
-      arcsOf[segments[s].lowerNode].push_back(s);
-      arcsOf[segments[s].upperNode].push_back(s);
+  // Render settings, saving, and opening another scene or volume.
+  void scenePanel() {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 170), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Render");
+    ImGui::SetNextItemWidth(240);
+    ImGui::InputText("##open", openField.data(), openField.size());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(loadJob.running() || treeJob.running());
+    if (ImGui::Button("open")) open(openField.data());
+    ImGui::EndDisabled();
+    if (loadJob.running()) {
+      static constexpr const char* kStages[] = {"reading the volume", "computing the tree", "segmenting"};
+      const int stage = loadStage->load();
+      char text[128];
+      std::snprintf(text, sizeof text, "%s (%d of %d), %.1f s", kStages[stage], stage + 1, kPrepareStages,
+                    loadJob.seconds());
+      ImGui::ProgressBar(float(stage + 1) / (kPrepareStages + 1), ImVec2(-1, 0), text);
     }
-    int32_t root = segments[0].lowerNode;
-    for (const Segment& s : segments)
-      if (nodes[s.lowerNode].rank < nodes[root].rank) root = s.lowerNode;
-    // Iterative depth-first search: leaves get consecutive x; parents the mean of their children.
-    std::vector<char> seen(nodes.size(), 0);
-    std::vector<std::pair<int32_t, size_t>> stack{{root, 0}};
-    std::vector<double> sum(nodes.size(), 0);
-    std::vector<int> children(nodes.size(), 0);
-    int leaves = 0;
-    seen[root] = 1;
-    while (!stack.empty()) {
-      auto& [node, next] = stack.back();
-      if (next < arcsOf[node].size()) {
-        const Segment& s = segments[arcsOf[node][next++]];
-        const int32_t other = s.lowerNode == node ? s.upperNode : s.lowerNode;
-        if (!seen[other]) {
-          seen[other] = 1;
-          stack.push_back({other, 0});
-        }
-        continue;
-      }
-      const int32_t done = node;
-      stack.pop_back();
-      nodeAt[done][0] = children[done] ? float(sum[done] / children[done]) : float(leaves++);
-      if (!stack.empty()) {
-        sum[stack.back().first] += nodeAt[done][0];
-        ++children[stack.back().first];
-      }
+    if (!loadError.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.3f, 1));
+      ImGui::TextWrapped("%s", loadError.c_str());
+      ImGui::PopStyleColor();
     }
-    const auto& range = data.topology.valueRange;
-    const double span = std::max(range[1] - range[0], 1e-300);
-    for (size_t n = 0; n < nodes.size(); ++n)
-      if (seen[n]) nodeAt[n] = {leaves > 1 ? nodeAt[n][0] / float(leaves - 1) : 0.5f, float((nodes[n].value - range[0]) / span)};
-  }
-
-  void treePanel() {
-    ImGui::SetNextWindowPos(ImVec2(float(windowWidth) - 370, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 300), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Tree");
-    const auto& segments = data.segmentation.segments;
-    if (nodeAt.empty()) layoutTree();
-    if (segments.size() > kMostDrawn) {
-      ImGui::TextWrapped("%zu segments: too many to draw; raise the threshold.", segments.size());
+    if (!loaded()) {
+      if (!loadJob.running() && loadError.empty()) ImGui::TextUnformatted("open a scene (.json) or a volume file");
       ImGui::End();
       return;
     }
-    const ImVec2 o = ImGui::GetCursorScreenPos(), size(340, 220);
-    ImGui::InvisibleButton("##tree", size);
-    const bool hovered = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
-    ImDrawList* draw = ImGui::GetWindowDrawList();
-    auto at = [&](int32_t node) {
-      return ImVec2(o.x + 8 + nodeAt[node][0] * (size.x - 80), o.y + 8 + (1 - nodeAt[node][1]) * (size.y - 16));  // room for labels
-    };
-    const ImVec2 mouse = ImGui::GetIO().MousePos;
-    int64_t nearest = -1;
-    float best = 25;  // squared pixels
-    for (uint32_t s = 0; s < segments.size(); ++s) {
-      const ImVec2 a = at(segments[s].lowerNode), b = at(segments[s].upperNode);
-      const float dx = b.x - a.x, dy = b.y - a.y, len = dx * dx + dy * dy;
-      const float t = len > 0 ? std::clamp(((mouse.x - a.x) * dx + (mouse.y - a.y) * dy) / len, 0.0f, 1.0f) : 0;
-      const float ex = a.x + t * dx - mouse.x, ey = a.y + t * dy - mouse.y;
-      if (hovered && ex * ex + ey * ey < best) best = ex * ex + ey * ey, nearest = s;
-    }
-    for (uint32_t s = 0; s < segments.size(); ++s) {
-      const bool picked = std::find(selection.begin(), selection.end(), s) != selection.end();
-      const ImU32 colour = picked ? IM_COL32(255, 200, 60, 255) : s == nearest ? IM_COL32(255, 255, 255, 255)
-                                                                                : IM_COL32(140, 150, 170, 255);
-      draw->AddLine(at(segments[s].lowerNode), at(segments[s].upperNode), colour, picked || s == nearest ? 3.0f : 1.5f);
-    }
-    const auto& nodes = data.topology.tree.nodes;
-    for (uint32_t s = 0; s < segments.size(); ++s)
-      for (int32_t n : {segments[s].lowerNode, segments[s].upperNode}) {
-        draw->AddCircleFilled(at(n), 3, IM_COL32(200, 210, 230, 255));
-        if (segments.size() <= kMostLabelled) {  // type and value, as in the simplified tree
-          const NodeType type = n == segments[s].lowerNode ? segments[s].lowerType : segments[s].upperType;
-          char label[64];
-          std::snprintf(label, sizeof label, "%s %g", std::string(nodeTypeName(type)).c_str(), nodes[n].value);
-          draw->AddText(ImVec2(at(n).x + 5, at(n).y - 7), IM_COL32(170, 180, 200, 255), label);
-        }
-      }
-    if (nearest >= 0) {
-      const Segment& s = segments[nearest];
-      ImGui::SetTooltip("segment %lld: %lld voxels, values %g .. %g", (long long)nearest, (long long)s.stats.voxelCount,
-                        s.stats.valueMin, s.stats.valueMax);
-      if (clicked) select(uint32_t(nearest), ImGui::GetIO().KeyCtrl);
-    }
-    if (ImGui::Button("clear selection") && !selection.empty()) {
-      selection.clear();
+    ImGui::Text("passes %d / %d, %.1f ms per pass", frame().passes, scene.render.passes, frame().msPerPass);
+    float stepSize = float(scene.render.step);
+    if (ImGui::SliderFloat("step (voxels)", &stepSize, 0.1f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) {
+      scene.render.step = stepSize;
       changed();
     }
+    if (ImGui::Checkbox("shading", &scene.render.shading)) changed();
     ImGui::SameLine();
-    ImGui::Text("%zu selected (ctrl-click adds)", selection.size());
+    std::array<float, 3> background{float(scene.render.background[0]), float(scene.render.background[1]),
+                                    float(scene.render.background[2])};
+    if (ImGui::ColorEdit3("background", background.data(), ImGuiColorEditFlags_NoInputs)) {
+      for (int c = 0; c < 3; ++c) scene.render.background[c] = background[c];
+      changed();
+    }
+    if (!frame().error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", frame().error.c_str());
+    if (ImGui::Button("save scene")) saveTo(sessionPath, [&] { saveScene(shownScene(), sessionPath); });
+    ImGui::SameLine();
+    if (ImGui::Button("save image")) saveTo(imagePath, [&] { writeImage(frame().image, imagePath); });
+    if (!message.empty()) ImGui::TextUnformatted(message.c_str());
     ImGui::End();
   }
 
@@ -355,69 +441,68 @@ struct Viewer {
     }
   }
 
-  // The persistence curve (pairs left above each threshold, log scale) with the threshold on it,
-  // and the slider that moves it.
   void persistencePanel() {
     ImGui::SetNextWindowPos(ImVec2(10, 360), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 360), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 350), ImGuiCond_FirstUseEver);
     ImGui::Begin("Persistence");
-    int tree = int(scene.tree);
-    const char* trees[] = {"join", "split", "contour"};
-    static_assert(int(TreeType::Join) == 0 && int(TreeType::Split) == 1 && int(TreeType::Contour) == 2);
-    if (ImGui::Combo("tree", &tree, trees, 3)) setTree(TreeType(tree));
-    if (topologyJob.valid()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "computing the %s tree...", trees[tree]);
-    if (curve.empty()) {
-      const std::vector<CurvePoint> points = persistenceCurve(data.topology.pairs);
-      const double range = data.topology.valueRange[1] - data.topology.valueRange[0];
-      for (int i = 0; i < kCurveSamples; ++i) {  // pairs with persistence >= each fraction of the range
-        const double t = range * i / (kCurveSamples - 1);
-        auto p = std::lower_bound(points.begin(), points.end(), t,
-                                  [](const CurvePoint& c, double x) { return c.threshold < x; });
-        curve.push_back(p == points.end() ? 0.0f : float(std::log10(1.0 + double(p->pairCount))));
-      }
-    }
-    ImGui::PlotLines("##curve", curve.data(), int(curve.size()), 0, "pairs (log10) above the threshold", 0.0f,
-                     FLT_MAX, ImVec2(340, 100));
-    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-    const float x = lo.x + float(scene.relative ? scene.persistence : 0) * (hi.x - lo.x);
-    ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 200, 60, 255), 2.0f);
-    float fraction = float(scene.relative ? scene.persistence : 0);
-    if (ImGui::SliderFloat("threshold", &fraction, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) setThreshold(fraction);
-    ImGui::Text("%zu segments", data.segmentation.segments.size());
-    diagram();
+    char busyText[96] = "";
+    if (treeJob.running()) std::snprintf(busyText, sizeof busyText, "computing the tree... %.1f s", treeJob.seconds());
+    else if (segmentJob.running()) std::snprintf(busyText, sizeof busyText, "simplifying...");
+    const PersistenceChoice c = persistence.draw(data.topology, scene.tree, scene.persistence, segmentCount(),
+                                                 busyText[0] ? busyText : nullptr);
+    if (c.tree) setTree(*c.tree);
+    if (c.threshold) setThreshold(*c.threshold);
     ImGui::End();
   }
 
-  // The persistence diagram: each pair at (birth, death) over the value range, the pairs that
-  // survive the threshold above the orange line death = birth + threshold. The most persistent
-  // kDiagramPairs pairs are drawn (a noisy field has hundreds of thousands).
-  void diagram() {
-    const auto& range = data.topology.valueRange;
-    const double span = std::max(range[1] - range[0], 1e-300);
-    if (diagramPoints.empty()) {
-      std::vector<PersistencePair> pairs = data.topology.pairs;
-      const size_t n = std::min(pairs.size(), size_t(kDiagramPairs));
-      std::partial_sort(pairs.begin(), pairs.begin() + n, pairs.end(),
-                        [](const PersistencePair& a, const PersistencePair& b) { return a.persistence() > b.persistence(); });
-      for (size_t i = 0; i < n; ++i)
-        diagramPoints.push_back({float((pairs[i].birthValue - range[0]) / span), float((pairs[i].deathValue - range[0]) / span)});
+  void treePanel() {
+    ImGui::SetNextWindowPos(ImVec2(float(width) - 370, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 290), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Tree");
+    if (const std::optional<TreeClick> click = tree.draw(data.topology.tree, *segmentation, selection))
+      select(click->segment, click->add);
+    if (ImGui::Button("clear selection") && !selection.empty()) {
+      selection.clear();
+      changed();
     }
-    const float size = 160;
-    const ImVec2 o = ImGui::GetCursorScreenPos();
-    ImGui::InvisibleButton("##diagram", ImVec2(size, size));
-    ImDrawList* draw = ImGui::GetWindowDrawList();
-    auto at = [&](float x, float y) { return ImVec2(o.x + x * size, o.y + (1 - y) * size); };
-    draw->AddRect(o, ImVec2(o.x + size, o.y + size), IM_COL32(120, 120, 130, 255));
-    draw->AddLine(at(0, 0), at(1, 1), IM_COL32(120, 120, 130, 255));
-    const float t = float(scene.relative ? scene.persistence : 0);
-    draw->AddLine(at(0, t), at(1 - t, 1), IM_COL32(255, 200, 60, 255), 2.0f);
-    for (const auto& [x, y] : diagramPoints) draw->AddRectFilled(at(x, y), ImVec2(at(x, y).x + 2, at(x, y).y + 2),
-                                                                 y - x >= t ? IM_COL32(255, 255, 255, 255) : IM_COL32(110, 110, 120, 255));
+    ImGui::SameLine();
+    ImGui::Text("%zu selected (ctrl-click adds)", selection.size());
+    ImGui::End();
   }
 
-  uint32_t segmentArgument(const ScriptStep& s) const {
-    const auto id = std::stoul(s.argument);
-    if (id >= data.segmentation.segments.size()) throw InputError("script: segment " + s.argument + " does not exist");
+  // The histogram under the editor counts the selected segments, or without a selection those of
+  // the transfer function edited.
+  void updateHistogram() {
+    std::vector<uint32_t> ids = selection;
+    if (ids.empty()) ids = segmentsOfGroup(scene, transferFunctions.editing, segmentCount());
+    if (ids == histogramSegments) return;
+    histogramSegments = ids;
+    std::vector<double> counts(kHistogramBins, 0);
+    for (uint32_t id : ids)
+      for (int b = 0; b < kHistogramBins; ++b) counts[size_t(b)] += double(histograms[size_t(id) * kHistogramBins + size_t(b)]);
+    const double top = std::log1p(*std::max_element(counts.begin(), counts.end()));
+    histogram.resize(kHistogramBins);
+    for (int b = 0; b < kHistogramBins; ++b) histogram[size_t(b)] = top > 0 ? float(std::log1p(counts[size_t(b)]) / top) : 0;
+  }
+
+  void transferFunctionPanel() {
+    ImGui::SetNextWindowPos(ImVec2(float(width) - 370, 310), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 400), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Transfer functions");
+    updateHistogram();
+    TransferFunctionPanel::View view;
+    view.valueRange = data.topology.valueRange;
+    view.histogram = histogram;
+    view.histogramOf = std::to_string(histogramSegments.size()) + (selection.empty() ? " segments of this function" : " selected segments");
+    view.selection = &selection;
+    view.segmentCount = segmentCount();
+    if (transferFunctions.draw(scene, view)) changed();
+    ImGui::End();
+  }
+
+  uint32_t segmentArgument(const std::string& argument) const {
+    const auto id = std::stoul(argument);
+    if (id >= segmentCount()) throw InputError("script: segment " + argument + " does not exist");
     return uint32_t(id);
   }
 
@@ -425,45 +510,78 @@ struct Viewer {
   std::string runScript() {
     while (step < script.size()) {
       const ScriptStep& s = script[step];
-      if (topologyJob.valid()) return "";  // every step waits for a tree being computed
-      if (s.verb == "tree") {
-        TreeType type;
-        if (!parseTreeType(s.argument, type)) throw InputError("script: unknown tree '" + s.argument + "'");
-        setTree(type);
-      } else if (s.verb == "wait-passes") {
-        // Refinement stops at the scene's pass count, so the image waited for is exactly N passes.
-        const int passes = std::max(1, std::stoi(s.argument));
-        if (scene.render.passes != passes) {
-          scene.render.passes = passes;
-          changed();
-        }
-        if (frame.scene != sceneNumber || frame.passes < passes) return "";
-      } else if (s.verb == "threshold") {
-        setThreshold(std::stod(s.argument));
-      } else if (s.verb == "orbit") {
-        orbit(*scene.camera, std::stod(s.argument), 0);
-        changed();
-      } else if (s.verb == "hide" || s.verb == "show") {
-        setHidden(segmentArgument(s), s.verb == "hide");
-      } else if (s.verb == "save-image") {
-        writeImage(frame.image, s.argument);
-      } else if (s.verb == "save-scene") {
-        saveScene(shownScene(), s.argument);
-      } else if (s.verb == "select" || s.verb == "select-add") {
-        select(segmentArgument(s), s.verb == "select-add");
-      } else if (s.verb == "clear-selection") {
-        selection.clear();
-        changed();
-      } else if (s.verb == "screenshot") {
+      if (busy()) return "";  // every step waits for the work in the background
+      if (s.verb == "screenshot") {
         ++step;
         return s.argument;
-      } else if (s.verb == "quit") {
+      }
+      if (s.verb == "quit") {
         quit = true;
         return "";
+      }
+      if (s.verb == "open") {
+        open(s.argument);
+      } else if (!loaded()) {
+        throw InputError("script: " + s.verb + ": no scene is open" + (loadError.empty() ? "" : " (" + loadError + ")"));
+      } else if (!runSceneStep(s)) {
+        return "";  // waiting
       }
       ++step;
     }
     return "";
+  }
+
+  // A step on the open scene; false while it waits.
+  bool runSceneStep(const ScriptStep& s) {
+    std::istringstream words(s.argument);
+    if (s.verb == "tree") {
+      TreeType type;
+      parseTreeType(s.argument, type);
+      setTree(type);
+    } else if (s.verb == "wait-passes") {
+      // Refinement stops at the scene's pass count, so the image waited for is exactly N passes.
+      const int passes = std::max(1, std::stoi(s.argument));
+      if (scene.render.passes != passes) {
+        scene.render.passes = passes;
+        changed();
+      }
+      return frame().scene == sceneNumber && frame().passes >= passes;
+    } else if (s.verb == "threshold") {
+      setThreshold(std::stod(s.argument));
+    } else if (s.verb == "orbit") {
+      orbit(*scene.camera, std::stod(s.argument), 0);
+      moved();
+    } else if (s.verb == "hide" || s.verb == "show") {
+      setHidden(segmentArgument(s.argument), s.verb == "hide");
+    } else if (s.verb == "save-image") {
+      writeImage(frame().image, s.argument);
+    } else if (s.verb == "save-scene") {
+      saveScene(shownScene(), s.argument);
+    } else if (s.verb == "select" || s.verb == "select-add") {
+      select(segmentArgument(s.argument), s.verb == "select-add");
+    } else if (s.verb == "clear-selection") {
+      selection.clear();
+      changed();
+    } else if (s.verb == "function") {  // edit the group of that name, made if there is none
+      auto g = std::find_if(scene.groups.begin(), scene.groups.end(), [&](const SegmentGroup& x) { return x.name == s.argument; });
+      transferFunctions.editing = s.argument == "default" ? -1
+                                  : g != scene.groups.end() ? int(g - scene.groups.begin())
+                                                            : int(addGroup(scene, s.argument));
+      changed();
+    } else if (s.verb == "assign") {
+      assignSegments(scene, transferFunctions.editing, {segmentArgument(s.argument)});
+      changed();
+    } else if (s.verb == "colormap") {
+      if (!setColorMap(transferFunctions.edited(scene), s.argument, data.topology.valueRange[0], data.topology.valueRange[1]))
+        throw InputError("script: unknown colour map '" + s.argument + "'");
+      changed();
+    } else if (s.verb == "opacity") {
+      double value, opacity;
+      words >> value >> opacity;
+      addOpacityPoint(transferFunctions.edited(scene), value, opacity);
+      changed();
+    }
+    return true;
   }
 };
 
@@ -475,11 +593,14 @@ double percentile(std::vector<double> v, double p) {
 
 void printStats(const Viewer& v) {
   const double medianFrame = percentile(v.frameSeconds, 0.5), slowFrame = percentile(v.frameSeconds, 0.95);
-  std::printf("stats     %zu frames: median %.1f fps, 95th-percentile frame %.1f ms (%.1f fps); first image after a "
-              "change: median %.1f ms, max %.1f ms over %zu changes\n",
-              v.frameSeconds.size(), medianFrame > 0 ? 1 / medianFrame : 0, 1e3 * slowFrame,
-              slowFrame > 0 ? 1 / slowFrame : 0, 1e3 * percentile(v.firstImageSeconds, 0.5),
-              1e3 * percentile(v.firstImageSeconds, 1.0), v.firstImageSeconds.size());
+  std::printf("stats     %zu frames: median %.1f fps, 95th-percentile frame %.1f ms (%.1f fps)\n", v.frameSeconds.size(),
+              medianFrame > 0 ? 1 / medianFrame : 0, 1e3 * slowFrame, slowFrame > 0 ? 1 / slowFrame : 0);
+  auto latency = [](const char* what, const std::vector<double>& s) {
+    std::printf("stats     first image on screen after %s: median %.1f ms, max %.1f ms over %zu\n", what,
+                1e3 * percentile(s, 0.5), 1e3 * percentile(s, 1.0), s.size());
+  };
+  latency("a camera move", v.afterMoveSeconds);
+  latency("another change", v.firstImageSeconds);
 }
 
 struct Glfw {
@@ -493,15 +614,9 @@ struct Glfw {
 
 int runViewer(const ViewerOptions& o) {
   Viewer v;
-  v.scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
   if (!o.scriptPath.empty()) v.script = readViewerScript(o.scriptPath);
-  Glfw glfw;  // before the long work: no display fails at once
-  v.data = prepareScene(v.scene);
-  if (!v.scene.camera) v.scene.camera = frameVolume(v.data.volume, 30);
-  const std::string stem = o.scenePath.substr(0, o.scenePath.rfind('.'));
-  v.sessionPath = stem + ".session.json";
-  v.imagePath = stem + ".view.png";
-
+  v.dataDirs = dataSearchPath(o.dataDir);
+  Glfw glfw;
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -520,14 +635,9 @@ int runViewer(const ViewerOptions& o) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 
-  int width, height;
-  glfwGetFramebufferSize(window, &width, &height);
-  v.windowWidth = width;
-  v.scene.render.width = width;
-  v.scene.render.height = height;
-  v.worker = std::make_unique<RenderWorker>(v.data.volume, v.data.segmentation, v.scene);
+  glfwGetFramebufferSize(window, &v.width, &v.height);
+  if (!o.path.empty()) v.open(o.path);  // in the background: the window is up at once
 
-  int status = 0;
   auto last = Viewer::Clock::now();
   while (!glfwWindowShouldClose(window) && !v.quit) {
     // At most 60 frames a second (the rest of the CPU renders): wait what is left of 1/60 s.
@@ -536,7 +646,9 @@ int runViewer(const ViewerOptions& o) {
     const auto now = Viewer::Clock::now();
     v.frameSeconds.push_back(std::chrono::duration<double>(now - last).count());
     last = now;
-    v.pollTopology();
+    v.pollLoad();
+    v.pollTree();
+    v.pollSegmentation();
     v.uploadLatest();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -546,20 +658,21 @@ int runViewer(const ViewerOptions& o) {
     try {
       screenshot = v.runScript();
     } catch (const std::exception& e) {
-      std::cerr << "topovol: error: " << e.what() << "\n";
-      status = 2;
+      v.fail(e.what());
       v.quit = true;
     }
-    ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)),
-                                             ImVec2(0, 0), ImVec2(float(width), float(height)));
+    if (v.textureWidth > 0)
+      ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)),
+                                               ImVec2(0, 0), ImVec2(float(v.width), float(v.height)));
     v.panels();
     ImGui::Render();
-    glViewport(0, 0, width, height);
+    glViewport(0, 0, v.width, v.height);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (!screenshot.empty()) writeSrgbBytes(width, height, readWindow(width, height), screenshot);
+    if (!screenshot.empty()) writeSrgbBytes(v.width, v.height, readWindow(v.width, v.height), screenshot);
     glfwSwapBuffers(window);
+    v.shown();
   }
   v.worker.reset();
   if (o.stats) printStats(v);
@@ -568,7 +681,7 @@ int runViewer(const ViewerOptions& o) {
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window);
-  return status;
+  return v.status;
 }
 
 }  // namespace topovol

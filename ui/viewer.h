@@ -7,7 +7,7 @@
 namespace topovol {
 
 struct ViewerOptions {
-  std::string scenePath;
+  std::string path;  // a scene file (.json) or a volume file; empty: open one from the window
   std::string dataDir;
   std::string scriptPath;  // steps to run, then quit (see viewer_script.h); empty: interactive
   int width = 1280, height = 720;

@@ -5,11 +5,18 @@
 //   select ID / select-add ID / clear-selection   the tree widget's selection (filters the image)
 //   threshold FRACTION   re-simplify at this fraction of the value range
 //   tree join|split|contour  compute that tree (in the background; later steps wait for it)
+//   open PATH            open a scene (.json) or volume file (in the background; later steps wait)
+//   function NAME        edit the transfer function of group NAME (made if new; `default`: the default)
+//   assign ID            give a segment the edited transfer function
+//   colormap NAME        the edited transfer function's colour map (grayscale, viridis, cool-warm)
+//   opacity VALUE ALPHA  add an opacity point to the edited transfer function
 //   wait-passes N        refine to N passes (the scene's pass count) and wait for them
 //   screenshot FILE      the whole window (panels and image), .png
 //   save-image FILE      the rendered image alone, .png or .exr
 //   save-scene FILE      the session as a scene file that `topovol render` reads
 //   quit
+// A step that cannot run (no scene open, a segment that does not exist) ends the script with exit
+// status 2; so does a scene or volume that fails to open, after the remaining steps.
 // Blank lines and lines starting with # are skipped.
 #pragma once
 

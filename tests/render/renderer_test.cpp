@@ -283,10 +283,14 @@ TEST_CASE("the preview is a reduced pass of the same view", "[renderer]") {
   CHECK(preview.rays == 10 * 8);
   const PassStats pass = r.renderPass();
   CHECK(pass.rays == 40 * 32);
-  const Image p = r.previewImage(), full = r.image();
-  REQUIRE(p.width == full.width);
+  const Image& p = r.preview();
+  REQUIRE(p.width == 10);
+  REQUIRE(p.height == 8);
   REQUIRE(allFinite(p));
-  CHECK(litPixels(p) > 100);
+  // The same view: about the same share of the image is lit.
+  const double litPreview = double(litPixels(p)) / (10 * 8), litFull = double(litPixels(r.image())) / (40 * 32);
+  CHECK(litPreview > 0.1);
+  CHECK(std::abs(litPreview - litFull) < 0.1);
 }
 
 TEST_CASE("extreme inputs give finite pixels", "[renderer]") {

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """The window under Xvfb, driven by a script: its screenshots show the panels and the volume, a
 hidden segment's pixels are gone from the image, moving the persistence threshold re-simplifies
-(and coming back restores the image), a saved session renders the same with `topovol render`, and
-the same script gives the same image twice.
+(and coming back restores the image), transfer-function edits recolour what they are applied to, a
+saved session renders the same with `topovol render`, and the same script gives the same image
+twice. Then opening: a volume file alone, a window opened empty, and a bad file (the error is
+shown, the exit status says so, and the window opens the next file).
 
 usage: check_viewer.py TOPOVOL SOURCE_DIR
 """
-import os, shutil, subprocess, sys, tempfile
+import json, os, shutil, subprocess, sys, tempfile
 
 import numpy as np
 
@@ -49,14 +51,62 @@ save-image {work}/{name}_cleared.png
 orbit 45
 wait-passes 2
 save-image {work}/{name}_turned.png
+function shell
+colormap viridis
+opacity 200 0.9
+assign 1
+wait-passes 2
+save-image {work}/{name}_recoloured.png
 save-scene {work}/{name}_session.json
 tree join
 wait-passes 2
 save-image {work}/{name}_join.png
 quit
 """)
-    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", script,
-        "--width", 640, "--height", 400)
+    return view_script(work, name, [SCENE], "")
+
+
+def view_script(work, name, arguments, steps, status=0):
+    script = os.path.join(work, name + ".txt")
+    if steps:
+        with open(script, "w") as f:
+            f.write(steps)
+    p = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", *map(str, arguments),
+                        "--script", script, "--width", "640", "--height", "400"],
+                       capture_output=True, text=True, timeout=300)
+    if p.returncode != status:
+        sys.exit(f"view {arguments} {name}: exit {p.returncode}, expected {status}\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def check_opening(work):
+    """A volume file alone; an empty window that opens a scene; a truncated file, then a good one."""
+    volume = f"{work}/phantom_32x32x32_uint8.raw"
+    run(TOPOVOL, "generate", "phantom", "--size", 32, "-o", volume)
+    view_script(work, "volume", [volume], f"wait-passes 1\nsave-image {work}/volume.png\nquit\n")
+    alone = png_pixels(f"{work}/volume.png", work)
+    lit = np.abs(alone - alone[0, 0]).sum(axis=2) > 30
+    assert lit.mean() > 0.05, f"a volume opened alone shows nothing ({lit.mean():.1%} lit)"
+
+    view_script(work, "empty", [], f"screenshot {work}/empty.png\nopen {SCENE}\nwait-passes 1\n"
+                                   f"save-image {work}/opened.png\nquit\n")
+    opened = png_pixels(f"{work}/opened.png", work)
+    assert (np.abs(opened - opened[0, 0]).sum(axis=2) > 30).mean() > 0.05, "the scene opened from the window shows nothing"
+
+    truncated = f"{work}/tooth_256x256x161_uint8.raw"
+    with open(truncated, "wb") as f:
+        f.write(bytes(1000))
+    p = view_script(work, "bad", [truncated], f"screenshot {work}/bad.png\nopen {SCENE}\nwait-passes 1\n"
+                                              f"save-image {work}/recovered.png\nquit\n", status=2)
+    assert truncated in p.stderr and "bytes" in p.stderr, f"the error does not name the file and the fault:\n{p.stderr}"
+    bad = png_pixels(f"{work}/bad.png", work)
+    red = (bad[..., 0] > 150) & (bad[..., 1] < 130) & (bad[..., 2] < 130)  # the error's colour
+    assert red[:200, :370].sum() > 50, "the load error is not shown in the window"
+    with open(f"{work}/recovered.png", "rb") as f, open(f"{work}/opened.png", "rb") as g:
+        assert f.read() == g.read(), "after a failed load the next scene renders otherwise"
+
+    p = view_script(work, "unknown", [SCENE], "frobnicate 3\n", status=2)
+    assert "frobnicate" in p.stderr and ":1:" in p.stderr, p.stderr
 
 
 def main():
@@ -89,17 +139,27 @@ def main():
             assert f.read() == g.read(), "selecting the cavity does not show it alone"
         with open(f"{work}/a_cleared.png", "rb") as f, open(f"{work}/a_all.png", "rb") as g:
             assert f.read() == g.read(), "clearing the selection does not restore the image"
+        # The cavity given the shell's edited transfer function: recoloured, and saved so.
+        recoloured = png_pixels(f"{work}/a_recoloured.png", work)
+        assert np.abs(recoloured - turned).max() > 30, "editing the transfer function changed nothing"
+        with open(f"{work}/a_session.json") as f:
+            groups = {g["name"]: g for g in json.load(f)["groups"]}
+        assert groups["shell"]["segments"] == [1, 2], groups["shell"]["segments"]
+        assert groups["cavity"]["segments"] == [], groups["cavity"]["segments"]
+        assert groups["shell"]["transfer_function"]["color"] == "viridis"
+        assert [200, 0.9] in groups["shell"]["transfer_function"]["opacity"]
         # The saved session renders on the command line as in the window (the same scene, the same
         # passes; within the golden images' tolerance, as the window keeps gradients for shading).
         run(TOPOVOL, "render", f"{work}/a_session.json", "-o", f"{work}/cli.png")
         p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
-                            f"{work}/a_turned.png", f"{work}/cli.png"], capture_output=True, text=True)
+                            f"{work}/a_recoloured.png", f"{work}/cli.png"], capture_output=True, text=True)
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
         # Another tree type, computed in the background: the image follows.
-        assert np.abs(png_pixels(f"{work}/a_join.png", work) - turned).max() > 0, "the join tree changed nothing"
-        for name in ("all", "no_shell", "turned", "fine", "back", "selected", "cleared", "join"):
+        assert np.abs(png_pixels(f"{work}/a_join.png", work) - recoloured).max() > 0, "the join tree changed nothing"
+        for name in ("all", "no_shell", "turned", "recoloured", "fine", "back", "selected", "cleared", "join"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
+        check_opening(work)
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
     finally:
         shutil.rmtree(work)

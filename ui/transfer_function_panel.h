@@ -1,0 +1,40 @@
+// The transfer-function panel: choose the default transfer function or a group's, edit its
+// opacity points over a histogram of the values in view, choose its colour map, add groups and
+// assign segments to them. Edits go through render/scene_edit.h, as the viewer's script's do.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/scene.h"
+
+namespace topovol {
+
+struct TransferFunctionPanel {
+  int editing = -1;   // the transfer function edited: -1 the default, else a group index
+  int dragging = -1;  // the opacity point under the mouse button, or -1
+
+  // What the panel shows beside the scene.
+  struct View {
+    std::array<double, 2> valueRange{0, 1};
+    std::vector<float> histogram;  // bins over valueRange, scaled to [0, 1]
+    std::string histogramOf;       // whose values they are, e.g. "3 selected segments"
+    const std::vector<uint32_t>* selection = nullptr;  // the tree widget's
+    size_t segmentCount = 0;
+  };
+
+  // Draws the panel; true if it changed the scene.
+  bool draw(Scene& scene, const View& view);
+
+  TransferFunction& edited(Scene& scene) const {
+    return editing < 0 ? scene.defaultTransferFunction : scene.groups[size_t(editing)].transferFunction;
+  }
+
+ private:
+  bool editor(TransferFunction& tf, const View& view);
+  bool groupList(Scene& scene, const View& view);
+};
+
+}  // namespace topovol
