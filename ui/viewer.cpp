@@ -639,12 +639,16 @@ int runViewer(const ViewerOptions& o) {
   if (!o.path.empty()) v.open(o.path);  // in the background: the window is up at once
 
   auto last = Viewer::Clock::now();
+  int liveFrames = 0;  // frames still to draw at full rate after the last input
   while (!glfwWindowShouldClose(window) && !v.quit) {
-    // At most 60 frames a second (the rest of the CPU renders): wait what is left of 1/60 s.
+    // While something moves (input, background work, a script) at most 60 frames a second, the
+    // rest of the CPU rendering: wait what is left of 1/60 s. Idle, wait for an event: a new image
+    // from the render thread posts one, so the CPU goes to the passes, not to redrawing.
+    const bool live = liveFrames > 0 || v.busy() || v.step < v.script.size();
     const double drawn = std::chrono::duration<double>(Viewer::Clock::now() - last).count();
-    glfwWaitEventsTimeout(std::max(1e-3, 1.0 / 60 - drawn));
+    glfwWaitEventsTimeout(live ? std::max(1e-3, 1.0 / 60 - drawn) : 0.5);
     const auto now = Viewer::Clock::now();
-    v.frameSeconds.push_back(std::chrono::duration<double>(now - last).count());
+    if (live) v.frameSeconds.push_back(std::chrono::duration<double>(now - last).count());
     last = now;
     v.pollLoad();
     v.pollTree();
@@ -653,7 +657,11 @@ int runViewer(const ViewerOptions& o) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    v.mouse(ImGui::GetIO());
+    const ImGuiIO& io = ImGui::GetIO();
+    v.mouse(io);
+    const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 || io.WantTextInput ||
+                       ImGui::IsAnyMouseDown() || !io.InputQueueCharacters.empty();
+    liveFrames = input ? 10 : std::max(0, liveFrames - 1);  // a few more for ImGui to settle
     std::string screenshot;
     try {
       screenshot = v.runScript();
