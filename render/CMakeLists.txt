@@ -11,6 +11,7 @@ add_library(topovol_render
   scene_file.cpp
   scene_edit.cpp
   scene_segments.cpp
+  segment_rule.cpp
   segment_volume.cpp
   transfer_function.cpp
   transfer_table.cpp

@@ -16,6 +16,8 @@ namespace topovol {
 constexpr int kBrickSide = 8;  // OpenVDB's leaf node
 constexpr int kCellVoxels = kBrickSide * kBrickSide * kBrickSide;
 constexpr uint32_t kNoSegment = UINT32_MAX;  // a voxel of no shown segment
+constexpr int kCornerBlockSide = kBrickSide + 2;
+constexpr int kCornerBlockSize = kCornerBlockSide * kCornerBlockSide * kCornerBlockSide;
 
 struct BrickCell {
   std::array<int32_t, 3> origin{0, 0, 0};  // first voxel
@@ -41,6 +43,10 @@ struct BrickPool {
   // quarter of the memory traffic; `values` is then empty.
   std::vector<uint8_t> bytes8;
   std::vector<uint32_t> labels;  // per cell, kCellVoxels segment ids, x fastest (kNoSegment: not shown)
+  // For exact boundaries: per cell, kCornerBlockSide^3 segment ids of every voxel (shown or not)
+  // from one before the cell to one after it (clamped to the volume), x fastest: the corners of
+  // every voxel cell a sample in the cell can lie in. Empty with the voxel rule.
+  std::vector<uint32_t> cornerLabels;
   std::vector<Brick> bricks;     // grouped by segment, in ascending segment order
   std::array<int64_t, 3> cellDims{0, 0, 0};  // cells along each axis
   std::vector<int32_t> cellIndex;            // per 8^3 region of the volume: its cell, or -1
@@ -52,7 +58,7 @@ struct BrickPool {
   }
   int64_t bytes() const {
     return int64_t(cells.size() * sizeof(BrickCell) + values.size() * sizeof(float) + bytes8.size() +
-                   labels.size() * sizeof(uint32_t) + bricks.size() * sizeof(Brick) + cellIndex.size() * sizeof(int32_t));
+                   (labels.size() + cornerLabels.size()) * sizeof(uint32_t) + bricks.size() * sizeof(Brick) + cellIndex.size() * sizeof(int32_t));
   }
 };
 

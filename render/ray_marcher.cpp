@@ -137,16 +137,18 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
         }
       }
       if (cell < 0 || cellTable == kHiddenSegment) continue;
+      // Within the block, float holds the position to 1e-6 voxels.
+      const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
+      const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = cellTable;
       if (table == kMixedCell) {
-        const uint32_t segment = nearestVoxelSegment(pool, uint32_t(cell), v);
+        const uint32_t segment = scene.hierarchy ? exactSegment(pool, *scene.hierarchy, uint32_t(cell), block, p, value)
+                                                 : nearestVoxelSegment(pool, uint32_t(cell), v);
         if (segment == kNoSegment) continue;
         table = segmentTable[segment];
         if (table == kHiddenSegment) continue;
       }
-      // Within the block, float holds the position to 1e-6 voxels.
-      const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
-      const Rgba sample = tables[table].lookup(trilinear(block, side, q[0], q[1], q[2]));
+      const Rgba sample = tables[table].lookup(value);
       ++samples;
       if (!(sample.alpha > 0)) continue;
       std::array<float, 3> rgb = sample.rgb;

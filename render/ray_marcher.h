@@ -11,6 +11,7 @@
 #include "render/brick_pool.h"
 #include "render/camera.h"
 #include "render/transfer_table.h"
+#include "topology/segment_hierarchy.h"
 
 namespace topovol {
 
@@ -37,6 +38,8 @@ struct MarchScene {
   // Per cell, the table all its voxels take (kHiddenSegment: none is shown), or kMixedCell: then
   // the segment rule decides sample by sample.
   const std::vector<uint32_t>* cellTable = nullptr;
+  // Exact boundaries (pool->cornerLabels filled); null: the nearest voxel's segment.
+  const SegmentHierarchy* hierarchy = nullptr;
   Vec3 origin{0, 0, 0}, spacing{1, 1, 1};               // index to world
   MarchSettings settings;
 };

@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/ray_marcher.h"
 #include "render/scene_segments.h"
+#include "render/segment_rule.h"
 #include "render/segment_volume.h"
 #include "topology/hash.h"
 
@@ -23,13 +24,16 @@ namespace {
 constexpr int kTile = 16;
 
 // Per cell, the table all its voxels take (kHiddenSegment for none shown), else kMixedCell.
-std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32_t>& segmentTable) {
+// Per cell, the table every sample in it takes, or kMixedCell. With exact boundaries a sample can
+// take the segment of any corner of its voxel cell, so the voxels one beyond the cell count too.
+std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32_t>& segmentTable, bool exact) {
   std::vector<uint32_t> out(pool.cells.size());
+  const size_t count = exact ? kCornerBlockSize : kCellVoxels;
   tbb::parallel_for(size_t{0}, out.size(), [&](size_t c) {
-    const uint32_t* labels = pool.labels.data() + c * kCellVoxels;
+    const uint32_t* labels = (exact ? pool.cornerLabels.data() : pool.labels.data()) + c * count;
     auto tableOf = [&](uint32_t label) { return label == kNoSegment ? kHiddenSegment : segmentTable[label]; };
     const uint32_t first = tableOf(labels[0]);
-    out[c] = std::all_of(labels, labels + kCellVoxels, [&](uint32_t l) { return tableOf(l) == first; }) ? first : kMixedCell;
+    out[c] = std::all_of(labels, labels + count, [&](uint32_t l) { return tableOf(l) == first; }) ? first : kMixedCell;
   });
   return out;
 }
@@ -95,6 +99,8 @@ struct Renderer::State {
   MarchScene previewMarch;                    // the preview: a step of at least a voxel
   std::vector<uint32_t> segmentTable;
   std::vector<uint32_t> cellTable;
+  bool exactCells = false;      // cellTable made for exact boundaries
+  SegmentHierarchy hierarchy;   // with pool.cornerLabels, when a scene asked for exact boundaries
   MarchScene march;
   Camera camera;
   int width = 0, height = 0;
@@ -118,6 +124,10 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
     st.memory.gridLeaves = values.leaves + segments.leaves;
     st.memory.activeVoxels = segments.activeVoxels;
     st.pool = segmentVolume.bricks();  // the grids go; the marcher reads only the bricks
+  }
+  if (scene.render.boundary == RenderSettings::Boundary::Exact) {
+    addCornerLabels(st.pool, segmentation.voxelSegment);
+    st.hierarchy = segmentHierarchy(segmentation);
   }
   st.memory.bricks = st.pool.bytes();
   st.memory.brickCount = int64_t(st.pool.bricks.size());
@@ -143,6 +153,8 @@ Renderer::~Renderer() = default;
 bool Renderer::canApply(const Scene& scene) const {
   const State& st = *state_;
   if (scene.render.shading && st.pool.border < 2) return false;
+  if (scene.render.boundary == RenderSettings::Boundary::Exact && st.pool.cornerLabels.empty() && !st.pool.cells.empty())
+    return false;
   const std::vector<char> shown = shownSegments(scene, st.segmentCount);
   for (size_t s = 0; s < st.segmentCount; ++s)
     if (shown[s] && !st.built[s]) return false;
@@ -155,10 +167,13 @@ void Renderer::setScene(const Scene& scene) {
   const std::vector<uint32_t> groups = segmentGroups(scene, st.segmentCount);
   std::vector<uint32_t> segmentTable = groups;
   for (uint32_t id : scene.hidden) segmentTable[id] = kHiddenSegment;
-  if (segmentTable != st.segmentTable || st.cellTable.empty()) {  // not on a camera move
+  const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty();
+  if (segmentTable != st.segmentTable || st.cellTable.empty() || exact != st.exactCells) {  // not on a camera move
     st.segmentTable = std::move(segmentTable);
-    st.cellTable = cellTables(st.pool, st.segmentTable);
+    st.cellTable = cellTables(st.pool, st.segmentTable, exact);
+    st.exactCells = exact;
   }
+  st.march.hierarchy = exact ? &st.hierarchy : nullptr;
   const RenderSettings& r = scene.render;
   const float stepVoxels = float(r.step);
   st.tables.clear();

@@ -1,11 +1,14 @@
-// Which segment a ray sample belongs to. This is the one place that decides it, so that another
-// rule (exact boundaries by value) can take its place.
+// Which segment a ray sample belongs to: the one place that decides it, by the nearest voxel (the
+// original TopoVol) or by value (exact boundaries).
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "render/brick_pool.h"
+#include "topology/large_vector.h"
+#include "topology/segment_hierarchy.h"
 
 namespace topovol {
 
@@ -31,5 +34,39 @@ inline int32_t cellOf(const BrickPool& pool, const std::array<int64_t, 3>& v) {
 inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t cell, const std::array<int64_t, 3>& v) {
   return pool.label(cell, int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
 }
+
+// The exact rule (Weber et al. 2007): a sample of value f at index-space point p, whose nearest
+// voxel lies in `cell`, takes the segment the hierarchy finds between the corners of the voxel cell
+// around p: the corner with the largest value <= f and the one with the smallest value >= f. So
+// inside a cell the boundary between two segments is the isosurface at the value of their shared
+// node. `block` is the cell's value block (BrickPool::blockSide()^3).
+template <class T>
+uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, uint32_t cell, const T* block,
+                      const std::array<double, 3>& p, float f) {
+  const std::array<int32_t, 3>& o = pool.cells[cell].origin;
+  const int side = pool.blockSide();
+  std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
+  for (int a = 0; a < 3; ++a) {
+    const int voxel = std::clamp(int(std::floor(p[a])), int(o[a]) - 1, int(o[a]) + kBrickSide - 1);
+    at[a] = voxel - (o[a] - pool.border);
+    corner[a] = voxel - (o[a] - 1);
+  }
+  const uint32_t* labels = pool.cornerLabels.data() + size_t(cell) * kCornerBlockSize;
+  float below = -INFINITY, above = INFINITY;
+  uint32_t low = kNoSegment, high = kNoSegment;
+  for (int k = 0; k < 8; ++k) {
+    const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
+    const float v = float(block[(at[0] + dx) + side * ((at[1] + dy) + side * (at[2] + dz))]);
+    const uint32_t label = labels[(corner[0] + dx) + kCornerBlockSide * ((corner[1] + dy) + kCornerBlockSide * (corner[2] + dz))];
+    if (v <= f && v >= below) below = v, low = label;
+    if (v >= f && v <= above) above = v, high = label;
+  }
+  if (low == kNoSegment) return high;  // f outside the corners' values (rounding): the nearer end
+  if (high == kNoSegment) return low;
+  return segmentOnPath(h, low, high, f, f - below <= above - f ? low : high);
+}
+
+// Fills pool.cornerLabels from every voxel's segment id.
+void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment);
 
 }  // namespace topovol

@@ -14,6 +14,7 @@ target_include_directories(topology_tests PRIVATE ${PROJECT_SOURCE_DIR})
 catch_discover_tests(topology_tests)
 
 add_executable(render_tests
+  render/boundary_test.cpp
   render/renderer_test.cpp
   render/scene_edit_test.cpp
   render/scene_test.cpp

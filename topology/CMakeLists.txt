@@ -6,6 +6,7 @@ add_library(topovol_topology
   merge_tree.cpp
   persistence.cpp
   raw_io.cpp
+  segment_hierarchy.cpp
   simplification.cpp
   topology.cpp
   tree.cpp

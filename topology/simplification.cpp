@@ -227,6 +227,10 @@ Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy&
   for (auto& seg : s.segments) {
     seg.lowerType = typeOf(seg.lowerNode);
     seg.upperType = seg.upperNode == seg.lowerNode ? NodeType::Maximum : typeOf(seg.upperNode);
+    seg.lowerRank = tree.nodes[seg.lowerNode].rank;
+    seg.upperRank = tree.nodes[seg.upperNode].rank;
+    seg.lowerValue = tree.nodes[seg.lowerNode].value;
+    seg.upperValue = tree.nodes[seg.upperNode].value;
   }
   if (perVoxel) {
     s.voxelSegment.resize(tree.vertexArc.size());

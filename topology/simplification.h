@@ -37,6 +37,8 @@ struct Segment {
   int32_t lowerNode = -1, upperNode = -1;  // indices into Tree::nodes
   NodeType lowerType = NodeType::Minimum, upperType = NodeType::Maximum;  // in the simplified tree
   RegionStats stats;
+  int32_t lowerRank = -1, upperRank = -1;  // the nodes' places in the vertex order
+  double lowerValue = 0, upperValue = 0;   // the nodes' values
 };
 
 struct Segmentation {

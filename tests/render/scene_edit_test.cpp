@@ -80,6 +80,7 @@ TEST_CASE("assigning segments moves them between groups, never into two", "[edit
 
   // The edited scene saves and loads back.
   s.volume.recipe = GenerateRecipe{};
+  s.render.boundary = RenderSettings::Boundary::Exact;
   const std::string path = (std::filesystem::temp_directory_path() / ("topovol_edit_" + std::to_string(::getpid()) + ".json")).string();
   saveScene(s, path);
   const Scene back = loadScene(path);
@@ -87,6 +88,17 @@ TEST_CASE("assigning segments moves them between groups, never into two", "[edit
   REQUIRE(back.groups.size() == 2);
   CHECK(back.groups[1].segments == std::vector<uint32_t>{2});
   CHECK(back.groups[0].transferFunction.colorMapName == "viridis");
+  CHECK(back.render.boundary == RenderSettings::Boundary::Exact);
+}
+
+TEST_CASE("the boundary rule is voxel or exact, nothing else", "[edit]") {
+  const std::string path = (std::filesystem::temp_directory_path() / ("topovol_rule_" + std::to_string(::getpid()) + ".json")).string();
+  { std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(R"({"volume": {"generate": {"name": "phantom", "dims": [8, 8, 8]}},
+      "transfer_function": {"opacity": [[0, 0], [255, 1]], "color": "viridis"}, "render": {"boundary": "smooth"}})", f);
+    std::fclose(f); }
+  CHECK_THROWS_WITH(loadScene(path), Catch::Contains(path) && Catch::Contains("render.boundary") && Catch::Contains("smooth"));
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("a volume file alone makes a scene; a missing one is named", "[edit]") {

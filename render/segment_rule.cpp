@@ -1,0 +1,26 @@
+#include "render/segment_rule.h"
+
+#include <algorithm>
+
+#include <tbb/parallel_for.h>
+
+namespace topovol {
+
+void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment) {
+  pool.cornerLabels.resize(pool.cells.size() * kCornerBlockSize);
+  const auto& d = pool.dims;
+  tbb::parallel_for(size_t{0}, pool.cells.size(), [&](size_t c) {
+    const std::array<int32_t, 3>& o = pool.cells[c].origin;
+    uint32_t* out = pool.cornerLabels.data() + c * kCornerBlockSize;
+    for (int z = 0; z < kCornerBlockSide; ++z)
+      for (int y = 0; y < kCornerBlockSide; ++y)
+        for (int x = 0; x < kCornerBlockSide; ++x) {
+          const int64_t vx = std::clamp<int64_t>(o[0] + x - 1, 0, d[0] - 1);
+          const int64_t vy = std::clamp<int64_t>(o[1] + y - 1, 0, d[1] - 1);
+          const int64_t vz = std::clamp<int64_t>(o[2] + z - 1, 0, d[2] - 1);
+          *out++ = voxelSegment[size_t(vx + d[0] * (vy + d[1] * vz))];
+        }
+  });
+}
+
+}  // namespace topovol

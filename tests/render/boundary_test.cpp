@@ -1,0 +1,149 @@
+// Exact segment boundaries: on two Gaussian bumps the boundary between each peak's segment and the
+// rest is the isosurface at their saddle's value. Rendered with the peaks opaque and the rest
+// transparent, the exact rule draws the same silhouette as one transfer function stepping to
+// opaque at the saddle value over the unsegmented volume; the voxel rule draws voxel faces.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include "render/renderer.h"
+#include "topology/segment_hierarchy.h"
+#include "topology/topology.h"
+#include "../topology/test_volumes.h"
+
+using namespace topovol;
+using topovol::test::floatVolume;
+using topovol::test::gaussian;
+
+namespace {
+
+Volume bumps() {
+  return floatVolume({40, 30, 28}, [](int x, int y, int z) {
+    return gaussian(x, y, z, 13, 15, 14, 6) + 0.8 * gaussian(x, y, z, 27, 16, 13, 5);
+  });
+}
+
+TransferFunction flat(double lo, double hi, std::vector<OpacityPoint> opacity) {
+  TransferFunction tf;
+  tf.opacity = std::move(opacity);
+  tf.color = {{lo, {1, 1, 1}}, {hi, {1, 1, 1}}};
+  return tf;
+}
+
+struct Setup {
+  Volume volume = bumps();
+  Topology topology = computeTopology(volume, TreeType::Contour);
+  Segmentation segmentation;
+  double saddle = 0;
+  std::vector<uint32_t> peaks;
+  Setup() {
+    segmentation = segmentAtThreshold(topology.tree, topology.hierarchy, absoluteThreshold(topology, 0.03), true);
+    for (uint32_t s = 0; s < segmentation.segments.size(); ++s)
+      if (segmentation.segments[s].upperType == NodeType::Maximum) {
+        peaks.push_back(s);
+        saddle = segmentation.segments[s].lowerValue;
+      }
+  }
+  Scene scene(RenderSettings::Boundary rule, bool skipping) const {
+    const auto& r = topology.valueRange;
+    Scene s;
+    s.file = "bumps";
+    s.defaultTransferFunction = flat(r[0], r[1], {{r[0], 0}});
+    s.groups.push_back({"peaks", peaks, flat(r[0], r[1], {{r[0], 1}})});
+    s.render.width = 400;
+    s.render.height = 300;
+    s.render.step = 0.5;
+    s.render.boundary = rule;
+    s.render.skipping = skipping;
+    return s;
+  }
+};
+
+Image render(const Volume& v, const Segmentation& seg, const Scene& s, int threads = 2) {
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  Image image;
+  tbb::task_arena(threads).execute([&] {
+    Renderer r(v, seg, s);
+    r.renderPass();
+    image = r.image();
+  });
+  return image;
+}
+
+int64_t differing(const Image& a, const Image& b) {
+  int64_t n = 0;
+  for (size_t i = 0; i < a.rgb.size(); i += 3) n += std::abs(a.rgb[i] - b.rgb[i]) > 0.1f;
+  return n;
+}
+
+int64_t lit(const Image& a) {
+  int64_t n = 0;
+  for (size_t i = 0; i < a.rgb.size(); i += 3) n += a.rgb[i] > 0.5f;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("the segment hierarchy is a tree rooted at the lowest node", "[boundary]") {
+  const Setup s;
+  const SegmentHierarchy h = segmentHierarchy(s.segmentation);
+  const auto& segments = s.segmentation.segments;
+  REQUIRE(h.parent.size() == segments.size());
+  int roots = 0;
+  for (uint32_t id = 0; id < segments.size(); ++id) {
+    CHECK(h.range[id][0] <= h.range[id][1]);
+    if (h.parent[id] == kNoParent) {
+      ++roots;
+      CHECK(h.depth[id] == 0);
+      continue;
+    }
+    const Segment &a = segments[id], &p = segments[h.parent[id]];
+    CHECK(h.depth[id] == h.depth[h.parent[id]] + 1);
+    const bool shareNode = a.lowerNode == p.lowerNode || a.lowerNode == p.upperNode || a.upperNode == p.lowerNode ||
+                           a.upperNode == p.upperNode;
+    CHECK(shareNode);
+  }
+  CHECK(roots >= 1);
+  // The walk between a peak and any segment stops at the segment holding the value.
+  for (uint32_t peak : s.peaks)
+    for (uint32_t other = 0; other < segments.size(); ++other) {
+      const float above = float(s.saddle + 1e-3), below = float(s.saddle - 1e-3);
+      CHECK(segmentOnPath(h, other, peak, above, kNoParent) != kNoParent);
+      if (h.range[other][0] <= below && below <= h.range[other][1]) CHECK(segmentOnPath(h, other, peak, below, 99) == other);
+    }
+}
+
+TEST_CASE("exact boundaries follow the saddle isosurface; voxel boundaries do not", "[boundary]") {
+  const Setup s;
+  REQUIRE(s.peaks.size() == 2);
+  // The reference: no segments, opaque at and above the saddle value.
+  Segmentation whole = segmentAtThreshold(s.topology.tree, s.topology.hierarchy, 1e300, true);
+  REQUIRE(whole.segments.size() == 1);
+  Scene reference = s.scene(RenderSettings::Boundary::Voxel, true);
+  const auto& r = s.topology.valueRange;
+  reference.groups.clear();
+  reference.defaultTransferFunction = flat(r[0], r[1], {{s.saddle - 1e-9 * (r[1] - r[0]), 0}, {s.saddle, 1}});
+  const Image expected = render(s.volume, whole, reference);
+  REQUIRE(lit(expected) > 1500);
+
+  for (bool skipping : {true, false}) {
+    const Image exact = render(s.volume, s.segmentation, s.scene(RenderSettings::Boundary::Exact, skipping));
+    const Image voxel = render(s.volume, s.segmentation, s.scene(RenderSettings::Boundary::Voxel, skipping));
+    const int64_t exactOff = differing(exact, expected), voxelOff = differing(voxel, expected);
+    std::printf("boundary: skipping %d: %lld lit pixels; differ from the isosurface: exact %lld, voxel %lld\n",
+                int(skipping), (long long)lit(expected), (long long)exactOff, (long long)voxelOff);
+    CHECK(exactOff <= lit(expected) / 200);   // within half a percent of the silhouette
+    CHECK(voxelOff >= 5 * exactOff + 20);     // measurably worse
+  }
+}
+
+TEST_CASE("exact boundaries keep the same bits for any thread count", "[boundary]") {
+  const Setup s;
+  const Scene scene = s.scene(RenderSettings::Boundary::Exact, true);
+  const Image one = render(s.volume, s.segmentation, scene, 1), two = render(s.volume, s.segmentation, scene, 2);
+  CHECK(one.rgb == two.rgb);
+}
