@@ -94,6 +94,11 @@ bool TransferFunctionPanel::editor(TransferFunction& tf, const View& view) {
   ImGui::InvisibleButton("##tf", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const bool hovered = ImGui::IsItemHovered();
   const double lo = view.valueRange[0], span = std::max(view.valueRange[1] - lo, 1e-300);
+  plotCorner_ = {o.x, o.y};
+  plotWidth_ = size.x;
+  plotHeight_ = plot;
+  valueLo_ = lo;
+  valueSpan_ = span;
   auto x = [&](double value) { return o.x + float((value - lo) / span) * size.x; };
   auto y = [&](double opacity) { return o.y + (1 - float(opacity)) * plot; };
   auto valueAt = [&](float px) { return lo + std::clamp((px - o.x) / size.x, 0.0f, 1.0f) * span; };
@@ -154,6 +159,11 @@ bool TransferFunctionPanel::editor(TransferFunction& tf, const View& view) {
     ImGui::SetTooltip("value %g, opacity %.3f", p.value, p.opacity);
   }
   return changed;
+}
+
+std::array<float, 2> TransferFunctionPanel::screenAt(double value, double opacity) const {
+  return {plotCorner_[0] + float((value - valueLo_) / valueSpan_) * plotWidth_,
+          plotCorner_[1] + (1 - float(opacity)) * plotHeight_};
 }
 
 }  // namespace topovol

@@ -28,12 +28,20 @@ struct TransferFunctionPanel {
   // Draws the panel; true if it changed the scene.
   bool draw(Scene& scene, const View& view);
 
+  // Where (value, opacity) was on the screen in the last frame drawn, for scripted clicks.
+  std::array<float, 2> screenAt(double value, double opacity) const;
+
   TransferFunction& edited(Scene& scene) const {
     return editing < 0 ? scene.defaultTransferFunction : scene.groups[size_t(editing)].transferFunction;
   }
 
  private:
   bool editor(TransferFunction& tf, const View& view);
+
+  // The editor's plot in the last frame: its corner, width and plot height; the value range.
+  std::array<float, 2> plotCorner_{0, 0};
+  float plotWidth_ = 1, plotHeight_ = 1;
+  double valueLo_ = 0, valueSpan_ = 1;
   bool groupList(Scene& scene, const View& view);
 };
 

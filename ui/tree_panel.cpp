@@ -62,11 +62,14 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
     return std::nullopt;
   }
   const ImVec2 o = ImGui::GetCursorScreenPos(), size(std::max(ImGui::GetContentRegionAvail().x, 100.0f), 220);
+  corner_ = {o.x, o.y};
+  size_ = {size.x, size.y};
   ImGui::InvisibleButton("##tree", size);
   const bool hovered = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  auto at = [&](int32_t node) {  // room on the right for labels
-    return ImVec2(o.x + 8 + nodeAt_[node][0] * (size.x - 80), o.y + 8 + (1 - nodeAt_[node][1]) * (size.y - 16));
+  auto at = [&](int32_t node) {
+    const std::array<float, 2> p = screenAt(node);
+    return ImVec2(p[0], p[1]);
   };
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   int64_t nearest = -1;
@@ -102,6 +105,18 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
                     s.stats.valueMin, s.stats.valueMax);
   if (!clicked) return std::nullopt;
   return TreeClick{uint32_t(nearest), ImGui::GetIO().KeyCtrl};
+}
+
+std::array<float, 2> TreePanel::screenAt(int32_t node) const {  // room on the right for labels
+  return {corner_[0] + 8 + nodeAt_[node][0] * (size_[0] - 80), corner_[1] + 8 + (1 - nodeAt_[node][1]) * (size_[1] - 16)};
+}
+
+std::optional<std::array<float, 2>> TreePanel::arcMiddle(const Segment& segment) const {
+  if (size_[0] == 0 || size_t(std::max(segment.lowerNode, segment.upperNode)) >= nodeAt_.size() ||
+      nodeAt_[segment.lowerNode][0] < 0)
+    return std::nullopt;
+  const std::array<float, 2> a = screenAt(segment.lowerNode), b = screenAt(segment.upperNode);
+  return std::array<float, 2>{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
 }
 
 }  // namespace topovol

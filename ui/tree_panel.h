@@ -25,10 +25,16 @@ struct TreePanel {
   std::optional<TreeClick> draw(const Tree& tree, const Segmentation& segmentation,
                                 const std::vector<uint32_t>& selection) const;
 
+  // The middle of a segment's line in the last frame drawn, for scripted clicks; nothing if it
+  // was not drawn.
+  std::optional<std::array<float, 2>> arcMiddle(const Segment& segment) const;
+
   static constexpr size_t kMostDrawn = 3000, kMostLabelled = 40;
 
  private:
   std::vector<std::array<float, 2>> nodeAt_;  // by tree node (x, y in [0, 1]); -1: not drawn
+  mutable std::array<float, 2> corner_{0, 0}, size_{0, 0};  // of the diagram in the last frame
+  std::array<float, 2> screenAt(int32_t node) const;
 };
 
 }  // namespace topovol

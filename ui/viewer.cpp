@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -148,6 +149,50 @@ struct Viewer {
   BackgroundJob<Segmented> segmentJob;
   std::optional<double> pendingThreshold;  // asked for while segmentJob ran
 
+  // Scripted mouse input: one state a frame, fed to ImGui as if it came from GLFW. Positions are
+  // found when the state is fed, from the layout of the frame before (a step may have changed it).
+  using Place = std::function<std::array<float, 2>()>;
+  struct Pointer {
+    Place at;
+    bool left = false, right = false, ctrl = false;
+  };
+  std::deque<Pointer> pointer;
+  bool pointerThisFrame = false;  // the panels have yet to see the state injected this frame
+  bool panelsDrawn = false;       // since the scene was opened: scripted clicks need their layout
+
+  void injectPointer(ImGuiIO& io) {
+    pointerThisFrame = !pointer.empty();
+    if (pointer.empty()) return;
+    const Pointer p = pointer.front();
+    pointer.pop_front();
+    const std::array<float, 2> at = p.at();
+    io.MousePos = ImVec2(at[0], at[1]);
+    io.MouseDown[0] = p.left;
+    io.MouseDown[1] = p.right;
+    io.KeyCtrl = p.ctrl;
+  }
+
+  // A click: hover, press, release (ImGui sees hovering before the press, as with a real mouse).
+  void click(const Place& at, bool right, bool ctrl) {
+    pointer.push_back({at, false, false, ctrl});
+    pointer.push_back({at, !right, right, ctrl});
+    pointer.push_back({at, false, false, false});
+  }
+
+  void drag(const Place& from, const Place& to) {
+    constexpr int kMoves = 8;
+    pointer.push_back({from, false, false, false});
+    for (int i = 0; i <= kMoves; ++i) {
+      const float t = float(i) / kMoves;
+      auto between = [from, to, t] {
+        const std::array<float, 2> a = from(), b = to();
+        return std::array<float, 2>{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
+      };
+      pointer.push_back({between, true, false, false});
+    }
+    pointer.push_back({to, false, false, false});
+  }
+
   PersistencePanel persistence;
   TreePanel tree;
   TransferFunctionPanel transferFunctions;
@@ -240,6 +285,7 @@ struct Viewer {
     }
     if (!l) return;
     worker.reset();  // it renders the old volume
+    panelsDrawn = false;
     scene = std::move(l->scene);
     scene.render.width = width;
     scene.render.height = height;
@@ -378,6 +424,7 @@ struct Viewer {
     persistencePanel();
     treePanel();
     transferFunctionPanel();
+    panelsDrawn = true;
   }
 
   // Render settings, saving, and opening another scene or volume.
@@ -510,7 +557,7 @@ struct Viewer {
   std::string runScript() {
     while (step < script.size()) {
       const ScriptStep& s = script[step];
-      if (busy()) return "";  // every step waits for the work in the background
+      if (busy() || !pointer.empty() || pointerThisFrame || (loaded() && !panelsDrawn)) return "";  // every step waits for the work before it
       if (s.verb == "screenshot") {
         ++step;
         return s.argument;
@@ -575,6 +622,25 @@ struct Viewer {
       if (!setColorMap(transferFunctions.edited(scene), s.argument, data.topology.valueRange[0], data.topology.valueRange[1]))
         throw InputError("script: unknown colour map '" + s.argument + "'");
       changed();
+    } else if (s.verb == "drag") {
+      double dx, dy;
+      words >> dx >> dy;
+      const std::array<float, 2> centre{float(width) / 2, float(height) / 2};
+      drag([centre] { return centre; }, [=] { return std::array<float, 2>{centre[0] + float(dx), centre[1] + float(dy)}; });
+    } else if (s.verb == "tf-click" || s.verb == "tf-right-click") {
+      double value, opacity;
+      words >> value >> opacity;
+      click([this, value, opacity] { return transferFunctions.screenAt(value, opacity); }, s.verb == "tf-right-click", false);
+    } else if (s.verb == "tf-drag") {
+      double v0, a0, v1, a1;
+      words >> v0 >> a0 >> v1 >> a1;
+      drag([this, v0, a0] { return transferFunctions.screenAt(v0, a0); },
+           [this, v1, a1] { return transferFunctions.screenAt(v1, a1); });
+    } else if (s.verb == "tree-click" || s.verb == "tree-ctrl-click") {
+      const Segment segment = segmentation->segments[segmentArgument(s.argument)];
+      if (!tree.arcMiddle(segment)) throw InputError("script: " + s.verb + ": segment " + s.argument + " is not drawn");
+      click([this, segment] { return tree.arcMiddle(segment).value_or(std::array<float, 2>{0, 0}); }, false,
+            s.verb == "tree-ctrl-click");
     } else if (s.verb == "opacity") {
       double value, opacity;
       words >> value >> opacity;
@@ -656,6 +722,7 @@ int runViewer(const ViewerOptions& o) {
     v.uploadLatest();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    v.injectPointer(ImGui::GetIO());
     ImGui::NewFrame();
     const ImGuiIO& io = ImGui::GetIO();
     v.mouse(io);

@@ -12,17 +12,17 @@ namespace topovol {
 
 namespace {
 
-// What each verb takes after it.
-enum class Takes { Nothing, Number, TwoNumbers, Word };
+// What each verb takes after it: a word, or this many numbers (0: nothing).
+constexpr int kWord = -1;
 
-const std::map<std::string, Takes>& verbs() {
-  static const std::map<std::string, Takes> v{
-      {"orbit", Takes::Number},      {"hide", Takes::Number},         {"show", Takes::Number},
-      {"wait-passes", Takes::Number}, {"threshold", Takes::Number},   {"select", Takes::Number},
-      {"select-add", Takes::Number}, {"assign", Takes::Number},       {"opacity", Takes::TwoNumbers},
-      {"screenshot", Takes::Word},   {"save-image", Takes::Word},     {"save-scene", Takes::Word},
-      {"open", Takes::Word},         {"tree", Takes::Word},           {"function", Takes::Word},
-      {"colormap", Takes::Word},     {"clear-selection", Takes::Nothing}, {"quit", Takes::Nothing}};
+const std::map<std::string, int>& verbs() {
+  static const std::map<std::string, int> v{
+      {"orbit", 1},          {"hide", 1},          {"show", 1},           {"wait-passes", 1},
+      {"threshold", 1},      {"select", 1},        {"select-add", 1},     {"assign", 1},
+      {"opacity", 2},        {"drag", 2},          {"tf-click", 2},       {"tf-right-click", 2},
+      {"tf-drag", 4},        {"tree-click", 1},    {"tree-ctrl-click", 1}, {"screenshot", kWord},
+      {"save-image", kWord}, {"save-scene", kWord}, {"open", kWord},      {"tree", kWord},
+      {"function", kWord},   {"colormap", kWord},  {"clear-selection", 0}, {"quit", 0}};
   return v;
 }
 
@@ -56,20 +56,10 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
       for (const auto& [name, takes] : verbs()) known += (known.empty() ? "" : ", ") + name;
       fail("unknown step '" + step.verb + "' (" + known + ")");
     }
-    switch (verb->second) {
-      case Takes::Nothing:
-        if (!step.argument.empty()) fail(step.verb + " takes nothing");
-        break;
-      case Takes::Number:
-        if (!numbers(step.argument, 1)) fail(step.verb + " needs a number");
-        break;
-      case Takes::TwoNumbers:
-        if (!numbers(step.argument, 2)) fail(step.verb + " needs two numbers");
-        break;
-      case Takes::Word:
-        if (step.argument.empty()) fail(step.verb + " needs an argument");
-        break;
-    }
+    const int takes = verb->second;
+    if (takes == kWord && step.argument.empty()) fail(step.verb + " needs an argument");
+    if (takes == 0 && !step.argument.empty()) fail(step.verb + " takes nothing");
+    if (takes > 0 && !numbers(step.argument, takes)) fail(step.verb + " needs " + std::to_string(takes) + " number(s)");
     TreeType type;
     if (step.verb == "tree" && !parseTreeType(step.argument, type)) fail("tree needs join, split or contour");
     steps.push_back(step);

@@ -10,6 +10,11 @@
 //   assign ID            give a segment the edited transfer function
 //   colormap NAME        the edited transfer function's colour map (grayscale, viridis, cool-warm)
 //   opacity VALUE ALPHA  add an opacity point to the edited transfer function
+// and, through the mouse (synthetic events that ImGui handles as real ones):
+//   drag DX DY           drag over the image from its centre (orbits the camera)
+//   tf-click VALUE ALPHA / tf-right-click VALUE ALPHA   click in the transfer-function editor
+//   tf-drag V0 A0 V1 A1  drag in the editor from (V0, A0) to (V1, A1)
+//   tree-click ID / tree-ctrl-click ID   click a segment's line in the tree widget
 //   wait-passes N        refine to N passes (the scene's pass count) and wait for them
 //   screenshot FILE      the whole window (panels and image), .png
 //   save-image FILE      the rendered image alone, .png or .exr

@@ -3,7 +3,8 @@
 hidden segment's pixels are gone from the image, moving the persistence threshold re-simplifies
 (and coming back restores the image), transfer-function edits recolour what they are applied to, a
 saved session renders the same with `topovol render`, and the same script gives the same image
-twice. Then opening: a volume file alone, a window opened empty, and a bad file (the error is
+twice. The panels through synthetic mouse events: a click, a drag and a right-click in the
+transfer-function editor, clicks in the tree widget, a drag over the image. Then opening: a volume file alone, a window opened empty, and a bad file (the error is
 shown, the exit status says so, and the window opens the next file).
 
 usage: check_viewer.py TOPOVOL SOURCE_DIR
@@ -77,6 +78,34 @@ def view_script(work, name, arguments, steps, status=0):
     if p.returncode != status:
         sys.exit(f"view {arguments} {name}: exit {p.returncode}, expected {status}\n{p.stdout}\n{p.stderr}")
     return p
+
+
+def check_mouse(work):
+    """The panels driven through ImGui by synthetic mouse events, at the full window size."""
+    steps = "function fresh\n"
+    for i, step in enumerate(["tf-click 100 0.5", "tf-drag 100 0.5 120 0.8", "tf-right-click 120 0.8",
+                              "tree-click 1", "tree-ctrl-click 2", "drag 80 0"]):
+        steps += f"{step}\nsave-scene {work}/mouse{i}.json\n"
+    with open(f"{work}/mouse.txt", "w") as f:
+        f.write(steps + "quit\n")
+    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/mouse.txt")
+    scenes = []
+    for i in range(6):
+        with open(f"{work}/mouse{i}.json") as f:
+            scenes.append(json.load(f))
+    def fresh(scene):
+        return [g for g in scene["groups"] if g["name"] == "fresh"][0]["transfer_function"]["opacity"]
+    before = len(fresh(scenes[0])) - 1
+    near = lambda points, v, a: [p for p in points if abs(p[0] - v) < 1.5 and abs(p[1] - a) < 0.02]
+    assert near(fresh(scenes[0]), 100, 0.5), f"a click in the editor added no point: {fresh(scenes[0])}"
+    assert near(fresh(scenes[1]), 120, 0.8) and not near(fresh(scenes[1]), 100, 0.5), \
+        f"dragging did not move the point: {fresh(scenes[1])}"
+    assert len(fresh(scenes[2])) == before and not near(fresh(scenes[2]), 120, 0.8), \
+        f"a right-click did not delete the point: {fresh(scenes[2])}"
+    hidden = set(scenes[4]["hidden"])
+    assert 1 not in hidden and 2 not in hidden and set(scenes[3]["hidden"]) >= {2}, \
+        f"click and ctrl-click in the tree did not select 1 and 2: {scenes[3]['hidden']}, {scenes[4]['hidden']}"
+    assert scenes[5]["camera"]["eye"] != scenes[4]["camera"]["eye"], "dragging over the image did not orbit"
 
 
 def check_opening(work):
@@ -160,6 +189,7 @@ def main():
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
         check_opening(work)
+        check_mouse(work)
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
     finally:
         shutil.rmtree(work)
