@@ -97,7 +97,12 @@ void RenderWorker::loop() {
     }
     auto next = std::make_shared<Frame>();
     try {
-      if (segmentation) renderer_ = std::make_unique<Renderer>(volume_, *segmentation, *scene, everything());
+      const bool newSegmentation = segmentation != nullptr;
+      if (newSegmentation) segmentation_ = std::move(segmentation);
+      // A new segmentation, or a scene the renderer was not built for (exact boundaries asked of
+      // one built for voxel ones): build it again.
+      if (newSegmentation || (scene && !renderer_->canApply(*scene)))
+        renderer_ = std::make_unique<Renderer>(volume_, *segmentation_, *scene, everything());
       if (scene) {  // a change: apply it, and show a preview at once
         renderer_->setScene(*scene);
         targetPasses_ = scene->render.passes;

@@ -52,6 +52,7 @@ class RenderWorker {
   const std::function<void()> published_;
   std::unique_ptr<Renderer> renderer_;  // made on the render thread
   std::shared_ptr<const Segmentation> pendingSegmentation_;
+  std::shared_ptr<const Segmentation> segmentation_;  // the renderer's (made on the render thread)
   std::string error_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;

@@ -254,6 +254,12 @@ struct Viewer {
     changed();
   }
 
+  // The render thread rebuilds the renderer the first time exact boundaries are asked for.
+  void setBoundary(bool exact) {
+    scene.render.boundary = exact ? RenderSettings::Boundary::Exact : RenderSettings::Boundary::Voxel;
+    changed();
+  }
+
   void setHidden(uint32_t id, bool hidden) {
     auto& h = scene.hidden;
     h.erase(std::remove(h.begin(), h.end(), id), h.end());
@@ -463,6 +469,8 @@ struct Viewer {
       changed();
     }
     if (ImGui::Checkbox("shading", &scene.render.shading)) changed();
+    bool exact = scene.render.boundary == RenderSettings::Boundary::Exact;
+    if (ImGui::Checkbox("exact boundaries", &exact)) setBoundary(exact);
     ImGui::SameLine();
     std::array<float, 3> background{float(scene.render.background[0]), float(scene.render.background[1]),
                                     float(scene.render.background[2])};
@@ -622,6 +630,8 @@ struct Viewer {
       if (!setColorMap(transferFunctions.edited(scene), s.argument, data.topology.valueRange[0], data.topology.valueRange[1]))
         throw InputError("script: unknown colour map '" + s.argument + "'");
       changed();
+    } else if (s.verb == "boundary") {
+      setBoundary(s.argument == "exact");
     } else if (s.verb == "drag") {
       double dx, dy;
       words >> dx >> dy;

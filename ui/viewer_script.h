@@ -10,6 +10,7 @@
 //   assign ID            give a segment the edited transfer function
 //   colormap NAME        the edited transfer function's colour map (grayscale, viridis, cool-warm)
 //   opacity VALUE ALPHA  add an opacity point to the edited transfer function
+//   boundary voxel|exact the segment boundary rule
 // and, through the mouse (synthetic events that ImGui handles as real ones):
 //   drag DX DY           drag over the image from its centre (orbits the camera)
 //   tf-click VALUE ALPHA / tf-right-click VALUE ALPHA   click in the transfer-function editor
