@@ -96,7 +96,8 @@ struct BrickBvh::Impl {
   }
 };
 
-BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include) : impl_(std::make_unique<Impl>()) {
+BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include, float reach)
+    : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("Embree: no device");
@@ -108,7 +109,7 @@ BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include) : im
   const uint32_t segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
   m.geometries.resize(segmentCount);
   m.hasBricks.assign(segmentCount, 0);
-  const float margin = kBoxMargin;
+  const float margin = kBoxMargin + reach, cellMargin = kBoxMargin + 2 * reach;
   for (uint32_t i = 0; i < pool.bricks.size(); ++i) {
     if (!include[i]) continue;
     const Brick& b = pool.bricks[i];
@@ -116,8 +117,9 @@ BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include) : im
     m.geometries[b.segment].boxes.push_back(
         {{b.boxMin[0] - margin, b.boxMin[1] - margin, b.boxMin[2] - margin},
          {b.boxMax[0] + margin, b.boxMax[1] + margin, b.boxMax[2] + margin},
-         {o[0] - 0.5f - margin, o[1] - 0.5f - margin, o[2] - 0.5f - margin},
-         {o[0] + kBrickSide - 0.5f + margin, o[1] + kBrickSide - 0.5f + margin, o[2] + kBrickSide - 0.5f + margin},
+         {o[0] - 0.5f - cellMargin, o[1] - 0.5f - cellMargin, o[2] - 0.5f - cellMargin},
+         {o[0] + kBrickSide - 0.5f + cellMargin, o[1] + kBrickSide - 0.5f + cellMargin,
+          o[2] + kBrickSide - 0.5f + cellMargin},
          b.cell});
   }
   for (uint32_t s = 0; s < segmentCount; ++s) {

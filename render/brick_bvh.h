@@ -53,8 +53,10 @@ class BrickBvh {
  public:
   // One geometry per segment of the bricks b with include[b] (bricks that can add nothing, such as
   // those the transfer function makes transparent, are left out); the boxes are copied. All
-  // segments start visible.
-  BrickBvh(const BrickPool& pool, const std::vector<char>& include);
+  // segments start visible. `reach`: how far (voxels) beyond its voxels' cells a sample can still
+  // take a brick's segment: 0 with the nearest-voxel rule; with exact boundaries up to half a voxel
+  // more (to the neighbouring voxel's centre), and the whole cell's span grows by a voxel.
+  BrickBvh(const BrickPool& pool, const std::vector<char>& include, float reach = 0);
   BrickBvh(BrickBvh&&) noexcept;
   BrickBvh& operator=(BrickBvh&&) noexcept;
   ~BrickBvh();

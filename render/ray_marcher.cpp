@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "render/segment_rule.h"
 
@@ -63,11 +65,96 @@ struct RayState {
   Vec3 halfway{};       // Blinn-Phong's half vector (shading only)
   double offset = 0;    // samples at (k + offset) * step
   double ta = 0, t1 = 0, chunk = 0;
+  double t0 = 0;  // where the ray enters the volume
   int64_t k = 0;
   std::array<float, 3> color{0, 0, 0};
   float alpha = 0;
   bool active = false;
+  // The previous sample, for splitting a step where it crosses a segment boundary (exact rule).
+  struct Sample {
+    int64_t k = -2;
+    uint32_t table = kHiddenSegment;
+    float value = 0;
+    Vec3 p{};
+    int32_t cell = -1;
+  } last;
 };
+
+// The value at distance t along the ray, read afresh; nothing where no cell holds it.
+template <class T> std::optional<float> valueAt(const MarchScene& scene, const RayState& r, double t, const T* blocks) {
+  const BrickPool& pool = *scene.pool;
+  const Vec3 p{r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
+  const int32_t cell = cellOf(pool, nearestVoxel(pool, p));
+  if (cell < 0) return std::nullopt;
+  const std::array<int32_t, 3>& o = pool.cells[cell].origin;
+  std::array<float, 3> q;
+  for (int a = 0; a < 3; ++a) q[a] = float(p[a] - double(o[a] - pool.border));
+  return trilinear(blocks + int64_t(cell) * pool.blockSize(), pool.blockSide(), q[0], q[1], q[2]);
+}
+
+// Where between samples k - 1 and k (as a fraction of the step) the field crosses s: bisection on
+// the field itself, as its values along a ray are curved (near a peak a straight line between the
+// samples would cut the segment short, and always on the same side), then a straight line in the
+// last interval.
+template <class T>
+float crossing(const MarchScene& scene, const RayState& r, int64_t k, float before, float after, float s,
+               const T* blocks) {
+  constexpr int kHalvings = 5;  // to 1/32 of the step
+  const double step = scene.settings.step, t0 = (double(k - 1) + r.offset) * step;
+  double lo = 0, hi = 1;
+  float fLo = before, fHi = after;
+  for (int i = 0; i < kHalvings; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const std::optional<float> f = valueAt(scene, r, t0 + mid * step, blocks);
+    if (!f) break;
+    if ((*f - s) * (fLo - s) > 0) lo = mid, fLo = *f;
+    else hi = mid, fHi = *f;
+  }
+  return float(lo + (hi - lo) * std::clamp((s - fLo) / (fHi - fLo), 0.0f, 1.0f));
+}
+
+// With exact boundaries, the fraction of the step from the previous sample to this one that lies
+// before the boundary between their segments (the isosurface of their shared node's value), and
+// that value; nothing if the step crosses none.
+template <class T>
+std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, const RayState& r,
+                                                      const RayState::Sample& last, int64_t k, uint32_t table,
+                                                      int32_t cell, const T* blocks, const Vec3& p, float value) {
+  if (last.k != k - 1 || last.table == table || last.cell < 0) return std::nullopt;
+  const BrickPool& pool = *scene.pool;
+  auto segmentAt = [&](int32_t c, const Vec3& q, float f) {
+    return exactSegment(pool, *scene.hierarchy, uint32_t(c), blocks + int64_t(c) * pool.blockSize(), q, f);
+  };
+  const uint32_t before = segmentAt(last.cell, last.p, last.value), after = segmentAt(cell, p, value);
+  if (before == kNoSegment || after == kNoSegment) return std::nullopt;
+  const float s = sharedNodeValue(*scene.hierarchy, before, after);
+  if (!((s - last.value) * (s - value) < 0)) return std::nullopt;  // NaN, or not between them
+  return std::pair{crossing(scene, r, k, last.value, value, s, blocks), s};
+}
+
+// The sample k of a ray, read afresh (the marcher keeps what it needs as it goes; this is for a
+// sample it skipped): its cell (-1: none), value and table.
+template <class T> RayState::Sample probe(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
+  const BrickPool& pool = *scene.pool;
+  const double t = (double(k) + r.offset) * scene.settings.step;
+  RayState::Sample out{k, kHiddenSegment, 0, {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]}, -1};
+  if (t < r.t0) return out;  // outside the volume
+  const std::array<int64_t, 3> v = nearestVoxel(pool, out.p);
+  const int32_t cell = cellOf(pool, v);
+  if (cell < 0) return out;
+  const T* block = blocks + int64_t(cell) * pool.blockSize();
+  const std::array<int32_t, 3>& o = pool.cells[cell].origin;
+  std::array<float, 3> q;
+  for (int a = 0; a < 3; ++a) q[a] = float(out.p[a] - double(o[a] - pool.border));
+  out.value = trilinear(block, pool.blockSide(), q[0], q[1], q[2]);
+  out.cell = cell;
+  out.table = (*scene.cellTable)[cell];
+  if (out.table == kMixedCell) {
+    const uint32_t segment = exactSegment(pool, *scene.hierarchy, uint32_t(cell), block, out.p, out.value);
+    out.table = segment == kNoSegment ? kHiddenSegment : (*scene.segmentTable)[segment];
+  }
+  return out;
+}
 
 RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset) {
   const MarchSettings& s = scene.settings;
@@ -78,6 +165,7 @@ RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, dou
   }
   r.offset = offset;
   r.active = clipToVolume(r.org, r.d, scene.pool->dims, r.ta, r.t1);
+  r.t0 = r.ta;
   r.chunk = kChunkVoxels / std::sqrt(r.d[0] * r.d[0] + r.d[1] * r.d[1] + r.d[2] * r.d[2]);
   if (s.shading) {
     const Vec3 h{s.towardsLight[0] - dir[0], s.towardsLight[1] - dir[1], s.towardsLight[2] - dir[2]};
@@ -120,9 +208,12 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
   const T* block = nullptr;
   uint32_t cellTable = kMixedCell;
+  const bool exact = scene.hierarchy != nullptr;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
-    for (double t = (double(r.k) + r.offset) * s.step; t < exit && r.alpha < s.termination;
+    // With exact boundaries one sample past the span too: the step leaving a segment is split.
+    const double end = exact ? exit + s.step : exit;
+    for (double t = (double(r.k) + r.offset) * s.step; t < end && r.alpha < s.termination;
          t = (double(++r.k) + r.offset) * s.step) {
       const Vec3 p{org[0] + t * d[0], org[1] + t * d[1], org[2] + t * d[2]};
       const std::array<int64_t, 3> v = nearestVoxel(pool, p);
@@ -136,20 +227,40 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           cellTable = cellTables[cell];
         }
       }
-      if (cell < 0 || cellTable == kHiddenSegment) continue;
+      const bool leaving = exact && r.last.k == r.k - 1 && r.last.table != kHiddenSegment;
+      if (cell < 0 || (cellTable == kHiddenSegment && !leaving)) continue;
       // Within the block, float holds the position to 1e-6 voxels.
       const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
       const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = cellTable;
-      if (table == kMixedCell) {
+      if (table == kMixedCell) {  // (kHiddenSegment passes through: only the split can draw)
         const uint32_t segment = scene.hierarchy ? exactSegment(pool, *scene.hierarchy, uint32_t(cell), block, p, value)
                                                  : nearestVoxelSegment(pool, uint32_t(cell), v);
-        if (segment == kNoSegment) continue;
-        table = segmentTable[segment];
-        if (table == kHiddenSegment) continue;
+        table = segment == kNoSegment ? kHiddenSegment : segmentTable[segment];
       }
-      const Rgba sample = tables[table].lookup(value);
+      // A step crossing a boundary is split there: the part before takes the previous segment's
+      // transfer function (at the mean value of that part), the rest this one's.
+      Rgba sample = table == kHiddenSegment ? Rgba{} : tables[table].lookup(value);
+      Rgba before;
+      if (exact) {
+        // Entering after a sample the marcher skipped: read that one afresh.
+        const RayState::Sample previous =
+            r.last.k == r.k - 1 || table == kHiddenSegment ? r.last : probe(scene, r, r.k - 1, blocks);
+        if (const auto split = boundaryInStep(scene, r, previous, r.k, table, cell, blocks, p, value)) {
+          const auto [fraction, boundary] = *split;
+          if (previous.table != kHiddenSegment) before = tables[previous.table].lookup(0.5f * (previous.value + boundary));
+          before.alpha = correctOpacity(before.alpha, fraction);
+          sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
+        }
+      }
+      r.last = {r.k, table, value, p, cell};
+      if (table == kHiddenSegment && !(before.alpha > 0)) continue;
       ++samples;
+      if (before.alpha > 0) {  // unshaded: the boundary's own gradient is not the field's
+        const float weight = (1 - r.alpha) * before.alpha;
+        for (int c = 0; c < 3; ++c) r.color[c] += weight * before.rgb[c];
+        r.alpha += weight;
+      }
       if (!(sample.alpha > 0)) continue;
       std::array<float, 3> rgb = sample.rgb;
       if (s.shading) {

@@ -100,6 +100,7 @@ struct Renderer::State {
   std::vector<uint32_t> segmentTable;
   std::vector<uint32_t> cellTable;
   bool exactCells = false;      // cellTable made for exact boundaries
+  bool bvhExact = false;        // bvh made with the reach exact boundaries need
   SegmentHierarchy hierarchy;   // with pool.cornerLabels, when a scene asked for exact boundaries
   MarchScene march;
   Camera camera;
@@ -186,9 +187,10 @@ void Renderer::setScene(const Scene& scene) {
     const Brick& brick = st.pool.bricks[b];
     marched[b] = !st.tables[groups[brick.segment]].transparentOver(brick.lo, brick.hi);
   }
-  if (!st.bvh || marched != st.bricksMarched) {
+  if (!st.bvh || marched != st.bricksMarched || exact != st.bvhExact) {
     st.bvh.reset();
-    st.bvh = std::make_unique<BrickBvh>(st.pool, marched);
+    st.bvh = std::make_unique<BrickBvh>(st.pool, marched, exact ? 0.5f : 0.0f);
+    st.bvhExact = exact;
     st.bricksMarched = std::move(marched);
     st.march.bvh = st.bvh.get();
   }

@@ -10,6 +10,7 @@ SegmentHierarchy segmentHierarchy(const Segmentation& segmentation) {
   h.parent.assign(segments.size(), kNoParent);
   h.depth.assign(segments.size(), 0);
   h.range.resize(segments.size());
+  h.saddle.assign(segments.size(), 0.0f);
   if (segments.empty()) return h;
   int32_t nodes = 0;
   for (const Segment& s : segments) nodes = std::max({nodes, s.lowerNode + 1, s.upperNode + 1});
@@ -36,6 +37,7 @@ SegmentHierarchy segmentHierarchy(const Segmentation& segmentation) {
       if (seen[other]) continue;
       seen[other] = 1;
       h.parent[s] = via[node];
+      h.saddle[s] = float(segments[s].lowerNode == node ? segments[s].lowerValue : segments[s].upperValue);
       h.depth[s] = via[node] == kNoParent ? 0 : h.depth[via[node]] + 1;
       via[other] = s;
       queue.push_back(other);

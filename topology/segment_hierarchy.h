@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -20,9 +21,19 @@ struct SegmentHierarchy {
   std::vector<uint32_t> parent;  // by segment; kNoParent at the root
   std::vector<uint32_t> depth;   // segments between it and the root
   std::vector<std::array<float, 2>> range;  // its nodes' values, low and high
+  std::vector<float> saddle;  // the value of its root-side node, where it meets its parent
 };
 
 SegmentHierarchy segmentHierarchy(const Segmentation& segmentation);
+
+// The value at which segments a and b meet, if they are neighbours in the tree (one the other's
+// parent, or siblings at one node); NaN otherwise.
+inline float sharedNodeValue(const SegmentHierarchy& h, uint32_t a, uint32_t b) {
+  if (h.parent[a] == b) return h.saddle[a];
+  if (h.parent[b] == a) return h.saddle[b];
+  if (h.parent[a] == h.parent[b] && h.saddle[a] == h.saddle[b]) return h.saddle[a];
+  return NAN;
+}
 
 // The longest walk segmentOnPath takes: corners of one cell lie a few segments apart, and a bound
 // keeps a pathological cell from costing more than a few dozen reads.

@@ -59,7 +59,7 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
     const int takes = verb->second;
     if (takes == kWord && step.argument.empty()) fail(step.verb + " needs an argument");
     if (takes == 0 && !step.argument.empty()) fail(step.verb + " takes nothing");
-    if (takes > 0 && !numbers(step.argument, takes)) fail(step.verb + " needs " + std::to_string(takes) + " number(s)");
+    if (takes > 0 && !numbers(step.argument, takes)) fail(step.verb + (takes == 1 ? " needs a number" : " needs " + std::to_string(takes) + " numbers"));
     TreeType type;
     if (step.verb == "tree" && !parseTreeType(step.argument, type)) fail("tree needs join, split or contour");
     if (step.verb == "boundary" && step.argument != "voxel" && step.argument != "exact") fail("boundary needs voxel or exact");

@@ -147,3 +147,36 @@ TEST_CASE("exact boundaries keep the same bits for any thread count", "[boundary
   const Image one = render(s.volume, s.segmentation, scene, 1), two = render(s.volume, s.segmentation, scene, 2);
   CHECK(one.rgb == two.rgb);
 }
+
+// Where a step crosses the boundary, splitting it there (at the crossing found by bisection on the
+// field) gives each part its own segment's transfer function: at a coarse step the image is nearer
+// the fine-step one than without the split, which is what one transfer function stepping at the
+// saddle value over the unsegmented volume gives (its samples change opacity only at samples).
+TEST_CASE("steps split at boundaries approach the fine-step image", "[boundary]") {
+  const Setup s;
+  const auto& r = s.topology.valueRange;
+  auto semi = [&](double step) {
+    Scene scene = s.scene(RenderSettings::Boundary::Exact, true);
+    scene.groups[0].transferFunction = flat(r[0], r[1], {{r[0], 0.3}});
+    scene.render.step = step;
+    return scene;
+  };
+  const Image fine = render(s.volume, s.segmentation, semi(1.0 / 16));
+  const Image split = render(s.volume, s.segmentation, semi(2));
+  Segmentation whole = segmentAtThreshold(s.topology.tree, s.topology.hierarchy, 1e300, true);
+  Scene unsplit = semi(2);
+  unsplit.groups.clear();
+  unsplit.defaultTransferFunction = flat(r[0], r[1], {{s.saddle - 1e-9 * (r[1] - r[0]), 0}, {s.saddle, 0.3}});
+  const Image steps = render(s.volume, whole, unsplit);
+  auto rmse = [&](const Image& a) {
+    double sum = 0;
+    for (size_t i = 0; i < a.rgb.size(); ++i) sum += double(a.rgb[i] - fine.rgb[i]) * (a.rgb[i] - fine.rgb[i]);
+    return std::sqrt(sum / double(a.rgb.size()));
+  };
+  std::printf("boundary: step 2 against step 1/16: split %.5f, unsplit %.5f RMSE\n", rmse(split), rmse(steps));
+  CHECK(rmse(split) < 0.8 * rmse(steps));  // measured: 0.66
+  // Splitting reads the field between samples; skipping empty space changes none of it.
+  Scene noSkipping = semi(2);
+  noSkipping.render.skipping = false;
+  CHECK(render(s.volume, s.segmentation, noSkipping).rgb == split.rgb);
+}
