@@ -123,7 +123,7 @@ std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, c
   if (last.k != k - 1 || last.table == table || last.cell < 0) return std::nullopt;
   const BrickPool& pool = *scene.pool;
   auto segmentAt = [&](int32_t c, const Vec3& q, float f) {
-    return exactSegment(pool, *scene.hierarchy, uint32_t(c), blocks + int64_t(c) * pool.blockSize(), q, f);
+    return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(c), blocks + int64_t(c) * pool.blockSize(), q, f);
   };
   const uint32_t before = segmentAt(last.cell, last.p, last.value), after = segmentAt(cell, p, value);
   if (before == kNoSegment || after == kNoSegment) return std::nullopt;
@@ -150,7 +150,7 @@ template <class T> RayState::Sample probe(const MarchScene& scene, const RayStat
   out.cell = cell;
   out.table = (*scene.cellTable)[cell];
   if (out.table == kMixedCell) {
-    const uint32_t segment = exactSegment(pool, *scene.hierarchy, uint32_t(cell), block, out.p, out.value);
+    const uint32_t segment = exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell), block, out.p, out.value);
     out.table = segment == kNoSegment ? kHiddenSegment : (*scene.segmentTable)[segment];
   }
   return out;
@@ -234,7 +234,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = cellTable;
       if (table == kMixedCell) {  // (kHiddenSegment passes through: only the split can draw)
-        const uint32_t segment = scene.hierarchy ? exactSegment(pool, *scene.hierarchy, uint32_t(cell), block, p, value)
+        const uint32_t segment = scene.hierarchy ? exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell), block, p, value)
                                                  : nearestVoxelSegment(pool, uint32_t(cell), v);
         table = segment == kNoSegment ? kHiddenSegment : segmentTable[segment];
       }
@@ -256,15 +256,9 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       r.last = {r.k, table, value, p, cell};
       if (table == kHiddenSegment && !(before.alpha > 0)) continue;
       ++samples;
-      if (before.alpha > 0) {  // unshaded: the boundary's own gradient is not the field's
-        const float weight = (1 - r.alpha) * before.alpha;
-        for (int c = 0; c < 3; ++c) r.color[c] += weight * before.rgb[c];
-        r.alpha += weight;
-      }
-      if (!(sample.alpha > 0)) continue;
-      std::array<float, 3> rgb = sample.rgb;
-      if (s.shading) {
-        Vec3 gradient;  // world units; in double, as differences of values near float's limits overflow
+      if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
+      Vec3 gradient{0, 0, 0};  // world units; in double, as differences of values near float's limits overflow
+      if (s.shading)
         for (int a = 0; a < 3; ++a) {
           std::array<float, 3> qa = q, qb = q;
           qa[a] += 1;
@@ -272,11 +266,13 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           gradient[a] = (double(trilinear(block, side, qa[0], qa[1], qa[2])) -
                          double(trilinear(block, side, qb[0], qb[1], qb[2]))) / (2 * scene.spacing[a]);
         }
-        rgb = shade(rgb, gradient, r.halfway, s);
+      for (const Rgba& part : {before, sample}) {  // the split step's first part (if any), then the sample's
+        if (!(part.alpha > 0)) continue;
+        const std::array<float, 3> rgb = s.shading ? shade(part.rgb, gradient, r.halfway, s) : part.rgb;
+        const float weight = (1 - r.alpha) * part.alpha;
+        for (int c = 0; c < 3; ++c) r.color[c] += weight * rgb[c];
+        r.alpha += weight;
       }
-      const float weight = (1 - r.alpha) * sample.alpha;
-      for (int c = 0; c < 3; ++c) r.color[c] += weight * rgb[c];
-      r.alpha += weight;
     }
     if (r.alpha >= s.termination) break;
   }

@@ -40,6 +40,7 @@ struct MarchScene {
   const std::vector<uint32_t>* cellTable = nullptr;
   // Exact boundaries (pool->cornerLabels filled); null: the nearest voxel's segment.
   const SegmentHierarchy* hierarchy = nullptr;
+  const std::vector<uint64_t>* uniformCorners = nullptr;  // with it: uniformCornerCells
   Vec3 origin{0, 0, 0}, spacing{1, 1, 1};               // index to world
   MarchSettings settings;
 };

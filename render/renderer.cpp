@@ -102,6 +102,7 @@ struct Renderer::State {
   bool exactCells = false;      // cellTable made for exact boundaries
   bool bvhExact = false;        // bvh made with the reach exact boundaries need
   SegmentHierarchy hierarchy;   // with pool.cornerLabels, when a scene asked for exact boundaries
+  std::vector<uint64_t> uniformCorners;  // uniformCornerCells for segmentTable (exact boundaries)
   MarchScene march;
   Camera camera;
   int width = 0, height = 0;
@@ -119,7 +120,8 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   st.built = options.allSegments ? std::vector<char>(st.segmentCount, 1) : shownSegments(scene, st.segmentCount);
   const int border = (scene.render.shading || options.gradients) ? 2 : 1;
   {
-    const SegmentVolume segmentVolume(volume, segmentation, st.built, border);
+    const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact;
+    const SegmentVolume segmentVolume(volume, segmentation, st.built, border, exact);
     const GridInfo values = segmentVolume.valueGrid(), segments = segmentVolume.segmentGrid();
     st.memory.grids = values.bytes + segments.bytes;
     st.memory.gridLeaves = values.leaves + segments.leaves;
@@ -166,26 +168,38 @@ void Renderer::setScene(const Scene& scene) {
   if (!canApply(scene)) throw std::logic_error("Renderer::setScene: the scene needs a rebuild");
   State& st = *state_;
   const std::vector<uint32_t> groups = segmentGroups(scene, st.segmentCount);
-  std::vector<uint32_t> segmentTable = groups;
+  // One table per distinct transfer function: groups that share one share a table, so that no
+  // boundary is drawn (or split) between them.
+  std::vector<const TransferFunction*> functions;  // by table
+  std::vector<uint32_t> tableOfGroup;
+  for (uint32_t g = 0; g <= scene.groups.size(); ++g) {
+    const TransferFunction& tf = groupTransferFunction(scene, g);
+    auto same = std::find_if(functions.begin(), functions.end(), [&](const TransferFunction* f) { return *f == tf; });
+    tableOfGroup.push_back(uint32_t(same - functions.begin()));
+    if (same == functions.end()) functions.push_back(&tf);
+  }
+  std::vector<uint32_t> segmentTable(groups.size());
+  for (size_t id = 0; id < groups.size(); ++id) segmentTable[id] = tableOfGroup[groups[id]];
   for (uint32_t id : scene.hidden) segmentTable[id] = kHiddenSegment;
   const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty();
   if (segmentTable != st.segmentTable || st.cellTable.empty() || exact != st.exactCells) {  // not on a camera move
     st.segmentTable = std::move(segmentTable);
     st.cellTable = cellTables(st.pool, st.segmentTable, exact);
+    st.uniformCorners = exact ? uniformCornerCells(st.pool, st.segmentTable) : std::vector<uint64_t>{};
     st.exactCells = exact;
   }
   st.march.hierarchy = exact ? &st.hierarchy : nullptr;
+  st.march.uniformCorners = &st.uniformCorners;
   const RenderSettings& r = scene.render;
   const float stepVoxels = float(r.step);
   st.tables.clear();
-  for (uint32_t g = 0; g <= scene.groups.size(); ++g)
-    st.tables.emplace_back(groupTransferFunction(scene, g), st.lo, st.hi, stepVoxels);
+  for (const TransferFunction* tf : functions) st.tables.emplace_back(*tf, st.lo, st.hi, stepVoxels);
   // Bricks only their own segment's transfer function can colour: with new functions the set of
   // transparent bricks changes, and only then is the Embree scene rebuilt.
   std::vector<char> marched(st.pool.bricks.size());
   for (size_t b = 0; b < marched.size(); ++b) {
     const Brick& brick = st.pool.bricks[b];
-    marched[b] = !st.tables[groups[brick.segment]].transparentOver(brick.lo, brick.hi);
+    marched[b] = !st.tables[tableOfGroup[groups[brick.segment]]].transparentOver(brick.lo, brick.hi);
   }
   if (!st.bvh || marched != st.bricksMarched || exact != st.bvhExact) {
     st.bvh.reset();
@@ -216,7 +230,7 @@ void Renderer::setScene(const Scene& scene) {
   st.previewMarch = st.march;
   if (r.step < 1) {
     st.previewTables.clear();
-    for (uint32_t g = 0; g <= scene.groups.size(); ++g) st.previewTables.emplace_back(groupTransferFunction(scene, g), st.lo, st.hi, 1.0f);
+    for (const TransferFunction* tf : functions) st.previewTables.emplace_back(*tf, st.lo, st.hi, 1.0f);
     st.previewMarch.tables = &st.previewTables;
     st.previewMarch.settings.step = st.minSpacing;
     st.previewMarch.settings.stepVoxels = 1;

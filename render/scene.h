@@ -47,7 +47,7 @@ struct RenderSettings {
   bool skipping = true;       // march only inside bricks (false: everywhere; the same image, slower)
   // Which segment a sample takes: voxel (the nearest voxel's, as the original TopoVol) or exact
   // (by its value and the segment hierarchy: boundaries on the saddle-value isosurfaces).
-  enum class Boundary { Voxel, Exact } boundary = Boundary::Voxel;
+  enum class Boundary { Voxel, Exact } boundary = Boundary::Exact;
   Light light;
   std::array<double, 3> background{0, 0, 0};  // sRGB
 };

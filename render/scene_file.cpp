@@ -10,7 +10,7 @@
 //   camera      {"eye": [x,y,z], "target": [x,y,z], "up": [0,0,1], "fov": 30}  (default: framed)
 //   image       {"width": 512, "height": 512}
 //   render      {"step": 1, "passes": 16, "shading": false, "termination": 0.99, "skipping": true,
-//                "boundary": "voxel" | "exact",
+//                "boundary": "exact" | "voxel",
 //                "background": [0,0,0],
 //                "light": {"direction": [-1,-1,-1], "ambient": 0.3, "diffuse": 0.7,
 //                          "specular": 0.2, "shininess": 32}}
@@ -283,7 +283,7 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     s.render.shading = o.boolean("shading", s.render.shading);
     s.render.termination = o.number("termination", s.render.termination, 1e-3, 1);
     s.render.skipping = o.boolean("skipping", s.render.skipping);
-    const std::string boundary = o.text("boundary", "voxel");
+    const std::string boundary = o.text("boundary", "exact");
     if (boundary != "voxel" && boundary != "exact") o.fail(o.keyPath("boundary") + ": '" + boundary + "' is neither voxel nor exact");
     s.render.boundary = boundary == "exact" ? RenderSettings::Boundary::Exact : RenderSettings::Boundary::Voxel;
     s.render.background = o.vec3("background", s.render.background);

@@ -40,9 +40,18 @@ inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t cell, const 
 // around p: the corner with the largest value <= f and the one with the smallest value >= f. So
 // inside a cell the boundary between two segments is the isosurface at the value of their shared
 // node. `block` is the cell's value block (BrickPool::blockSide()^3).
+// Voxel cells a sample in a cell can lie in, per axis (the cell's 8 voxels and the one before),
+// and per cell the words of a bit set over them.
+constexpr int kCornerCells = kBrickSide + 1;
+constexpr int kUniformWords = (kCornerCells * kCornerCells * kCornerCells + 63) / 64;
+
+// Per cell, kUniformWords words: bit i set where voxel cell i's eight corners all take one table
+// (segmentTable: segment id -> table), so that a sample there needs no walk.
+std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& segmentTable);
+
 template <class T>
-uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, uint32_t cell, const T* block,
-                      const std::array<double, 3>& p, float f) {
+uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform, uint32_t cell,
+                      const T* block, const std::array<double, 3>& p, float f) {
   const std::array<int32_t, 3>& o = pool.cells[cell].origin;
   const int side = pool.blockSide();
   std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
@@ -52,6 +61,11 @@ uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, uint32_t
     corner[a] = voxel - (o[a] - 1);
   }
   const uint32_t* labels = pool.cornerLabels.data() + size_t(cell) * kCornerBlockSize;
+  if (uniform) {  // one table at every corner: any corner's segment will do
+    const int i = corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]);
+    if ((uniform[size_t(cell) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1)
+      return labels[corner[0] + kCornerBlockSide * (corner[1] + kCornerBlockSide * corner[2])];
+  }
   float below = -INFINITY, above = INFINITY;
   uint32_t low = kNoSegment, high = kNoSegment;
   for (int k = 0; k < 8; ++k) {

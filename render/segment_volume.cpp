@@ -29,7 +29,7 @@ struct CellLeaves {
 };
 
 CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxelSegment, const std::vector<char>& shown,
-                        int border, const openvdb::Coord& origin) {
+                        int border, bool reach, const openvdb::Coord& origin) {
   const Dims& d = volume.dims;
   auto index = [&](int64_t x, int64_t y, int64_t z) { return x + d[0] * (y + d[1] * z); };
   bool near = false;
@@ -43,6 +43,7 @@ CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxel
   CellLeaves out;
   if (!near) return out;
   out.values = std::make_unique<ValueLeaf>(origin, 0.0f, false);
+  if (reach) out.segments = std::make_unique<SegmentLeaf>(origin, -1, false);
   visitValues(volume, [&](const auto* v) {
     for (int lx = 0; lx < kBrickSide; ++lx)
       for (int ly = 0; ly < kBrickSide; ++ly)
@@ -153,7 +154,7 @@ template <class GridT> GridInfo infoOf(const GridT& grid) {
 }  // namespace
 
 SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentation, const std::vector<char>& shown,
-                             int border)
+                             int border, bool reach)
     : impl_(std::make_unique<Impl>()) {
   openvdb::initialize();
   if (segmentation.voxelSegment.size() != static_cast<size_t>(volume.voxelCount()))
@@ -166,7 +167,7 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
   std::vector<CellLeaves> perCell(cells[0] * cells[1] * cells[2]);
   tbb::parallel_for(int64_t{0}, int64_t(perCell.size()), [&](int64_t c) {
     const openvdb::Coord origin(int(c % cells[0]) * 8, int(c / cells[0] % cells[1]) * 8, int(c / (cells[0] * cells[1])) * 8);
-    perCell[c] = leavesOfCell(volume, segmentation.voxelSegment, shown, border, origin);
+    perCell[c] = leavesOfCell(volume, segmentation.voxelSegment, shown, border, reach, origin);
   });
   impl_->values = openvdb::FloatGrid::create(0.0f);
   impl_->values->setName("value");

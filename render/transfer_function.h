@@ -12,11 +12,13 @@ namespace topovol {
 struct OpacityPoint {
   double value = 0;
   double opacity = 0;  // in [0, 1], per unit step (see correctOpacity)
+  bool operator==(const OpacityPoint&) const = default;
 };
 
 struct ColorPoint {
   double value = 0;
   std::array<double, 3> srgb{0, 0, 0};  // sRGB-encoded, as colour maps are published
+  bool operator==(const ColorPoint&) const = default;
 };
 
 struct Rgba {
@@ -29,6 +31,7 @@ struct TransferFunction {
   std::vector<OpacityPoint> opacity;
   std::vector<ColorPoint> color;
   std::string colorMapName;  // the named map `color` came from, or empty for explicit points
+  bool operator==(const TransferFunction&) const = default;
 };
 
 // The names namedColorMap knows: grayscale, viridis, cool-warm.

@@ -2,10 +2,13 @@
 // scenes) and image size: the preview pass, one full pass at one sample per voxel (median of
 // several), samples per second, and the same with Embree's skipping off, with all segments shown
 // and with one small segment shown; VTK's CPU ray caster on the same view in the same run. Then the
-// speed/accuracy table: steps x passes against a reference at step 1/16 and 256 passes.
+// speed/accuracy table: steps x passes against a reference at step 1/16 and 256 passes. With
+// --boundaries instead: for nucleon and tooth, a pass with exact boundaries against one with voxel
+// boundaries (interleaved, medians), and the error of each against exact boundaries at step 1/16.
 //
 // usage: render_bench [--data DIR] [--scenes DIR] [--runs N] [--sizes 512,1024] [--only NAME]
 //                     [--vtk SCRIPT] [--accuracy] [--accuracy-size N] [--reference-passes N]
+//                     [--boundaries]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +40,7 @@ struct Options {
   bool accuracy = false;
   int accuracySize = 256;
   int referencePasses = 256;
+  bool boundaries = false;
 };
 
 struct PassFigures {
@@ -102,6 +106,7 @@ double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const C
 
 void speedTable(const Options& o, const std::string& name) {
   Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
+  scene.render.boundary = RenderSettings::Boundary::Voxel;  // as VTK: a sample's class costs nothing
   scene.render.step = 1;  // one sample per voxel, as VTK's frame
   scene.render.shading = false;
   scene.hidden.clear();   // every segment shown, with the default transfer function, as VTK's
@@ -161,6 +166,7 @@ std::pair<double, double> imageError(const Image& a, const Image& b) {
 
 void accuracyTable(const Options& o, const std::string& name) {
   Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
+  scene.render.boundary = RenderSettings::Boundary::Voxel;  // the rule's own error: --boundaries
   scene.render.width = scene.render.height = o.accuracySize;
   const SceneData data = prepareScene(scene);
   Scene reference = scene;
@@ -184,6 +190,42 @@ void accuracyTable(const Options& o, const std::string& name) {
       std::printf("%4.2f  %6d  %10.1f  %9.5f  %8.2f\n", step, passes, 1e3 * seconds, rmse, psnr);
     }
   }
+}
+
+// Exact against voxel boundaries on one bundled scene, at its own size and step.
+void boundaryTable(const Options& o, const std::string& name) {
+  Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
+  const SceneData data = prepareScene(scene);
+  Scene voxel = scene, exact = scene;
+  voxel.render.boundary = RenderSettings::Boundary::Voxel;
+  exact.render.boundary = RenderSettings::Boundary::Exact;
+  Renderer r(data.volume, data.segmentation, exact);  // with what both rules need
+  std::vector<double> voxelMs, exactMs;
+  for (int i = 0; i < o.runs; ++i) {  // interleaved: both see the same noise
+    r.setScene(voxel);
+    voxelMs.push_back(1e3 * r.renderPass().seconds);
+    r.setScene(exact);
+    exactMs.push_back(1e3 * r.renderPass().seconds);
+  }
+  Scene reference = exact;
+  reference.render.step = 1.0 / 16;
+  r.setScene(reference);
+  const auto start = Clock::now();
+  for (int p = 0; p < o.referencePasses; ++p) r.renderPass();
+  const Image truth = r.image();
+  const double referenceSeconds = since(start);
+  auto error = [&](const Scene& s) {
+    r.setScene(s);
+    for (int p = 0; p < 16; ++p) r.renderPass();
+    return imageError(r.image(), truth);
+  };
+  const auto [voxelRmse, voxelPsnr] = error(voxel);
+  const auto [exactRmse, exactPsnr] = error(exact);
+  std::printf("%-8s %dx%d step %.2f: pass voxel %.1f ms, exact %.1f ms (%.2fx, medians of %d); against exact at step "
+              "1/16 (%d passes, %.0f s), 16 passes: voxel RMSE %.5f (%.2f dB), exact RMSE %.5f (%.2f dB)\n",
+              name.c_str(), scene.render.width, scene.render.height, scene.render.step, median(voxelMs), median(exactMs),
+              median(exactMs) / median(voxelMs), o.runs, o.referencePasses, referenceSeconds, voxelRmse, voxelPsnr,
+              exactRmse, exactPsnr);
 }
 
 std::vector<int> parseSizes(const std::string& text) {
@@ -215,12 +257,18 @@ int main(int argc, char** argv) {
     else if (a == "--accuracy") o.accuracy = true;
     else if (a == "--accuracy-size") o.accuracySize = std::stoi(value());
     else if (a == "--reference-passes") o.referencePasses = std::stoi(value());
+    else if (a == "--boundaries") o.boundaries = true;
     else {
       std::fprintf(stderr, "unknown option %s (see the comment at the top of render_bench.cpp)\n", a.c_str());
       return 2;
     }
   }
   try {
+    if (o.boundaries) {
+      for (const char* name : {"nucleon", "tooth"})
+        if (o.only.empty() || o.only == name) boundaryTable(o, name);
+      return 0;
+    }
     for (const char* name : {"tooth", "bonsai", "aneurism"})
       if (o.only.empty() || o.only == name) speedTable(o, name);
     if (o.accuracy) accuracyTable(o, o.only.empty() ? "tooth" : o.only);

@@ -59,12 +59,12 @@ assign 1
 wait-passes 2
 save-image {work}/{name}_recoloured.png
 save-scene {work}/{name}_session.json
-boundary exact
-wait-passes 2
-save-image {work}/{name}_exact.png
 boundary voxel
 wait-passes 2
 save-image {work}/{name}_voxel.png
+boundary exact
+wait-passes 2
+save-image {work}/{name}_exact.png
 tree join
 wait-passes 2
 save-image {work}/{name}_join.png
@@ -183,10 +183,10 @@ def main():
         assert groups["cavity"]["segments"] == [], groups["cavity"]["segments"]
         assert groups["shell"]["transfer_function"]["color"] == "viridis"
         assert [200, 0.9] in groups["shell"]["transfer_function"]["opacity"]
-        # Exact boundaries change the image; back to voxel ones, it is the same again.
-        assert np.abs(png_pixels(f"{work}/a_exact.png", work) - recoloured).max() > 10, "exact boundaries changed nothing"
-        with open(f"{work}/a_voxel.png", "rb") as f, open(f"{work}/a_recoloured.png", "rb") as g:
-            assert f.read() == g.read(), "back at voxel boundaries the image differs"
+        # Voxel boundaries change the image; back to exact ones (the default), it is the same again.
+        assert np.abs(png_pixels(f"{work}/a_voxel.png", work) - recoloured).max() > 10, "voxel boundaries changed nothing"
+        with open(f"{work}/a_exact.png", "rb") as f, open(f"{work}/a_recoloured.png", "rb") as g:
+            assert f.read() == g.read(), "back at exact boundaries the image differs"
         # The saved session renders on the command line as in the window (the same scene, the same
         # passes; within the golden images' tolerance, as the window keeps gradients for shading).
         run(TOPOVOL, "render", f"{work}/a_session.json", "-o", f"{work}/cli.png")
@@ -195,7 +195,7 @@ def main():
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
         # Another tree type, computed in the background: the image follows.
         assert np.abs(png_pixels(f"{work}/a_join.png", work) - recoloured).max() > 0, "the join tree changed nothing"
-        for name in ("all", "no_shell", "turned", "recoloured", "exact", "fine", "back", "selected", "cleared", "join"):
+        for name in ("all", "no_shell", "turned", "recoloured", "voxel", "fine", "back", "selected", "cleared", "join"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
         check_opening(work)
