@@ -225,9 +225,11 @@ void Renderer::setScene(const Scene& scene) {
   m.shininess = float(r.light.shininess);
   for (int c = 0; c < 3; ++c) m.background[c] = srgbToLinear(float(r.background[c]));
 
-  // The preview marches at least a voxel a step: half the work of the scenes' finer steps, and the
-  // opacity correction keeps its look.
+  // The preview marches at least a voxel a step (half the work of the scenes' finer steps; the
+  // opacity correction keeps its look) and takes each sample's segment from its nearest voxel: at
+  // one ray per previewFactor^2 pixels exact boundaries would show nothing more.
   st.previewMarch = st.march;
+  st.previewMarch.hierarchy = nullptr;
   if (r.step < 1) {
     st.previewTables.clear();
     for (const TransferFunction* tf : functions) st.previewTables.emplace_back(*tf, st.lo, st.hi, 1.0f);

@@ -53,8 +53,8 @@ class Renderer {
   // switches its Embree geometry. Requires canApply(scene).
   void setScene(const Scene& scene);
 
-  // A cheap preview: one ray per previewFactor^2 pixels and a step of at least one voxel, shown
-  // until the first full pass is done.
+  // A cheap preview: one ray per previewFactor^2 pixels, a step of at least one voxel and the
+  // nearest-voxel boundary rule, shown until the first full pass is done.
   PassStats renderPreview();
   // One more full pass. If *cancel turns true meanwhile, the pass stops early and counts for
   // nothing (the image stays as it was): a window cancels it when the view changes.
