@@ -253,7 +253,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
         }
       }
-      r.last = {r.k, table, value, p, cell};
+      if (exact) r.last = {r.k, table, value, p, cell};
       if (table == kHiddenSegment && !(before.alpha > 0)) continue;
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
@@ -266,13 +266,15 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           gradient[a] = (double(trilinear(block, side, qa[0], qa[1], qa[2])) -
                          double(trilinear(block, side, qb[0], qb[1], qb[2]))) / (2 * scene.spacing[a]);
         }
-      for (const Rgba& part : {before, sample}) {  // the split step's first part (if any), then the sample's
-        if (!(part.alpha > 0)) continue;
+      auto composite = [&](const Rgba& part) {
+        if (!(part.alpha > 0)) return;
         const std::array<float, 3> rgb = s.shading ? shade(part.rgb, gradient, r.halfway, s) : part.rgb;
         const float weight = (1 - r.alpha) * part.alpha;
         for (int c = 0; c < 3; ++c) r.color[c] += weight * rgb[c];
         r.alpha += weight;
-      }
+      };
+      composite(before);  // the split step's first part, if any
+      composite(sample);
     }
     if (r.alpha >= s.termination) break;
   }
