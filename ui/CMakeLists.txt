@@ -8,9 +8,11 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(topovol_ui
   persistence_panel.cpp
   render_worker.cpp
+  scripted_pointer.cpp
   transfer_function_panel.cpp
   tree_panel.cpp
   viewer.cpp
+  viewer_loading.cpp
   viewer_script.cpp
 )
 target_include_directories(topovol_ui PUBLIC ${PROJECT_SOURCE_DIR})

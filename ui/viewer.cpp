@@ -7,8 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
-#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -29,8 +27,10 @@
 #include "ui/background_job.h"
 #include "ui/persistence_panel.h"
 #include "ui/render_worker.h"
+#include "ui/scripted_pointer.h"
 #include "ui/transfer_function_panel.h"
 #include "ui/tree_panel.h"
+#include "ui/viewer_loading.h"
 #include "ui/viewer_script.h"
 
 namespace topovol {
@@ -78,49 +78,6 @@ std::vector<uint8_t> readWindow(int width, int height) {
   return flipped;
 }
 
-// A segmentation at a threshold with the per-segment value histograms the transfer-function panel
-// draws, made off the UI thread.
-struct Segmented {
-  double fraction = 0;
-  std::shared_ptr<const Segmentation> segmentation;
-  std::vector<int64_t> histograms;  // kHistogramBins per segment
-};
-constexpr int kHistogramBins = 128;
-
-Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Segmentation known = {}) {
-  Segmented s{fraction, nullptr, {}};
-  auto seg = known.segments.empty()
-                 ? std::make_shared<Segmentation>(segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, fraction), true))
-                 : std::make_shared<Segmentation>(std::move(known));
-  s.histograms = segmentHistograms(volume, *seg, kHistogramBins, t.valueRange[0], t.valueRange[1]);
-  s.segmentation = std::move(seg);
-  return s;
-}
-
-// Everything a newly opened scene or volume brings.
-struct Loaded {
-  Scene scene;
-  SceneData data;
-  Segmented segmented;
-};
-
-Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs,
-                      const std::function<void(PrepareStage)>& onStage) {
-  Loaded l;
-  const bool sceneFile = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-  l.scene = sceneFile ? loadScene(path, dataDirs) : volumeScene(path);
-  l.data = prepareScene(l.scene, onStage);
-  const auto& range = l.data.topology.valueRange;
-  if (l.scene.defaultTransferFunction.opacity.empty()) l.scene.defaultTransferFunction = rampTransferFunction(range[0], range[1]);
-  if (!l.scene.camera) l.scene.camera = frameVolume(l.data.volume, 30);
-  if (!l.scene.relative) {  // the window's slider works in fractions of the value range
-    l.scene.persistence = range[1] > range[0] ? l.data.threshold / (range[1] - range[0]) : 0;
-    l.scene.relative = true;
-  }
-  l.segmented = segmentAt(l.data.volume, l.data.topology, l.scene.persistence, std::move(l.data.segmentation));
-  return l;
-}
-
 struct Viewer {
   Scene scene;
   SceneData data;  // its segmentation is moved into `segmentation`
@@ -149,49 +106,8 @@ struct Viewer {
   BackgroundJob<Segmented> segmentJob;
   std::optional<double> pendingThreshold;  // asked for while segmentJob ran
 
-  // Scripted mouse input: one state a frame, fed to ImGui as if it came from GLFW. Positions are
-  // found when the state is fed, from the layout of the frame before (a step may have changed it).
-  using Place = std::function<std::array<float, 2>()>;
-  struct Pointer {
-    Place at;
-    bool left = false, right = false, ctrl = false;
-  };
-  std::deque<Pointer> pointer;
-  bool pointerThisFrame = false;  // the panels have yet to see the state injected this frame
-  bool panelsDrawn = false;       // since the scene was opened: scripted clicks need their layout
-
-  void injectPointer(ImGuiIO& io) {
-    pointerThisFrame = !pointer.empty();
-    if (pointer.empty()) return;
-    const Pointer p = pointer.front();
-    pointer.pop_front();
-    const std::array<float, 2> at = p.at();
-    io.MousePos = ImVec2(at[0], at[1]);
-    io.MouseDown[0] = p.left;
-    io.MouseDown[1] = p.right;
-    io.KeyCtrl = p.ctrl;
-  }
-
-  // A click: hover, press, release (ImGui sees hovering before the press, as with a real mouse).
-  void click(const Place& at, bool right, bool ctrl) {
-    pointer.push_back({at, false, false, ctrl});
-    pointer.push_back({at, !right, right, ctrl});
-    pointer.push_back({at, false, false, false});
-  }
-
-  void drag(const Place& from, const Place& to) {
-    constexpr int kMoves = 8;
-    pointer.push_back({from, false, false, false});
-    for (int i = 0; i <= kMoves; ++i) {
-      const float t = float(i) / kMoves;
-      auto between = [from, to, t] {
-        const std::array<float, 2> a = from(), b = to();
-        return std::array<float, 2>{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
-      };
-      pointer.push_back({between, true, false, false});
-    }
-    pointer.push_back({to, false, false, false});
-  }
+  ScriptedPointer pointer;   // the script's mouse
+  bool panelsDrawn = false;  // since the scene was opened: scripted clicks need their layout
 
   PersistencePanel persistence;
   TreePanel tree;
@@ -565,7 +481,7 @@ struct Viewer {
   std::string runScript() {
     while (step < script.size()) {
       const ScriptStep& s = script[step];
-      if (busy() || !pointer.empty() || pointerThisFrame || (loaded() && !panelsDrawn)) return "";  // every step waits for the work before it
+      if (busy() || pointer.busy() || (loaded() && !panelsDrawn)) return "";  // every step waits for the work before it
       if (s.verb == "screenshot") {
         ++step;
         return s.argument;
@@ -636,20 +552,20 @@ struct Viewer {
       double dx, dy;
       words >> dx >> dy;
       const std::array<float, 2> centre{float(width) / 2, float(height) / 2};
-      drag([centre] { return centre; }, [=] { return std::array<float, 2>{centre[0] + float(dx), centre[1] + float(dy)}; });
+      pointer.drag([centre] { return centre; }, [=] { return std::array<float, 2>{centre[0] + float(dx), centre[1] + float(dy)}; });
     } else if (s.verb == "tf-click" || s.verb == "tf-right-click") {
       double value, opacity;
       words >> value >> opacity;
-      click([this, value, opacity] { return transferFunctions.screenAt(value, opacity); }, s.verb == "tf-right-click", false);
+      pointer.click([this, value, opacity] { return transferFunctions.screenAt(value, opacity); }, s.verb == "tf-right-click", false);
     } else if (s.verb == "tf-drag") {
       double v0, a0, v1, a1;
       words >> v0 >> a0 >> v1 >> a1;
-      drag([this, v0, a0] { return transferFunctions.screenAt(v0, a0); },
+      pointer.drag([this, v0, a0] { return transferFunctions.screenAt(v0, a0); },
            [this, v1, a1] { return transferFunctions.screenAt(v1, a1); });
     } else if (s.verb == "tree-click" || s.verb == "tree-ctrl-click") {
       const Segment segment = segmentation->segments[segmentArgument(s.argument)];
       if (!tree.arcMiddle(segment)) throw InputError("script: " + s.verb + ": segment " + s.argument + " is not drawn");
-      click([this, segment] { return tree.arcMiddle(segment).value_or(std::array<float, 2>{0, 0}); }, false,
+      pointer.click([this, segment] { return tree.arcMiddle(segment).value_or(std::array<float, 2>{0, 0}); }, false,
             s.verb == "tree-ctrl-click");
     } else if (s.verb == "opacity") {
       double value, opacity;
@@ -732,7 +648,7 @@ int runViewer(const ViewerOptions& o) {
     v.uploadLatest();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
-    v.injectPointer(ImGui::GetIO());
+    v.pointer.feed(ImGui::GetIO());
     ImGui::NewFrame();
     const ImGuiIO& io = ImGui::GetIO();
     v.mouse(io);

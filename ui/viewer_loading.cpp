@@ -1,0 +1,35 @@
+#include "ui/viewer_loading.h"
+
+#include "render/camera.h"
+#include "render/scene_edit.h"
+
+namespace topovol {
+
+Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Segmentation known) {
+  Segmented s{fraction, nullptr, {}};
+  auto seg = known.segments.empty()
+                 ? std::make_shared<Segmentation>(segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, fraction), true))
+                 : std::make_shared<Segmentation>(std::move(known));
+  s.histograms = segmentHistograms(volume, *seg, kHistogramBins, t.valueRange[0], t.valueRange[1]);
+  s.segmentation = std::move(seg);
+  return s;
+}
+
+Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs,
+                      const std::function<void(PrepareStage)>& onStage) {
+  Loaded l;
+  const bool sceneFile = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+  l.scene = sceneFile ? loadScene(path, dataDirs) : volumeScene(path);
+  l.data = prepareScene(l.scene, onStage);
+  const auto& range = l.data.topology.valueRange;
+  if (l.scene.defaultTransferFunction.opacity.empty()) l.scene.defaultTransferFunction = rampTransferFunction(range[0], range[1]);
+  if (!l.scene.camera) l.scene.camera = frameVolume(l.data.volume, 30);
+  if (!l.scene.relative) {  // the window's slider works in fractions of the value range
+    l.scene.persistence = range[1] > range[0] ? l.data.threshold / (range[1] - range[0]) : 0;
+    l.scene.relative = true;
+  }
+  l.segmented = segmentAt(l.data.volume, l.data.topology, l.scene.persistence, std::move(l.data.segmentation));
+  return l;
+}
+
+}  // namespace topovol
