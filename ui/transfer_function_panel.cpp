@@ -41,6 +41,13 @@ bool TransferFunctionPanel::draw(Scene& scene, const View& view) {
         changed |= setColorMap(tf, name, view.valueRange[0], view.valueRange[1]);
     ImGui::EndCombo();
   }
+  // Scenes' opacities per voxel are often 0.01-0.1: the axis can zoom in on them.
+  static constexpr float kTops[] = {1, 0.5f, 0.2f, 0.1f, 0.05f, 0.02f};
+  if (ImGui::BeginCombo("opacity axis", ("0 .. " + std::to_string(axisTop).substr(0, 4)).c_str())) {
+    for (float top : kTops)
+      if (ImGui::Selectable(("0 .. " + std::to_string(top).substr(0, 4)).c_str(), top == axisTop)) axisTop = top;
+    ImGui::EndCombo();
+  }
   changed |= editor(tf, view);
   ImGui::TextDisabled("drag a point; click to add, right-click to delete");
   ImGui::TextDisabled("histogram: %s", view.histogramOf.c_str());
@@ -100,9 +107,10 @@ bool TransferFunctionPanel::editor(TransferFunction& tf, const View& view) {
   valueLo_ = lo;
   valueSpan_ = span;
   auto x = [&](double value) { return o.x + float((value - lo) / span) * size.x; };
-  auto y = [&](double opacity) { return o.y + (1 - float(opacity)) * plot; };
+  // Opacities above the axis' top are drawn at the top (and dragging there sets the top).
+  auto y = [&](double opacity) { return o.y + (1 - std::min(float(opacity) / axisTop, 1.0f)) * plot; };
   auto valueAt = [&](float px) { return lo + std::clamp((px - o.x) / size.x, 0.0f, 1.0f) * span; };
-  auto opacityAt = [&](float py) { return double(std::clamp(1 - (py - o.y) / plot, 0.0f, 1.0f)); };
+  auto opacityAt = [&](float py) { return double(std::clamp(1 - (py - o.y) / plot, 0.0f, 1.0f) * axisTop); };
 
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(o, ImVec2(o.x + size.x, o.y + plot), IM_COL32(30, 30, 36, 255));
@@ -163,7 +171,7 @@ bool TransferFunctionPanel::editor(TransferFunction& tf, const View& view) {
 
 std::array<float, 2> TransferFunctionPanel::screenAt(double value, double opacity) const {
   return {plotCorner_[0] + float((value - valueLo_) / valueSpan_) * plotWidth_,
-          plotCorner_[1] + (1 - float(opacity)) * plotHeight_};
+          plotCorner_[1] + (1 - std::min(float(opacity) / axisTop, 1.0f)) * plotHeight_};
 }
 
 }  // namespace topovol

@@ -15,6 +15,7 @@ namespace topovol {
 struct TransferFunctionPanel {
   int editing = -1;   // the transfer function edited: -1 the default, else a group index
   int dragging = -1;  // the opacity point under the mouse button, or -1
+  float axisTop = 1;  // the opacity at the top of the editor's plot
 
   // What the panel shows beside the scene.
   struct View {

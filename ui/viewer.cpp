@@ -546,6 +546,8 @@ struct Viewer {
       if (!setColorMap(transferFunctions.edited(scene), s.argument, data.topology.valueRange[0], data.topology.valueRange[1]))
         throw InputError("script: unknown colour map '" + s.argument + "'");
       changed();
+    } else if (s.verb == "opacity-axis") {
+      transferFunctions.axisTop = std::clamp(std::stof(s.argument), 1e-3f, 1.0f);
     } else if (s.verb == "boundary") {
       setBoundary(s.argument == "exact");
     } else if (s.verb == "drag") {

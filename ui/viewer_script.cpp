@@ -19,7 +19,7 @@ const std::map<std::string, int>& verbs() {
   static const std::map<std::string, int> v{
       {"orbit", 1},          {"hide", 1},          {"show", 1},           {"wait-passes", 1},
       {"threshold", 1},      {"select", 1},        {"select-add", 1},     {"assign", 1},
-      {"opacity", 2},        {"drag", 2},          {"tf-click", 2},       {"tf-right-click", 2},
+      {"opacity", 2},        {"opacity-axis", 1},  {"drag", 2},          {"tf-click", 2},       {"tf-right-click", 2},
       {"tf-drag", 4},        {"tree-click", 1},    {"tree-ctrl-click", 1}, {"screenshot", kWord},
       {"save-image", kWord}, {"save-scene", kWord}, {"open", kWord},      {"tree", kWord},
       {"function", kWord},   {"colormap", kWord},  {"boundary", kWord},  {"clear-selection", 0}, {"quit", 0}};

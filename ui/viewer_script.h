@@ -11,6 +11,7 @@
 //   colormap NAME        the edited transfer function's colour map (grayscale, viridis, cool-warm)
 //   opacity VALUE ALPHA  add an opacity point to the edited transfer function
 //   boundary voxel|exact the segment boundary rule
+//   opacity-axis TOP     the opacity at the top of the transfer-function editor (zoom)
 // and, through the mouse (synthetic events that ImGui handles as real ones):
 //   drag DX DY           drag over the image from its centre (orbits the camera)
 //   tf-click VALUE ALPHA / tf-right-click VALUE ALPHA   click in the transfer-function editor

@@ -90,13 +90,13 @@ def check_mouse(work):
     """The panels driven through ImGui by synthetic mouse events, at the full window size."""
     steps = "function fresh\n"
     for i, step in enumerate(["tf-click 100 0.5", "tf-drag 100 0.5 120 0.8", "tf-right-click 120 0.8",
-                              "tree-click 1", "tree-ctrl-click 2", "drag 80 0"]):
+                              "tree-click 1", "tree-ctrl-click 2", "drag 80 0", "opacity-axis 0.1\ntf-click 90 0.05"]):
         steps += f"{step}\nsave-scene {work}/mouse{i}.json\n"
     with open(f"{work}/mouse.txt", "w") as f:
         f.write(steps + "quit\n")
     run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/mouse.txt")
     scenes = []
-    for i in range(6):
+    for i in range(7):
         with open(f"{work}/mouse{i}.json") as f:
             scenes.append(json.load(f))
     def fresh(scene):
@@ -112,6 +112,8 @@ def check_mouse(work):
     assert 1 not in hidden and 2 not in hidden and set(scenes[3]["hidden"]) >= {2}, \
         f"click and ctrl-click in the tree did not select 1 and 2: {scenes[3]['hidden']}, {scenes[4]['hidden']}"
     assert scenes[5]["camera"]["eye"] != scenes[4]["camera"]["eye"], "dragging over the image did not orbit"
+    zoomed = [p for p in fresh(scenes[6]) if abs(p[0] - 90) < 1.5 and abs(p[1] - 0.05) < 0.002]
+    assert zoomed, f"a click on the zoomed opacity axis did not add (90, 0.05): {fresh(scenes[6])}"
 
 
 def check_opening(work):
