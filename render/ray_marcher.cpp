@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "render/segment_rule.h"
@@ -80,16 +81,24 @@ struct RayState {
   } last;
 };
 
-// The value at distance t along the ray, read afresh; nothing where no cell holds it.
-template <class T> std::optional<float> valueAt(const MarchScene& scene, const RayState& r, double t, const T* blocks) {
-  const BrickPool& pool = *scene.pool;
-  const Vec3 p{r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
+// The point at distance t along the ray.
+Vec3 pointAt(const RayState& r, double t) { return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]}; }
+
+// The cell holding index-space point p (-1: none) and the value there, read afresh (the marcher
+// keeps both as it goes; this is for points between or before its samples).
+template <class T> std::pair<int32_t, float> readPoint(const BrickPool& pool, const Vec3& p, const T* blocks) {
   const int32_t cell = cellOf(pool, nearestVoxel(pool, p));
-  if (cell < 0) return std::nullopt;
+  if (cell < 0) return {-1, 0.0f};
   const std::array<int32_t, 3>& o = pool.cells[cell].origin;
   std::array<float, 3> q;
   for (int a = 0; a < 3; ++a) q[a] = float(p[a] - double(o[a] - pool.border));
-  return trilinear(blocks + int64_t(cell) * pool.blockSize(), pool.blockSide(), q[0], q[1], q[2]);
+  return {cell, trilinear(blocks + int64_t(cell) * pool.blockSize(), pool.blockSide(), q[0], q[1], q[2])};
+}
+
+template <class T> uint32_t exactSegmentAt(const MarchScene& scene, int32_t cell, const T* blocks, const Vec3& p, float f) {
+  const BrickPool& pool = *scene.pool;
+  return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell),
+                      blocks + int64_t(cell) * pool.blockSize(), p, f);
 }
 
 // Where between samples k - 1 and k (as a fraction of the step) the field crosses s: bisection on
@@ -105,10 +114,10 @@ float crossing(const MarchScene& scene, const RayState& r, int64_t k, float befo
   float fLo = before, fHi = after;
   for (int i = 0; i < kHalvings; ++i) {
     const double mid = 0.5 * (lo + hi);
-    const std::optional<float> f = valueAt(scene, r, t0 + mid * step, blocks);
-    if (!f) break;
-    if ((*f - s) * (fLo - s) > 0) lo = mid, fLo = *f;
-    else hi = mid, fHi = *f;
+    const auto [cell, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
+    if (cell < 0) break;
+    if ((f - s) * (fLo - s) > 0) lo = mid, fLo = f;
+    else hi = mid, fHi = f;
   }
   return float(lo + (hi - lo) * std::clamp((s - fLo) / (fHi - fLo), 0.0f, 1.0f));
 }
@@ -121,11 +130,8 @@ std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, c
                                                       const RayState::Sample& last, int64_t k, uint32_t table,
                                                       int32_t cell, const T* blocks, const Vec3& p, float value) {
   if (last.k != k - 1 || last.table == table || last.cell < 0) return std::nullopt;
-  const BrickPool& pool = *scene.pool;
-  auto segmentAt = [&](int32_t c, const Vec3& q, float f) {
-    return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(c), blocks + int64_t(c) * pool.blockSize(), q, f);
-  };
-  const uint32_t before = segmentAt(last.cell, last.p, last.value), after = segmentAt(cell, p, value);
+  const uint32_t before = exactSegmentAt(scene, last.cell, blocks, last.p, last.value);
+  const uint32_t after = exactSegmentAt(scene, cell, blocks, p, value);
   if (before == kNoSegment || after == kNoSegment) return std::nullopt;
   const float s = sharedNodeValue(*scene.hierarchy, before, after);
   if (!((s - last.value) * (s - value) < 0)) return std::nullopt;  // NaN, or not between them
@@ -135,24 +141,13 @@ std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, c
 // The sample k of a ray, read afresh (the marcher keeps what it needs as it goes; this is for a
 // sample it skipped): its cell (-1: none), value and table.
 template <class T> RayState::Sample probe(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
-  const BrickPool& pool = *scene.pool;
   const double t = (double(k) + r.offset) * scene.settings.step;
-  RayState::Sample out{k, kHiddenSegment, 0, {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]}, -1};
+  RayState::Sample out{k, kHiddenSegment, 0, pointAt(r, t), -1};
   if (t < r.t0) return out;  // outside the volume
-  const std::array<int64_t, 3> v = nearestVoxel(pool, out.p);
-  const int32_t cell = cellOf(pool, v);
-  if (cell < 0) return out;
-  const T* block = blocks + int64_t(cell) * pool.blockSize();
-  const std::array<int32_t, 3>& o = pool.cells[cell].origin;
-  std::array<float, 3> q;
-  for (int a = 0; a < 3; ++a) q[a] = float(out.p[a] - double(o[a] - pool.border));
-  out.value = trilinear(block, pool.blockSide(), q[0], q[1], q[2]);
-  out.cell = cell;
-  out.table = (*scene.cellTable)[cell];
-  if (out.table == kMixedCell) {
-    const uint32_t segment = exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell), block, out.p, out.value);
-    out.table = segment == kNoSegment ? kHiddenSegment : (*scene.segmentTable)[segment];
-  }
+  std::tie(out.cell, out.value) = readPoint(*scene.pool, out.p, blocks);
+  if (out.cell < 0) return out;
+  out.table = (*scene.cellTable)[out.cell];
+  if (out.table == kMixedCell) out.table = tableOf(*scene.segmentTable, exactSegmentAt(scene, out.cell, blocks, out.p, out.value));
   return out;
 }
 
@@ -197,11 +192,9 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   const BrickPool& pool = *scene.pool;
   const MarchSettings& s = scene.settings;
   const int side = pool.blockSide();
-  const uint32_t* segmentTable = scene.segmentTable->data();
   const TransferTable* tables = scene.tables->data();
   const uint32_t* cellTables = scene.cellTable->data();
   int64_t samples = 0;
-  const Vec3 &org = r.org, &d = r.d;
   // The cell of the last sample, and what reading it needs: consecutive samples mostly share one.
   std::array<int64_t, 3> cellAt{-1, -1, -1};
   int32_t cell = -1;
@@ -215,7 +208,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
     const double end = exact ? exit + s.step : exit;
     for (double t = (double(r.k) + r.offset) * s.step; t < end && r.alpha < s.termination;
          t = (double(++r.k) + r.offset) * s.step) {
-      const Vec3 p{org[0] + t * d[0], org[1] + t * d[1], org[2] + t * d[2]};
+      const Vec3 p = pointAt(r, t);
       const std::array<int64_t, 3> v = nearestVoxel(pool, p);
       if ((v[0] >> 3) != cellAt[0] || (v[1] >> 3) != cellAt[1] || (v[2] >> 3) != cellAt[2]) {
         cellAt = {v[0] >> 3, v[1] >> 3, v[2] >> 3};
@@ -234,9 +227,8 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = cellTable;
       if (table == kMixedCell) {  // (kHiddenSegment passes through: only the split can draw)
-        const uint32_t segment = scene.hierarchy ? exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell), block, p, value)
-                                                 : nearestVoxelSegment(pool, uint32_t(cell), v);
-        table = segment == kNoSegment ? kHiddenSegment : segmentTable[segment];
+        table = tableOf(*scene.segmentTable, exact ? exactSegmentAt(scene, cell, blocks, p, value)
+                                                   : nearestVoxelSegment(pool, uint32_t(cell), v));
       }
       // A step crossing a boundary is split there: the part before takes the previous segment's
       // transfer function (at the mean value of that part), the rest this one's.

@@ -10,13 +10,11 @@
 #include "render/brick_bvh.h"
 #include "render/brick_pool.h"
 #include "render/camera.h"
+#include "render/segment_rule.h"
 #include "render/transfer_table.h"
 #include "topology/segment_hierarchy.h"
 
 namespace topovol {
-
-constexpr uint32_t kHiddenSegment = UINT32_MAX;
-constexpr uint32_t kMixedCell = UINT32_MAX - 1;  // a cell whose voxels take different tables
 
 struct MarchSettings {
   double step = 1;             // world units

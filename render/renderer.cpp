@@ -23,7 +23,6 @@ namespace {
 
 constexpr int kTile = 16;
 
-// Per cell, the table all its voxels take (kHiddenSegment for none shown), else kMixedCell.
 // Per cell, the table every sample in it takes, or kMixedCell. With exact boundaries a sample can
 // take the segment of any corner of its voxel cell, so the voxels one beyond the cell count too.
 std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32_t>& segmentTable, bool exact) {
@@ -31,9 +30,10 @@ std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32
   const size_t count = exact ? kCornerBlockSize : kCellVoxels;
   tbb::parallel_for(size_t{0}, out.size(), [&](size_t c) {
     const uint32_t* labels = (exact ? pool.cornerLabels.data() : pool.labels.data()) + c * count;
-    auto tableOf = [&](uint32_t label) { return label == kNoSegment ? kHiddenSegment : segmentTable[label]; };
-    const uint32_t first = tableOf(labels[0]);
-    out[c] = std::all_of(labels, labels + count, [&](uint32_t l) { return tableOf(l) == first; }) ? first : kMixedCell;
+    const uint32_t first = tableOf(segmentTable, labels[0]);
+    out[c] = std::all_of(labels, labels + count, [&](uint32_t l) { return tableOf(segmentTable, l) == first; })
+                 ? first
+                 : kMixedCell;
   });
   return out;
 }
@@ -99,8 +99,7 @@ struct Renderer::State {
   MarchScene previewMarch;                    // the preview: a step of at least a voxel
   std::vector<uint32_t> segmentTable;
   std::vector<uint32_t> cellTable;
-  bool exactCells = false;      // cellTable made for exact boundaries
-  bool bvhExact = false;        // bvh made with the reach exact boundaries need
+  bool exact = false;           // cellTable, uniformCorners and bvh were made for exact boundaries
   SegmentHierarchy hierarchy;   // with pool.cornerLabels, when a scene asked for exact boundaries
   std::vector<uint64_t> uniformCorners;  // uniformCornerCells for segmentTable (exact boundaries)
   MarchScene march;
@@ -182,11 +181,12 @@ void Renderer::setScene(const Scene& scene) {
   for (size_t id = 0; id < groups.size(); ++id) segmentTable[id] = tableOfGroup[groups[id]];
   for (uint32_t id : scene.hidden) segmentTable[id] = kHiddenSegment;
   const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty();
-  if (segmentTable != st.segmentTable || st.cellTable.empty() || exact != st.exactCells) {  // not on a camera move
+  const bool ruleChanged = exact != st.exact;
+  st.exact = exact;
+  if (segmentTable != st.segmentTable || st.cellTable.empty() || ruleChanged) {  // not on a camera move
     st.segmentTable = std::move(segmentTable);
     st.cellTable = cellTables(st.pool, st.segmentTable, exact);
     st.uniformCorners = exact ? uniformCornerCells(st.pool, st.segmentTable) : std::vector<uint64_t>{};
-    st.exactCells = exact;
   }
   st.march.hierarchy = exact ? &st.hierarchy : nullptr;
   st.march.uniformCorners = &st.uniformCorners;
@@ -201,10 +201,9 @@ void Renderer::setScene(const Scene& scene) {
     const Brick& brick = st.pool.bricks[b];
     marched[b] = !st.tables[tableOfGroup[groups[brick.segment]]].transparentOver(brick.lo, brick.hi);
   }
-  if (!st.bvh || marched != st.bricksMarched || exact != st.bvhExact) {
+  if (!st.bvh || marched != st.bricksMarched || ruleChanged) {
     st.bvh.reset();
     st.bvh = std::make_unique<BrickBvh>(st.pool, marched, exact ? 0.5f : 0.0f);
-    st.bvhExact = exact;
     st.bricksMarched = std::move(marched);
     st.march.bvh = st.bvh.get();
   }

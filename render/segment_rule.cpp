@@ -26,17 +26,16 @@ void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment)
 
 std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& segmentTable) {
   std::vector<uint64_t> bits(pool.cells.size() * kUniformWords, 0);
-  auto tableOf = [&](uint32_t label) { return label == kNoSegment ? kNoSegment : segmentTable[label]; };
   tbb::parallel_for(size_t{0}, pool.cells.size(), [&](size_t c) {
     const uint32_t* labels = pool.cornerLabels.data() + c * kCornerBlockSize;
     uint64_t* out = bits.data() + c * kUniformWords;
     for (int z = 0; z < kCornerCells; ++z)
       for (int y = 0; y < kCornerCells; ++y)
         for (int x = 0; x < kCornerCells; ++x) {
-          const uint32_t first = tableOf(labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
+          const uint32_t first = tableOf(segmentTable, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
           bool same = true;
           for (int k = 1; k < 8 && same; ++k)
-            same = tableOf(labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) + kCornerBlockSide * (z + (k >> 2)))]) == first;
+            same = tableOf(segmentTable, labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) + kCornerBlockSide * (z + (k >> 2)))]) == first;
           const int i = x + kCornerCells * (y + kCornerCells * z);
           if (same) out[i >> 6] |= uint64_t{1} << (i & 63);
         }

@@ -5,12 +5,21 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "render/brick_pool.h"
 #include "topology/large_vector.h"
 #include "topology/segment_hierarchy.h"
 
 namespace topovol {
+
+constexpr uint32_t kHiddenSegment = UINT32_MAX;  // the "table" of hidden segments and of no segment
+constexpr uint32_t kMixedCell = UINT32_MAX - 1;  // a cell whose voxels take different tables
+
+// The table a segment's samples take (segmentTable: segment id -> table); kNoSegment takes none.
+inline uint32_t tableOf(const std::vector<uint32_t>& segmentTable, uint32_t segment) {
+  return segment == kNoSegment ? kHiddenSegment : segmentTable[segment];
+}
 
 // The voxel nearest to index-space position p (inside the volume's box, give or take
 // BrickBvh::kBoxMargin), clamped to the volume.
@@ -35,11 +44,6 @@ inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t cell, const 
   return pool.label(cell, int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
 }
 
-// The exact rule (Weber et al. 2007): a sample of value f at index-space point p, whose nearest
-// voxel lies in `cell`, takes the segment the hierarchy finds between the corners of the voxel cell
-// around p: the corner with the largest value <= f and the one with the smallest value >= f. So
-// inside a cell the boundary between two segments is the isosurface at the value of their shared
-// node. `block` is the cell's value block (BrickPool::blockSide()^3).
 // Voxel cells a sample in a cell can lie in, per axis (the cell's 8 voxels and the one before),
 // and per cell the words of a bit set over them.
 constexpr int kCornerCells = kBrickSide + 1;
@@ -49,6 +53,12 @@ constexpr int kUniformWords = (kCornerCells * kCornerCells * kCornerCells + 63) 
 // (segmentTable: segment id -> table), so that a sample there needs no walk.
 std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& segmentTable);
 
+// The exact rule (Weber et al. 2007): a sample of value f at index-space point p, whose nearest
+// voxel lies in `cell`, takes the segment the hierarchy finds between the corners of the voxel cell
+// around p: the corner with the largest value <= f and the one with the smallest value >= f. So
+// inside a cell the boundary between two segments is the isosurface at the value of their shared
+// node. `block` is the cell's value block (BrickPool::blockSide()^3); `uniform` the cells' bits
+// from uniformCornerCells, which spare the walk where all corners take one table.
 template <class T>
 uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform, uint32_t cell,
                       const T* block, const std::array<double, 3>& p, float f) {
@@ -61,11 +71,9 @@ uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const ui
     corner[a] = voxel - (o[a] - 1);
   }
   const uint32_t* labels = pool.cornerLabels.data() + size_t(cell) * kCornerBlockSize;
-  if (uniform) {  // one table at every corner: any corner's segment will do
-    const int i = corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]);
-    if ((uniform[size_t(cell) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1)
-      return labels[corner[0] + kCornerBlockSide * (corner[1] + kCornerBlockSide * corner[2])];
-  }
+  const int i = corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]);
+  if ((uniform[size_t(cell) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1)  // any corner will do
+    return labels[corner[0] + kCornerBlockSide * (corner[1] + kCornerBlockSide * corner[2])];
   float below = -INFINITY, above = INFINITY;
   uint32_t low = kNoSegment, high = kNoSegment;
   for (int k = 0; k < 8; ++k) {
