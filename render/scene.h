@@ -56,6 +56,7 @@ struct Scene {
   std::string file;  // the scene file, for messages
   VolumeSource volume;
   TreeType tree = TreeType::Contour;
+  MeshConvention mesh = MeshConvention::Freudenthal;  // whose topology: TTK's triangulation or the interpolant's
   double persistence = 0;
   bool relative = false;  // persistence is a fraction of the value range
   TransferFunction defaultTransferFunction;  // for segments in no group

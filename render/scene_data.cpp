@@ -10,7 +10,7 @@ SceneData prepareScene(const Scene& scene, const std::function<void(PrepareStage
   report(PrepareStage::ReadVolume);
   d.volume = loadSceneVolume(scene);
   report(PrepareStage::ComputeTree);
-  d.topology = computeTopology(d.volume, scene.tree);
+  d.topology = computeTopology(d.volume, scene.tree, scene.mesh);
   report(PrepareStage::Segment);
   d.threshold = scene.relative ? absoluteThreshold(d.topology, scene.persistence) : scene.persistence;
   d.segmentation = segmentAtThreshold(d.topology.tree, d.topology.hierarchy, d.threshold, true);

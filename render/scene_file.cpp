@@ -3,7 +3,7 @@
 //   volume      {"path": FILE, "dims": [X,Y,Z], "type": T, "grid": NAME, "spacing": [sx,sy,sz]}
 //               or {"generate": {"name": gaussians|phantom|noise, "dims": [X,Y,Z], "type": "uint8",
 //               "seed": 1, "count": 8, "noise": 0, "levels": 4}, "spacing": ...}     (required)
-//   topology    {"tree": "contour", "persistence": 0, "relative": false}
+//   topology    {"tree": "contour", "mesh": "freudenthal"|"trilinear", "persistence": 0, "relative": false}
 //   transfer_function  TF for every segment in no group                             (required)
 //   groups      [{"name": "", "segments": [ids], "transfer_function": TF}]
 //   hidden      [segment ids]
@@ -236,6 +236,9 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     ObjectReader t = r.object("topology");
     const std::string tree = t.text("tree", "contour");
     if (!parseTreeType(tree, s.tree)) t.fail(t.keyPath("tree") + ": unknown tree '" + tree + "' (join, split, contour)");
+    const std::string mesh = t.text("mesh", "freudenthal");
+    if (!parseMeshConvention(mesh, s.mesh))
+      t.fail(t.keyPath("mesh") + ": unknown mesh '" + mesh + "' (freudenthal, trilinear)");
     s.relative = t.boolean("relative", false);
     s.persistence = t.number("persistence", 0, 0, s.relative ? 1 : 1e308);
     t.finish();
@@ -361,7 +364,11 @@ void saveScene(const Scene& s, const std::string& path) {
   }
   if (s.volume.spacing) volume["spacing"] = *s.volume.spacing;
   json doc = {{"volume", volume},
-              {"topology", {{"tree", treeTypeName(s.tree)}, {"persistence", s.persistence}, {"relative", s.relative}}},
+              {"topology",
+               {{"tree", treeTypeName(s.tree)},
+                {"mesh", meshConventionName(s.mesh)},
+                {"persistence", s.persistence},
+                {"relative", s.relative}}},
               {"transfer_function", toJson(s.defaultTransferFunction)},
               {"hidden", s.hidden},
               {"image", {{"width", s.render.width}, {"height", s.render.height}}}};

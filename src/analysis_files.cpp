@@ -33,14 +33,16 @@ void writeCurveCsv(const Topology& t, const std::string& path) {
   });
 }
 
-void writeNodesCsv(const Tree& tree, const Dims& dims, const std::string& path) {
+// A saddle node of the trilinear mesh has a vertex id past the voxels and fractional x, y, z.
+void writeNodesCsv(const Topology& t, const Volume& volume, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) {
     out << "node_id,vertex_id,x,y,z,value,type,n_down_arcs,n_up_arcs\n";
-    for (std::size_t k = 0; k < tree.nodes.size(); ++k) {
-      const TreeNode& n = tree.nodes[k];
-      out << k << ',' << n.vertex << ',' << n.vertex % dims[0] << ',' << (n.vertex / dims[0]) % dims[1] << ','
-          << n.vertex / (dims[0] * dims[1]) << ',' << formatNumber(n.value) << ',' << nodeTypeName(n.type) << ','
-          << int(n.downDegree) << ',' << int(n.upDegree) << '\n';
+    for (std::size_t k = 0; k < t.tree.nodes.size(); ++k) {
+      const TreeNode& n = t.tree.nodes[k];
+      const auto [x, y, z] = elementPosition(t, volume, n.vertex);
+      out << k << ',' << n.vertex << ',' << formatNumber(x) << ',' << formatNumber(y) << ',' << formatNumber(z) << ','
+          << formatNumber(n.value) << ',' << nodeTypeName(n.type) << ',' << int(n.downDegree) << ','
+          << int(n.upDegree) << '\n';
     }
   });
 }

@@ -15,7 +15,7 @@ void writeCurveCsv(const Topology& topology, const std::string& path);
 
 // The unsimplified tree in TTK's layout: nodes (node_id,vertex_id,x,y,z,value,type,n_down_arcs,
 // n_up_arcs) and arcs (arc_id,lower_vertex,upper_vertex,lower_value,upper_value,n_regular_vertices).
-void writeNodesCsv(const Tree& tree, const Dims& dims, const std::string& path);
+void writeNodesCsv(const Topology& t, const Volume& volume, const std::string& path);
 void writeArcsCsv(const Tree& tree, const std::string& path);
 
 // The simplified tree: nodes (vertex, value, type) and arcs (segment id, end nodes, voxel count,

@@ -48,7 +48,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   auto start = Clock::now();
   const Volume volume = loadVolumeFile(o.volumePath, o.volumeFile);
   const double loadSeconds = seconds(start);
-  const Topology topology = computeTopology(volume, o.tree);
+  const Topology topology = computeTopology(volume, o.tree, o.mesh);
   const double threshold = o.relative ? absoluteThreshold(topology, o.persistence) : o.persistence;
   start = Clock::now();
   const Segmentation segmentation = segmentAtThreshold(topology.tree, topology.hierarchy, threshold, true);
@@ -58,19 +58,22 @@ int runAnalyze(const AnalyzeOptions& o) {
             << volume.dims[2] << " " << scalarTypeName(volume.type) << ", values "
             << formatNumber(topology.valueRange[0]) << ".." << formatNumber(topology.valueRange[1]) << "\n";
   printTree(topology.tree);
+  if (o.mesh == MeshConvention::Trilinear)
+    std::cout << "mesh      trilinear: " << topology.saddles.size() << " face and body saddles\n";
   printPairs(topology.pairs);
   std::cout << "simplified at persistence " << formatNumber(threshold) << ": " << topology.tree.arcs.size()
             << " arcs -> " << segmentation.segments.size() << " segments\n";
   const StageTimes& t = topology.times;
-  std::cout << std::fixed << std::setprecision(3) << "time (s)  load " << loadSeconds << ", sort " << t.sort
-            << ", join " << t.join << ", split " << t.split << ", merge " << t.merge << ", arcs " << t.build
+  std::cout << std::fixed << std::setprecision(3) << "time (s)  load " << loadSeconds << ", sort " << t.sort;
+  if (o.mesh == MeshConvention::Trilinear) std::cout << ", saddles " << t.saddles;
+  std::cout << ", join " << t.join << ", split " << t.split << ", merge " << t.merge << ", arcs " << t.build
             << ", hierarchy " << t.hierarchy << ", segmentation " << segmentSeconds << "\n";
   std::cout.unsetf(std::ios::floatfield);
 
   if (!o.pairsCsv.empty()) writePairsCsv(topology, o.pairsCsv);
   if (!o.curveCsv.empty()) writeCurveCsv(topology, o.curveCsv);
   if (!o.treeJson.empty()) writeTreeJson(topology, segmentation, volume, o.histogramBins, o.treeJson);
-  if (!o.nodesCsv.empty()) writeNodesCsv(topology.tree, volume.dims, o.nodesCsv);
+  if (!o.nodesCsv.empty()) writeNodesCsv(topology, volume, o.nodesCsv);
   if (!o.arcsCsv.empty()) writeArcsCsv(topology.tree, o.arcsCsv);
   if (!o.segmentsRaw.empty()) writeSegmentsRaw(segmentation, o.segmentsRaw);
   return kExitOk;

@@ -18,6 +18,7 @@ struct AnalyzeOptions {
   std::string volumePath;
   VolumeFileOptions volumeFile;
   TreeType tree = TreeType::Contour;
+  MeshConvention mesh = MeshConvention::Freudenthal;
   double persistence = 0;
   bool relative = false;
   std::string pairsCsv, curveCsv, treeJson, segmentsRaw, nodesCsv, arcsCsv;

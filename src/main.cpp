@@ -43,12 +43,14 @@ int run(int argc, char** argv) {
   // analyze
   AnalyzeOptions analyze;
   std::vector<int64_t> dims;
-  std::string type, grid, tree = "contour";
+  std::string type, grid, tree = "contour", mesh = "freudenthal";
   CLI::App* a = app.add_subcommand("analyze", "compute the tree, persistence pairs and the simplified segmentation");
   a->add_option("volume", analyze.volumePath, "volume file (.raw named <name>_<X>x<Y>x<Z>_<type>.raw, or .vdb)")
       ->required();
   addVolumeOptions(*a, dims, type, grid);
   a->add_option("--tree", tree, "join, split or contour")->capture_default_str();
+  a->add_option("--mesh", mesh, "freudenthal (TTK's triangulation) or trilinear (the rendered interpolant)")
+      ->capture_default_str();
   a->add_option("--persistence", analyze.persistence, "simplification threshold (value units)")->capture_default_str();
   a->add_flag("--relative", analyze.relative, "--persistence is a fraction of the value range");
   a->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
@@ -126,6 +128,8 @@ int run(int argc, char** argv) {
     analyze.volumeFile.layout = layoutFrom(dims, type);
     analyze.volumeFile.gridName = grid;
     analyze.tree = treeFrom(tree);
+    if (!parseMeshConvention(mesh, analyze.mesh))
+      throw InputError("--mesh: unknown mesh '" + mesh + "' (freudenthal or trilinear)");
     return runAnalyze(analyze);
   }
   if (*x) return runExport(exportOptions);

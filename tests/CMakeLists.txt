@@ -6,6 +6,7 @@ add_executable(topology_tests
   topology/persistence_test.cpp
   topology/simplification_test.cpp
   topology/tree_test.cpp
+  topology/trilinear_test.cpp
   topology/vertex_order_test.cpp
   topology/volume_io_test.cpp
 )
@@ -98,6 +99,10 @@ foreach(recipe IN ITEMS "noise;2;31,17,13;uint8" "noise;3;40,30,20;uint8" "noise
   set_tests_properties(generate_${name}${levels} PROPERTIES FIXTURES_SETUP generated FIXTURES_REQUIRED test_data)
   list(APPEND gudhi_volumes "${path}")
 endforeach()
+# The trilinear mesh's pairs against GUDHI on 8x and 16x refined samplings of the interpolant.
+add_test(NAME gudhi_trilinear COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_trilinear.py
+         $<TARGET_FILE:topovol> ${TEST_DATA}/trilinear ${TOPOVOL_SHARED_DIR}/data)
+set_tests_properties(gudhi_trilinear PROPERTIES FIXTURES_REQUIRED test_data)
 foreach(path IN LISTS gudhi_volumes)
   get_filename_component(volume "${path}" NAME_WE)
   add_test(NAME gudhi_${volume}

@@ -3,6 +3,8 @@ add_library(topovol_topology
   atomic_file.cpp
   contour_tree.cpp
   generate.cpp
+  interpolant_mesh.cpp
+  interpolant_saddles.cpp
   merge_tree.cpp
   persistence.cpp
   raw_io.cpp

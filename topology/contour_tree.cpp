@@ -1,6 +1,8 @@
 // Node-level leaf peeling of join and split trees, and the augmentation by claims.
 #include "topology/contour_tree.h"
 
+#include "topology/interpolant_mesh.h"
+
 #include <algorithm>
 #include <atomic>
 #include <climits>
@@ -220,6 +222,11 @@ ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const Vert
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
     return Merger<T>(std::move(join), std::move(split), order, values).run();
   });
+}
+
+// Ranks are distinct, so comparing them as values orders the elements as the mesh does.
+ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const InterpolantMesh& mesh) {
+  return Merger<int32_t>(std::move(join), std::move(split), mesh.order(), mesh.ranks().data()).run();
 }
 
 }  // namespace topovol

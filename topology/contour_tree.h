@@ -23,5 +23,7 @@ struct ContourTreeArcs {
 // one split sub-arc and belongs to whichever of their claims came first. Consumes both trees.
 // Cost: O(n) for the vertices, in parallel, plus O(m log m) for m nodes.
 ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const VertexOrder& order, const Volume& volume);
+// The same over the trilinear interpolant's mesh (voxels and saddles).
+ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const InterpolantMesh& mesh);
 
 }  // namespace topovol

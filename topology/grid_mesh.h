@@ -38,14 +38,15 @@ class GridMesh {
     return {x, y, z};
   }
 
-  // Calls f(neighbor) for each mesh neighbour of vertex v.
-  template <class F> void forEachNeighbor(int32_t v, F&& f) const {
+  // Calls f(neighbor) for each mesh neighbour of vertex v; with Count = 6, for its axis
+  // neighbours only (the first six offsets).
+  template <int Count = 14, class F> void forEachNeighbor(int32_t v, F&& f) const {
     const auto [x, y, z] = coordinates(v);
     if (x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
-      for (int k = 0; k < 14; ++k) f(v + delta_[k]);
+      for (int k = 0; k < Count; ++k) f(v + delta_[k]);
       return;
     }
-    for (int k = 0; k < 14; ++k) {
+    for (int k = 0; k < Count; ++k) {
       const auto& o = kNeighborOffsets[k];
       const int64_t nx = x + o[0], ny = y + o[1], nz = z + o[2];
       if (nx >= 0 && ny >= 0 && nz >= 0 && nx < dims_[0] && ny < dims_[1] && nz < dims_[2]) f(v + delta_[k]);

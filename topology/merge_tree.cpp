@@ -2,6 +2,7 @@
 #include "topology/merge_tree.h"
 
 #include "topology/grid_mesh.h"
+#include "topology/interpolant_mesh.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -43,10 +44,29 @@ class ComponentForest {
   LargeVector<uint8_t> rank_;
 };
 
-template <bool Upwards, class T>
-MergeTree sweep(const Volume& volume, const T* values, const VertexOrder& vo) {
-  const GridMesh mesh(volume.dims);
-  const int32_t n = mesh.vertexCount();
+// TTK's triangulation of the grid: vertices compare by value, ties by id.
+template <class T> class FreudenthalGraph {
+ public:
+  FreudenthalGraph(const Volume& volume, const T* values) : mesh_(volume.dims), values_(values) {}
+  int32_t elementCount() const { return mesh_.vertexCount(); }
+  bool precedes(int32_t a, int32_t b) const { return topovol::precedes(a, values_[a], b, values_[b]); }
+  double value(int32_t v) const { return static_cast<double>(values_[v]); }
+  template <bool Upwards, class F> void forEachSwept(int32_t v, F&& f) const {
+    const T value = values_[v];
+    mesh_.forEachNeighbor(v, [&](int32_t u) {
+      if (Upwards ? topovol::precedes(u, values_[u], v, value) : topovol::precedes(v, value, u, values_[u])) f(u);
+    });
+  }
+
+ private:
+  GridMesh mesh_;
+  const T* values_;
+};
+
+// The sweep over any graph with elementCount(), precedes(a, b), value(v) and forEachSwept<Upwards>(v, f)
+// (neighbours already swept, at most 14).
+template <bool Upwards, class Graph> MergeTree sweep(const Graph& graph, const VertexOrder& vo) {
+  const int32_t n = graph.elementCount();
   MergeTree t;
   t.vertexArc.resize(n);
   // Arcs as (start, end) in sweep order while sweeping; each with the oldest leaf below it.
@@ -59,18 +79,14 @@ MergeTree sweep(const Volume& volume, const T* values, const VertexOrder& vo) {
   };
   ComponentForest components(n);
   // Earlier in the sweep.
-  auto before = [values](int32_t a, int32_t b) {
-    return Upwards ? precedes(a, values[a], b, values[b]) : precedes(b, values[b], a, values[a]);
-  };
+  auto before = [&graph](int32_t a, int32_t b) { return Upwards ? graph.precedes(a, b) : graph.precedes(b, a); };
 
   for (int32_t step = 0; step < n; ++step) {
     const int32_t v = vo.order[Upwards ? step : n - 1 - step];
-    const T value = values[v];
     int32_t root = v, oldest = -1, count = 0;
     int32_t arcsIn[14];
     components.start(v);
-    mesh.forEachNeighbor(v, [&](int32_t u) {
-      if (Upwards ? !precedes(u, values[u], v, value) : !precedes(v, value, u, values[u])) return;  // not swept yet
+    graph.template forEachSwept<Upwards>(v, [&](int32_t u) {
       const int32_t other = components.find(u);
       if (other == root) return;  // already joined through another neighbour
       // A component's current arc is the arc of its most recently swept vertex.
@@ -94,8 +110,8 @@ MergeTree sweep(const Volume& volume, const T* values, const VertexOrder& vo) {
       p.type = Upwards ? PairType::MinSaddle : PairType::SaddleMax;
       p.birthVertex = Upwards ? leaf : v;
       p.deathVertex = Upwards ? v : leaf;
-      p.birthValue = static_cast<double>(values[p.birthVertex]);
-      p.deathValue = static_cast<double>(values[p.deathVertex]);
+      p.birthValue = graph.value(p.birthVertex);
+      p.deathValue = graph.value(p.deathVertex);
       t.pairs.push_back(p);
     }
     const bool isRoot = step == n - 1;
@@ -122,9 +138,18 @@ MergeTree sweep(const Volume& volume, const T* values, const VertexOrder& vo) {
 MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction) {
   switch (direction) {
     case TreeType::Join:
-      return visitValues(volume, [&](const auto* values) { return sweep<true>(volume, values, order); });
+      return visitValues(volume, [&](const auto* values) { return sweep<true>(FreudenthalGraph(volume, values), order); });
     case TreeType::Split:
-      return visitValues(volume, [&](const auto* values) { return sweep<false>(volume, values, order); });
+      return visitValues(volume, [&](const auto* values) { return sweep<false>(FreudenthalGraph(volume, values), order); });
+    case TreeType::Contour: break;
+  }
+  throw std::logic_error("sweepMergeTree: the direction must be Join or Split");
+}
+
+MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction) {
+  switch (direction) {
+    case TreeType::Join: return sweep<true>(mesh, mesh.order());
+    case TreeType::Split: return sweep<false>(mesh, mesh.order());
     case TreeType::Contour: break;
   }
   throw std::logic_error("sweepMergeTree: the direction must be Join or Split");

@@ -25,4 +25,8 @@ struct MergeTree {
 // Cost: O(n * 14 * alpha(n)); memory 9 bytes a vertex while it runs.
 MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction);
 
+class InterpolantMesh;
+// The same sweep over the trilinear interpolant's mesh: voxels and saddles, in mesh.order().
+MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction);
+
 }  // namespace topovol

@@ -71,7 +71,7 @@ class PruningState {
     // The node stays critical: the pruned voxels join the arc that holds the node's own vertex,
     // so the segment stays connected; if that is the leaf itself, the node's first arc on the other
     // side (else on the same side).
-    int32_t target = liveArcOf(tree_.vertexArc[tree_.nodes[inner].vertex]);
+    int32_t target = liveArcOf(tree_.nodes[inner].arc);
     if (target == arc) {
       int32_t other = -1, same = -1;
       forEachLiveArc(inner, [&](int32_t a) {

@@ -6,6 +6,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include "topology/contour_tree.h"
+#include "topology/interpolant_mesh.h"
 #include "topology/merge_tree.h"
 
 namespace topovol {
@@ -26,49 +27,79 @@ PersistencePair globalPair(const Volume& volume, const VertexOrder& vo) {
 }
 }  // namespace
 
-Topology computeTopology(const Volume& volume, TreeType type) {
+// The sweeps, the contour-tree merge and the node-level tree, each step given for one mesh.
+template <class Sweep, class Merge, class Build> void computeTrees(Topology& t, Sweep&& sweep, Merge&& merge, Build&& build) {
+  using Clock = std::chrono::steady_clock;
+  MergeTree join, split;
+  auto timedSweep = [&](TreeType direction, MergeTree& out, double& seconds) {
+    const auto begin = Clock::now();
+    out = sweep(direction);
+    seconds = secondsSince(begin);
+  };
+  if (t.type == TreeType::Contour)
+    tbb::parallel_invoke([&] { timedSweep(TreeType::Join, join, t.times.join); },
+                         [&] { timedSweep(TreeType::Split, split, t.times.split); });
+  else if (t.type == TreeType::Join)
+    timedSweep(TreeType::Join, join, t.times.join);
+  else
+    timedSweep(TreeType::Split, split, t.times.split);
+
+  t.pairs = std::move(join.pairs);
+  t.pairs.insert(t.pairs.end(), split.pairs.begin(), split.pairs.end());
+  auto start = Clock::now();
+  if (t.type == TreeType::Contour) {
+    ContourTreeArcs contour = merge(std::move(join), std::move(split));
+    t.times.merge = secondsSince(start);
+    start = Clock::now();
+    t.tree = build(std::move(contour.vertexArc), contour.arcs);
+  } else {
+    MergeTree& tree = t.type == TreeType::Join ? join : split;
+    t.tree = build(std::move(tree.vertexArc), tree.arcs);
+  }
+  t.times.build = secondsSince(start);
+}
+
+Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh) {
   using Clock = std::chrono::steady_clock;
   Topology t;
   t.type = type;
+  t.mesh = mesh;
   t.valueRange = valueRange(volume);
   auto start = Clock::now();
   const VertexOrder vo = sortVertices(volume);
   t.times.sort = secondsSince(start);
 
-  MergeTree join, split;
-  auto sweep = [&](TreeType direction, MergeTree& out, double& seconds) {
-    const auto begin = Clock::now();
-    out = sweepMergeTree(volume, vo, direction);
-    seconds = secondsSince(begin);
-  };
-  if (type == TreeType::Contour)
-    tbb::parallel_invoke([&] { sweep(TreeType::Join, join, t.times.join); },
-                         [&] { sweep(TreeType::Split, split, t.times.split); });
-  else if (type == TreeType::Join)
-    sweep(TreeType::Join, join, t.times.join);
-  else
-    sweep(TreeType::Split, split, t.times.split);
-
-  t.pairs = std::move(join.pairs);
-  t.pairs.insert(t.pairs.end(), split.pairs.begin(), split.pairs.end());
+  if (mesh == MeshConvention::Freudenthal) {
+    computeTrees(
+        t, [&](TreeType direction) { return sweepMergeTree(volume, vo, direction); },
+        [&](MergeTree&& join, MergeTree&& split) { return mergeContourTree(std::move(join), std::move(split), vo, volume); },
+        [&](LargeVector<int32_t>&& arcOf, const auto& arcs) { return buildTree(type, std::move(arcOf), arcs, vo, volume); });
+  } else {
+    start = Clock::now();
+    const InterpolantMesh interpolant(volume, vo);
+    t.times.saddles = secondsSince(start);
+    computeTrees(
+        t, [&](TreeType direction) { return sweepMergeTree(interpolant, direction); },
+        [&](MergeTree&& join, MergeTree&& split) { return mergeContourTree(std::move(join), std::move(split), interpolant); },
+        [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
+          return buildTree(type, std::move(arcOf), arcs, interpolant.order(), volume, interpolant.saddles());
+        });
+    t.saddles = interpolant.saddles();
+  }
+  // The global extrema are voxels in either mesh: the interpolant has no extremum between them.
   if (type == TreeType::Contour) t.pairs.push_back(globalPair(volume, vo));
   sortPairs(t.pairs);
 
   start = Clock::now();
-  if (type == TreeType::Contour) {
-    ContourTreeArcs contour = mergeContourTree(std::move(join), std::move(split), vo, volume);
-    t.times.merge = secondsSince(start);
-    start = Clock::now();
-    t.tree = buildTree(type, std::move(contour.vertexArc), contour.arcs, vo, volume);
-  } else {
-    MergeTree& merge = type == TreeType::Join ? join : split;
-    t.tree = buildTree(type, std::move(merge.vertexArc), merge.arcs, vo, volume);
-  }
-  t.times.build = secondsSince(start);
-  start = Clock::now();
   t.hierarchy = buildSimplificationHierarchy(t.tree);
   t.times.hierarchy = secondsSince(start);
   return t;
+}
+
+std::array<double, 3> elementPosition(const Topology& topology, const Volume& volume, int32_t element) {
+  const Dims& d = volume.dims;
+  if (element >= volume.voxelCount()) return saddlePosition(volume, topology.saddles[element - volume.voxelCount()]);
+  return {double(element % d[0]), double(element / d[0] % d[1]), double(element / (d[0] * d[1]))};
 }
 
 double absoluteThreshold(const Topology& topology, double fraction) {

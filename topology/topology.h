@@ -12,11 +12,13 @@
 namespace topovol {
 
 struct StageTimes {  // seconds
-  double sort = 0, join = 0, split = 0, merge = 0, build = 0, hierarchy = 0;
+  double sort = 0, saddles = 0, join = 0, split = 0, merge = 0, build = 0, hierarchy = 0;
 };
 
 struct Topology {
   TreeType type = TreeType::Contour;
+  MeshConvention mesh = MeshConvention::Freudenthal;
+  std::vector<InterpolantSaddle> saddles;  // trilinear mesh: element n + j of nodes and pairs is saddles[j]
   Tree tree;
   std::vector<PersistencePair> pairs;  // of the unsimplified tree, sorted by sortPairs
   SimplificationHierarchy hierarchy;
@@ -24,11 +26,15 @@ struct Topology {
   StageTimes times;
 };
 
-// Computes the augmented tree of `type`, its pairs (join: min-saddle; split: saddle-max;
-// contour: both and the global min-max pair) and its simplification hierarchy. The join and
-// split sweeps of a contour tree run in parallel. Threads come from the TBB arena; results do
-// not depend on their number. Peak memory about 27 bytes a voxel for a contour tree of 8-bit data.
-Topology computeTopology(const Volume& volume, TreeType type);
+// Computes the augmented tree of `type` on the mesh `mesh`, its pairs (join: min-saddle; split:
+// saddle-max; contour: both and the global min-max pair) and its simplification hierarchy. The
+// join and split sweeps of a contour tree run in parallel. Threads come from the TBB arena;
+// results do not depend on their number. Peak memory about 27 bytes a voxel for a contour tree
+// of 8-bit data on the Freudenthal mesh, plus 24 bytes a saddle and 4 a voxel on the trilinear.
+Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh = MeshConvention::Freudenthal);
+
+// Where a node's or pair's element lies, in voxel coordinates (a saddle's between voxels).
+std::array<double, 3> elementPosition(const Topology& topology, const Volume& volume, int32_t element);
 
 // The absolute threshold for a fraction of the value range.
 double absoluteThreshold(const Topology& topology, double fraction);

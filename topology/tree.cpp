@@ -50,14 +50,16 @@ template <class T> void computeArcStats(Tree& tree, const T* values, const Dims&
 
 template <class T>
 Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
-                 const VertexOrder& vo, const T* values, const Dims& dims) {
+                 const VertexOrder& vo, const T* values, const Dims& dims, std::span<const InterpolantSaddle> saddles) {
   const int32_t n = static_cast<int32_t>(vertexArc.size());
+  const auto voxels = static_cast<int32_t>(dims[0] * dims[1] * dims[2]);
+  auto valueOf = [&](int32_t e) { return e < voxels ? static_cast<double>(values[e]) : saddles[e - voxels].value; };
   Tree tree;
   tree.type = type;
   tree.vertexArc = std::move(vertexArc);
   if (arcEnds.empty()) {
     if (n != 1) throw std::logic_error("buildTree: only a one-vertex volume has no arc");
-    tree.nodes.push_back({0, 0, static_cast<double>(values[0]), NodeType::Minimum, 0, 0});
+    tree.nodes.push_back({0, 0, static_cast<double>(values[0]), NodeType::Minimum, 0, 0, 0});
     tree.arcs.push_back({0, 0, 0, {}});
     tree.vertexArc[0] = 0;
     computeArcStats(tree, values, dims);
@@ -68,7 +70,7 @@ Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc, const std::vecto
   LargeVector<uint8_t> isNode(n, 0);
   for (const auto& [lo, hi] : arcEnds) isNode[lo] = isNode[hi] = 1;
   for (const auto& [position, v] : selectInOrder(isNode, vo))
-    tree.nodes.push_back({v, position, static_cast<double>(values[v])});
+    tree.nodes.push_back({v, position, valueOf(v)});
   LargeVector<int32_t> nodeIndex(n);  // read only at nodes
   for (int32_t k = 0; k < static_cast<int32_t>(tree.nodes.size()); ++k) nodeIndex[tree.nodes[k].vertex] = k;
   auto nodeOf = [&](int32_t v) { return nodeIndex[v]; };
@@ -93,19 +95,22 @@ Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc, const std::vecto
     tree.arcs.push_back(arcs[byEnds[k]]);
   }
   tbb::parallel_for(int32_t(0), n, [&](int32_t v) { tree.vertexArc[v] = newId[tree.vertexArc[v]]; });
+  for (TreeNode& node : tree.nodes) node.arc = tree.vertexArc[node.vertex];
+  tree.vertexArc.resize(voxels);  // saddles are no voxels
   computeArcStats(tree, values, dims);
   // Regular vertices are an arc's voxels but its nodes.
   for (TreeArc& arc : tree.arcs) arc.regularCount = arc.stats.voxelCount;
-  for (const TreeNode& node : tree.nodes) --tree.arcs[tree.vertexArc[node.vertex]].regularCount;
+  for (const TreeNode& node : tree.nodes)
+    if (node.vertex < voxels) --tree.arcs[node.arc].regularCount;
   return tree;
 }
 
 }  // namespace
 
 Tree buildTree(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
-               const VertexOrder& order, const Volume& volume) {
+               const VertexOrder& order, const Volume& volume, std::span<const InterpolantSaddle> saddles) {
   return visitValues(volume, [&](const auto* values) {
-    return buildTreeOf(type, std::move(vertexArc), arcEnds, order, values, volume.dims);
+    return buildTreeOf(type, std::move(vertexArc), arcEnds, order, values, volume.dims, saddles);
   });
 }
 

@@ -5,8 +5,10 @@
 #include <array>
 #include <utility>
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "topology/interpolant_saddles.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
 #include "topology/volume.h"
@@ -14,12 +16,13 @@
 namespace topovol {
 
 struct TreeNode {
-  int32_t vertex = -1;
+  int32_t vertex = -1;  // a voxel, or in the trilinear mesh n + j for Topology::saddles[j]
   int32_t rank = -1;  // position in the vertex order: breaks ties between equal values
   double value = 0;
   NodeType type = NodeType::Minimum;
   uint8_t downDegree = 0;  // arcs towards lower values
   uint8_t upDegree = 0;    // arcs towards higher values
+  int32_t arc = -1;        // the node's arc, by Tree::vertexArc's rule
 };
 
 // What the vertices of one arc hold; node vertices count with the arc they belong to.
@@ -58,10 +61,11 @@ struct Tree {
                                    // arc above, else its lowest-numbered arc above.
 };
 
-// Builds the node-level tree from each vertex's arc and each arc's lower and upper vertex, as the
-// sweeps and the contour-tree merge give them (in any arc order). Nodes are the arcs' ends. A
-// one-vertex volume gives one node and one arc from it to itself.
+// Builds the node-level tree from each element's arc and each arc's lower and upper element, as
+// the sweeps and the contour-tree merge give them (in any arc order). Nodes are the arcs' ends.
+// Elements are the voxels, then (trilinear mesh) `saddles`, ordered by `order`; the tree keeps
+// the voxels' arcs. A one-vertex volume gives one node and one arc from it to itself.
 Tree buildTree(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
-               const VertexOrder& order, const Volume& volume);
+               const VertexOrder& order, const Volume& volume, std::span<const InterpolantSaddle> saddles = {});
 
 }  // namespace topovol

@@ -22,6 +22,20 @@ bool parseTreeType(std::string_view name, TreeType& type) {
   return false;
 }
 
+std::string_view meshConventionName(MeshConvention mesh) {
+  return mesh == MeshConvention::Trilinear ? "trilinear" : "freudenthal";
+}
+
+bool parseMeshConvention(std::string_view name, MeshConvention& mesh) {
+  for (MeshConvention m : {MeshConvention::Freudenthal, MeshConvention::Trilinear}) {
+    if (meshConventionName(m) == name) {
+      mesh = m;
+      return true;
+    }
+  }
+  return false;
+}
+
 std::string_view nodeTypeName(NodeType type) {
   switch (type) {
     case NodeType::Minimum: return "min";

@@ -11,6 +11,12 @@ namespace topovol {
 // Contour tree: both, merged (Carr, Snoeyink and Axen 2003).
 enum class TreeType { Join, Split, Contour };
 
+// Which field's topology the trees describe. Freudenthal: the piecewise-linear field on TTK's
+// triangulation of the grid (every cube cut into six tetrahedra; results compare with TTK
+// vertex for vertex). Trilinear: the trilinear interpolant the renderer samples (6-neighbour
+// edges plus the saddles inside faces and cells, which become nodes of their own).
+enum class MeshConvention { Freudenthal, Trilinear };
+
 // Node types use TTK's names: saddle1 has two arcs below and one above, saddle2 the reverse;
 // degenerate is any other multi-saddle.
 enum class NodeType { Minimum, Maximum, Saddle1, Saddle2, Degenerate };
@@ -22,6 +28,8 @@ enum class PairType { MinSaddle, SaddleMax, Global };
 
 std::string_view treeTypeName(TreeType type);
 bool parseTreeType(std::string_view name, TreeType& type);
+std::string_view meshConventionName(MeshConvention mesh);
+bool parseMeshConvention(std::string_view name, MeshConvention& mesh);
 std::string_view nodeTypeName(NodeType type);
 std::string_view pairTypeName(PairType type);
 

@@ -8,13 +8,17 @@
 
 namespace topovol {
 
-PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType treeShown, double fraction,
-                                         size_t segmentCount, const char* busy) {
+PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType treeShown, MeshConvention meshShown,
+                                         double fraction, size_t segmentCount, const char* busy) {
   PersistenceChoice choice;
   int tree = int(treeShown);
   const char* trees[] = {"join", "split", "contour"};
   static_assert(int(TreeType::Join) == 0 && int(TreeType::Split) == 1 && int(TreeType::Contour) == 2);
   if (ImGui::Combo("tree", &tree, trees, 3) && tree != int(treeShown)) choice.tree = TreeType(tree);
+  int mesh = int(meshShown);
+  const char* meshes[] = {"freudenthal (TTK)", "trilinear (as rendered)"};
+  static_assert(int(MeshConvention::Freudenthal) == 0 && int(MeshConvention::Trilinear) == 1);
+  if (ImGui::Combo("mesh", &mesh, meshes, 2) && mesh != int(meshShown)) choice.mesh = MeshConvention(mesh);
   if (busy) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", busy);
 
   const auto& range = topology.valueRange;

@@ -269,11 +269,12 @@ struct Viewer {
 
   // Another tree type: computed in the background (seconds on 256^3) while the window goes on
   // showing the current one.
-  void setTree(TreeType type) {
-    if (type == scene.tree || busy()) return;
+  void setTree(TreeType type, MeshConvention mesh) {
+    if ((type == scene.tree && mesh == scene.mesh) || busy()) return;
     scene.tree = type;
-    treeJob.start([this, type, f = scene.persistence] {
-      Topology t = computeTopology(data.volume, type);
+    scene.mesh = mesh;
+    treeJob.start([this, type, mesh, f = scene.persistence] {
+      Topology t = computeTopology(data.volume, type, mesh);
       Segmented s = segmentAt(data.volume, t, f);
       return std::pair{std::move(t), std::move(s)};
     });
@@ -286,6 +287,7 @@ struct Viewer {
       t = treeJob.take();
     } catch (const std::exception& e) {
       scene.tree = data.topology.type;
+      scene.mesh = data.topology.mesh;
       message = e.what();
       fail(message);
     }
@@ -419,9 +421,9 @@ struct Viewer {
     char busyText[96] = "";
     if (treeJob.running()) std::snprintf(busyText, sizeof busyText, "computing the tree... %.1f s", treeJob.seconds());
     else if (segmentJob.running()) std::snprintf(busyText, sizeof busyText, "simplifying...");
-    const PersistenceChoice c = persistence.draw(data.topology, scene.tree, scene.persistence, segmentCount(),
-                                                 busyText[0] ? busyText : nullptr);
-    if (c.tree) setTree(*c.tree);
+    const PersistenceChoice c = persistence.draw(data.topology, scene.tree, scene.mesh, scene.persistence,
+                                                 segmentCount(), busyText[0] ? busyText : nullptr);
+    if (c.tree || c.mesh) setTree(c.tree.value_or(scene.tree), c.mesh.value_or(scene.mesh));
     if (c.threshold) setThreshold(*c.threshold);
     ImGui::End();
   }
@@ -508,7 +510,11 @@ struct Viewer {
     if (s.verb == "tree") {
       TreeType type;
       parseTreeType(s.argument, type);
-      setTree(type);
+      setTree(type, scene.mesh);
+    } else if (s.verb == "mesh") {
+      MeshConvention mesh;
+      parseMeshConvention(s.argument, mesh);
+      setTree(scene.tree, mesh);
     } else if (s.verb == "wait-passes") {
       // Refinement stops at the scene's pass count, so the image waited for is exactly N passes.
       const int passes = std::max(1, std::stoi(s.argument));

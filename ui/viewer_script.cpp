@@ -22,7 +22,7 @@ const std::map<std::string, int>& verbs() {
       {"opacity", 2},        {"opacity-axis", 1},  {"drag", 2},          {"tf-click", 2},       {"tf-right-click", 2},
       {"tf-drag", 4},        {"tree-click", 1},    {"tree-ctrl-click", 1}, {"screenshot", kWord},
       {"save-image", kWord}, {"save-scene", kWord}, {"open", kWord},      {"tree", kWord},
-      {"function", kWord},   {"colormap", kWord},  {"boundary", kWord},  {"clear-selection", 0}, {"quit", 0}};
+      {"mesh", kWord},       {"function", kWord},   {"colormap", kWord},  {"boundary", kWord},  {"clear-selection", 0}, {"quit", 0}};
   return v;
 }
 
@@ -62,6 +62,8 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
     if (takes > 0 && !numbers(step.argument, takes)) fail(step.verb + (takes == 1 ? " needs a number" : " needs " + std::to_string(takes) + " numbers"));
     TreeType type;
     if (step.verb == "tree" && !parseTreeType(step.argument, type)) fail("tree needs join, split or contour");
+    MeshConvention mesh;
+    if (step.verb == "mesh" && !parseMeshConvention(step.argument, mesh)) fail("mesh needs freudenthal or trilinear");
     if (step.verb == "boundary" && step.argument != "voxel" && step.argument != "exact") fail("boundary needs voxel or exact");
     steps.push_back(step);
   }

@@ -52,6 +52,7 @@ class Cli(CliCase):
         notvdb = self.write("fake.vdb", np.zeros(100, np.uint8))
         self.assert_bad_input("analyze", notvdb, says=("fake.vdb", "OpenVDB"))
         self.assert_bad_input("analyze", short, "--tree", "forest", says=("forest",))
+        self.assert_bad_input("analyze", short, "--mesh", "tetrahedral", says=("tetrahedral",))
         ok = self.write("ok_2x2x2_uint8.raw", np.arange(8, dtype=np.uint8))
         self.assert_bad_input("analyze", ok, "--persistence", "-1", says=("--persistence",))
         self.assert_bad_input("analyze", ok, "--persistence", "2", "--relative", says=("--persistence",))
@@ -103,6 +104,29 @@ class Cli(CliCase):
             self.assertEqual(sum(a["histogram"]), a["voxels"])
         node_ids = {nd["id"] for nd in tree["nodes"]}
         self.assertTrue(all(a["lower"] in node_ids and a["upper"] in node_ids for a in tree["arcs"]))
+
+    def test_trilinear_mesh_nodes(self):
+        """Saddle nodes of the trilinear mesh: ids past the voxels, positions between them, and
+        values between the voxels' values around them."""
+        vol = self.path("g_12x10x8_float32.raw")
+        run("generate", "noise", "--dims", "12,10,8", "--type", "float32", "--levels", "50", "-o", vol, check=0)
+        nodes_csv, pairs_csv = self.path("tn.csv"), self.path("tp.csv")
+        p = run("analyze", vol, "--mesh", "trilinear", "--nodes", nodes_csv, "--pairs", pairs_csv, check=0)
+        self.assertIn("face and body saddles", p.stdout)
+        values = np.fromfile(vol, dtype="<f4").reshape(8, 10, 12)
+        with open(nodes_csv) as f:
+            nodes = list(csv.DictReader(f))
+        saddles = [r for r in nodes if int(r["vertex_id"]) >= values.size]
+        self.assertGreater(len(saddles), 0)
+        for r in saddles:
+            x, y, z = (float(r[k]) for k in "xyz")
+            self.assertTrue(any(c != int(c) for c in (x, y, z)), r)  # not at a voxel
+            x0, y0, z0 = (min(int(c), d - 2) if d > 1 else 0 for c, d in ((x, 12), (y, 10), (z, 8)))
+            cell = values[z0:z0 + 2, y0:y0 + 2, x0:x0 + 2]
+            self.assertTrue(cell.min() <= float(r["value"]) <= cell.max(), r)
+        with open(pairs_csv) as f:
+            ids = {int(r[k]) for r in csv.DictReader(f) for k in ("birth_vertex", "death_vertex")}
+        self.assertTrue(any(i >= values.size for i in ids))  # saddles die in pairs
 
     def test_same_bytes_for_any_thread_count(self):
         vol = self.path("p_40x36x32_uint8.raw")

@@ -105,6 +105,7 @@ TEST_CASE("mistakes name the file and the key", "[render][scene]") {
   check(withTopLevel("render", R"({"background": [0, 0, 2]})"), "render.background components");
   check(withTopLevel("render", R"({"light": {"direction": [0, 0, 0]}})"), "render.light.direction must not be zero");
   check(withTopLevel("topology", R"({"tree": "forest"})"), "topology.tree: unknown tree 'forest'");
+  check(withTopLevel("topology", R"({"mesh": "tetrahedral"})"), "topology.mesh: unknown mesh 'tetrahedral'");
   check(withTopLevel("topology", R"({"persistence": 2, "relative": true})"), "topology.persistence must be between 0 and 1");
   check(withTopLevel("hidden", "[1, -2]"), "hidden must hold segment ids");
   check(withTopLevel("groups", R"([{"segments": [1], "transfer_function": {"opacity": [], "color": "viridis"}}])"),
@@ -129,13 +130,14 @@ TEST_CASE("a saved scene loads back the same", "[render][scene]") {
   const std::string text = withTopLevel("groups", R"([{"name": "pocket", "segments": [3, 4],
       "transfer_function": {"opacity": [[10, 0], [80, 0.7]], "color": [[10, 1, 0, 0], [80, 0, 0, 1]]}}],
       "hidden": [0], "camera": {"eye": [40, -90, 30], "target": [4, 4, 4], "up": [0, 0, 1], "fov": 25},
-      "image": {"width": 320, "height": 200}, "topology": {"tree": "join", "persistence": 0.05, "relative": true},
+      "image": {"width": 320, "height": 200}, "topology": {"tree": "join", "mesh": "trilinear", "persistence": 0.05, "relative": true},
       "render": {"step": 0.5, "passes": 8, "shading": true, "termination": 0.9, "skipping": false,
                  "background": [0.1, 0.2, 0.3], "light": {"direction": [1, 0, -1], "ambient": 0.2, "diffuse": 0.6, "specular": 0.4, "shininess": 16}})");
   const Scene a = loadScene(dir.write("a.json", text));
   saveScene(a, (dir.path / "b.json").string());
   const Scene b = loadScene((dir.path / "b.json").string());
   CHECK(b.tree == TreeType::Join);
+  CHECK(b.mesh == MeshConvention::Trilinear);
   CHECK(b.persistence == a.persistence);
   CHECK(b.relative);
   REQUIRE(b.groups.size() == 1);

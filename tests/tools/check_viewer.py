@@ -68,6 +68,10 @@ save-image {work}/{name}_exact.png
 tree join
 wait-passes 2
 save-image {work}/{name}_join.png
+mesh trilinear
+wait-passes 2
+save-image {work}/{name}_trilinear.png
+save-scene {work}/{name}_trilinear.json
 quit
 """)
     return view_script(work, name, [SCENE], "")
@@ -197,7 +201,17 @@ def main():
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
         # Another tree type, computed in the background: the image follows.
         assert np.abs(png_pixels(f"{work}/a_join.png", work) - recoloured).max() > 0, "the join tree changed nothing"
-        for name in ("all", "no_shell", "turned", "recoloured", "voxel", "fine", "back", "selected", "cleared", "join"):
+        # The interpolant's tree (the trilinear mesh): computed in the background, saved with the
+        # session, and the saved session renders the same on the command line.
+        with open(f"{work}/a_trilinear.json") as f:
+            topology = json.load(f)["topology"]
+        assert topology["mesh"] == "trilinear" and topology["tree"] == "join", topology
+        run(TOPOVOL, "render", f"{work}/a_trilinear.json", "-o", f"{work}/cli_trilinear.png")
+        p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
+                            f"{work}/a_trilinear.png", f"{work}/cli_trilinear.png"], capture_output=True, text=True)
+        assert p.returncode in (0, 1), f"the trilinear session renders otherwise on the command line:\n{p.stdout}"
+        for name in ("all", "no_shell", "turned", "recoloured", "voxel", "fine", "back", "selected", "cleared", "join",
+                     "trilinear"):
             with open(f"{work}/a_{name}.png", "rb") as f, open(f"{work}/b_{name}.png", "rb") as g:
                 assert f.read() == g.read(), f"the same script gave another {name} image"
         check_opening(work)

@@ -11,8 +11,24 @@
 
 namespace topovol::test {
 
-// True if the voxels with label[v] == id are connected under the mesh.
-template <class Labels> bool isConnected(const Dims& dims, const Labels& label, int64_t id) {
+// Calls f(u) for the voxels sharing a cell with v (26 neighbours): in the trilinear interpolant a
+// sublevel set's voxels connect through faces and cells, not only along the grid's edges.
+template <class F> void forEachCellNeighbor(const Dims& dims, int32_t v, F&& f) {
+  const GridMesh mesh(dims);
+  const auto [x, y, z] = mesh.coordinates(v);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int64_t nx = x + dx, ny = y + dy, nz = z + dz;
+        if ((dx || dy || dz) && nx >= 0 && ny >= 0 && nz >= 0 && nx < dims[0] && ny < dims[1] && nz < dims[2])
+          f(static_cast<int32_t>(nx + dims[0] * (ny + dims[1] * nz)));
+      }
+}
+
+// True if the voxels with label[v] == id are connected under the mesh (TTK's triangulation, or
+// for the trilinear mesh any two voxels of a cell).
+template <class Labels>
+bool isConnected(const Dims& dims, const Labels& label, int64_t id, MeshConvention convention = MeshConvention::Freudenthal) {
   const GridMesh mesh(dims);
   const int32_t n = mesh.vertexCount();
   int32_t start = -1;
@@ -31,12 +47,16 @@ template <class Labels> bool isConnected(const Dims& dims, const Labels& label, 
     const int32_t v = queue.front();
     queue.pop_front();
     ++reached;
-    mesh.forEachNeighbor(v, [&](int32_t u) {
+    auto visit = [&](int32_t u) {
       if (!seen[u] && static_cast<int64_t>(label[u]) == id) {
         seen[u] = 1;
         queue.push_back(u);
       }
-    });
+    };
+    if (convention == MeshConvention::Trilinear)
+      forEachCellNeighbor(dims, v, visit);
+    else
+      mesh.forEachNeighbor(v, visit);
   }
   return reached == total;
 }
@@ -48,7 +68,8 @@ template <class Labels> bool isConnected(const Dims& dims, const Labels& label, 
 // segment, and ends[k] the lower and upper node of arc or segment k.
 template <class Labels>
 void checkSubtreesConnected(const Dims& dims, TreeType type, const Labels& labels,
-                            const std::vector<std::array<int32_t, 2>>& ends) {
+                            const std::vector<std::array<int32_t, 2>>& ends,
+                            MeshConvention convention = MeshConvention::Freudenthal) {
   REQUIRE(type != TreeType::Contour);
   const bool join = type == TreeType::Join;
   // Each arc's parent: the arc leaving its root-side node towards the root.
@@ -64,7 +85,7 @@ void checkSubtreesConnected(const Dims& dims, TreeType type, const Labels& label
       while (a >= 0 && a != static_cast<int32_t>(k)) a = parent[a];
       inside[v] = a >= 0;
     }
-    CHECK(isConnected(dims, inside, 1));
+    CHECK(isConnected(dims, inside, 1, convention));
   }
 }
 
@@ -82,8 +103,8 @@ inline std::vector<std::array<int32_t, 2>> segmentEnds(const Segmentation& s) {
 
 // Tree invariants: a tree (arcs = nodes - 1), every vertex on one arc, counts add up, arcs rise,
 // regular values inside their arc's range, node degrees match the arcs; for merge trees,
-// connected subtrees.
-inline void checkTree(const Volume& volume, const Tree& tree) {
+// connected subtrees. Saddle nodes of the trilinear mesh are no voxels.
+inline void checkTree(const Volume& volume, const Tree& tree, MeshConvention convention = MeshConvention::Freudenthal) {
   const int64_t n = volume.voxelCount();
   REQUIRE(static_cast<int64_t>(tree.vertexArc.size()) == n);
   if (n == 1) {
@@ -100,11 +121,15 @@ inline void checkTree(const Volume& volume, const Tree& tree) {
     ++down[a.upperNode];
     regular += a.regularCount;
   }
-  CHECK(regular + static_cast<int64_t>(tree.nodes.size()) == n);
+  int64_t voxelNodes = 0;
+  for (const TreeNode& node : tree.nodes) voxelNodes += node.vertex < n;
+  CHECK(regular + voxelNodes == n);
   for (std::size_t k = 0; k < tree.nodes.size(); ++k) {
     CHECK(tree.nodes[k].upDegree == up[k]);
     CHECK(tree.nodes[k].downDegree == down[k]);
     CHECK(tree.nodes[k].type == classifyNode(down[k], up[k]));
+    if (k > 0) CHECK(tree.nodes[k - 1].value <= tree.nodes[k].value);
+    CHECK(std::isfinite(tree.nodes[k].value));
   }
   std::vector<int64_t> count(tree.arcs.size(), 0);
   for (int64_t v = 0; v < n; ++v) {
@@ -119,7 +144,8 @@ inline void checkTree(const Volume& volume, const Tree& tree) {
   for (std::size_t a = 0; a < tree.arcs.size(); ++a) {
     CHECK(count[a] == tree.arcs[a].stats.voxelCount);
   }
-  if (tree.type != TreeType::Contour) checkSubtreesConnected(volume.dims, tree.type, tree.vertexArc, arcEnds(tree));
+  if (tree.type != TreeType::Contour)
+    checkSubtreesConnected(volume.dims, tree.type, tree.vertexArc, arcEnds(tree), convention);
 }
 
 // Segmentation invariants: ids dense, every voxel in one segment, counts and value ranges match.
