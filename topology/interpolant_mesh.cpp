@@ -27,10 +27,12 @@ struct SaddleKey {
 InterpolantMesh::InterpolantMesh(const Volume& volume, const VertexOrder& vertexOrder)
     : volume_(volume), grid_(volume.dims) {
   const int32_t n = grid_.vertexCount();
-  LargeVector<int32_t> voxelRank(n);
+  std::vector<InterpolantSaddle> found = findInterpolantSaddles(volume);
+  // The voxels' ranks first, in the array that later holds every element's.
+  rank_.resize(static_cast<std::size_t>(n) + found.size());
+  LargeVector<int32_t>& voxelRank = rank_;
   tbb::parallel_for(int32_t(0), n, [&](int32_t g) { voxelRank[vertexOrder.order[g]] = g; });
 
-  std::vector<InterpolantSaddle> found = findInterpolantSaddles(volume);
   std::vector<SaddleKey> keys;
   keys.reserve(found.size());
   for (int32_t j = 0; j < static_cast<int32_t>(found.size()); ++j) {
@@ -53,7 +55,7 @@ InterpolantMesh::InterpolantMesh(const Volume& volume, const VertexOrder& vertex
   // Merge the voxels' order with the saddles'.
   const auto m = static_cast<int32_t>(saddles_.size());
   order_.order.resize(static_cast<std::size_t>(n) + m);
-  rank_.resize(static_cast<std::size_t>(n) + m);
+  rank_.resize(static_cast<std::size_t>(n) + m);  // overwritten below, after the keys were taken
   int32_t g = 0, j = 0;
   for (int32_t position = 0; position < n + m; ++position) {
     bool voxelFirst = j == m;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "topology/grid_mesh.h"
@@ -25,6 +26,7 @@ class InterpolantMesh {
   const VertexOrder& order() const { return order_; }       // every element, lowest first
   const LargeVector<int32_t>& ranks() const { return rank_; }  // each element's place in order()
   const std::vector<InterpolantSaddle>& saddles() const { return saddles_; }
+  std::vector<InterpolantSaddle> releaseSaddles() && { return std::move(saddles_); }
   double value(int32_t element) const;
   bool precedes(int32_t a, int32_t b) const { return rank_[a] < rank_[b]; }
 

@@ -50,6 +50,15 @@ bool bodySaddle(const Trilinear& t, double sign, BodyPoint& out) {
   return true;
 }
 
+// The face normal to `normal`: its two in-plane axes u < v and its corners (0, u, v, uv) as cell
+// corners.
+struct Face {
+  int u, v;
+  std::array<int, 4> corners;
+  explicit Face(int normal)
+      : u(normal == 0 ? 1 : 0), v(normal == 2 ? 1 : 2), corners{0, 1 << u, 1 << v, (1 << u) | (1 << v)} {}
+};
+
 // Divides the values by their largest magnitude, so that the products below cannot overflow even
 // for values near the type's limits; returns that magnitude (1 if all are zero).
 template <std::size_t N> double normalize(std::array<double, N>& f) {
@@ -93,8 +102,7 @@ template <class T> class SaddleFinder {
   // A face is ambiguous when both corners of one diagonal come before both of the other; its
   // bilinear saddle, f0 - (f0 - f1)(f0 - f2) / D, then joins the low pair and the high pair.
   void faceSaddle(int32_t base, int normal, std::vector<InterpolantSaddle>& out) const {
-    const int u = normal == 0 ? 1 : 0, v = normal == 2 ? 1 : 2;
-    const std::array<int, 4> corner{0, 1 << u, 1 << v, (1 << u) | (1 << v)};
+    const std::array<int, 4> corner = Face(normal).corners;
     int lowA = corner[0], lowB = corner[3], highA = corner[1], highB = corner[2];
     if (before(vertex(base, later(base, highA, highB)), vertex(base, earlier(base, lowA, lowB)))) {
       std::swap(lowA, highA);
@@ -201,15 +209,13 @@ std::array<double, 3> saddlePosition(const Volume& volume, const InterpolantSadd
     bodySaddle(Trilinear(f), saddle.kind == SaddleKind::BodyPlus ? 1 : -1, b);
     local = b.position;
   } else {
-    const int normal = static_cast<int>(saddle.kind);
-    const int u = normal == 0 ? 1 : 0, v = normal == 2 ? 1 : 2;
+    const Face face(static_cast<int>(saddle.kind));
     std::array<double, 4> f;
-    const std::array<int, 4> corners{0, 1 << u, 1 << v, (1 << u) | (1 << v)};
-    for (int i = 0; i < 4; ++i) f[i] = volume.valueAt(cornerVertex(d, saddle.baseVertex, corners[i]));
+    for (int i = 0; i < 4; ++i) f[i] = volume.valueAt(cornerVertex(d, saddle.baseVertex, face.corners[i]));
     normalize(f);
     const double D = f[0] - f[1] - f[2] + f[3];
-    local[u] = D == 0 ? 0.5 : (f[0] - f[2]) / D;
-    local[v] = D == 0 ? 0.5 : (f[0] - f[1]) / D;
+    local[face.u] = D == 0 ? 0.5 : (f[0] - f[2]) / D;
+    local[face.v] = D == 0 ? 0.5 : (f[0] - f[1]) / D;
   }
   return {corner[0] + local[0], corner[1] + local[1], corner[2] + local[2]};
 }

@@ -66,8 +66,10 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
   t.mesh = mesh;
   t.valueRange = valueRange(volume);
   auto start = Clock::now();
-  const VertexOrder vo = sortVertices(volume);
+  VertexOrder vo = sortVertices(volume);
   t.times.sort = secondsSince(start);
+  // The global extrema are voxels in either mesh: the interpolant has no extremum between them.
+  const PersistencePair global = globalPair(volume, vo);
 
   if (mesh == MeshConvention::Freudenthal) {
     computeTrees(
@@ -76,7 +78,8 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) { return buildTree(type, std::move(arcOf), arcs, vo, volume); });
   } else {
     start = Clock::now();
-    const InterpolantMesh interpolant(volume, vo);
+    InterpolantMesh interpolant(volume, vo);
+    vo = {};  // the mesh has its own order, over voxels and saddles
     t.times.saddles = secondsSince(start);
     computeTrees(
         t, [&](TreeType direction) { return sweepMergeTree(interpolant, direction); },
@@ -84,10 +87,9 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
           return buildTree(type, std::move(arcOf), arcs, interpolant.order(), volume, interpolant.saddles());
         });
-    t.saddles = interpolant.saddles();
+    t.saddles = std::move(interpolant).releaseSaddles();
   }
-  // The global extrema are voxels in either mesh: the interpolant has no extremum between them.
-  if (type == TreeType::Contour) t.pairs.push_back(globalPair(volume, vo));
+  if (type == TreeType::Contour) t.pairs.push_back(global);
   sortPairs(t.pairs);
 
   start = Clock::now();

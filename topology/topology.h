@@ -30,7 +30,8 @@ struct Topology {
 // saddle-max; contour: both and the global min-max pair) and its simplification hierarchy. The
 // join and split sweeps of a contour tree run in parallel. Threads come from the TBB arena;
 // results do not depend on their number. Peak memory about 27 bytes a voxel for a contour tree
-// of 8-bit data on the Freudenthal mesh, plus 24 bytes a saddle and 4 a voxel on the trilinear.
+// of 8-bit data on the Freudenthal mesh; the trilinear mesh's saddles (about half as many as the
+// voxels on noisy data) are elements of every stage, and its trees have more nodes.
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh = MeshConvention::Freudenthal);
 
 // Where a node's or pair's element lies, in voxel coordinates (a saddle's between voxels).

@@ -1,8 +1,11 @@
 // Topology benchmark: per volume, the time of each stage of a contour tree with segmentation,
 // re-simplification at ten thresholds, and peak memory, at 1 and 2 threads; medians of several
 // runs. A std::stable_sort of the same vertices is timed in the same run as a baseline for the sort.
+// With --mesh both, each volume's trees on TTK's triangulation and on the trilinear interpolant's
+// mesh are timed in alternation, run by run, so that the two are compared under the same load.
 //
 // usage: topology_bench [--data DIR] [--runs N] [--sizes 128,256,384] [--only NAME]
+//                       [--mesh freudenthal|trilinear|both]
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -30,8 +33,9 @@ using namespace topovol::bench;
 namespace {
 
 struct Figures {
-  std::vector<double> load, sort, join, split, merge, build, hierarchy, segment, total, resimplify, resimplifyMax,
-      peak, stdSort;
+  std::vector<double> load, sort, saddles, join, split, merge, build, hierarchy, segment, total, resimplify,
+      resimplifyMax, peak, stdSort;
+  std::size_t saddleCount = 0;
 };
 
 double stdSortSeconds(const Volume& v) {
@@ -44,7 +48,7 @@ double stdSortSeconds(const Volume& v) {
   return since(t);
 }
 
-void runOnce(const std::function<Volume()>& load, Figures& f, bool baseline) {
+void runOnce(const std::function<Volume()>& load, MeshConvention mesh, Figures& f, bool baseline) {
   releaseCachedBlocks();  // blocks kept from the previous run would count as this run's memory
   malloc_trim(0);
   resetPeakMemory();
@@ -52,10 +56,12 @@ void runOnce(const std::function<Volume()>& load, Figures& f, bool baseline) {
   const Volume v = load();
   f.load.push_back(since(t));
   t = Clock::now();
-  const Topology topo = computeTopology(v, TreeType::Contour);
+  const Topology topo = computeTopology(v, TreeType::Contour, mesh);
   const Segmentation s = segmentAtThreshold(topo.tree, topo.hierarchy, 0.0);
   const double total = since(t);
   f.sort.push_back(topo.times.sort);
+  f.saddles.push_back(topo.times.saddles);
+  f.saddleCount = topo.saddles.size();
   f.join.push_back(topo.times.join);
   f.split.push_back(topo.times.split);
   f.merge.push_back(topo.times.merge);
@@ -77,10 +83,12 @@ void runOnce(const std::function<Volume()>& load, Figures& f, bool baseline) {
   if (baseline) f.stdSort.push_back(stdSortSeconds(v));
 }
 
-void report(const std::string& name, int64_t voxels, int threads, const Figures& f) {
-  std::printf("| %s | %.1fM | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.1f / %.1f | %.0f |",
-              name.c_str(), voxels / 1e6, threads, median(f.load), median(f.sort), median(f.join), median(f.split),
-              median(f.merge), median(f.build), median(f.hierarchy), median(f.total), median(f.resimplify) * 1e3,
+void report(const std::string& name, int64_t voxels, int threads, MeshConvention mesh, const Figures& f) {
+  std::printf("| %s | %.1fM | %d | %s | %.3f | %.3f | %.3f (%.2fM) | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.1f / %.1f "
+              "| %.0f |",
+              name.c_str(), voxels / 1e6, threads, std::string(meshConventionName(mesh)).c_str(), median(f.load),
+              median(f.sort), median(f.saddles), f.saddleCount / 1e6, median(f.join), median(f.split), median(f.merge),
+              median(f.build), median(f.hierarchy), median(f.total), median(f.resimplify) * 1e3,
               median(f.resimplifyMax) * 1e3, median(f.peak));
   if (!f.stdSort.empty()) std::printf(" %.3f |", median(f.stdSort));
   std::printf("\n");
@@ -93,11 +101,21 @@ int main(int argc, char** argv) {
   std::string data = std::string(TOPOVOL_SHARED_DIR) + "/data", only;
   int runs = 3;
   std::vector<int> sizes{128, 256, 384};
+  std::vector<MeshConvention> meshes{MeshConvention::Freudenthal};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--data") data = value;
     else if (key == "--runs") runs = std::stoi(value);
     else if (key == "--only") only = value;
+    else if (key == "--mesh") {
+      meshes.clear();
+      for (MeshConvention m : {MeshConvention::Freudenthal, MeshConvention::Trilinear})
+        if (value == "both" || value == meshConventionName(m)) meshes.push_back(m);
+      if (meshes.empty()) {
+        std::fprintf(stderr, "--mesh: freudenthal, trilinear or both\n");
+        return 2;
+      }
+    }
     else if (key == "--sizes") {
       sizes.clear();
       for (std::size_t p = 0; p < value.size();) {
@@ -128,17 +146,18 @@ int main(int argc, char** argv) {
   }
 
   std::printf("contour tree + segmentation, median of %d runs; seconds unless stated\n\n", runs);
-  std::printf("| volume | voxels | threads | load | sort | join | split | merge | arcs | pruning | total (no load) "
-              "| re-simplify median / max ms | peak MiB | std::stable_sort |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| volume | voxels | threads | mesh | load | sort | saddles (count) | join | split | merge | arcs | pruning "
+              "| total (no load) | re-simplify median / max ms | peak MiB | std::stable_sort |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [name, load] : inputs) {
     if (!only.empty() && name.find(only) == std::string::npos) continue;
     for (int threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-      Figures f;
-      for (int run = 0; run < runs; ++run) runOnce(load, f, threads == 1 && run == 0);
+      std::vector<Figures> f(meshes.size());
+      for (int run = 0; run < runs; ++run)
+        for (std::size_t m = 0; m < meshes.size(); ++m) runOnce(load, meshes[m], f[m], threads == 1 && run == 0 && m == 0);
       const Volume probe = load();
-      report(name, probe.voxelCount(), threads, f);
+      for (std::size_t m = 0; m < meshes.size(); ++m) report(name, probe.voxelCount(), threads, meshes[m], f[m]);
     }
   }
   return 0;

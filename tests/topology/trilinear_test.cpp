@@ -118,6 +118,29 @@ TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and sma
   }
 }
 
+TEST_CASE("a mirrored volume has the same trilinear pairs; TTK's triangulation has a direction", "[topology][trilinear]") {
+  uint64_t state = 11;
+  std::vector<double> values(9 * 8 * 7);
+  for (double& v : values) v = static_cast<double>((state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11);
+  const Volume v = floatVolume({9, 8, 7}, [&](int x, int y, int z) { return values[x + 9 * (y + 8 * z)]; });
+  const Volume mirrored = floatVolume({9, 8, 7}, [&](int x, int y, int z) { return values[(8 - x) + 9 * (y + 8 * z)]; });
+  auto pairValues = [](const Volume& volume, MeshConvention mesh) {
+    std::vector<std::pair<double, double>> out;
+    for (const PersistencePair& p : computeTopology(volume, TreeType::Contour, mesh).pairs)
+      out.push_back({p.birthValue, p.deathValue});
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  // The same pairs up to rounding: a saddle's value is computed from its corners in another order.
+  const auto a = pairValues(v, MeshConvention::Trilinear), b = pairValues(mirrored, MeshConvention::Trilinear);
+  REQUIRE(a.size() == b.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    worst = std::max({worst, std::abs(a[k].first - b[k].first), std::abs(a[k].second - b[k].second)});
+  CHECK(worst <= 1e-12 * 9007199254740992.0);
+  CHECK(pairValues(v, MeshConvention::Freudenthal) != pairValues(mirrored, MeshConvention::Freudenthal));
+}
+
 TEST_CASE("the trilinear tree does not depend on the thread count", "[topology][trilinear]") {
   GenerateRecipe r;
   r.name = "noise";
