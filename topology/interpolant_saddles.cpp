@@ -79,6 +79,9 @@ template <class T> class SaddleFinder {
       for (int64_t x = 0; x < dims_[0]; ++x) {
         const std::array<int64_t, 3> p{x, y, z};
         const auto base = static_cast<int32_t>(x + dims_[0] * (y + dims_[1] * z));
+        // A constant cell (most of a scan's background) has no saddle: under the vertex order
+        // neither diagonal of a constant face comes before the other.
+        if (fits(p, -1) && isConstantCell(base)) continue;
         for (int normal = 0; normal < 3; ++normal)
           if (fits(p, normal)) faceSaddle(base, normal, out);
         if (fits(p, -1)) bodySaddles(base, out);
@@ -94,6 +97,12 @@ template <class T> class SaddleFinder {
   }
 
   int32_t vertex(int32_t base, int corner) const { return cornerVertex(dims_, base, corner); }
+  bool isConstantCell(int32_t base) const {
+    const T first = values_[base];
+    for (int c = 1; c < 8; ++c)
+      if (!(values_[vertex(base, c)] == first)) return false;
+    return true;
+  }
   bool before(int32_t a, int32_t b) const { return precedes(a, values_[a], b, values_[b]); }
   // Of two corners, the one earlier (or later) in the vertex order.
   int earlier(int32_t base, int c0, int c1) const { return before(vertex(base, c0), vertex(base, c1)) ? c0 : c1; }
