@@ -12,6 +12,7 @@ add_library(topovol_render
   scene_edit.cpp
   scene_segments.cpp
   segment_rule.cpp
+  visible_cells.cpp
   segment_volume.cpp
   transfer_function.cpp
   transfer_table.cpp

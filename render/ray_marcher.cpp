@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "render/segment_rule.h"
+#include "render/visible_cells.h"
 
 namespace topovol {
 
@@ -170,6 +171,25 @@ RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, dou
   return r;
 }
 
+// Where samples keep the cell they are in: the points whose nearest voxel (nearestVoxel's rounding
+// and clamping) lies in cell region c, as bounds on p + 1.5 per axis. Testing them is cheaper than
+// rounding every sample, and agrees with it exactly.
+struct CellRegion {
+  std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};  // empty
+  CellRegion() = default;
+  CellRegion(const BrickPool& pool, const std::array<int64_t, 3>& c) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = c[a] == 0 ? -INFINITY : double(kBrickSide * c[a] + 1);
+      hi[a] = kBrickSide * (c[a] + 1) >= pool.dims[a] ? INFINITY : double(kBrickSide * (c[a] + 1) + 1);
+    }
+  }
+  bool contains(const Vec3& p) const {
+    bool in = true;
+    for (int a = 0; a < 3; ++a) in &= p[a] + 1.5 >= lo[a] && p[a] + 1.5 < hi[a];
+    return in;
+  }
+};
+
 // The collected cells as sorted, disjoint spans to march.
 void spansOf(std::vector<CellHit>& hits, std::vector<std::array<double, 2>>& spans) {
   spans.clear();
@@ -196,12 +216,13 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   const uint32_t* cellTables = scene.cellTable->data();
   int64_t samples = 0;
   // The cell of the last sample, and what reading it needs: consecutive samples mostly share one.
-  std::array<int64_t, 3> cellAt{-1, -1, -1};
+  CellRegion region;
   int32_t cell = -1;
   Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
   const T* block = nullptr;
   uint32_t cellTable = kMixedCell;
   const bool exact = scene.hierarchy != nullptr;
+  const uint64_t* visible = scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     // With exact boundaries one sample past the span too: the step leaving a segment is split.
@@ -209,9 +230,9 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
     for (double t = (double(r.k) + r.offset) * s.step; t < end && r.alpha < s.termination;
          t = (double(++r.k) + r.offset) * s.step) {
       const Vec3 p = pointAt(r, t);
-      const std::array<int64_t, 3> v = nearestVoxel(pool, p);
-      if ((v[0] >> 3) != cellAt[0] || (v[1] >> 3) != cellAt[1] || (v[2] >> 3) != cellAt[2]) {
-        cellAt = {v[0] >> 3, v[1] >> 3, v[2] >> 3};
+      if (!region.contains(p)) {
+        const std::array<int64_t, 3> v = nearestVoxel(pool, p);
+        region = CellRegion(pool, {v[0] >> 3, v[1] >> 3, v[2] >> 3});
         cell = cellOf(pool, v);
         if (cell >= 0) {
           const BrickCell& c = pool.cells[cell];
@@ -224,11 +245,21 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       if (cell < 0 || (cellTable == kHiddenSegment && !leaving)) continue;
       // Within the block, float holds the position to 1e-6 voxels.
       const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
+      // A sample its cell's table cannot make visible contributes nothing; with exact boundaries
+      // only where the step from the previous sample stays in that table (no split to draw). The
+      // next sample reads its value afresh if it needs it.
+      if (visible && cellTable < kMixedCell &&
+          !mayBeVisible(visible + int64_t(cell) * kUniformWords, pool.border, q[0], q[1], q[2]) &&
+          (!exact || (r.last.k == r.k - 1 && r.last.table == cellTable))) {
+        if (exact) r.last = {r.k, cellTable, NAN, p, cell};
+        ++samples;
+        continue;
+      }
       const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = cellTable;
       if (table == kMixedCell) {  // (kHiddenSegment passes through: only the split can draw)
         table = tableOf(*scene.segmentTable, exact ? exactSegmentAt(scene, cell, blocks, p, value)
-                                                   : nearestVoxelSegment(pool, uint32_t(cell), v));
+                                                   : nearestVoxelSegment(pool, uint32_t(cell), nearestVoxel(pool, p)));
       }
       // A step crossing a boundary is split there: the part before takes the previous segment's
       // transfer function (at the mean value of that part), the rest this one's.
@@ -236,8 +267,8 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       Rgba before;
       if (exact) {
         // Entering after a sample the marcher skipped: read that one afresh.
-        const RayState::Sample previous =
-            r.last.k == r.k - 1 || table == kHiddenSegment ? r.last : probe(scene, r, r.k - 1, blocks);
+        const bool skipped = r.last.k != r.k - 1 ? table != kHiddenSegment : std::isnan(r.last.value) && r.last.table != table;
+        const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
         if (const auto split = boundaryInStep(scene, r, previous, r.k, table, cell, blocks, p, value)) {
           const auto [fraction, boundary] = *split;
           if (previous.table != kHiddenSegment) before = tables[previous.table].lookup(0.5f * (previous.value + boundary));

@@ -14,6 +14,7 @@
 #include "render/ray_marcher.h"
 #include "render/scene_segments.h"
 #include "render/segment_rule.h"
+#include "render/visible_cells.h"
 #include "render/segment_volume.h"
 #include "topology/hash.h"
 
@@ -102,6 +103,8 @@ struct Renderer::State {
   bool exact = false;           // cellTable, uniformCorners and bvh were made for exact boundaries
   SegmentHierarchy hierarchy;   // with pool.cornerLabels, when a scene asked for exact boundaries
   std::vector<uint64_t> uniformCorners;  // uniformCornerCells for segmentTable (exact boundaries)
+  std::vector<uint64_t> visibleCells;    // visibleVoxelCells for cellTable and the functions below
+  std::vector<TransferFunction> visibleFor;
   MarchScene march;
   Camera camera;
   int width = 0, height = 0;
@@ -183,7 +186,8 @@ void Renderer::setScene(const Scene& scene) {
   const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty();
   const bool ruleChanged = exact != st.exact;
   st.exact = exact;
-  if (segmentTable != st.segmentTable || st.cellTable.empty() || ruleChanged) {  // not on a camera move
+  const bool newCells = segmentTable != st.segmentTable || st.cellTable.empty() || ruleChanged;
+  if (newCells) {  // not on a camera move
     st.segmentTable = std::move(segmentTable);
     st.cellTable = cellTables(st.pool, st.segmentTable, exact);
     st.uniformCorners = exact ? uniformCornerCells(st.pool, st.segmentTable) : std::vector<uint64_t>{};
@@ -194,6 +198,13 @@ void Renderer::setScene(const Scene& scene) {
   const float stepVoxels = float(r.step);
   st.tables.clear();
   for (const TransferFunction* tf : functions) st.tables.emplace_back(*tf, st.lo, st.hi, stepVoxels);
+  std::vector<TransferFunction> functionValues;
+  for (const TransferFunction* tf : functions) functionValues.push_back(*tf);
+  if (newCells || functionValues != st.visibleFor) {  // new transfer functions, not a camera move
+    st.visibleCells = visibleVoxelCells(st.pool, st.cellTable, st.tables);
+    st.visibleFor = std::move(functionValues);
+  }
+  st.march.visibleCells = &st.visibleCells;
   // Bricks only their own segment's transfer function can colour: with new functions the set of
   // transparent bricks changes, and only then is the Embree scene rebuilt.
   std::vector<char> marched(st.pool.bricks.size());

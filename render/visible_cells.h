@@ -1,0 +1,29 @@
+// Empty space inside the bricks: per cell, which of the voxel cells its samples can lie in could
+// give a visible sample. A brick is marched when some of its values are visible, yet most samples
+// in it usually are not (73 % on bonsai); the marcher skips those without interpolating them.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "render/brick_pool.h"
+#include "render/segment_rule.h"
+#include "render/transfer_table.h"
+
+namespace topovol {
+
+// Per cell, kUniformWords words of bits over the kCornerCells^3 voxel cells a sample in it can
+// lie in (numbered as uniformCornerCells numbers them): set unless the cell's one table
+// (cellTable) is transparent over the range of that voxel cell's eight values. A sample's value
+// lies in that range, so where the bit is clear its opacity is 0. Cells without one table (mixed)
+// have every bit set.
+std::vector<uint64_t> visibleVoxelCells(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
+                                        const std::vector<TransferTable>& tables);
+
+// Whether a sample at block coordinates (qx, qy, qz) of a cell with bits `cellBits` may be visible.
+inline bool mayBeVisible(const uint64_t* cellBits, int border, float qx, float qy, float qz) {
+  const int i = (int(qx) - border + 1) + kCornerCells * ((int(qy) - border + 1) + kCornerCells * (int(qz) - border + 1));
+  return cellBits[i >> 6] >> (i & 63) & 1;
+}
+
+}  // namespace topovol
