@@ -222,7 +222,8 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   const T* block = nullptr;
   uint32_t cellTable = kMixedCell;
   const bool exact = scene.hierarchy != nullptr;
-  const uint64_t* visible = scene.visibleCells ? scene.visibleCells->data() : nullptr;
+  // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
+  const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     // With exact boundaries one sample past the span too: the step leaving a segment is split.

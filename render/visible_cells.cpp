@@ -1,6 +1,7 @@
 #include "render/visible_cells.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <tbb/parallel_for.h>
 
@@ -27,7 +28,9 @@ void cellBits(const BrickPool& pool, const T* block, const TransferTable& table,
         const float l = std::min({lo[z][y][x], lo[z][y + 1][x], lo[z + 1][y][x], lo[z + 1][y + 1][x]});
         const float h = std::max({hi[z][y][x], hi[z][y + 1][x], hi[z + 1][y][x], hi[z + 1][y + 1][x]});
         const int i = x + n * (y + n * z);
-        if (!table.transparentOver(l, h)) out[i >> 6] |= uint64_t{1} << (i & 63);
+        // Widened a little: interpolation in float can round just past the corners' values.
+        const float slack = 1e-5f * std::max({1.0f, std::abs(l), std::abs(h)});
+        if (!table.transparentOver(l - slack, h + slack)) out[i >> 6] |= uint64_t{1} << (i & 63);
       }
 }
 
