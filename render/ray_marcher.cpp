@@ -77,7 +77,7 @@ struct RayState {
     int64_t k = -2;
     uint32_t table = kHiddenSegment;
     float value = 0;
-    Vec3 p{};
+    std::array<float, 3> q{};  // in its cell's block
     int32_t cell = -1;
   } last;
 };
@@ -85,21 +85,28 @@ struct RayState {
 // The point at distance t along the ray.
 Vec3 pointAt(const RayState& r, double t) { return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]}; }
 
-// The cell holding index-space point p (-1: none) and the value there, read afresh (the marcher
-// keeps both as it goes; this is for points between or before its samples).
-template <class T> std::pair<int32_t, float> readPoint(const BrickPool& pool, const Vec3& p, const T* blocks) {
-  const int32_t cell = cellOf(pool, nearestVoxel(pool, p));
-  if (cell < 0) return {-1, 0.0f};
-  const std::array<int32_t, 3>& o = pool.cells[cell].origin;
-  std::array<float, 3> q;
-  for (int a = 0; a < 3; ++a) q[a] = float(p[a] - double(o[a] - pool.border));
-  return {cell, trilinear(blocks + int64_t(cell) * pool.blockSize(), pool.blockSide(), q[0], q[1], q[2])};
+// The cell holding index-space point p (-1: none), the point in its block and the value there,
+// read afresh (the marcher keeps them as it goes; this is for points between or before its samples).
+struct PointRead {
+  int32_t cell = -1;
+  std::array<float, 3> q{};
+  float value = 0;
+};
+template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, const T* blocks) {
+  PointRead out;
+  out.cell = cellOf(pool, nearestVoxel(pool, p));
+  if (out.cell < 0) return out;
+  const std::array<int32_t, 3>& o = pool.cells[out.cell].origin;
+  for (int a = 0; a < 3; ++a) out.q[a] = float(p[a] - double(o[a] - pool.border));
+  out.value = trilinear(blocks + int64_t(out.cell) * pool.blockSize(), pool.blockSide(), out.q[0], out.q[1], out.q[2]);
+  return out;
 }
 
-template <class T> uint32_t exactSegmentAt(const MarchScene& scene, int32_t cell, const T* blocks, const Vec3& p, float f) {
+template <class T>
+uint32_t exactSegmentAt(const MarchScene& scene, int32_t cell, const T* blocks, const std::array<float, 3>& q, float f) {
   const BrickPool& pool = *scene.pool;
   return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell),
-                      blocks + int64_t(cell) * pool.blockSize(), p, f);
+                      blocks + int64_t(cell) * pool.blockSize(), q, f);
 }
 
 // Where between samples k - 1 and k (as a fraction of the step) the field crosses s: bisection on
@@ -115,7 +122,7 @@ float crossing(const MarchScene& scene, const RayState& r, int64_t k, float befo
   float fLo = before, fHi = after;
   for (int i = 0; i < kHalvings; ++i) {
     const double mid = 0.5 * (lo + hi);
-    const auto [cell, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
+    const auto [cell, q, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
     if (cell < 0) break;
     if ((f - s) * (fLo - s) > 0) lo = mid, fLo = f;
     else hi = mid, fHi = f;
@@ -129,10 +136,11 @@ float crossing(const MarchScene& scene, const RayState& r, int64_t k, float befo
 template <class T>
 std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, const RayState& r,
                                                       const RayState::Sample& last, int64_t k, uint32_t table,
-                                                      int32_t cell, const T* blocks, const Vec3& p, float value) {
+                                                      int32_t cell, const T* blocks, const std::array<float, 3>& q,
+                                                      float value) {
   if (last.k != k - 1 || last.table == table || last.cell < 0) return std::nullopt;
-  const uint32_t before = exactSegmentAt(scene, last.cell, blocks, last.p, last.value);
-  const uint32_t after = exactSegmentAt(scene, cell, blocks, p, value);
+  const uint32_t before = exactSegmentAt(scene, last.cell, blocks, last.q, last.value);
+  const uint32_t after = exactSegmentAt(scene, cell, blocks, q, value);
   if (before == kNoSegment || after == kNoSegment) return std::nullopt;
   const float s = sharedNodeValue(*scene.hierarchy, before, after);
   if (!((s - last.value) * (s - value) < 0)) return std::nullopt;  // NaN, or not between them
@@ -143,12 +151,13 @@ std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, c
 // sample it skipped): its cell (-1: none), value and table.
 template <class T> RayState::Sample probe(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
   const double t = (double(k) + r.offset) * scene.settings.step;
-  RayState::Sample out{k, kHiddenSegment, 0, pointAt(r, t), -1};
+  RayState::Sample out{k, kHiddenSegment, 0, {}, -1};
   if (t < r.t0) return out;  // outside the volume
-  std::tie(out.cell, out.value) = readPoint(*scene.pool, out.p, blocks);
+  const PointRead read = readPoint(*scene.pool, pointAt(r, t), blocks);
+  std::tie(out.cell, out.q, out.value) = std::tie(read.cell, read.q, read.value);
   if (out.cell < 0) return out;
   out.table = (*scene.cellTable)[out.cell];
-  if (out.table == kMixedCell) out.table = tableOf(*scene.segmentTable, exactSegmentAt(scene, out.cell, blocks, out.p, out.value));
+  if (out.table == kMixedCell) out.table = tableOf(*scene.segmentTable, exactSegmentAt(scene, out.cell, blocks, out.q, out.value));
   return out;
 }
 
@@ -252,14 +261,14 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       if (visible && cellTable < kMixedCell &&
           !mayBeVisible(visible + int64_t(cell) * kUniformWords, pool.border, q[0], q[1], q[2]) &&
           (!exact || (r.last.k == r.k - 1 && r.last.table == cellTable))) {
-        if (exact) r.last = {r.k, cellTable, NAN, p, cell};
+        if (exact) r.last = {r.k, cellTable, NAN, q, cell};
         ++samples;
         continue;
       }
       const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = cellTable;
       if (table == kMixedCell) {  // (kHiddenSegment passes through: only the split can draw)
-        table = tableOf(*scene.segmentTable, exact ? exactSegmentAt(scene, cell, blocks, p, value)
+        table = tableOf(*scene.segmentTable, exact ? exactSegmentAt(scene, cell, blocks, q, value)
                                                    : nearestVoxelSegment(pool, uint32_t(cell), nearestVoxel(pool, p)));
       }
       // A step crossing a boundary is split there: the part before takes the previous segment's
@@ -270,14 +279,14 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
         // Entering after a sample the marcher skipped: read that one afresh.
         const bool skipped = r.last.k != r.k - 1 ? table != kHiddenSegment : std::isnan(r.last.value) && r.last.table != table;
         const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
-        if (const auto split = boundaryInStep(scene, r, previous, r.k, table, cell, blocks, p, value)) {
+        if (const auto split = boundaryInStep(scene, r, previous, r.k, table, cell, blocks, q, value)) {
           const auto [fraction, boundary] = *split;
           if (previous.table != kHiddenSegment) before = tables[previous.table].lookup(0.5f * (previous.value + boundary));
           before.alpha = correctOpacity(before.alpha, fraction);
           sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
         }
       }
-      if (exact) r.last = {r.k, table, value, p, cell};
+      if (exact) r.last = {r.k, table, value, q, cell};
       if (table == kHiddenSegment && !(before.alpha > 0)) continue;
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;

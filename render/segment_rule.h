@@ -57,18 +57,17 @@ std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vecto
 // voxel lies in `cell`, takes the segment the hierarchy finds between the corners of the voxel cell
 // around p: the corner with the largest value <= f and the one with the smallest value >= f. So
 // inside a cell the boundary between two segments is the isosurface at the value of their shared
-// node. `block` is the cell's value block (BrickPool::blockSide()^3); `uniform` the cells' bits
-// from uniformCornerCells, which spare the walk where all corners take one table.
+// node. `block` is the cell's value block (BrickPool::blockSide()^3) and q the sample's position
+// in it (as the marcher computes it for interpolation); `uniform` the cells' bits from
+// uniformCornerCells, which spare the walk where all corners take one table.
 template <class T>
 uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform, uint32_t cell,
-                      const T* block, const std::array<double, 3>& p, float f) {
-  const std::array<int32_t, 3>& o = pool.cells[cell].origin;
-  const int side = pool.blockSide();
+                      const T* block, const std::array<float, 3>& q, float f) {
+  const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
   std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
   for (int a = 0; a < 3; ++a) {
-    const int voxel = std::clamp(int(std::floor(p[a])), int(o[a]) - 1, int(o[a]) + kBrickSide - 1);
-    at[a] = voxel - (o[a] - pool.border);
-    corner[a] = voxel - (o[a] - 1);
+    corner[a] = std::clamp(int(std::floor(q[a])) - first, 0, kCornerCells - 1);
+    at[a] = corner[a] + first;
   }
   const uint32_t* labels = pool.cornerLabels.data() + size_t(cell) * kCornerBlockSize;
   const int i = corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]);
