@@ -66,7 +66,8 @@ uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const ui
   const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
   std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
   for (int a = 0; a < 3; ++a) {
-    corner[a] = std::clamp(int(std::floor(q[a])) - first, 0, kCornerCells - 1);
+    // Truncation instead of floor(): they differ only below 0, which the clamp maps to 0 either way.
+    corner[a] = std::clamp(int(q[a]) - first, 0, kCornerCells - 1);
     at[a] = corner[a] + first;
   }
   const uint32_t* labels = pool.cornerLabels.data() + size_t(cell) * kCornerBlockSize;
