@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <tuple>
 #include <utility>
 
 #include "render/segment_rule.h"
@@ -151,10 +150,9 @@ std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, c
 // sample it skipped): its cell (-1: none), value and table.
 template <class T> RayState::Sample probe(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
   const double t = (double(k) + r.offset) * scene.settings.step;
-  RayState::Sample out{k, kHiddenSegment, 0, {}, -1};
-  if (t < r.t0) return out;  // outside the volume
+  if (t < r.t0) return {k, kHiddenSegment, 0, {}, -1};  // outside the volume
   const PointRead read = readPoint(*scene.pool, pointAt(r, t), blocks);
-  std::tie(out.cell, out.q, out.value) = std::tie(read.cell, read.q, read.value);
+  RayState::Sample out{k, kHiddenSegment, read.value, read.q, read.cell};
   if (out.cell < 0) return out;
   out.table = (*scene.cellTable)[out.cell];
   if (out.table == kMixedCell) out.table = tableOf(*scene.segmentTable, exactSegmentAt(scene, out.cell, blocks, out.q, out.value));

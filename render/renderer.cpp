@@ -198,11 +198,12 @@ void Renderer::setScene(const Scene& scene) {
   const float stepVoxels = float(r.step);
   st.tables.clear();
   for (const TransferFunction* tf : functions) st.tables.emplace_back(*tf, st.lo, st.hi, stepVoxels);
-  std::vector<TransferFunction> functionValues;
-  for (const TransferFunction* tf : functions) functionValues.push_back(*tf);
-  if (newCells || functionValues != st.visibleFor) {  // new transfer functions, not a camera move
+  const bool sameFunctions = std::equal(functions.begin(), functions.end(), st.visibleFor.begin(), st.visibleFor.end(),
+                                        [](const TransferFunction* f, const TransferFunction& g) { return *f == g; });
+  if (newCells || !sameFunctions) {  // new transfer functions, not a camera move
     st.visibleCells = visibleVoxelCells(st.pool, st.cellTable, st.tables);
-    st.visibleFor = std::move(functionValues);
+    st.visibleFor.clear();
+    for (const TransferFunction* tf : functions) st.visibleFor.push_back(*tf);
   }
   st.march.visibleCells = &st.visibleCells;
   // Bricks only their own segment's transfer function can colour: with new functions the set of

@@ -2,7 +2,6 @@
 #include "topology/interpolant_mesh.h"
 
 #include <algorithm>
-#include <numeric>
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>

@@ -133,26 +133,17 @@ template <bool Upwards, class Graph> MergeTree sweep(const Graph& graph, const V
   return t;
 }
 
+template <class Graph> MergeTree sweepIn(TreeType direction, const Graph& graph, const VertexOrder& order) {
+  if (direction == TreeType::Contour) throw std::logic_error("sweepMergeTree: the direction must be Join or Split");
+  return direction == TreeType::Join ? sweep<true>(graph, order) : sweep<false>(graph, order);
+}
+
 }  // namespace
 
 MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction) {
-  switch (direction) {
-    case TreeType::Join:
-      return visitValues(volume, [&](const auto* values) { return sweep<true>(FreudenthalGraph(volume, values), order); });
-    case TreeType::Split:
-      return visitValues(volume, [&](const auto* values) { return sweep<false>(FreudenthalGraph(volume, values), order); });
-    case TreeType::Contour: break;
-  }
-  throw std::logic_error("sweepMergeTree: the direction must be Join or Split");
+  return visitValues(volume, [&](const auto* values) { return sweepIn(direction, FreudenthalGraph(volume, values), order); });
 }
 
-MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction) {
-  switch (direction) {
-    case TreeType::Join: return sweep<true>(mesh, mesh.order());
-    case TreeType::Split: return sweep<false>(mesh, mesh.order());
-    case TreeType::Contour: break;
-  }
-  throw std::logic_error("sweepMergeTree: the direction must be Join or Split");
-}
+MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction) { return sweepIn(direction, mesh, mesh.order()); }
 
 }  // namespace topovol

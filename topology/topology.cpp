@@ -25,7 +25,6 @@ PersistencePair globalPair(const Volume& volume, const VertexOrder& vo) {
   p.deathValue = volume.valueAt(p.deathVertex);
   return p;
 }
-}  // namespace
 
 // The sweeps, the contour-tree merge and the node-level tree, each step given for one mesh.
 template <class Sweep, class Merge, class Build> void computeTrees(Topology& t, Sweep&& sweep, Merge&& merge, Build&& build) {
@@ -58,6 +57,8 @@ template <class Sweep, class Merge, class Build> void computeTrees(Topology& t, 
   }
   t.times.build = secondsSince(start);
 }
+
+}  // namespace
 
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh) {
   using Clock = std::chrono::steady_clock;
