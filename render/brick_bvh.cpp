@@ -16,17 +16,17 @@ namespace {
 // A segment's bricks as Embree's primitives, copied next to each other: the callback reads one
 // compact record instead of chasing an index into the pool.
 struct BrickBox {
-  std::array<float, 3> lo, hi;          // the brick, widened by kBoxMargin
-  std::array<float, 3> cellLo, cellHi;  // its whole cell, widened the same
+  Box3 hit, span;  // widened by kBoxMargin
   uint32_t cell;
+  bool spanIsHit;  // one slab test then gives both
 };
 
-// The ray interval inside [lo, hi], within [enter, leave] (empty: enter >= leave).
-void slab(const std::array<float, 3>& lo, const std::array<float, 3>& hi, const std::array<float, 3>& org,
-          const std::array<float, 3>& inverseDir, float& enter, float& leave) {
+// The ray interval inside the box, within [enter, leave] (empty: enter >= leave).
+void slab(const Box3& box, const std::array<float, 3>& org, const std::array<float, 3>& inverseDir, float& enter,
+          float& leave) {
   for (int a = 0; a < 3; ++a) {
-    float t0 = (lo[a] - org[a]) * inverseDir[a];
-    float t1 = (hi[a] - org[a]) * inverseDir[a];
+    float t0 = (box.lo[a] - org[a]) * inverseDir[a];
+    float t1 = (box.hi[a] - org[a]) * inverseDir[a];
     if (t0 > t1) std::swap(t0, t1);
     if (!(t0 <= t1)) t0 = -INFINITY, t1 = INFINITY;  // a zero direction component inside the slab: 0 * inf
     enter = std::max(enter, t0);
@@ -49,8 +49,8 @@ void brickBounds(const RTCBoundsFunctionArguments* args) {
   const auto* g = static_cast<const SegmentGeometry*>(args->geometryUserPtr);
   const BrickBox& b = g->boxes[args->primID];
   RTCBounds* out = args->bounds_o;
-  out->lower_x = b.lo[0], out->lower_y = b.lo[1], out->lower_z = b.lo[2];
-  out->upper_x = b.hi[0], out->upper_y = b.hi[1], out->upper_z = b.hi[2];
+  out->lower_x = b.hit.lo[0], out->lower_y = b.hit.lo[1], out->lower_z = b.hit.lo[2];
+  out->upper_x = b.hit.hi[0], out->upper_y = b.hit.hi[1], out->upper_z = b.hit.hi[2];
 }
 
 void recordBrick(const RTCIntersectFunctionNArguments* args) {
@@ -65,15 +65,17 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
     const std::array<float, 3>& org = context->packet->org[lane];
     const std::array<float, 3>& inverseDir = context->inverseDir[lane];
     RayHits& hits = context->hits[lane];
-    // A cell of a noisy field holds dozens of bricks: the first one a ray crosses records the
-    // whole cell (the marcher finds each sample's segment itself), the others cost a lookup.
-    if (hits.contains(b.cell)) continue;
+    // A cell of a noisy field holds dozens of bricks: where each records the whole cell, the first
+    // one a ray crosses does (the marcher finds each sample's segment itself), the others cost a lookup.
+    if (!b.spanIsHit && hits.contains(b.cell)) continue;
     const float tnear = RTCRayN_tnear(ray, args->N, i), tfar = RTCRayN_tfar(ray, args->N, i);
     float enter = tnear, leave = tfar;
-    slab(b.lo, b.hi, org, inverseDir, enter, leave);
+    slab(b.hit, org, inverseDir, enter, leave);
     if (!(enter < leave)) continue;
-    enter = tnear, leave = tfar;
-    slab(b.cellLo, b.cellHi, org, inverseDir, enter, leave);
+    if (!b.spanIsHit) {
+      enter = tnear, leave = tfar;
+      slab(b.span, org, inverseDir, enter, leave);
+    }
     hits.add(b.cell, enter, leave);
   }
 }
@@ -96,8 +98,7 @@ struct BrickBvh::Impl {
   }
 };
 
-BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include, float reach)
-    : impl_(std::make_unique<Impl>()) {
+BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<BrickBounds>& bounds) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("Embree: no device");
@@ -109,18 +110,12 @@ BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<char>& include, floa
   const uint32_t segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
   m.geometries.resize(segmentCount);
   m.hasBricks.assign(segmentCount, 0);
-  const float margin = kBoxMargin + reach, cellMargin = kBoxMargin + 2 * reach;
   for (uint32_t i = 0; i < pool.bricks.size(); ++i) {
-    if (!include[i]) continue;
-    const Brick& b = pool.bricks[i];
-    const std::array<int32_t, 3>& o = pool.cells[b.cell].origin;
-    m.geometries[b.segment].boxes.push_back(
-        {{b.boxMin[0] - margin, b.boxMin[1] - margin, b.boxMin[2] - margin},
-         {b.boxMax[0] + margin, b.boxMax[1] + margin, b.boxMax[2] + margin},
-         {o[0] - 0.5f - cellMargin, o[1] - 0.5f - cellMargin, o[2] - 0.5f - cellMargin},
-         {o[0] + kBrickSide - 0.5f + cellMargin, o[1] + kBrickSide - 0.5f + cellMargin,
-          o[2] + kBrickSide - 0.5f + cellMargin},
-         b.cell});
+    const BrickBounds& b = bounds[i];
+    if (b.hit.empty()) continue;
+    const bool spanIsHit = b.span.lo == b.hit.lo && b.span.hi == b.hit.hi;
+    m.geometries[pool.bricks[i].segment].boxes.push_back(
+        {b.hit.widened(kBoxMargin), b.span.widened(kBoxMargin), pool.bricks[i].cell, spanIsHit});
   }
   for (uint32_t s = 0; s < segmentCount; ++s) {
     SegmentGeometry& g = m.geometries[s];

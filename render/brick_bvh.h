@@ -49,14 +49,18 @@ struct RayPacket {
   std::array<bool, kPacketSize> active{};
 };
 
+// What Embree is given for one brick: a ray that crosses `hit` collects the brick's cell, with the
+// ray's interval inside `span` (merged with what the cell's other bricks add).
+struct BrickBounds {
+  Box3 hit;   // empty: the brick can add nothing (its transfer function is transparent there) and is left out
+  Box3 span;  // the hit box itself, or the whole cell where the marcher must sample all of it
+};
+
 class BrickBvh {
  public:
-  // One geometry per segment of the bricks b with include[b] (bricks that can add nothing, such as
-  // those the transfer function makes transparent, are left out); the boxes are copied. All
-  // segments start visible. `reach`: how far (voxels) beyond its voxels' cells a sample can still
-  // take a brick's segment: 0 with the nearest-voxel rule; with exact boundaries up to half a voxel
-  // more (to the neighbouring voxel's centre), and the whole cell's span grows by a voxel.
-  BrickBvh(const BrickPool& pool, const std::vector<char>& include, float reach = 0);
+  // One geometry per segment, of its bricks' hit boxes (bounds: one per brick of the pool; copied).
+  // All segments start visible.
+  BrickBvh(const BrickPool& pool, const std::vector<BrickBounds>& bounds);
   BrickBvh(BrickBvh&&) noexcept;
   BrickBvh& operator=(BrickBvh&&) noexcept;
   ~BrickBvh();
@@ -65,8 +69,9 @@ class BrickBvh {
   // and segments without bricks are ignored). Not thread-safe against collect().
   void setVisible(const std::vector<char>& visible);
 
-  // For each active ray of the packet, clears hits[i], then collects every visible brick whose box
-  // the ray org + t dir crosses for t in [tnear, tfar], clipped to that range, merged by cell.
+  // For each active ray of the packet, clears hits[i], then collects every visible brick whose hit
+  // box the ray org + t dir crosses for t in [tnear, tfar]: its span box's interval, clipped to that
+  // range, merged by cell.
   // Boxes are widened by kBoxMargin so that float rounding never loses a sample at a brick's face.
   // Order unspecified; the same hits as tracing the ray alone. Thread-safe.
   void collect(const RayPacket& packet, RayHits* hits) const;

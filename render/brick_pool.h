@@ -7,7 +7,9 @@
 // a voxel of it; the volume spans [-0.5, dims - 0.5] on each axis.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -20,6 +22,21 @@ constexpr uint32_t kNoSegment = UINT32_MAX;  // a voxel of no shown segment
 constexpr int kCornerBlockSide = kBrickSide + 2;
 constexpr int kCornerBlockSize = kCornerBlockSide * kCornerBlockSide * kCornerBlockSide;
 
+// An axis-aligned box in index space; empty (the default) when lo > hi on some axis.
+struct Box3 {
+  std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+
+  bool empty() const { return !(lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2]); }
+  void extend(const std::array<float, 3>& a, const std::array<float, 3>& b) {
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], a[i]), hi[i] = std::max(hi[i], b[i]);
+  }
+  Box3 widened(float by) const {
+    Box3 out = *this;
+    for (int i = 0; i < 3; ++i) out.lo[i] -= by, out.hi[i] += by;
+    return out;
+  }
+};
+
 struct BrickCell {
   std::array<int32_t, 3> origin{0, 0, 0};  // first voxel
 };
@@ -27,7 +44,7 @@ struct BrickCell {
 struct Brick {
   uint32_t cell = 0;
   uint32_t segment = 0;
-  std::array<float, 3> boxMin{0, 0, 0}, boxMax{0, 0, 0};  // the cells of the segment's voxels in it
+  Box3 box;  // the cells of the segment's voxels in it
   // The values its samples can take (those within one voxel of its voxels): where the segment's
   // transfer function is 0 over them all, the brick is left out of Embree's scene.
   float lo = 0, hi = 0;

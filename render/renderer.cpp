@@ -39,6 +39,32 @@ std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32
   return out;
 }
 
+// What Embree bounds for each brick, given each brick's table. With the nearest-voxel rule a ray
+// need sample only where a brick's own samples can be visible. With exact boundaries a sample can
+// take a brick's segment up to half a voxel beyond its voxels' cells (to the neighbouring voxel's
+// centre), or a segment between its corners' in the hierarchy, which need not have a brick there:
+// a ray crossing a brick whose values its table can show samples the whole cell, a voxel wider.
+std::vector<BrickBounds> brickBounds(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
+                                     const std::vector<TransferTable>& tables, bool exact) {
+  std::vector<BrickBounds> out(pool.bricks.size());
+  if (!exact) {
+    const std::vector<Box3> visible = visibleBrickBoxes(pool, brickTable, tables);
+    for (size_t b = 0; b < out.size(); ++b) out[b] = {visible[b], visible[b]};
+    return out;
+  }
+  constexpr float kReach = 0.5f;
+  for (size_t b = 0; b < out.size(); ++b) {
+    const Brick& brick = pool.bricks[b];
+    if (tables[brickTable[b]].transparentOver(brick.lo, brick.hi)) continue;
+    const std::array<int32_t, 3>& o = pool.cells[brick.cell].origin;
+    Box3 cell;
+    cell.extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
+                {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
+    out[b] = {brick.box.widened(kReach), cell.widened(2 * kReach)};
+  }
+  return out;
+}
+
 // Jitter of pixel `pixel` in pass `pass` along dimension `dim` (0, 1: sub-pixel; 2: ray start).
 double jitter(uint64_t pixel, int pass, int dim) {
   return unitInterval(mixBits((uint64_t(pass) << 40) ^ (pixel << 2) ^ uint64_t(dim)));
@@ -91,7 +117,7 @@ struct Renderer::State {
   double minSpacing = 1;
   Camera framed;            // used when a scene has no camera
   BrickPool pool;
-  std::vector<char> bricksMarched;  // bricks the transfer functions do not make transparent
+  std::vector<uint32_t> brickTable;  // per brick, the table the Embree scene was built for
   std::unique_ptr<BrickBvh> bvh;
   RenderMemory memory;
 
@@ -206,17 +232,14 @@ void Renderer::setScene(const Scene& scene) {
     for (const TransferFunction* tf : functions) st.visibleFor.push_back(*tf);
   }
   st.march.visibleCells = &st.visibleCells;
-  // Bricks only their own segment's transfer function can colour: with new functions the set of
-  // transparent bricks changes, and only then is the Embree scene rebuilt.
-  std::vector<char> marched(st.pool.bricks.size());
-  for (size_t b = 0; b < marched.size(); ++b) {
-    const Brick& brick = st.pool.bricks[b];
-    marched[b] = !st.tables[tableOfGroup[groups[brick.segment]]].transparentOver(brick.lo, brick.hi);
-  }
-  if (!st.bvh || marched != st.bricksMarched || ruleChanged) {
+  // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
+  // rebuilt (hidden segments are switched off in it, below).
+  std::vector<uint32_t> brickTable(st.pool.bricks.size());
+  for (size_t b = 0; b < brickTable.size(); ++b) brickTable[b] = tableOfGroup[groups[st.pool.bricks[b].segment]];
+  if (!st.bvh || brickTable != st.brickTable || !sameFunctions || ruleChanged) {
     st.bvh.reset();
-    st.bvh = std::make_unique<BrickBvh>(st.pool, marched, exact ? 0.5f : 0.0f);
-    st.bricksMarched = std::move(marched);
+    st.bvh = std::make_unique<BrickBvh>(st.pool, brickBounds(st.pool, brickTable, st.tables, exact));
+    st.brickTable = std::move(brickTable);
     st.march.bvh = st.bvh.get();
   }
   st.bvh->setVisible(shownSegments(scene, st.segmentCount));

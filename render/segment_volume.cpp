@@ -125,18 +125,13 @@ std::vector<Brick> bricksOfCell(const SegmentLeaf& leaf, uint32_t cell, const Br
         const std::array<float, 3> at{float(o.x() + x), float(o.y() + y), float(o.z() + z)};
         auto b = std::find_if(bricks.begin(), bricks.end(), [&](const Brick& k) { return k.segment == uint32_t(s); });
         if (b == bricks.end()) {
-          bricks.push_back({cell, uint32_t(s), at, at, lo[local], hi[local]});
+          bricks.push_back({cell, uint32_t(s), Box3{}, lo[local], hi[local]});
           b = bricks.end() - 1;
         }
-        for (int a = 0; a < 3; ++a) {
-          b->boxMin[a] = std::min(b->boxMin[a], at[a]);
-          b->boxMax[a] = std::max(b->boxMax[a], at[a]);
-        }
+        b->box.extend({at[0] - 0.5f, at[1] - 0.5f, at[2] - 0.5f}, {at[0] + 0.5f, at[1] + 0.5f, at[2] + 0.5f});
         b->lo = std::min(b->lo, lo[local]);
         b->hi = std::max(b->hi, hi[local]);
       }
-  for (Brick& b : bricks)
-    for (int a = 0; a < 3; ++a) b.boxMin[a] -= 0.5f, b.boxMax[a] += 0.5f;
   return bricks;
 }
 

@@ -20,6 +20,14 @@ namespace topovol {
 std::vector<uint64_t> visibleVoxelCells(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
                                         const std::vector<TransferTable>& tables);
 
+// Per brick of the pool, the box of the points where a sample can take the brick's segment by the
+// nearest-voxel rule and be visible: the parts of its voxels' own cells (within half a voxel of
+// each) that lie in a voxel cell over whose eight values the brick's table (brickTable: per brick,
+// kHiddenSegment for none) is not transparent. Empty where there are none. Tighter than the
+// brick's box wherever the transfer function hides part of it, so rays skip that part too.
+std::vector<Box3> visibleBrickBoxes(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
+                                    const std::vector<TransferTable>& tables);
+
 // Whether a sample at block coordinates (qx, qy, qz) of a cell with bits `cellBits` may be
 // visible; true outside the cell's voxel cells too (a sample just past the volume's box, which
 // the exact rule's extra sample can be, clamped to the last cell).
