@@ -16,9 +16,8 @@ namespace {
 // A segment's bricks as Embree's primitives, copied next to each other: the callback reads one
 // compact record instead of chasing an index into the pool.
 struct BrickBox {
-  Box3 hit, span;  // widened by kBoxMargin
+  Box3 hit;  // widened by kBoxMargin
   uint32_t cell;
-  bool spanIsHit;  // one slab test then gives both
 };
 
 // The ray interval inside the box, within [enter, leave] (empty: enter >= leave).
@@ -42,7 +41,8 @@ struct CollectContext {
   RTCIntersectContext base;
   const RayPacket* packet;
   std::array<std::array<float, 3>, kPacketSize> inverseDir;
-  RayHits* hits;  // one per lane
+  const Box3* cellSpans;  // widened by kBoxMargin
+  RayHits* hits;          // one per lane
 };
 
 void brickBounds(const RTCBoundsFunctionArguments* args) {
@@ -62,20 +62,18 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
     if (!args->valid[i]) continue;
     // The lane travels in the ray id: Embree may trace a packet's rays one by one.
     const unsigned lane = RTCRayN_id(ray, args->N, i);
+    RayHits& hits = context->hits[lane];
+    // A cell of a noisy field holds dozens of bricks: the first one a ray crosses records the
+    // cell's span (the marcher finds each sample's segment itself), the others cost a lookup.
+    if (hits.contains(b.cell)) continue;
     const std::array<float, 3>& org = context->packet->org[lane];
     const std::array<float, 3>& inverseDir = context->inverseDir[lane];
-    RayHits& hits = context->hits[lane];
-    // A cell of a noisy field holds dozens of bricks: where each records the whole cell, the first
-    // one a ray crosses does (the marcher finds each sample's segment itself), the others cost a lookup.
-    if (!b.spanIsHit && hits.contains(b.cell)) continue;
     const float tnear = RTCRayN_tnear(ray, args->N, i), tfar = RTCRayN_tfar(ray, args->N, i);
     float enter = tnear, leave = tfar;
     slab(b.hit, org, inverseDir, enter, leave);
     if (!(enter < leave)) continue;
-    if (!b.spanIsHit) {
-      enter = tnear, leave = tfar;
-      slab(b.span, org, inverseDir, enter, leave);
-    }
+    enter = tnear, leave = tfar;
+    slab(context->cellSpans[b.cell], org, inverseDir, enter, leave);
     hits.add(b.cell, enter, leave);
   }
 }
@@ -86,6 +84,7 @@ struct BrickBvh::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<SegmentGeometry> geometries;  // by segment id
+  std::vector<Box3> cellSpans;              // by cell, widened by kBoxMargin
   std::vector<char> hasBricks, enabled;     // by segment id
 
   ~Impl() {
@@ -98,7 +97,7 @@ struct BrickBvh::Impl {
   }
 };
 
-BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<BrickBounds>& bounds) : impl_(std::make_unique<Impl>()) {
+BrickBvh::BrickBvh(const BrickPool& pool, const BrickBounds& bounds) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("Embree: no device");
@@ -110,13 +109,10 @@ BrickBvh::BrickBvh(const BrickPool& pool, const std::vector<BrickBounds>& bounds
   const uint32_t segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
   m.geometries.resize(segmentCount);
   m.hasBricks.assign(segmentCount, 0);
-  for (uint32_t i = 0; i < pool.bricks.size(); ++i) {
-    const BrickBounds& b = bounds[i];
-    if (b.hit.empty()) continue;
-    const bool spanIsHit = b.span.lo == b.hit.lo && b.span.hi == b.hit.hi;
-    m.geometries[pool.bricks[i].segment].boxes.push_back(
-        {b.hit.widened(kBoxMargin), b.span.widened(kBoxMargin), pool.bricks[i].cell, spanIsHit});
-  }
+  for (uint32_t i = 0; i < pool.bricks.size(); ++i)
+    if (!bounds.hit[i].empty())
+      m.geometries[pool.bricks[i].segment].boxes.push_back({bounds.hit[i].widened(kBoxMargin), pool.bricks[i].cell});
+  for (const Box3& span : bounds.cellSpan) m.cellSpans.push_back(span.widened(kBoxMargin));
   for (uint32_t s = 0; s < segmentCount; ++s) {
     SegmentGeometry& g = m.geometries[s];
     if (g.boxes.empty()) continue;
@@ -159,6 +155,7 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   rtcInitIntersectContext(&context.base);
   context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels
   context.packet = &packet;
+  context.cellSpans = impl_->cellSpans.data();
   context.hits = hits;
   alignas(32) RTCRayHit8 rays{};
   alignas(32) int valid[kPacketSize];
@@ -178,34 +175,13 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   rtcIntersect8(valid, impl_->scene, &context.base, &rays);
 }
 
-CellHit* RayHits::find(uint32_t cell, uint32_t& freeSlot) {
-  freeSlot = kSlots;
-  if (cells.size() >= kSlots / 2) {  // more cells than the hash holds (never with chunks of 64 voxels): search
-    auto it = std::find_if(cells.begin(), cells.end(), [&](const CellHit& c) { return c.cell == cell; });
-    return it == cells.end() ? nullptr : &*it;
-  }
-  for (uint32_t h = (cell * 2654435761u) >> 24;; h = (h + 1) % kSlots) {  // Knuth's multiplicative hash
-    if (stamp_[h] != generation_) {  // a free slot: the cell is not there
-      freeSlot = h;
-      return nullptr;
-    }
-    if (key_[h] == cell) return &cells[index_[h]];
-  }
-}
-
-bool RayHits::contains(uint32_t cell) {
-  uint32_t freeSlot;
-  return find(cell, freeSlot) != nullptr;
-}
-
 void RayHits::add(uint32_t cell, float enter, float exit) {
-  uint32_t freeSlot;
-  if (CellHit* c = find(cell, freeSlot)) {
-    c->enter = std::min(c->enter, enter);
-    c->exit = std::max(c->exit, exit);
+  if (const CellHit* found = find(cell)) {
+    CellHit& c = cells[size_t(found - cells.data())];
+    c.enter = std::min(c.enter, enter);
+    c.exit = std::max(c.exit, exit);
     return;
   }
-  if (freeSlot < kSlots) stamp_[freeSlot] = generation_, key_[freeSlot] = cell, index_[freeSlot] = uint32_t(cells.size());
   cells.push_back({enter, exit, cell});
 }
 

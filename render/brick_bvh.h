@@ -23,21 +23,19 @@ class RayHits {
  public:
   std::vector<CellHit> cells;
 
-  void clear() {
-    cells.clear();
-    if (++generation_ == 0) stamp_.fill(0), generation_ = 1;  // after 2^32 rays
-  }
+  void clear() { cells.clear(); }
   // Adds [enter, exit) to the cell's interval.
   void add(uint32_t cell, float enter, float exit);
-  bool contains(uint32_t cell);
+  bool contains(uint32_t cell) const { return find(cell) != nullptr; }
 
  private:
-  // The cell's hit, or null; then freeSlot is where the hash can take it (kSlots: it cannot).
-  CellHit* find(uint32_t cell, uint32_t& freeSlot);
-  // A small hash from cell to its index in `cells`; entries of earlier rays have older stamps.
-  static constexpr uint32_t kSlots = 256;
-  std::array<uint32_t, kSlots> key_{}, index_{}, stamp_{};
-  uint32_t generation_ = 1;
+  // A chunk of a ray crosses a few cells (at most about 30 with kChunkVoxels = 64) and the bricks
+  // of one cell mostly come one after another: a search from the back beats a hash.
+  const CellHit* find(uint32_t cell) const {
+    for (size_t i = cells.size(); i-- > 0;)
+      if (cells[i].cell == cell) return &cells[i];
+    return nullptr;
+  }
 };
 
 constexpr int kPacketSize = 8;  // rays traced together (Embree's 8-wide packets)
@@ -49,18 +47,19 @@ struct RayPacket {
   std::array<bool, kPacketSize> active{};
 };
 
-// What Embree is given for one brick: a ray that crosses `hit` collects the brick's cell, with the
-// ray's interval inside `span` (merged with what the cell's other bricks add).
+// What Embree is given: per brick of the pool, the box a ray must cross to collect the brick's
+// cell (empty: the brick can add nothing, as its transfer function is transparent there, and is
+// left out), and per cell the box whose ray interval the marcher then samples. The first brick of
+// a cell a ray crosses records the cell; the others cost a lookup.
 struct BrickBounds {
-  Box3 hit;   // empty: the brick can add nothing (its transfer function is transparent there) and is left out
-  Box3 span;  // the hit box itself, or the whole cell where the marcher must sample all of it
+  std::vector<Box3> hit;       // by brick
+  std::vector<Box3> cellSpan;  // by cell
 };
 
 class BrickBvh {
  public:
-  // One geometry per segment, of its bricks' hit boxes (bounds: one per brick of the pool; copied).
-  // All segments start visible.
-  BrickBvh(const BrickPool& pool, const std::vector<BrickBounds>& bounds);
+  // One geometry per segment, of its bricks' hit boxes (copied). All segments start visible.
+  BrickBvh(const BrickPool& pool, const BrickBounds& bounds);
   BrickBvh(BrickBvh&&) noexcept;
   BrickBvh& operator=(BrickBvh&&) noexcept;
   ~BrickBvh();
@@ -69,9 +68,9 @@ class BrickBvh {
   // and segments without bricks are ignored). Not thread-safe against collect().
   void setVisible(const std::vector<char>& visible);
 
-  // For each active ray of the packet, clears hits[i], then collects every visible brick whose hit
-  // box the ray org + t dir crosses for t in [tnear, tfar]: its span box's interval, clipped to that
-  // range, merged by cell.
+  // For each active ray of the packet, clears hits[i], then collects the cell of every visible
+  // brick whose hit box the ray org + t dir crosses for t in [tnear, tfar], with the interval of
+  // the cell's span within that range.
   // Boxes are widened by kBoxMargin so that float rounding never loses a sample at a brick's face.
   // Order unspecified; the same hits as tracing the ray alone. Thread-safe.
   void collect(const RayPacket& packet, RayHits* hits) const;

@@ -39,28 +39,34 @@ std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32
   return out;
 }
 
-// What Embree bounds for each brick, given each brick's table. With the nearest-voxel rule a ray
-// need sample only where a brick's own samples can be visible. With exact boundaries a sample can
-// take a brick's segment up to half a voxel beyond its voxels' cells (to the neighbouring voxel's
-// centre), or a segment between its corners' in the hierarchy, which need not have a brick there:
-// a ray crossing a brick whose values its table can show samples the whole cell, a voxel wider.
-std::vector<BrickBounds> brickBounds(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
-                                     const std::vector<TransferTable>& tables, bool exact) {
-  std::vector<BrickBounds> out(pool.bricks.size());
+// What Embree bounds, given each brick's table. With the nearest-voxel rule a ray need sample only
+// where a brick's own samples can be visible; in a cell it samples the union of those boxes of all
+// the cell's bricks (hidden segments' too: hiding rebuilds nothing, and their samples are skipped).
+// With exact boundaries a sample can take a brick's segment up to half a voxel beyond its voxels'
+// cells (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
+// which need not have a brick there: a ray crossing a brick whose values its table can show
+// samples the whole cell, a voxel wider.
+BrickBounds brickBounds(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
+                        const std::vector<TransferTable>& tables, bool exact) {
+  BrickBounds out;
+  out.cellSpan.resize(pool.cells.size());
   if (!exact) {
-    const std::vector<Box3> visible = visibleBrickBoxes(pool, brickTable, tables);
-    for (size_t b = 0; b < out.size(); ++b) out[b] = {visible[b], visible[b]};
+    out.hit = visibleBrickBoxes(pool, brickTable, tables);
+    for (size_t b = 0; b < out.hit.size(); ++b)
+      if (!out.hit[b].empty()) out.cellSpan[pool.bricks[b].cell].extend(out.hit[b].lo, out.hit[b].hi);
     return out;
   }
   constexpr float kReach = 0.5f;
-  for (size_t b = 0; b < out.size(); ++b) {
+  out.hit.resize(pool.bricks.size());
+  for (size_t b = 0; b < out.hit.size(); ++b) {
     const Brick& brick = pool.bricks[b];
-    if (tables[brickTable[b]].transparentOver(brick.lo, brick.hi)) continue;
-    const std::array<int32_t, 3>& o = pool.cells[brick.cell].origin;
-    Box3 cell;
-    cell.extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
-                {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
-    out[b] = {brick.box.widened(kReach), cell.widened(2 * kReach)};
+    if (!tables[brickTable[b]].transparentOver(brick.lo, brick.hi)) out.hit[b] = brick.box.widened(kReach);
+  }
+  for (size_t c = 0; c < pool.cells.size(); ++c) {
+    const std::array<int32_t, 3>& o = pool.cells[c].origin;
+    out.cellSpan[c].extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
+                           {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
+    out.cellSpan[c] = out.cellSpan[c].widened(2 * kReach);
   }
   return out;
 }
