@@ -213,7 +213,7 @@ void spansOf(std::vector<CellHit>& hits, std::vector<std::array<double, 2>>& spa
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
 // image is the same with skipping off. Returns the samples taken inside shown segments.
-template <class T>
+template <bool exact, class T>
 int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans,
                    const T* blocks) {
   const BrickPool& pool = *scene.pool;
@@ -228,7 +228,6 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
   const T* block = nullptr;
   uint32_t cellTable = kMixedCell;
-  const bool exact = scene.hierarchy != nullptr;
   // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
   const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
@@ -259,7 +258,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       if (visible && cellTable < kMixedCell &&
           !mayBeVisible(visible + int64_t(cell) * kUniformWords, pool.border, q[0], q[1], q[2]) &&
           (!exact || (r.last.k == r.k - 1 && r.last.table == cellTable))) {
-        if (exact) r.last = {r.k, cellTable, NAN, q, cell};
+        if constexpr (exact) r.last = {r.k, cellTable, NAN, q, cell};
         ++samples;
         continue;
       }
@@ -273,7 +272,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       // transfer function (at the mean value of that part), the rest this one's.
       Rgba sample = table == kHiddenSegment ? Rgba{} : tables[table].lookup(value);
       Rgba before;
-      if (exact) {
+      if constexpr (exact) {
         // Entering after a sample the marcher skipped: read that one afresh.
         const bool skipped = r.last.k != r.k - 1 ? table != kHiddenSegment : std::isnan(r.last.value) && r.last.table != table;
         const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
@@ -284,7 +283,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
         }
       }
-      if (exact) r.last = {r.k, table, value, q, cell};
+      if constexpr (exact) r.last = {r.k, table, value, q, cell};
       if (table == kHiddenSegment && !(before.alpha > 0)) continue;
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
@@ -310,6 +309,16 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
     if (r.alpha >= s.termination) break;
   }
   return samples;
+}
+
+// The marcher for the scene's rule and value type, so that neither costs a test per sample.
+int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans) {
+  const BrickPool& pool = *scene.pool;
+  if (scene.hierarchy)
+    return pool.bytes8.empty() ? marchSpans<true>(scene, r, spans, pool.values.data())
+                               : marchSpans<true>(scene, r, spans, pool.bytes8.data());
+  return pool.bytes8.empty() ? marchSpans<false>(scene, r, spans, pool.values.data())
+                             : marchSpans<false>(scene, r, spans, pool.bytes8.data());
 }
 
 }  // namespace
@@ -344,9 +353,7 @@ void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, con
       } else {
         scratch.spans.assign(1, {r.ta, tb});
       }
-      const BrickPool& pool = *scene.pool;
-      scratch.samples += pool.bytes8.empty() ? marchSpans(scene, r, scratch.spans, pool.values.data())
-                                             : marchSpans(scene, r, scratch.spans, pool.bytes8.data());
+      scratch.samples += marchSpans(scene, r, scratch.spans);
       r.ta = tb;
     }
   }

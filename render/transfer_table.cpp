@@ -11,12 +11,16 @@ TransferTable::TransferTable(const TransferFunction& tf, double lo, double hi, f
   scale_ = span > 0 ? (size - 1) / span : 0;
   last_ = size - 1;
   entries_.resize(size + 1);
+  rawAlpha_.resize(size + 1);
   for (int i = 0; i < size; ++i) {
     const double value = size > 1 ? lo + span * i / (size - 1) : lo;
     const Rgba e = evaluate(tf, value);
-    entries_[i] = {e.rgb, correctOpacity(e.alpha, stepRatio), e.alpha};
+    entries_[i] = {e.rgb, correctOpacity(e.alpha, stepRatio)};
+    rawAlpha_[i] = e.alpha;
+    if (e.alpha > kExactAbove) exactFrom_ = std::min(exactFrom_, entries_[i].alpha);
   }
   entries_[size] = entries_[size - 1];
+  rawAlpha_[size] = rawAlpha_[size - 1];
   opaqueBefore_.assign(entries_.size() + 1, 0);
   for (size_t i = 0; i < entries_.size(); ++i) opaqueBefore_[i + 1] = opaqueBefore_[i] + (entries_[i].alpha > 0);
 }

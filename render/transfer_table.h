@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "render/transfer_function.h"
@@ -12,9 +13,9 @@
 namespace topovol {
 
 class TransferTable {
-  struct Entry {
+  struct alignas(16) Entry {  // so that a lookup's two entries share one cache line or span two
     std::array<float, 3> rgb;
-    float alpha, rawAlpha;  // corrected for the step, and as the transfer function gives it
+    float alpha;  // corrected for the step
   };
   static constexpr float kExactAbove = 0.9f;
 
@@ -34,13 +35,15 @@ class TransferTable {
     const Entry& a = entries_[i];
     const Entry& b = entries_[i + 1];
     Rgba out;
-    if (a.rawAlpha == 0 && b.rawAlpha == 0) return out;  // transparent: most samples, often
+    if (a.alpha == 0 && b.alpha == 0) return out;  // transparent: most samples, often
     for (int c = 0; c < 3; ++c) out.rgb[c] = a.rgb[c] * (1 - f) + b.rgb[c] * f;
+    out.alpha = a.alpha * (1 - f) + b.alpha * f;
     // Corrected opacity climbs like (1 - alpha)^ratio: steeper than any table near alpha = 1 when
     // the step is below the unit one. There it is computed from the uncorrected opacity instead.
-    const float raw = a.rawAlpha * (1 - f) + b.rawAlpha * f;
-    out.alpha = std::max(a.rawAlpha, b.rawAlpha) > kExactAbove ? correctOpacity(raw, stepRatio_)
-                                                                : a.alpha * (1 - f) + b.alpha * f;
+    if (std::max(a.alpha, b.alpha) >= exactFrom_) {
+      const float rawA = rawAlpha_[i], rawB = rawAlpha_[i + 1];
+      if (std::max(rawA, rawB) > kExactAbove) out.alpha = correctOpacity(rawA * (1 - f) + rawB * f, stepRatio_);
+    }
     return out;
   }
 
@@ -52,6 +55,8 @@ class TransferTable {
   double lo_ = 0, scale_ = 0, last_ = 0;
   float stepRatio_ = 1;
   std::vector<Entry> entries_;  // size + 1: the last repeated, so lookup never reads past the end
+  std::vector<float> rawAlpha_;  // per entry, the opacity as the transfer function gives it
+  float exactFrom_ = INFINITY;   // the least corrected opacity of an entry whose raw one exceeds kExactAbove
   std::vector<int> opaqueBefore_;  // entries with opacity > 0 before each index
 };
 
