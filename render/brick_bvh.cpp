@@ -182,6 +182,9 @@ void RayHits::add(uint32_t cell, float enter, float exit) {
     c.exit = std::max(c.exit, exit);
     return;
   }
+  const unsigned h = cell % kSlots;
+  if (!(seen_ >> h & 1) || cells.size() <= UINT8_MAX) slot_[h] = uint8_t(std::min<size_t>(cells.size(), UINT8_MAX));
+  seen_ |= uint64_t{1} << h;
   cells.push_back({enter, exit, cell});
 }
 

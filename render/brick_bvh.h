@@ -23,19 +23,26 @@ class RayHits {
  public:
   std::vector<CellHit> cells;
 
-  void clear() { cells.clear(); }
+  void clear() { cells.clear(), seen_ = 0; }
   // Adds [enter, exit) to the cell's interval.
   void add(uint32_t cell, float enter, float exit);
   bool contains(uint32_t cell) const { return find(cell) != nullptr; }
 
  private:
-  // A chunk of a ray crosses a few cells (at most about 30 with kChunkVoxels = 64) and the bricks
-  // of one cell mostly come one after another: a search from the back beats a hash.
+  // A chunk of a ray crosses a few dozen cells at most (about 30 with kChunkVoxels = 64), each of
+  // whose bricks asks: a one-word filter answers most new cells, a slot per cell % 64 most known
+  // ones, a search the rest. Clearing costs one word.
   const CellHit* find(uint32_t cell) const {
+    const unsigned h = cell % kSlots;
+    if (!(seen_ >> h & 1)) return nullptr;
+    if (cells[slot_[h]].cell == cell) return &cells[slot_[h]];
     for (size_t i = cells.size(); i-- > 0;)
       if (cells[i].cell == cell) return &cells[i];
     return nullptr;
   }
+  static constexpr unsigned kSlots = 64;
+  uint64_t seen_ = 0;                  // bit h: some cell c with c % kSlots = h is in `cells`
+  std::array<uint8_t, kSlots> slot_{};  // where the latest such cell is in `cells` (when it fits)
 };
 
 constexpr int kPacketSize = 8;  // rays traced together (Embree's 8-wide packets)
