@@ -9,6 +9,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "render/brick_bvh.h"
 #include "render/renderer.h"
 #include "render/segment_volume.h"
 #include "render/transfer_table.h"
@@ -206,6 +207,29 @@ TEST_CASE("skipping empty space moves no sample: the image is the same with it o
     const Image a = render(v, s, 3), b = render(v, off, 3);
     CHECK(litPixels(a) > 100);
     CHECK(a.rgb == b.rgb);
+  }
+}
+
+TEST_CASE("a ray's hits find each cell once, however many share a slot", "[renderer]") {
+  RayHits hits;
+  for (int round = 0; round < 2; ++round) {  // the second after clear(): nothing of the first is left
+    hits.clear();
+    std::vector<uint32_t> added;
+    for (uint32_t i = 0; i < 300; ++i) added.push_back(i % 3 == 0 ? i * 64 : i * 7 + uint32_t(round));  // many collide
+    for (uint32_t c : added) {
+      if (hits.contains(c)) continue;
+      hits.add(c, float(c), float(c) + 1);
+    }
+    for (uint32_t c : added) CHECK(hits.contains(c));
+    for (uint32_t c : {1u, 65u, 129u, 100000u, 6400001u}) CHECK_FALSE(hits.contains(c));
+    const size_t count = hits.cells.size();
+    hits.add(added.back(), -5, 0);  // merges into the cell's interval
+    hits.add(added[1], 1e6f, 2e6f);
+    CHECK(hits.cells.size() == count);
+    for (const CellHit& h : hits.cells) {
+      if (h.cell == added.back()) CHECK((h.enter == -5 && h.exit == float(h.cell) + 1));
+      if (h.cell == added[1]) CHECK((h.enter == float(h.cell) && h.exit == 2e6f));
+    }
   }
 }
 
