@@ -46,12 +46,13 @@ std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32
 // cells (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
 // which need not have a brick there: a ray crossing a brick whose values its table can show
 // samples the whole cell, a voxel wider.
+// `visibleBoxes`: VisibleSpace::brickBoxes, for the nearest-voxel rule.
 BrickBounds brickBounds(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
-                        const std::vector<TransferTable>& tables, bool exact) {
+                        const std::vector<TransferTable>& tables, bool exact, std::vector<Box3>&& visibleBoxes) {
   BrickBounds out;
   out.cellSpan.resize(pool.cells.size());
   if (!exact) {
-    out.hit = visibleBrickBoxes(pool, brickTable, tables);
+    out.hit = std::move(visibleBoxes);
     for (size_t b = 0; b < out.hit.size(); ++b)
       if (!out.hit[b].empty()) out.cellSpan[pool.bricks[b].cell].extend(out.hit[b].lo, out.hit[b].hi);
     return out;
@@ -135,7 +136,7 @@ struct Renderer::State {
   bool exact = false;           // cellTable, uniformCorners and bvh were made for exact boundaries
   SegmentHierarchy hierarchy;   // with pool.cornerLabels, when a scene asked for exact boundaries
   std::vector<uint64_t> uniformCorners;  // uniformCornerCells for segmentTable (exact boundaries)
-  std::vector<uint64_t> visibleCells;    // visibleVoxelCells for cellTable and the functions below
+  std::vector<uint64_t> visibleCells;    // VisibleSpace::cellBits for cellTable and the functions below
   std::vector<TransferFunction> visibleFor;
   MarchScene march;
   Camera camera;
@@ -232,19 +233,23 @@ void Renderer::setScene(const Scene& scene) {
   for (const TransferFunction* tf : functions) st.tables.emplace_back(*tf, st.lo, st.hi, stepVoxels);
   const bool sameFunctions = std::equal(functions.begin(), functions.end(), st.visibleFor.begin(), st.visibleFor.end(),
                                         [](const TransferFunction* f, const TransferFunction& g) { return *f == g; });
-  if (newCells || !sameFunctions) {  // new transfer functions, not a camera move
-    st.visibleCells = visibleVoxelCells(st.pool, st.cellTable, st.tables);
+  // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
+  // rebuilt (hidden segments are switched off in it, below); the cells' bits change with hiding too.
+  std::vector<uint32_t> brickTable(st.pool.bricks.size());
+  for (size_t b = 0; b < brickTable.size(); ++b) brickTable[b] = tableOfGroup[groups[st.pool.bricks[b].segment]];
+  const bool newCellBits = newCells || !sameFunctions;  // not on a camera move
+  const bool newBricks = !st.bvh || brickTable != st.brickTable || !sameFunctions || ruleChanged;
+  VisibleSpace visible = visibleSpace(st.pool, newCellBits ? st.cellTable : std::vector<uint32_t>{},
+                                      newBricks && !exact ? brickTable : std::vector<uint32_t>{}, st.tables);
+  if (newCellBits) {
+    st.visibleCells = std::move(visible.cellBits);
     st.visibleFor.clear();
     for (const TransferFunction* tf : functions) st.visibleFor.push_back(*tf);
   }
   st.march.visibleCells = &st.visibleCells;
-  // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
-  // rebuilt (hidden segments are switched off in it, below).
-  std::vector<uint32_t> brickTable(st.pool.bricks.size());
-  for (size_t b = 0; b < brickTable.size(); ++b) brickTable[b] = tableOfGroup[groups[st.pool.bricks[b].segment]];
-  if (!st.bvh || brickTable != st.brickTable || !sameFunctions || ruleChanged) {
+  if (newBricks) {
     st.bvh.reset();
-    st.bvh = std::make_unique<BrickBvh>(st.pool, brickBounds(st.pool, brickTable, st.tables, exact));
+    st.bvh = std::make_unique<BrickBvh>(st.pool, brickBounds(st.pool, brickTable, st.tables, exact, std::move(visible.brickBoxes)));
     st.brickTable = std::move(brickTable);
     st.march.bvh = st.bvh.get();
   }

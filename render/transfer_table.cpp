@@ -28,8 +28,24 @@ TransferTable::TransferTable(const TransferFunction& tf, double lo, double hi, f
 bool TransferTable::transparentOver(double lo, double hi) const {
   auto position = [&](double v) { return std::clamp((v - lo_) * scale_, 0.0, last_); };
   // lookup() interpolates between neighbouring entries, so the entries around both ends count.
-  const int first = static_cast<int>(position(lo)), last = static_cast<int>(std::ceil(position(hi)));
+  // (The ceiling by truncation, as positions are >= 0: std::ceil is a library call here, and this
+  // runs for every voxel cell when a transfer function changes.)
+  const double end = position(hi);
+  const int first = static_cast<int>(position(lo)), last = static_cast<int>(end) + (static_cast<int>(end) < end);
   return opaqueBefore_[last + 1] - opaqueBefore_[first] == 0;
+}
+
+void TransferTable::transparentOver(const float* lo, const float* hi, int n, bool* out) const {
+  const float base = float(lo_), scale = float(scale_), end = float(last_) + 1;
+  for (int i = 0; i < n; ++i) {
+    // Written so that NaN (from inf * 0 at float's limits) clamps to the wide side.
+    float a = (lo[i] - base) * scale - 1, b = (hi[i] - base) * scale + 2;
+    a = a > 0 ? a : 0;
+    a = a < end ? a : end;
+    b = b < end ? b : end;
+    b = b > 0 ? b : 0;
+    out[i] = opaqueBefore_[static_cast<int>(b) + 1] - opaqueBefore_[static_cast<int>(a)] == 0;
+  }
 }
 
 }  // namespace topovol

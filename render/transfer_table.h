@@ -50,6 +50,9 @@ class TransferTable {
   // Whether lookup() gives opacity 0 for every value in [lo, hi]: a region whose values all lie
   // there is invisible and need not be marched. O(1).
   bool transparentOver(double lo, double hi) const;
+  // The same for n ranges at once (out[i] for [lo[i], hi[i]]), in float and cheaper, but answering
+  // false where rounding leaves it in doubt (an entry of slack at each end): a true is always right.
+  void transparentOver(const float* lo, const float* hi, int n, bool* out) const;
 
  private:
   double lo_ = 0, scale_ = 0, last_ = 0;

@@ -47,78 +47,86 @@ void voxelCellRanges(const BrickPool& pool, size_t cell, std::array<float, kVoxe
     voxelCellRanges(pool, pool.bytes8.data() + int64_t(cell) * pool.blockSize(), lo, hi);
 }
 
-// The box of a brick's visible points (see visibleBrickBoxes), given which voxel cells of its
-// cell its table can make visible.
-Box3 visibleBox(const BrickPool& pool, const Brick& brick, const std::array<bool, kVoxelCells>& visible) {
+// Which voxel cells of a cell a table can make visible, as rows along x: bit x of [z][y].
+using VoxelCellRows = std::array<std::array<uint16_t, kCornerCells>, kCornerCells>;
+
+VoxelCellRows visibleRows(const std::array<float, kVoxelCells>& lo, const std::array<float, kVoxelCells>& hi,
+                          const TransferTable& table) {
+  std::array<bool, kVoxelCells> transparent;
+  table.transparentOver(lo.data(), hi.data(), kVoxelCells, transparent.data());
+  VoxelCellRows rows{};
+  for (int i = 0; i < kVoxelCells; ++i)
+    if (!transparent[i]) rows[i / (kCornerCells * kCornerCells)][i / kCornerCells % kCornerCells] |= uint16_t(1u << (i % kCornerCells));
+  return rows;
+}
+
+// The box of a brick's visible points (see visibleBrickBoxes), a row of voxels at a time.
+Box3 visibleBox(const BrickPool& pool, const Brick& brick, const VoxelCellRows& visible) {
   const uint32_t* labels = pool.labels.data() + size_t(brick.cell) * kCellVoxels;
   const std::array<int32_t, 3>& o = pool.cells[brick.cell].origin;
   Box3 box;
   for (int z = 0; z < kBrickSide; ++z)
-    for (int y = 0; y < kBrickSide; ++y)
-      for (int x = 0; x < kBrickSide; ++x) {
-        if (labels[x + kBrickSide * (y + kBrickSide * z)] != brick.segment) continue;
-        // The voxel's cell is cut into eight octants by the voxel cells around the voxel: octant
-        // (dx, dy, dz) lies in voxel cell (x + dx, y + dy, z + dz).
-        for (int k = 0; k < 8; ++k) {
-          const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
-          if (!visible[(x + dx) + kCornerCells * ((y + dy) + kCornerCells * (z + dz))]) continue;
-          const std::array<float, 3> lo{float(o[0] + x) - 0.5f + 0.5f * dx, float(o[1] + y) - 0.5f + 0.5f * dy,
-                                        float(o[2] + z) - 0.5f + 0.5f * dz};
-          box.extend(lo, {lo[0] + 0.5f, lo[1] + 0.5f, lo[2] + 0.5f});
-        }
+    for (int y = 0; y < kBrickSide; ++y) {
+      unsigned voxels = 0;  // bit x: voxel (x, y, z) is the brick's
+      for (int x = 0; x < kBrickSide; ++x) voxels |= unsigned(labels[x + kBrickSide * (y + kBrickSide * z)] == brick.segment) << x;
+      if (!voxels) continue;
+      // A voxel's cell is cut into eight octants by the voxel cells around the voxel: octant
+      // (dx, dy, dz) of voxel x lies in voxel cell (x + dx, y + dy, z + dz).
+      for (int k = 0; k < 8; ++k) {
+        const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
+        const unsigned row = voxels & (unsigned(visible[z + dz][y + dy]) >> dx);
+        if (!row) continue;
+        const int first = __builtin_ctz(row), last = 31 - __builtin_clz(row);
+        const float x0 = float(o[0] + first) - 0.5f + 0.5f * dx, x1 = float(o[0] + last) - 0.5f + 0.5f * dx + 0.5f;
+        const float y0 = float(o[1] + y) - 0.5f + 0.5f * dy, z0 = float(o[2] + z) - 0.5f + 0.5f * dz;
+        box.extend({x0, y0, z0}, {x1, y0 + 0.5f, z0 + 0.5f});
       }
+    }
   return box;
 }
 
 }  // namespace
 
-std::vector<uint64_t> visibleVoxelCells(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
-                                        const std::vector<TransferTable>& tables) {
-  std::vector<uint64_t> bits(pool.cells.size() * kUniformWords, 0);
+VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
+                          const std::vector<uint32_t>& brickTable, const std::vector<TransferTable>& tables) {
+  VisibleSpace out;
+  const bool cells = !cellTable.empty(), boxes = !brickTable.empty();
+  if (cells) out.cellBits.assign(pool.cells.size() * kUniformWords, 0);
+  if (boxes) out.brickBoxes.resize(pool.bricks.size());
+  // The bricks of each cell (pool.bricks is grouped by segment).
+  std::vector<uint32_t> firstOfCell(pool.cells.size() + 1, 0), byCell(boxes ? pool.bricks.size() : 0);
+  if (boxes) {
+    for (const Brick& b : pool.bricks) ++firstOfCell[b.cell + 1];
+    for (size_t c = 0; c < pool.cells.size(); ++c) firstOfCell[c + 1] += firstOfCell[c];
+    std::vector<uint32_t> next(firstOfCell.begin(), firstOfCell.end() - 1);
+    for (uint32_t b = 0; b < pool.bricks.size(); ++b) byCell[next[pool.bricks[b].cell]++] = b;
+  }
   tbb::parallel_for(size_t{0}, pool.cells.size(), [&](size_t c) {
-    uint64_t* out = bits.data() + c * kUniformWords;
-    const uint32_t table = cellTable[c];
-    if (table == kMixedCell) {
-      std::fill(out, out + kUniformWords, ~uint64_t{0});
-      return;
+    const uint32_t table = cells ? cellTable[c] : kHiddenSegment;  // the cell's own (kHiddenSegment: no bits to set)
+    if (table == kMixedCell) std::fill_n(out.cellBits.data() + c * kUniformWords, kUniformWords, ~uint64_t{0});
+    const bool cellNeedsRows = table < kMixedCell;
+    if (!cellNeedsRows && firstOfCell[c] == firstOfCell[c + 1]) return;
+    std::array<float, kVoxelCells> lo, hi;
+    voxelCellRanges(pool, c, lo, hi);
+    VoxelCellRows visible;
+    uint32_t visibleFor = kHiddenSegment;  // the table `visible` is for: a cell's bricks mostly share its one
+    auto rowsFor = [&](uint32_t t) -> const VoxelCellRows& {
+      if (t != visibleFor) visible = visibleRows(lo, hi, tables[t]), visibleFor = t;
+      return visible;
+    };
+    if (cellNeedsRows) {
+      const VoxelCellRows& rows = rowsFor(table);
+      uint64_t* bits = out.cellBits.data() + c * kUniformWords;
+      for (int i = 0; i < kVoxelCells; ++i)
+        if (rows[i / (kCornerCells * kCornerCells)][i / kCornerCells % kCornerCells] >> (i % kCornerCells) & 1)
+          bits[i >> 6] |= uint64_t{1} << (i & 63);
     }
-    if (table == kHiddenSegment) return;  // never sampled for itself
-    std::array<float, kVoxelCells> lo, hi;
-    voxelCellRanges(pool, c, lo, hi);
-    for (int i = 0; i < kVoxelCells; ++i)
-      if (!tables[table].transparentOver(lo[i], hi[i])) out[i >> 6] |= uint64_t{1} << (i & 63);
-  });
-  return bits;
-}
-
-std::vector<Box3> visibleBrickBoxes(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
-                                    const std::vector<TransferTable>& tables) {
-  // The bricks of each cell (pool.bricks is grouped by segment), so that each cell's voxel-cell
-  // ranges are computed once.
-  std::vector<uint32_t> firstOfCell(pool.cells.size() + 1, 0), byCell(pool.bricks.size());
-  for (const Brick& b : pool.bricks) ++firstOfCell[b.cell + 1];
-  for (size_t c = 0; c < pool.cells.size(); ++c) firstOfCell[c + 1] += firstOfCell[c];
-  std::vector<uint32_t> next(firstOfCell.begin(), firstOfCell.end() - 1);
-  for (uint32_t b = 0; b < pool.bricks.size(); ++b) byCell[next[pool.bricks[b].cell]++] = b;
-
-  std::vector<Box3> boxes(pool.bricks.size());
-  tbb::parallel_for(size_t{0}, pool.cells.size(), [&](size_t c) {
-    if (firstOfCell[c] == firstOfCell[c + 1]) return;
-    std::array<float, kVoxelCells> lo, hi;
-    voxelCellRanges(pool, c, lo, hi);
-    std::array<bool, kVoxelCells> visible;
-    uint32_t visibleFor = kHiddenSegment;  // the table `visible` is for; neighbouring bricks often share one
     for (uint32_t i = firstOfCell[c]; i < firstOfCell[c + 1]; ++i) {
-      const uint32_t b = byCell[i], table = brickTable[b];
-      if (table == kHiddenSegment) continue;
-      if (table != visibleFor) {
-        for (int v = 0; v < kVoxelCells; ++v) visible[v] = !tables[table].transparentOver(lo[v], hi[v]);
-        visibleFor = table;
-      }
-      boxes[b] = visibleBox(pool, pool.bricks[b], visible);
+      const uint32_t b = byCell[i];
+      if (brickTable[b] != kHiddenSegment) out.brickBoxes[b] = visibleBox(pool, pool.bricks[b], rowsFor(brickTable[b]));
     }
   });
-  return boxes;
+  return out;
 }
 
 }  // namespace topovol

@@ -12,21 +12,26 @@
 
 namespace topovol {
 
-// Per cell, kUniformWords words of bits over the kCornerCells^3 voxel cells a sample in it can
-// lie in (numbered as uniformCornerCells numbers them): set unless the cell's one table
-// (cellTable) is transparent over the range of that voxel cell's eight values. A sample's value
-// lies in that range, so where the bit is clear its opacity is 0. Cells without one table (mixed)
-// have every bit set.
-std::vector<uint64_t> visibleVoxelCells(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
-                                        const std::vector<TransferTable>& tables);
+// Where samples can be visible, as the marcher and Embree need it.
+struct VisibleSpace {
+  // Per cell, kUniformWords words of bits over the kCornerCells^3 voxel cells a sample in it can
+  // lie in (numbered as uniformCornerCells numbers them): set unless the cell's one table
+  // (cellTable) is transparent over the range of that voxel cell's eight values. A sample's value
+  // lies in that range, so where the bit is clear its opacity is 0. Cells without one table
+  // (mixed) have every bit set.
+  std::vector<uint64_t> cellBits;
+  // Per brick of the pool, the box of the points where a sample can take the brick's segment by
+  // the nearest-voxel rule and be visible: the parts of its voxels' own cells (within half a voxel
+  // of each) that lie in a voxel cell over whose eight values the brick's table (brickTable: per
+  // brick, kHiddenSegment for none) is not transparent. Empty where there are none. Tighter than
+  // the brick's box wherever the transfer function hides part of it, so rays skip that part too.
+  std::vector<Box3> brickBoxes;
+};
 
-// Per brick of the pool, the box of the points where a sample can take the brick's segment by the
-// nearest-voxel rule and be visible: the parts of its voxels' own cells (within half a voxel of
-// each) that lie in a voxel cell over whose eight values the brick's table (brickTable: per brick,
-// kHiddenSegment for none) is not transparent. Empty where there are none. Tighter than the
-// brick's box wherever the transfer function hides part of it, so rays skip that part too.
-std::vector<Box3> visibleBrickBoxes(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
-                                    const std::vector<TransferTable>& tables);
+// Either part or both in one pass over the cells (they share most of the work); a part whose
+// tables are given empty is left empty.
+VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
+                          const std::vector<uint32_t>& brickTable, const std::vector<TransferTable>& tables);
 
 // Whether a sample at block coordinates (qx, qy, qz) of a cell with bits `cellBits` may be
 // visible; true outside the cell's voxel cells too (a sample just past the volume's box, which
