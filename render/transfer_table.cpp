@@ -26,7 +26,10 @@ TransferTable::TransferTable(const TransferFunction& tf, double lo, double hi, f
 }
 
 bool TransferTable::transparentOver(double lo, double hi) const {
-  auto position = [&](double v) { return std::clamp((v - lo_) * scale_, 0.0, last_); };
+  auto position = [&](double v) {  // NaN (inf * 0, a constant volume's table: all entries alike) -> 0
+    const double x = (v - lo_) * scale_;
+    return x > 0 ? (x < last_ ? x : last_) : 0.0;
+  };
   // lookup() interpolates between neighbouring entries, so the entries around both ends count.
   // (The ceiling by truncation, as positions are >= 0: std::ceil is a library call here, and this
   // runs for every voxel cell when a transfer function changes.)

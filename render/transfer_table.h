@@ -29,7 +29,7 @@ class TransferTable {
 
   Rgba lookup(double value) const {
     double x = (value - lo_) * scale_;
-    x = x < 0 ? 0 : (x > last_ ? last_ : x);
+    x = x > 0 ? (x < last_ ? x : last_) : 0;  // NaN (inf * 0 in a constant volume's table) -> 0
     const int i = static_cast<int>(x);
     const float f = static_cast<float>(x - i);
     const Entry& a = entries_[i];

@@ -344,6 +344,35 @@ TEST_CASE("the transfer table follows evaluate and correctOpacity", "[renderer]"
   }
 }
 
+TEST_CASE("transparency of many ranges at once is never wrongly true, and rarely more cautious", "[renderer]") {
+  TransferFunction tf = ramp(0, 255, 0.8);
+  tf.opacity = {{0, 0}, {40, 0}, {41, 0.9}, {200, 0.2}, {220, 0}, {255, 0}};
+  struct Case {
+    double lo, hi;  // the table's value range
+  };
+  for (const Case c : {Case{0, 255}, Case{-3.4e38, 3.4e38}, Case{7, 7}}) {
+    const TransferTable table(tf, c.lo, c.hi, 1);
+    std::vector<float> lo, hi;
+    uint64_t state = 99;
+    auto uniform = [&] { return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53); };
+    for (int i = 0; i < 20000; ++i) {
+      const double a = -20 + 300 * uniform(), b = a + 30 * uniform() * uniform();
+      const double scale = c.hi - c.lo > 1e30 ? 1e36 : 1;  // spread over the huge range too
+      lo.push_back(float(a * scale)), hi.push_back(float(b * scale));
+    }
+    for (float extreme : {-INFINITY, -3.4e38f, 3.4e38f, INFINITY}) lo.push_back(extreme), hi.push_back(extreme);
+    std::vector<char> batch(lo.size());
+    table.transparentOver(lo.data(), hi.data(), int(lo.size()), reinterpret_cast<bool*>(batch.data()));
+    int agree = 0;
+    for (size_t i = 0; i < lo.size(); ++i) {
+      const bool one = table.transparentOver(lo[i], hi[i]);
+      if (batch[i]) CHECK(one);  // a true is always right
+      agree += bool(batch[i]) == one;
+    }
+    CHECK(agree > 0.98 * double(lo.size()));
+  }
+}
+
 TEST_CASE("a cancelled pass leaves the image as it was", "[renderer]") {
   const Volume v = twoBumps();
   const Scene s = sceneFor(v);
