@@ -1,6 +1,6 @@
 // Empty space inside the bricks: per cell, which of the voxel cells its samples can lie in could
-// give a visible sample. A brick is marched when some of its values are visible, yet most samples
-// in it usually are not (73 % on bonsai); the marcher skips those without interpolating them.
+// give a visible sample (the marcher skips the others without interpolating them), and per brick
+// the box of its points that could (Embree's bounds, so rays skip the rest of the brick).
 #pragma once
 
 #include <cstdint>
