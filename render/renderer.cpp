@@ -39,30 +39,33 @@ std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32
   return out;
 }
 
-// What Embree bounds, given each brick's table. With the nearest-voxel rule a ray need sample only
-// where a brick's own samples can be visible; in a cell it samples the union of those boxes of all
-// the cell's bricks (hidden segments' too: hiding rebuilds nothing, and their samples are skipped).
+// What Embree bounds with the nearest-voxel rule: a ray need sample only where a brick's own
+// samples can be visible (`visibleBoxes`, VisibleSpace::brickBoxes); in a cell it samples the union
+// of those boxes of all the cell's bricks (hidden segments' too: hiding rebuilds nothing, and their
+// samples are skipped).
+BrickBounds nearestVoxelBounds(const BrickPool& pool, std::vector<Box3>&& visibleBoxes) {
+  BrickBounds out;
+  out.cellSpan.resize(pool.cells.size());
+  out.hit = std::move(visibleBoxes);
+  for (size_t b = 0; b < out.hit.size(); ++b)
+    if (!out.hit[b].empty()) out.cellSpan[pool.bricks[b].cell].extend(out.hit[b].lo, out.hit[b].hi);
+  return out;
+}
+
 // With exact boundaries a sample can take a brick's segment up to half a voxel beyond its voxels'
 // cells (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
 // which need not have a brick there: a ray crossing a brick whose values its table can show
 // samples the whole cell, a voxel wider.
-// `visibleBoxes`: VisibleSpace::brickBoxes, for the nearest-voxel rule.
-BrickBounds brickBounds(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
-                        const std::vector<TransferTable>& tables, bool exact, std::vector<Box3>&& visibleBoxes) {
-  BrickBounds out;
-  out.cellSpan.resize(pool.cells.size());
-  if (!exact) {
-    out.hit = std::move(visibleBoxes);
-    for (size_t b = 0; b < out.hit.size(); ++b)
-      if (!out.hit[b].empty()) out.cellSpan[pool.bricks[b].cell].extend(out.hit[b].lo, out.hit[b].hi);
-    return out;
-  }
+BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
+                        const std::vector<TransferTable>& tables) {
   constexpr float kReach = 0.5f;
+  BrickBounds out;
   out.hit.resize(pool.bricks.size());
   for (size_t b = 0; b < out.hit.size(); ++b) {
     const Brick& brick = pool.bricks[b];
     if (!tables[brickTable[b]].transparentOver(brick.lo, brick.hi)) out.hit[b] = brick.box.widened(kReach);
   }
+  out.cellSpan.resize(pool.cells.size());
   for (size_t c = 0; c < pool.cells.size(); ++c) {
     const std::array<int32_t, 3>& o = pool.cells[c].origin;
     out.cellSpan[c].extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
@@ -239,8 +242,10 @@ void Renderer::setScene(const Scene& scene) {
   for (size_t b = 0; b < brickTable.size(); ++b) brickTable[b] = tableOfGroup[groups[st.pool.bricks[b].segment]];
   const bool newCellBits = newCells || !sameFunctions;  // not on a camera move
   const bool newBricks = !st.bvh || brickTable != st.brickTable || !sameFunctions || ruleChanged;
-  VisibleSpace visible = visibleSpace(st.pool, newCellBits ? st.cellTable : std::vector<uint32_t>{},
-                                      newBricks && !exact ? brickTable : std::vector<uint32_t>{}, st.tables);
+  VisibleSpace visible;
+  if (newCellBits || (newBricks && !exact))
+    visible = visibleSpace(st.pool, newCellBits ? st.cellTable : std::vector<uint32_t>{},
+                           newBricks && !exact ? brickTable : std::vector<uint32_t>{}, st.tables);
   if (newCellBits) {
     st.visibleCells = std::move(visible.cellBits);
     st.visibleFor.clear();
@@ -249,7 +254,8 @@ void Renderer::setScene(const Scene& scene) {
   st.march.visibleCells = &st.visibleCells;
   if (newBricks) {
     st.bvh.reset();
-    st.bvh = std::make_unique<BrickBvh>(st.pool, brickBounds(st.pool, brickTable, st.tables, exact, std::move(visible.brickBoxes)));
+    st.bvh = std::make_unique<BrickBvh>(st.pool, exact ? exactBounds(st.pool, brickTable, st.tables)
+                                                       : nearestVoxelBounds(st.pool, std::move(visible.brickBoxes)));
     st.brickTable = std::move(brickTable);
     st.march.bvh = st.bvh.get();
   }

@@ -55,8 +55,9 @@ VoxelCellRows visibleRows(const std::array<float, kVoxelCells>& lo, const std::a
   std::array<bool, kVoxelCells> transparent;
   table.transparentOver(lo.data(), hi.data(), kVoxelCells, transparent.data());
   VoxelCellRows rows{};
-  for (int i = 0; i < kVoxelCells; ++i)
-    if (!transparent[i]) rows[i / (kCornerCells * kCornerCells)][i / kCornerCells % kCornerCells] |= uint16_t(1u << (i % kCornerCells));
+  for (int z = 0, i = 0; z < kCornerCells; ++z)
+    for (int y = 0; y < kCornerCells; ++y)
+      for (int x = 0; x < kCornerCells; ++x, ++i) rows[z][y] |= uint16_t(unsigned(!transparent[i]) << x);
   return rows;
 }
 
@@ -114,12 +115,12 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ce
       if (t != visibleFor) visible = visibleRows(lo, hi, tables[t]), visibleFor = t;
       return visible;
     };
-    if (cellNeedsRows) {
+    if (cellNeedsRows) {  // the rows laid end to end
       const VoxelCellRows& rows = rowsFor(table);
       uint64_t* bits = out.cellBits.data() + c * kUniformWords;
-      for (int i = 0; i < kVoxelCells; ++i)
-        if (rows[i / (kCornerCells * kCornerCells)][i / kCornerCells % kCornerCells] >> (i % kCornerCells) & 1)
-          bits[i >> 6] |= uint64_t{1} << (i & 63);
+      for (int z = 0, i = 0; z < kCornerCells; ++z)
+        for (int y = 0; y < kCornerCells; ++y)
+          for (int x = 0; x < kCornerCells; ++x, ++i) bits[i >> 6] |= uint64_t(rows[z][y] >> x & 1) << (i & 63);
     }
     for (uint32_t i = firstOfCell[c]; i < firstOfCell[c + 1]; ++i) {
       const uint32_t b = byCell[i];
