@@ -17,6 +17,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # oneTBB's own config must win over OpenVDB's FindTBB.cmake (see shared/notes/STACK.md).
 set(CMAKE_FIND_PACKAGE_PREFER_CONFIG ON)
+# Imported targets seen from every folder (tests/CMakeLists.txt lists the files they name).
+set(CMAKE_FIND_PACKAGE_TARGETS_GLOBAL ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
@@ -42,3 +44,4 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+

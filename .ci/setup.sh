@@ -5,14 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake ninja-build ccache g++ pkgconf
-          libopenvdb-dev libnanovdb-dev libboost-iostreams-dev libtbb-dev
-          libembree-dev libopenimageio-dev libglfw3-dev libimgui-dev libgl-dev
-          catch2 nlohmann-json3-dev libcli11-dev)
-if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(python3 python3-numpy python3-gudhi python3-openvdb libopenvdb-tools openimageio-tools blender
-             xvfb xauth libgl1-mesa-dri)
-fi
+source .ci/packages.sh
+packages=("${build_packages[@]}")
+[[ "${1:-}" == "--tests" ]] && packages+=("${test_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

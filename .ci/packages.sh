@@ -1,0 +1,12 @@
+# The Debian 12 packages TopoVol's set-up installs, sourced by setup.sh and read by the
+# package-coverage test (tests/tools/check_packages.py): every file that configure and the build
+# read under /usr must come from one of these or from what they depend on.
+# To configure and build (OpenVDB's FindOpenVDB.cmake needs zlib1g-dev and libboost-iostreams-dev;
+# OpenImageIO's CMake config checks that its tools, openimageio-tools, are there).
+build_packages=(cmake ninja-build ccache g++ pkgconf
+                libopenvdb-dev libnanovdb-dev libboost-iostreams-dev zlib1g-dev libtbb-dev
+                libembree-dev libopenimageio-dev openimageio-tools libglfw3-dev libimgui-dev libgl-dev
+                catch2 nlohmann-json3-dev libcli11-dev)
+# To run the tests: the independent checking tools, a headless X server, and cpack's DEB tools.
+test_packages=(python3 python3-numpy python3-gudhi python3-openvdb libopenvdb-tools blender
+               xvfb xauth libgl1-mesa-dri dpkg-dev file)
