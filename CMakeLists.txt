@@ -40,6 +40,20 @@ add_subdirectory(render)
 add_subdirectory(ui)
 add_subdirectory(src)
 
+# `cpack -G DEB` in build/: a Debian package of the installed tree (src/CMakeLists.txt) whose
+# dependencies are the runtime libraries the binary links, as dpkg-shlibdeps finds them.
+set(CPACK_PACKAGE_NAME topovol)
+set(CPACK_PACKAGE_VENDOR "TopoVol")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Topology-guided volume exploration on CPUs")
+set(CPACK_PACKAGE_CONTACT "TopoVol developers <topovol@localhost>")
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender")
+include(CPack)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -1,6 +1,6 @@
 # The render library: segment grids (OpenVDB), brick bounds (Embree), the ray marcher (TBB) and
 # image files (OpenImageIO). Heavy headers stay in the few .cpp files that need them.
-add_library(topovol_render
+add_library(topovol_render STATIC
   brick_bvh.cpp
   camera.cpp
   image.cpp

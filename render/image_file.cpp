@@ -6,7 +6,6 @@
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include "render/transfer_function.h"
 #include "topology/atomic_file.h"
@@ -35,29 +34,21 @@ namespace {
 // Writes width x height x 3 values of `type` to `path` through a temporary file beside it.
 void writeAtomically(int width, int height, OIIO::TypeDesc type, const void* pixels, bool srgb, const std::string& path) {
   checkImagePath(path);
-  namespace fs = std::filesystem;
-  const fs::path target(path);
   // The temporary name keeps the extension: OpenImageIO picks the format by it.
-  const fs::path temp = target.parent_path() / ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
-                                                target.extension().string());
+  TemporaryFile temp(path, true);
   const bool png = extensionOf(path) == ".png";
-  auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw InputError(path + ": cannot write the image (" + why + ")");
-  };
-  auto out = OIIO::ImageOutput::create(temp.string());
+  auto fail = [&](const std::string& why) { throw InputError(path + ": cannot write the image (" + why + ")"); };
+  auto out = OIIO::ImageOutput::create(temp.path());
   if (!out) fail(OIIO::geterror());
   OIIO::ImageSpec spec(width, height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
   spec.attribute("oiio:ColorSpace", srgb || png ? "sRGB" : "Linear");
   spec.attribute("Software", "TopoVol");
-  bool ok = out->open(temp.string(), spec);
+  bool ok = out->open(temp.path(), spec);
   if (ok) ok = out->write_image(type, pixels);
   ok = out->close() && ok;
   if (!ok) fail(out->geterror());
-  std::error_code e;
-  fs::rename(temp, target, e);
-  if (e) fail(e.message());
+  temp.sync();
+  temp.rename();
 }
 
 }  // namespace

@@ -1,17 +1,14 @@
+// The scene's volume, tree and segmentation, as the CLI, the window and the export need them.
 #include "render/scene_data.h"
 
 namespace topovol {
 
-SceneData prepareScene(const Scene& scene, const std::function<void(PrepareStage)>& onStage) {
-  auto report = [&](PrepareStage stage) {
-    if (onStage) onStage(stage);
-  };
+SceneData prepareScene(const Scene& scene, Progress& progress) {
   SceneData d;
-  report(PrepareStage::ReadVolume);
+  progress.begin("reading the volume");
   d.volume = loadSceneVolume(scene);
-  report(PrepareStage::ComputeTree);
-  d.topology = computeTopology(d.volume, scene.tree, scene.mesh);
-  report(PrepareStage::Segment);
+  d.topology = computeTopology(d.volume, scene.tree, scene.mesh, progress);
+  progress.begin("segmenting");
   d.threshold = scene.relative ? absoluteThreshold(d.topology, scene.persistence) : scene.persistence;
   d.segmentation = segmentAtThreshold(d.topology.tree, d.topology.hierarchy, d.threshold, true);
   return d;

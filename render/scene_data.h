@@ -3,8 +3,6 @@
 // all start here.
 #pragma once
 
-#include <functional>
-
 #include "render/scene.h"
 #include "topology/topology.h"
 
@@ -17,13 +15,9 @@ struct SceneData {
   Segmentation segmentation;  // with per-voxel ids
 };
 
-// The steps of prepareScene, for a progress indicator.
-enum class PrepareStage { ReadVolume, ComputeTree, Segment };
-inline constexpr int kPrepareStages = 3;
-
 // Loads or generates the volume, computes the scene's tree and segments it at the scene's
-// persistence threshold, telling `onStage` (if set) as each step starts. Throws InputError for a
-// bad volume.
-SceneData prepareScene(const Scene& scene, const std::function<void(PrepareStage)>& onStage = {});
+// persistence threshold, reporting each stage to `progress`. Throws InputError for a bad volume,
+// Cancelled when `progress` is cancelled.
+SceneData prepareScene(const Scene& scene, Progress& progress = noProgress());
 
 }  // namespace topovol

@@ -1,10 +1,8 @@
 #include "render/vdb_export.h"
 
-#include <filesystem>
 
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tree/LeafManager.h>
-#include <unistd.h>
 
 #include "render/scene_segments.h"
 #include "render/segment_volume_grids.h"
@@ -56,19 +54,16 @@ openvdb::GridPtrVec segmentMasks(const openvdb::Int32Grid& segments, const std::
 }
 
 void writeAtomically(const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  TemporaryFile temp(path);
   try {
-    openvdb::io::File file(temp.string());
+    openvdb::io::File file(temp.path());
     file.write(grids, meta);
     file.close();
-    fs::rename(temp, target);
   } catch (const std::exception& e) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
     throw InputError(path + ": cannot write the OpenVDB file (" + e.what() + ")");
   }
+  temp.sync();
+  temp.rename();
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "topology/atomic_file.h"
 
 namespace topovol {
 
@@ -17,48 +16,40 @@ std::string formatNumber(double value) {
   return std::string(buffer, result.ptr);
 }
 
-void writePairsCsv(const Topology& t, const std::string& path) {
-  writeFileAtomically(path, [&](std::ostream& out) {
-    out << "birth_vertex,death_vertex,birth_value,death_value,pair_type\n";
-    for (const auto& p : t.pairs)
-      out << p.birthVertex << ',' << p.deathVertex << ',' << formatNumber(p.birthValue) << ','
-          << formatNumber(p.deathValue) << ',' << pairTypeName(p.type) << '\n';
-  });
+void writePairsCsv(const Topology& t, std::ostream& out) {
+  out << "birth_vertex,death_vertex,birth_value,death_value,pair_type\n";
+  for (const auto& p : t.pairs)
+    out << p.birthVertex << ',' << p.deathVertex << ',' << formatNumber(p.birthValue) << ','
+        << formatNumber(p.deathValue) << ',' << pairTypeName(p.type) << '\n';
 }
 
-void writeCurveCsv(const Topology& t, const std::string& path) {
-  writeFileAtomically(path, [&](std::ostream& out) {
-    out << "threshold,pairs\n";
-    for (const CurvePoint& p : persistenceCurve(t.pairs)) out << formatNumber(p.threshold) << ',' << p.pairCount << '\n';
-  });
+void writeCurveCsv(const Topology& t, std::ostream& out) {
+  out << "threshold,pairs\n";
+  for (const CurvePoint& p : persistenceCurve(t.pairs)) out << formatNumber(p.threshold) << ',' << p.pairCount << '\n';
 }
 
 // A saddle node of the trilinear mesh has a vertex id past the voxels and fractional x, y, z.
-void writeNodesCsv(const Topology& t, const Volume& volume, const std::string& path) {
-  writeFileAtomically(path, [&](std::ostream& out) {
-    out << "node_id,vertex_id,x,y,z,value,type,n_down_arcs,n_up_arcs\n";
-    for (std::size_t k = 0; k < t.tree.nodes.size(); ++k) {
-      const TreeNode& n = t.tree.nodes[k];
-      const auto [x, y, z] = elementPosition(t, volume, n.vertex);
-      out << k << ',' << n.vertex << ',' << formatNumber(x) << ',' << formatNumber(y) << ',' << formatNumber(z) << ','
-          << formatNumber(n.value) << ',' << nodeTypeName(n.type) << ',' << int(n.downDegree) << ','
-          << int(n.upDegree) << '\n';
-    }
-  });
+void writeNodesCsv(const Topology& t, const Volume& volume, std::ostream& out) {
+  out << "node_id,vertex_id,x,y,z,value,type,n_down_arcs,n_up_arcs\n";
+  for (std::size_t k = 0; k < t.tree.nodes.size(); ++k) {
+    const TreeNode& n = t.tree.nodes[k];
+    const auto [x, y, z] = elementPosition(t, volume, n.vertex);
+    out << k << ',' << n.vertex << ',' << formatNumber(x) << ',' << formatNumber(y) << ',' << formatNumber(z) << ','
+        << formatNumber(n.value) << ',' << nodeTypeName(n.type) << ',' << int(n.downDegree) << ','
+        << int(n.upDegree) << '\n';
+  }
 }
 
-void writeArcsCsv(const Tree& tree, const std::string& path) {
-  writeFileAtomically(path, [&](std::ostream& out) {
-    out << "arc_id,lower_vertex,upper_vertex,lower_value,upper_value,n_regular_vertices\n";
-    for (std::size_t k = 0; k < tree.arcs.size(); ++k) {
-      const TreeNode &lo = tree.nodes[tree.arcs[k].lowerNode], &hi = tree.nodes[tree.arcs[k].upperNode];
-      out << k << ',' << lo.vertex << ',' << hi.vertex << ',' << formatNumber(lo.value) << ',' << formatNumber(hi.value)
-          << ',' << tree.arcs[k].regularCount << '\n';
-    }
-  });
+void writeArcsCsv(const Tree& tree, std::ostream& out) {
+  out << "arc_id,lower_vertex,upper_vertex,lower_value,upper_value,n_regular_vertices\n";
+  for (std::size_t k = 0; k < tree.arcs.size(); ++k) {
+    const TreeNode &lo = tree.nodes[tree.arcs[k].lowerNode], &hi = tree.nodes[tree.arcs[k].upperNode];
+    out << k << ',' << lo.vertex << ',' << hi.vertex << ',' << formatNumber(lo.value) << ',' << formatNumber(hi.value)
+        << ',' << tree.arcs[k].regularCount << '\n';
+  }
 }
 
-void writeTreeJson(const Topology& t, const Segmentation& s, const Volume& volume, int bins, const std::string& path) {
+void writeTreeJson(const Topology& t, const Segmentation& s, const Volume& volume, int bins, std::ostream& out) {
   using nlohmann::json;
   const auto histograms = segmentHistograms(volume, s, bins, t.valueRange[0], t.valueRange[1]);
   // Nodes of the simplified tree are the ends of its arcs, numbered in vertex order.
@@ -98,14 +89,12 @@ void writeTreeJson(const Topology& t, const Segmentation& s, const Volume& volum
                     {"histogram_bins", bins},
                     {"nodes", nodes},
                     {"arcs", arcs}};
-  writeFileAtomically(path, [&](std::ostream& out) { out << doc.dump(1) << '\n'; });
+  out << doc.dump(1) << '\n';
 }
 
-void writeSegmentsRaw(const Segmentation& s, const std::string& path) {
-  writeFileAtomically(path, [&](std::ostream& out) {
-    out.write(reinterpret_cast<const char*>(s.voxelSegment.data()),
-              static_cast<std::streamsize>(s.voxelSegment.size() * sizeof(uint32_t)));
-  });
+void writeSegmentsRaw(const Segmentation& s, std::ostream& out) {
+  out.write(reinterpret_cast<const char*>(s.voxelSegment.data()),
+            static_cast<std::streamsize>(s.voxelSegment.size() * sizeof(uint32_t)));
 }
 
 }  // namespace topovol

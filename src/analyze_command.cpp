@@ -38,21 +38,24 @@ void printPairs(const std::vector<PersistencePair>& pairs) {
 
 }  // namespace
 
-int runAnalyze(const AnalyzeOptions& o) {
+int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
   if (o.persistence < 0 || (o.relative && o.persistence > 1))
     throw InputError("--persistence must be >= 0" + std::string(o.relative ? " and <= 1 with --relative" : ""));
   for (const std::string* out : {&o.pairsCsv, &o.curveCsv, &o.treeJson, &o.segmentsRaw, &o.nodesCsv, &o.arcsCsv})
     if (!out->empty()) checkOutputPath(*out);
+  progress.begin("reading the volume");
   auto start = Clock::now();
   const Volume volume = loadVolumeFile(o.volumePath, o.volumeFile);
   const double loadSeconds = seconds(start);
-  const Topology topology = computeTopology(volume, o.tree, o.mesh);
+  const Topology topology = computeTopology(volume, o.tree, o.mesh, progress);
   const double threshold = o.relative ? absoluteThreshold(topology, o.persistence) : o.persistence;
+  progress.begin("segmenting");
   start = Clock::now();
   const Segmentation segmentation = segmentAtThreshold(topology.tree, topology.hierarchy, threshold, true);
   const double segmentSeconds = seconds(start);
+  progress.pause();
 
   std::cout << "volume    " << o.volumePath << ": " << volume.dims[0] << "x" << volume.dims[1] << "x"
             << volume.dims[2] << " " << scalarTypeName(volume.type) << ", values "
@@ -70,12 +73,19 @@ int runAnalyze(const AnalyzeOptions& o) {
             << ", hierarchy " << t.hierarchy << ", segmentation " << segmentSeconds << "\n";
   std::cout.unsetf(std::ios::floatfield);
 
-  if (!o.pairsCsv.empty()) writePairsCsv(topology, o.pairsCsv);
-  if (!o.curveCsv.empty()) writeCurveCsv(topology, o.curveCsv);
-  if (!o.treeJson.empty()) writeTreeJson(topology, segmentation, volume, o.histogramBins, o.treeJson);
-  if (!o.nodesCsv.empty()) writeNodesCsv(topology, volume, o.nodesCsv);
-  if (!o.arcsCsv.empty()) writeArcsCsv(topology.tree, o.arcsCsv);
-  if (!o.segmentsRaw.empty()) writeSegmentsRaw(segmentation, o.segmentsRaw);
+  // All outputs or none: each to a temporary file, renamed only when every one is written.
+  progress.begin("writing the outputs");
+  OutputBatch outputs;
+  auto add = [&](const std::string& path, auto write) {
+    if (!path.empty()) outputs.add(path, write);
+  };
+  add(o.pairsCsv, [&](std::ostream& out) { writePairsCsv(topology, out); });
+  add(o.curveCsv, [&](std::ostream& out) { writeCurveCsv(topology, out); });
+  add(o.treeJson, [&](std::ostream& out) { writeTreeJson(topology, segmentation, volume, o.histogramBins, out); });
+  add(o.nodesCsv, [&](std::ostream& out) { writeNodesCsv(topology, volume, out); });
+  add(o.arcsCsv, [&](std::ostream& out) { writeArcsCsv(topology.tree, out); });
+  add(o.segmentsRaw, [&](std::ostream& out) { writeSegmentsRaw(segmentation, out); });
+  outputs.commit();
   return kExitOk;
 }
 

@@ -3,23 +3,28 @@
 
 #include "render/vdb_export.h"
 #include "src/commands.h"
+#include "src/resources.h"
 #include "topology/atomic_file.h"
 
 namespace topovol {
 
-int runExport(const ExportCommandOptions& o) {
+int runExport(const ExportCommandOptions& o, Progress& progress) {
   checkOutputPath(o.output);
   const Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
-  const SceneData data = prepareScene(scene);
+  const SceneData data = prepareScene(scene, progress);
+  progress.begin("building and writing the grids");
   ExportOptions options;
   options.perSegment = o.perSegment;
   const std::vector<ExportedGrid> grids = exportVdb(scene, data, o.output, options);
+  progress.pause();
   std::cout << "scene     " << o.scenePath << ": " << data.segmentation.segments.size() << " segments, "
             << scene.hidden.size() << " hidden\n";
   for (const ExportedGrid& g : grids) std::cout << "grid      " << g.name << ": " << g.activeVoxels << " active voxels\n";
   if (!grids.empty() && grids.front().activeVoxels == 0)
     std::cerr << "topovol: note: " << o.scenePath << " shows no voxel (every segment hidden): the grids are empty\n";
   std::cout << "wrote     " << o.output << "\n";
+  if (const std::string script = blenderScript(); !script.empty())
+    std::cout << "blender   blender -b --factory-startup --python " << script << " -- " << o.output << " IMAGE.png\n";
   return kExitOk;
 }
 

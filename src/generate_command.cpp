@@ -6,8 +6,10 @@
 
 namespace topovol {
 
-int runGenerate(const GenerateOptions& o) {
+int runGenerate(const GenerateOptions& o, Progress& progress) {
+  progress.begin("generating");
   const Volume v = generateVolume(o.recipe);
+  progress.begin("writing the volume");
   writeRawVolume(v, o.output);
   const auto range = valueRange(v);
   std::cout << "wrote " << o.output << ": " << o.recipe.name << " " << v.dims[0] << "x" << v.dims[1] << "x"

@@ -1,11 +1,15 @@
-// The topovol command line: parses arguments into each command's options and maps errors to exit
-// statuses (0 ok, 2 bad usage or input, 1 internal error). CLI11 is compiled here only.
+// The topovol command line: parses arguments into each command's options, shows progress, stops
+// cleanly on SIGINT/SIGTERM, and maps errors to exit statuses (0 ok, 2 bad usage or input,
+// 1 internal error, 128 + N after signal N). CLI11 is compiled here only.
+#include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 
 #include "src/commands.h"
+#include "src/resources.h"
+#include "src/status_line.h"
 #include "ui/viewer.h"
 
 namespace topovol {
@@ -33,12 +37,36 @@ TreeType treeFrom(const std::string& name) {
   return t;
 }
 
+// The first SIGINT or SIGTERM asks the work to stop at its next check (temporary files are
+// removed as the stack unwinds, existing outputs stay); a second one ends the process at once.
+void onSignal(int signal) {
+  if (interruptSignal() != 0) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  interrupt(signal);
+}
+
+void installSignalHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onSignal;
+  sigemptyset(&action.sa_mask);
+  for (int signal : {SIGINT, SIGTERM}) sigaction(signal, &action, nullptr);
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"TopoVol: topology-guided volume exploration on CPUs"};
   app.require_subcommand(1);
   int threads = 0;
+  bool quiet = false;
   app.add_option("--threads", threads, "worker threads (default: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("-q,--quiet", quiet, "no progress line on the terminal");
+  auto common = [&](CLI::App& cmd) {
+    cmd.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+    cmd.add_flag("-q,--quiet", quiet, "no progress line on the terminal");
+  };
 
   // analyze
   AnalyzeOptions analyze;
@@ -53,7 +81,7 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   a->add_option("--persistence", analyze.persistence, "simplification threshold (value units)")->capture_default_str();
   a->add_flag("--relative", analyze.relative, "--persistence is a fraction of the value range");
-  a->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  common(*a);
   a->add_option("--pairs", analyze.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)");
   a->add_option("--curve", analyze.curveCsv, "write the persistence curve: pairs with persistence >= t (CSV)");
   a->add_option("--tree-json", analyze.treeJson, "write the simplified tree (JSON)");
@@ -79,34 +107,37 @@ int run(int argc, char** argv) {
   g->add_option("--count", gen.recipe.count, "gaussians: number of bumps")->capture_default_str();
   g->add_option("--noise", gen.recipe.noise, "noise amplitude, fraction of the value range")->capture_default_str();
   g->add_option("--levels", gen.recipe.levels, "noise: number of distinct values")->capture_default_str();
+  common(*g);
 
   // render
   RenderOptions render;
   int passes = 0, width = 0, height = 0;
   double step = 0;
   CLI::App* r = app.add_subcommand("render", "render a scene (JSON) to a PNG (8-bit sRGB) or EXR (float) image");
-  r->add_option("scene", render.scenePath, "scene file (see README, \"Scenes\")")->required();
+  r->add_option("scene", render.scenePath, "scene file (see README, \"Scene files\"), or a bundled scene's name")
+      ->required();
   r->add_option("-o,--output", render.output, "image to write: .png or .exr")->required();
   r->add_option("--passes", passes, "jittered passes averaged (default: the scene's)")->check(CLI::Range(1, 1 << 16));
   r->add_option("--width", width, "image width (default: the scene's)")->check(CLI::Range(1, 16384));
   r->add_option("--height", height, "image height (default: the scene's)")->check(CLI::Range(1, 16384));
   r->add_option("--step", step, "sample distance in voxels (default: the scene's)")->check(CLI::Range(1e-6, 1e6));
   r->add_option("--data", render.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
-  r->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  common(*r);
 
   // export
   ExportCommandOptions exportOptions;
   CLI::App* x = app.add_subcommand("export", "write what a scene shows as an OpenVDB file (for Blender)");
-  x->add_option("scene", exportOptions.scenePath, "scene file (see README, \"Scene files\")")->required();
+  x->add_option("scene", exportOptions.scenePath, "scene file (see README, \"Scene files\"), or a bundled scene's name")
+      ->required();
   x->add_option("-o,--output", exportOptions.output, ".vdb file to write")->required();
   x->add_flag("--per-segment", exportOptions.perSegment, "also a float mask grid segment_<id> per shown segment");
   x->add_option("--data", exportOptions.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
-  x->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  common(*x);
 
   // view
   ViewerOptions view;
   CLI::App* w = app.add_subcommand("view", "open the interactive window on a scene or a volume");
-  w->add_option("path", view.path, "scene file (see README, \"Scene files\") or volume file (.raw, .vdb)");
+  w->add_option("path", view.path, "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
   w->add_option("--script", view.scriptPath, "run these steps, then quit (see ui/viewer_script.h)");
   w->add_option("--data", view.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
@@ -124,36 +155,52 @@ int run(int argc, char** argv) {
   if (threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 
+  Progress progress;
+  const std::string command = app.get_subcommands().front()->get_name();
+  StatusLine status("topovol " + command, progress, quiet || *w);
   if (*a) {
     analyze.volumeFile.layout = layoutFrom(dims, type);
     analyze.volumeFile.gridName = grid;
     analyze.tree = treeFrom(tree);
     if (!parseMeshConvention(mesh, analyze.mesh))
       throw InputError("--mesh: unknown mesh '" + mesh + "' (freudenthal or trilinear)");
-    return runAnalyze(analyze);
+    return runAnalyze(analyze, progress);
   }
-  if (*x) return runExport(exportOptions);
-  if (*w) return runViewer(view);
+  if (*x) {
+    exportOptions.scenePath = sceneArgument(exportOptions.scenePath);
+    return runExport(exportOptions, progress);
+  }
+  if (*w) {
+    view.path = sceneArgument(view.path);
+    return runViewer(view);
+  }
   if (*r) {
+    render.scenePath = sceneArgument(render.scenePath);
     if (passes > 0) render.passes = passes;
     if (width > 0) render.width = width;
     if (height > 0) render.height = height;
     if (step > 0) render.step = step;
-    return runRender(render);
+    return runRender(render, progress);
   }
   if (!genDims.empty() && size >= 0) throw InputError("generate: give --dims or --size, not both");
   if (size >= 0) gen.recipe.dims = {size, size, size};
   if (!genDims.empty()) gen.recipe.dims = {genDims[0], genDims[1], genDims[2]};
   if (!parseScalarType(genType, gen.recipe.type)) throw InputError("--type: unknown value type '" + genType + "'");
-  return runGenerate(gen);
+  return runGenerate(gen, progress);
 }
 
 }  // namespace
 }  // namespace topovol
 
 int main(int argc, char** argv) {
+  topovol::installSignalHandlers();
   try {
     return topovol::run(argc, argv);
+  } catch (const topovol::Cancelled&) {
+    const int signal = topovol::interruptSignal();
+    std::cerr << "topovol: interrupted" << (signal == SIGINT ? " (SIGINT)" : signal == SIGTERM ? " (SIGTERM)" : "")
+              << ": no output written\n";
+    return signal ? 128 + signal : topovol::kExitInternal;
   } catch (const topovol::InputError& e) {
     std::cerr << "topovol: error: " << e.what() << "\n";
     return topovol::kExitBadInput;

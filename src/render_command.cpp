@@ -1,11 +1,8 @@
 // topovol render: a scene to an image, through the same Renderer the window uses.
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <iomanip>
 #include <iostream>
-
-#include <unistd.h>
 
 #include "render/image_file.h"
 #include "render/renderer.h"
@@ -23,15 +20,6 @@ void applyOverrides(const RenderOptions& o, Scene& scene) {
   if (o.step) scene.render.step = *o.step;
 }
 
-void printProgress(int done, int total, double msPerPass) {
-  constexpr int kBar = 30;
-  const int filled = done * kBar / total;
-  std::fprintf(stderr, "\rrender [%s%s] %d/%d passes, %.1f ms/pass", std::string(filled, '#').c_str(),
-               std::string(kBar - filled, ' ').c_str(), done, total, msPerPass);
-  if (done == total) std::fputc('\n', stderr);
-  std::fflush(stderr);
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0 : v[v.size() / 2];
@@ -41,15 +29,17 @@ double mebibytes(int64_t bytes) { return double(bytes) / (1 << 20); }
 
 }  // namespace
 
-int runRender(const RenderOptions& o) {
+int runRender(const RenderOptions& o, Progress& progress) {
   checkImagePath(o.output);
   Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
   applyOverrides(o, scene);
   const auto start = std::chrono::steady_clock::now();
-  const SceneData data = prepareScene(scene);
+  const SceneData data = prepareScene(scene, progress);
   const double topologySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.begin("building the segment grids and bricks");
   Renderer renderer(data.volume, data.segmentation, scene);
   const RenderMemory m = renderer.memory();
+  progress.pause();
   std::cout << "scene     " << o.scenePath << ": " << data.segmentation.segments.size() << " segments, "
             << scene.hidden.size() << " hidden, topology " << std::fixed << std::setprecision(2) << topologySeconds
             << " s\n";
@@ -57,7 +47,7 @@ int runRender(const RenderOptions& o) {
             << m.gridLeaves << " leaves), bricks " << mebibytes(m.bricks) << " MiB (" << m.brickCount << ")\n";
 
   const PassStats preview = renderer.renderPreview();
-  const bool terminal = isatty(STDERR_FILENO);
+  progress.begin("rendering", scene.render.passes, "passes");
   std::vector<double> passSeconds;
   int64_t samples = 0, cells = 0;
   for (int p = 0; p < scene.render.passes; ++p) {
@@ -65,9 +55,11 @@ int runRender(const RenderOptions& o) {
     passSeconds.push_back(s.seconds);
     samples += s.samples;
     cells += s.cells;
-    if (terminal) printProgress(p + 1, scene.render.passes, 1e3 * median(passSeconds));
+    progress.advance(1);
   }
+  progress.begin("writing the image");
   writeImage(renderer.image(), o.output);
+  progress.pause();
   const double perPass = median(passSeconds);
   std::cout << "render    " << scene.render.width << "x" << scene.render.height << ", step " << scene.render.step
             << ", preview " << std::setprecision(1) << 1e3 * preview.seconds << " ms, " << scene.render.passes

@@ -41,6 +41,13 @@ add_test(NAME cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py 
 add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:topovol>
                                  ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
 
+add_test(NAME progress_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_progress_cli.py $<TARGET_FILE:topovol>
+                                   ${PROJECT_SOURCE_DIR}/scenes)
+
+# `cmake --install` and the Debian package run the main job without the source tree.
+add_test(NAME install_tree COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_install.py ${PROJECT_BINARY_DIR}
+                                   ${PROJECT_SOURCE_DIR})
+
 # The VDB export read back by OpenVDB's vdb_print, python3-openvdb and Blender.
 add_test(NAME export_vdb COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_export.py $<TARGET_FILE:topovol>
                                  ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 # The topology library: volumes in, trees, pairs and segmentations out. No rendering here.
-add_library(topovol_topology
+add_library(topovol_topology STATIC
   atomic_file.cpp
   contour_tree.cpp
   generate.cpp
@@ -15,6 +15,7 @@ add_library(topovol_topology
   tree_types.cpp
   vertex_order.cpp
   large_vector.cpp
+  progress.cpp
   volume.cpp
 )
 target_include_directories(topovol_topology PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,49 +5,94 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+
+#include <fcntl.h>
 #include <unistd.h>
 
+#include "topology/progress.h"
 #include "topology/volume.h"
 
 namespace topovol {
 
+namespace fs = std::filesystem;
+
 namespace {
-std::filesystem::path folderOf(const std::filesystem::path& target) {
-  return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+fs::path folderOf(const fs::path& target) { return target.has_parent_path() ? target.parent_path() : fs::path("."); }
+
+// fsync of a file or folder by name; false (with errno set) if it cannot be opened or synced.
+bool syncPath(const fs::path& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  const int saved = errno;
+  ::close(fd);
+  errno = saved;
+  return ok;
 }
 }  // namespace
 
 void checkOutputPath(const std::string& path) {
-  namespace fs = std::filesystem;
   if (path.empty()) throw InputError("an output file name is empty");
   if (fs::is_directory(path)) throw InputError(path + ": is a folder, not a file");
   const fs::path folder = folderOf(path);
   if (!fs::is_directory(folder)) throw InputError(path + ": folder " + folder.string() + " does not exist");
 }
 
-void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  namespace fs = std::filesystem;
+TemporaryFile::TemporaryFile(const std::string& target, bool keepExtension) : target_(target) {
+  checkOutputPath(target);
+  const fs::path t(target);
+  temp_ = (folderOf(t) / ("." + t.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())) +
+                          (keepExtension ? t.extension().string() : std::string())))
+              .string();
+}
+
+TemporaryFile::~TemporaryFile() {
+  if (renamed_) return;
+  std::error_code ignored;
+  fs::remove(temp_, ignored);
+}
+
+void TemporaryFile::sync() const {
+  if (!syncPath(temp_, O_RDONLY)) throw InputError(target_ + ": cannot write the file: " + std::strerror(errno));
+  if (interruptSignal() != 0) throw Cancelled();
+}
+
+void TemporaryFile::rename() {
+  std::error_code ec;
+  fs::rename(temp_, target_, ec);
+  if (ec) throw InputError(target_ + ": cannot replace the file: " + ec.message());
+  renamed_ = true;
+  syncPath(folderOf(target_), O_RDONLY | O_DIRECTORY);  // the new name on disk too; best effort
+}
+
+void OutputBatch::add(const std::string& path, Writer write) {
   checkOutputPath(path);
-  const fs::path target(path);
-  const fs::path folder = folderOf(target);
-  const fs::path temp =
-      folder / ("." + target.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())));
-  try {
-    {
-      std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-      if (!out) throw InputError(path + ": cannot create a file in " + folder.string() + ": " + std::strerror(errno));
-      write(out);
-      out.flush();
-      if (!out) throw InputError(path + ": write failed: " + std::strerror(errno));
-    }
-    std::error_code ec;
-    fs::rename(temp, target, ec);
-    if (ec) throw InputError(path + ": cannot replace the file: " + ec.message());
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw;
+  outputs_.emplace_back(path, std::move(write));
+}
+
+void OutputBatch::commit() {
+  std::vector<std::unique_ptr<TemporaryFile>> files;
+  for (const auto& [path, write] : outputs_) {
+    files.push_back(std::make_unique<TemporaryFile>(path));
+    const std::string& temp = files.back()->path();
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot create a file beside it: " + std::strerror(errno));
+    write(out);
+    out.flush();
+    if (!out) throw InputError(path + ": write failed: " + std::strerror(errno));
+    out.close();
+    if (!out) throw InputError(path + ": write failed: " + std::strerror(errno));
+    files.back()->sync();
   }
+  for (auto& f : files) f->rename();
+  outputs_.clear();
+}
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  OutputBatch batch;
+  batch.add(path, write);
+  batch.commit();
 }
 
 }  // namespace topovol

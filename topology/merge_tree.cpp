@@ -65,7 +65,7 @@ template <class T> class FreudenthalGraph {
 
 // The sweep over any graph with elementCount(), precedes(a, b), value(v) and forEachSwept<Upwards>(v, f)
 // (neighbours already swept, at most 14).
-template <bool Upwards, class Graph> MergeTree sweep(const Graph& graph, const VertexOrder& vo) {
+template <bool Upwards, class Graph> MergeTree sweep(const Graph& graph, const VertexOrder& vo, Progress& progress) {
   const int32_t n = graph.elementCount();
   MergeTree t;
   t.vertexArc.resize(n);
@@ -81,7 +81,9 @@ template <bool Upwards, class Graph> MergeTree sweep(const Graph& graph, const V
   // Earlier in the sweep.
   auto before = [&graph](int32_t a, int32_t b) { return Upwards ? graph.precedes(a, b) : graph.precedes(b, a); };
 
+  constexpr int32_t kReportEvery = 1 << 16;
   for (int32_t step = 0; step < n; ++step) {
+    if (step % kReportEvery == kReportEvery - 1) progress.advance(kReportEvery);
     const int32_t v = vo.order[Upwards ? step : n - 1 - step];
     int32_t root = v, oldest = -1, count = 0;
     int32_t arcsIn[14];
@@ -130,20 +132,26 @@ template <bool Upwards, class Graph> MergeTree sweep(const Graph& graph, const V
     arcs[t.vertexArc[root]][1] = root;
   if (!Upwards)
     for (auto& a : arcs) std::swap(a[0], a[1]);
+  progress.advance(n % kReportEvery);
   return t;
 }
 
-template <class Graph> MergeTree sweepIn(TreeType direction, const Graph& graph, const VertexOrder& order) {
+template <class Graph>
+MergeTree sweepIn(TreeType direction, const Graph& graph, const VertexOrder& order, Progress& progress) {
   if (direction == TreeType::Contour) throw std::logic_error("sweepMergeTree: the direction must be Join or Split");
-  return direction == TreeType::Join ? sweep<true>(graph, order) : sweep<false>(graph, order);
+  return direction == TreeType::Join ? sweep<true>(graph, order, progress) : sweep<false>(graph, order, progress);
 }
 
 }  // namespace
 
-MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction) {
-  return visitValues(volume, [&](const auto* values) { return sweepIn(direction, FreudenthalGraph(volume, values), order); });
+MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction, Progress& progress) {
+  return visitValues(volume, [&](const auto* values) {
+    return sweepIn(direction, FreudenthalGraph(volume, values), order, progress);
+  });
 }
 
-MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction) { return sweepIn(direction, mesh, mesh.order()); }
+MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction, Progress& progress) {
+  return sweepIn(direction, mesh, mesh.order(), progress);
+}
 
 }  // namespace topovol

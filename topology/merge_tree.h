@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "topology/large_vector.h"
+#include "topology/progress.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
 
@@ -21,12 +22,13 @@ struct MergeTree {
   std::vector<PersistencePair> pairs;        // elder rule: min-saddle (join) or saddle-max (split)
 };
 
-// Sweeps the vertices of `volume` in `order` upwards (Join) or downwards (Split).
-// Cost: O(n * 14 * alpha(n)); memory 9 bytes a vertex while it runs.
-MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction);
+// Sweeps the vertices of `volume` in `order` upwards (Join) or downwards (Split), advancing
+// `progress` by one unit a vertex. Cost: O(n * 14 * alpha(n)); memory 9 bytes a vertex while it runs.
+MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction,
+                         Progress& progress = noProgress());
 
 class InterpolantMesh;
 // The same sweep over the trilinear interpolant's mesh: voxels and saddles, in mesh.order().
-MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction);
+MergeTree sweepMergeTree(const InterpolantMesh& mesh, TreeType direction, Progress& progress = noProgress());
 
 }  // namespace topovol

@@ -27,9 +27,13 @@ PersistencePair globalPair(const Volume& volume, const VertexOrder& vo) {
 }
 
 // The sweeps, the contour-tree merge and the node-level tree, each step given for one mesh.
-template <class Sweep, class Merge, class Build> void computeTrees(Topology& t, Sweep&& sweep, Merge&& merge, Build&& build) {
+template <class Sweep, class Merge, class Build>
+void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& sweep, Merge&& merge, Build&& build) {
   using Clock = std::chrono::steady_clock;
   MergeTree join, split;
+  const bool both = t.type == TreeType::Contour;
+  progress.begin(both ? "join and split sweeps" : std::string(treeTypeName(t.type)) + " sweep",
+                 both ? 2 * elements : elements);
   auto timedSweep = [&](TreeType direction, MergeTree& out, double& seconds) {
     const auto begin = Clock::now();
     out = sweep(direction);
@@ -47,12 +51,15 @@ template <class Sweep, class Merge, class Build> void computeTrees(Topology& t, 
   t.pairs.insert(t.pairs.end(), split.pairs.begin(), split.pairs.end());
   auto start = Clock::now();
   if (t.type == TreeType::Contour) {
+    progress.begin("merging the join and split trees");
     ContourTreeArcs contour = merge(std::move(join), std::move(split));
     t.times.merge = secondsSince(start);
+    progress.begin("building the arcs");
     start = Clock::now();
     t.tree = build(std::move(contour.vertexArc), contour.arcs);
   } else {
     MergeTree& tree = t.type == TreeType::Join ? join : split;
+    progress.begin("building the arcs");
     t.tree = build(std::move(tree.vertexArc), tree.arcs);
   }
   t.times.build = secondsSince(start);
@@ -60,12 +67,13 @@ template <class Sweep, class Merge, class Build> void computeTrees(Topology& t, 
 
 }  // namespace
 
-Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh) {
+Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {
   using Clock = std::chrono::steady_clock;
   Topology t;
   t.type = type;
   t.mesh = mesh;
   t.valueRange = valueRange(volume);
+  progress.begin("sorting the values");
   auto start = Clock::now();
   VertexOrder vo = sortVertices(volume);
   t.times.sort = secondsSince(start);
@@ -74,16 +82,19 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
 
   if (mesh == MeshConvention::Freudenthal) {
     computeTrees(
-        t, [&](TreeType direction) { return sweepMergeTree(volume, vo, direction); },
+        t, volume.voxelCount(), progress,
+        [&](TreeType direction) { return sweepMergeTree(volume, vo, direction, progress); },
         [&](MergeTree&& join, MergeTree&& split) { return mergeContourTree(std::move(join), std::move(split), vo, volume); },
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) { return buildTree(type, std::move(arcOf), arcs, vo, volume); });
   } else {
+    progress.begin("finding the interpolant's saddles");
     start = Clock::now();
     InterpolantMesh interpolant(volume, vo);
     vo = {};  // the mesh has its own order, over voxels and saddles
     t.times.saddles = secondsSince(start);
     computeTrees(
-        t, [&](TreeType direction) { return sweepMergeTree(interpolant, direction); },
+        t, interpolant.elementCount(), progress,
+        [&](TreeType direction) { return sweepMergeTree(interpolant, direction, progress); },
         [&](MergeTree&& join, MergeTree&& split) { return mergeContourTree(std::move(join), std::move(split), interpolant); },
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
           return buildTree(type, std::move(arcOf), arcs, interpolant.order(), volume, interpolant.saddles());
@@ -93,6 +104,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
   if (type == TreeType::Contour) t.pairs.push_back(global);
   sortPairs(t.pairs);
 
+  progress.begin("simplification hierarchy");
   start = Clock::now();
   t.hierarchy = buildSimplificationHierarchy(t.tree);
   t.times.hierarchy = secondsSince(start);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "topology/persistence.h"
+#include "topology/progress.h"
 #include "topology/simplification.h"
 #include "topology/tree.h"
 #include "topology/volume.h"
@@ -31,8 +32,10 @@ struct Topology {
 // join and split sweeps of a contour tree run in parallel. Threads come from the TBB arena;
 // results do not depend on their number. Peak memory about 27 bytes a voxel for a contour tree
 // of 8-bit data on the Freudenthal mesh; the trilinear mesh's saddles (about half as many as the
-// voxels on noisy data) are elements of every stage, and its trees have more nodes.
-Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh = MeshConvention::Freudenthal);
+// voxels on noisy data) are elements of every stage, and its trees have more nodes. Reports each
+// stage to `progress` (the sweeps per element) and throws Cancelled when it is cancelled.
+Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh = MeshConvention::Freudenthal,
+                         Progress& progress = noProgress());
 
 // Where a node's or pair's element lies, in voxel coordinates (a saddle's between voxels).
 std::array<double, 3> elementPosition(const Topology& topology, const Volume& volume, int32_t element);

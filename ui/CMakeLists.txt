@@ -5,7 +5,7 @@ find_package(OpenGL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
 
-add_library(topovol_ui
+add_library(topovol_ui STATIC
   persistence_panel.cpp
   render_worker.cpp
   scripted_pointer.cpp

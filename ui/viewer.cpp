@@ -99,7 +99,7 @@ struct Viewer {
 
   // Background work: opening a scene or volume, another tree, another threshold.
   BackgroundJob<Loaded> loadJob;
-  std::shared_ptr<std::atomic<int>> loadStage = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<Progress> jobProgress = std::make_shared<Progress>();  // of loadJob or treeJob
   std::string loadingPath, loadError;
   std::array<char, 1024> openField{};
   BackgroundJob<std::pair<Topology, Segmented>> treeJob;
@@ -190,10 +190,8 @@ struct Viewer {
     loadingPath = path;
     std::snprintf(openField.data(), openField.size(), "%s", path.c_str());
     loadError.clear();
-    loadStage->store(0);
-    loadJob.start([path, dirs = dataDirs, stage = loadStage] {
-      return loadForViewing(path, dirs, [stage](PrepareStage s) { stage->store(int(s)); });
-    });
+    jobProgress = std::make_shared<Progress>();
+    loadJob.start([path, dirs = dataDirs, progress = jobProgress] { return loadForViewing(path, dirs, *progress); });
   }
 
   void pollLoad() {
@@ -273,8 +271,9 @@ struct Viewer {
     if ((type == scene.tree && mesh == scene.mesh) || busy()) return;
     scene.tree = type;
     scene.mesh = mesh;
-    treeJob.start([this, type, mesh, f = scene.persistence] {
-      Topology t = computeTopology(data.volume, type, mesh);
+    jobProgress = std::make_shared<Progress>();
+    treeJob.start([this, type, mesh, f = scene.persistence, progress = jobProgress] {
+      Topology t = computeTopology(data.volume, type, mesh, *progress);
       Segmented s = segmentAt(data.volume, t, f);
       return std::pair{std::move(t), std::move(s)};
     });
@@ -362,13 +361,11 @@ struct Viewer {
     ImGui::BeginDisabled(loadJob.running() || treeJob.running());
     if (ImGui::Button("open")) open(openField.data());
     ImGui::EndDisabled();
-    if (loadJob.running()) {
-      static constexpr const char* kStages[] = {"reading the volume", "computing the tree", "segmenting"};
-      const int stage = loadStage->load();
-      char text[128];
-      std::snprintf(text, sizeof text, "%s (%d of %d), %.1f s", kStages[stage], stage + 1, kPrepareStages,
-                    loadJob.seconds());
-      ImGui::ProgressBar(float(stage + 1) / (kPrepareStages + 1), ImVec2(-1, 0), text);
+    if (loadJob.running() || treeJob.running()) {
+      // The stage and its share done (sweeps and the like; 0 where a stage does not count).
+      const Progress::Snapshot s = jobProgress->snapshot();
+      const float fraction = s.total > 0 ? std::clamp(float(s.done) / float(s.total), 0.0f, 1.0f) : 0.0f;
+      ImGui::ProgressBar(fraction, ImVec2(-1, 0), progressText(s).c_str());
     }
     if (!loadError.empty()) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.3f, 1));
@@ -640,7 +637,7 @@ int runViewer(const ViewerOptions& o) {
 
   auto last = Viewer::Clock::now();
   int liveFrames = 0;  // frames still to draw at full rate after the last input
-  while (!glfwWindowShouldClose(window) && !v.quit) {
+  while (!glfwWindowShouldClose(window) && !v.quit && interruptSignal() == 0) {
     // While something moves (input, background work, a script) at most 60 frames a second, the
     // rest of the CPU rendering: wait what is left of 1/60 s. Idle, wait for an event: a new image
     // from the render thread posts one, so the CPU goes to the passes, not to redrawing.
@@ -683,6 +680,7 @@ int runViewer(const ViewerOptions& o) {
     glfwSwapBuffers(window);
     v.shown();
   }
+  v.jobProgress->cancel();  // a tree still being computed stops at its next check
   v.worker.reset();
   if (o.stats) printStats(v);
   glDeleteTextures(1, &v.texture);
@@ -690,7 +688,7 @@ int runViewer(const ViewerOptions& o) {
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window);
-  return v.status;
+  return interruptSignal() != 0 ? 128 + interruptSignal() : v.status;
 }
 
 }  // namespace topovol

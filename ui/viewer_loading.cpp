@@ -1,3 +1,4 @@
+// Opening a scene or volume for the window, and segmenting with histograms, off the UI thread.
 #include "ui/viewer_loading.h"
 
 #include "render/camera.h"
@@ -15,12 +16,11 @@ Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Se
   return s;
 }
 
-Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs,
-                      const std::function<void(PrepareStage)>& onStage) {
+Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs, Progress& progress) {
   Loaded l;
   const bool sceneFile = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
   l.scene = sceneFile ? loadScene(path, dataDirs) : volumeScene(path);
-  l.data = prepareScene(l.scene, onStage);
+  l.data = prepareScene(l.scene, progress);
   const auto& range = l.data.topology.valueRange;
   if (l.scene.defaultTransferFunction.opacity.empty()) l.scene.defaultTransferFunction = rampTransferFunction(range[0], range[1]);
   if (!l.scene.camera) l.scene.camera = frameVolume(l.data.volume, 30);

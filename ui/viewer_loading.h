@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,9 +31,8 @@ struct Loaded {
   Segmented segmented;
 };
 
-// Opens a scene file (.json) or a volume file (volumeScene, with a ramp transfer function).
-// Throws InputError naming the file.
-Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs,
-                      const std::function<void(PrepareStage)>& onStage);
+// Opens a scene file (.json) or a volume file (volumeScene, with a ramp transfer function),
+// reporting its stages to `progress`. Throws InputError naming the file, Cancelled if cancelled.
+Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs, Progress& progress);
 
 }  // namespace topovol
