@@ -4,6 +4,7 @@ include(Catch)
 
 add_executable(topology_tests
   topology/persistence_test.cpp
+  topology/progress_test.cpp
   topology/simplification_test.cpp
   topology/tree_test.cpp
   topology/trilinear_test.cpp
