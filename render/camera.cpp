@@ -7,14 +7,6 @@ namespace topovol {
 
 namespace {
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 normalized(const Vec3& a) {
-  const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-  return {a[0] / n, a[1] / n, a[2] / n};
-}
 
 }  // namespace
 
@@ -32,7 +24,7 @@ Camera frameVolume(const Volume& volume, double fovDegrees) {
   const auto [lo, hi] = worldBounds(volume);
   const Vec3 centre{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
   const Vec3 half = sub(hi, centre);
-  const double radius = std::sqrt(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
+  const double radius = length(half);
   const double distance = 1.05 * radius / std::sin(fovDegrees * std::numbers::pi / 360);
   const Vec3 from = normalized({1.0, -1.6, 0.9});
   Camera c;

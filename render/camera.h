@@ -4,11 +4,10 @@
 #include <array>
 
 #include "render/scene.h"
+#include "topology/base/vec3.h"
 #include "topology/volume.h"
 
 namespace topovol {
-
-using Vec3 = std::array<double, 3>;
 
 // The volume's world-space box: voxel centres at origin + index * spacing, each voxel owning the
 // cell within half a voxel of its centre.

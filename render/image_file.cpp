@@ -8,7 +8,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "render/transfer_function.h"
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 #include "topology/volume.h"
 
 namespace topovol {

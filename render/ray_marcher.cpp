@@ -47,11 +47,11 @@ bool clipToVolume(const Vec3& org, const Vec3& dir, const std::array<int64_t, 3>
 // Blinn-Phong with a two-sided normal: isosurfaces in a volume have no outside.
 std::array<float, 3> shade(const std::array<float, 3>& color, const Vec3& gradient, const Vec3& halfway,
                            const MarchSettings& s) {
-  const double length = std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
-  if (!(length > 0) || !std::isfinite(length)) return color;  // flat: no normal to shade with
+  const double norm = length(gradient);
+  if (!(norm > 0) || !std::isfinite(norm)) return color;  // flat: no normal to shade with
   const Vec3& l = s.towardsLight;
-  const double nl = std::abs(gradient[0] * l[0] + gradient[1] * l[1] + gradient[2] * l[2]) / length;
-  const double nh = std::abs(gradient[0] * halfway[0] + gradient[1] * halfway[1] + gradient[2] * halfway[2]) / length;
+  const double nl = std::abs(dot(gradient, l)) / norm;
+  const double nh = std::abs(dot(gradient, halfway)) / norm;
   const float diffuse = s.ambient + s.diffuse * float(nl);
   const float specular = s.specular > 0 ? s.specular * std::pow(float(nh), s.shininess) : 0.0f;
   return {color[0] * diffuse + specular, color[1] * diffuse + specular, color[2] * diffuse + specular};
@@ -169,10 +169,10 @@ RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, dou
   r.offset = offset;
   r.active = clipToVolume(r.org, r.d, scene.pool->dims, r.ta, r.t1);
   r.t0 = r.ta;
-  r.chunk = kChunkVoxels / std::sqrt(r.d[0] * r.d[0] + r.d[1] * r.d[1] + r.d[2] * r.d[2]);
+  r.chunk = kChunkVoxels / length(r.d);
   if (s.shading) {
     const Vec3 h{s.towardsLight[0] - dir[0], s.towardsLight[1] - dir[1], s.towardsLight[2] - dir[2]};
-    const double n = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    const double n = length(h);
     r.halfway = n > 0 ? Vec3{h[0] / n, h[1] / n, h[2] / n} : s.towardsLight;
   }
   return r;

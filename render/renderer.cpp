@@ -16,7 +16,7 @@
 #include "render/segment_rule.h"
 #include "render/visible_cells.h"
 #include "render/segment_volume.h"
-#include "topology/hash.h"
+#include "topology/base/hash.h"
 
 namespace topovol {
 
@@ -268,7 +268,7 @@ void Renderer::setScene(const Scene& scene) {
   m.shading = r.shading;
   m.skipping = r.skipping;
   const auto& l = r.light.direction;
-  const double n = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  const double n = length(l);
   m.towardsLight = {-l[0] / n, -l[1] / n, -l[2] / n};
   m.ambient = float(r.light.ambient);
   m.diffuse = float(r.light.diffuse);

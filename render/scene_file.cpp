@@ -30,7 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 
 namespace topovol {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "render/brick_pool.h"
-#include "topology/large_vector.h"
+#include "topology/base/large_vector.h"
 #include "topology/segment_hierarchy.h"
 
 namespace topovol {

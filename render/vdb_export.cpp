@@ -6,7 +6,7 @@
 
 #include "render/scene_segments.h"
 #include "render/segment_volume_grids.h"
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 
 namespace topovol {
 

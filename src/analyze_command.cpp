@@ -6,7 +6,7 @@
 
 #include "src/analysis_files.h"
 #include "src/commands.h"
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 
 namespace topovol {
 

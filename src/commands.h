@@ -7,7 +7,7 @@
 #include <string>
 
 #include "topology/generate.h"
-#include "topology/progress.h"
+#include "topology/base/progress.h"
 #include "topology/tree_types.h"
 #include "render/volume_file.h"
 

@@ -4,7 +4,7 @@
 #include "render/vdb_export.h"
 #include "src/commands.h"
 #include "src/resources.h"
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 
 namespace topovol {
 

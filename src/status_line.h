@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "topology/progress.h"
+#include "topology/base/progress.h"
 
 namespace topovol {
 

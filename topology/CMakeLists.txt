@@ -1,6 +1,7 @@
+add_subdirectory(base)
+
 # The topology library: volumes in, trees, pairs and segmentations out. No rendering here.
 add_library(topovol_topology STATIC
-  atomic_file.cpp
   contour_tree.cpp
   generate.cpp
   interpolant_mesh.cpp
@@ -14,9 +15,7 @@ add_library(topovol_topology STATIC
   tree.cpp
   tree_types.cpp
   vertex_order.cpp
-  large_vector.cpp
-  progress.cpp
   volume.cpp
 )
 target_include_directories(topovol_topology PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(topovol_topology PUBLIC TBB::tbb)
+target_link_libraries(topovol_topology PUBLIC topovol_base TBB::tbb)

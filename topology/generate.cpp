@@ -7,7 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "topology/hash.h"
+#include "topology/base/hash.h"
 
 namespace topovol {
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "topology/large_vector.h"
-#include "topology/progress.h"
+#include "topology/base/large_vector.h"
+#include "topology/base/progress.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
 

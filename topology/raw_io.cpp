@@ -7,7 +7,7 @@
 #include <fstream>
 #include <regex>
 
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 
 namespace topovol {
 

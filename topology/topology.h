@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "topology/persistence.h"
-#include "topology/progress.h"
+#include "topology/base/progress.h"
 #include "topology/simplification.h"
 #include "topology/tree.h"
 #include "topology/volume.h"

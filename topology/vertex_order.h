@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "topology/large_vector.h"
+#include "topology/base/large_vector.h"
 #include "topology/volume.h"
 
 namespace topovol {

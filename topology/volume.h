@@ -10,7 +10,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "topology/large_vector.h"
+#include "topology/base/error.h"
+#include "topology/base/large_vector.h"
 
 namespace topovol {
 
@@ -22,11 +23,6 @@ std::string_view scalarTypeName(ScalarType type);
 bool parseScalarType(std::string_view name, ScalarType& type);
 std::size_t scalarTypeSize(ScalarType type);
 bool isFloatingPoint(ScalarType type);
-
-// Bad user input (a file, a value, an argument): the message names the input and what is wrong.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 using Dims = std::array<int64_t, 3>;
 

@@ -39,29 +39,23 @@ namespace {
 
 Vec3 rotated(const Vec3& v, const Vec3& axis, double radians) {  // Rodrigues, axis a unit vector
   const double c = std::cos(radians), s = std::sin(radians);
-  const double d = v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2];
-  const Vec3 x{axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2], axis[0] * v[1] - axis[1] * v[0]};
+  const double d = dot(v, axis);
+  const Vec3 x = cross(axis, v);
   Vec3 out;
   for (int a = 0; a < 3; ++a) out[a] = v[a] * c + x[a] * s + axis[a] * d * (1 - c);
   return out;
 }
 
-Vec3 unit(const Vec3& v) {
-  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return {v[0] / n, v[1] / n, v[2] / n};
-}
-
 // Turns the eye about the target: `azimuth` about the up axis, `elevation` about the camera's
 // right axis (kept away from the poles).
 void orbit(Camera& c, double azimuthDegrees, double elevationDegrees) {
-  Vec3 offset{c.eye[0] - c.target[0], c.eye[1] - c.target[1], c.eye[2] - c.target[2]};
-  const Vec3 up = unit(c.up);
+  Vec3 offset = sub(c.eye, c.target);
+  const Vec3 up = normalized(c.up);
   offset = rotated(offset, up, azimuthDegrees * std::numbers::pi / 180);
-  const Vec3 right = unit({up[1] * offset[2] - up[2] * offset[1], up[2] * offset[0] - up[0] * offset[2],
-                           up[0] * offset[1] - up[1] * offset[0]});
+  const Vec3 right = normalized(cross(up, offset));
   const Vec3 raised = rotated(offset, right, elevationDegrees * std::numbers::pi / 180);
-  const Vec3 dir = unit(raised);
-  if (std::abs(dir[0] * up[0] + dir[1] * up[1] + dir[2] * up[2]) < 0.98) offset = raised;
+  const Vec3 dir = normalized(raised);
+  if (std::abs(dot(dir, up)) < 0.98) offset = raised;
   for (int a = 0; a < 3; ++a) c.eye[a] = c.target[a] + offset[a];
 }
 

@@ -23,7 +23,7 @@
 
 #include "bench_util.h"
 #include "topology/generate.h"
-#include "topology/large_vector.h"
+#include "topology/base/large_vector.h"
 #include "topology/raw_io.h"
 #include "topology/topology.h"
 

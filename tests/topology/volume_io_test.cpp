@@ -7,7 +7,7 @@
 #include <limits>
 #include <unistd.h>
 
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 #include "topology/raw_io.h"
 
 using namespace topovol;

@@ -1,5 +1,5 @@
 // Temporary-file-and-rename output.
-#include "topology/atomic_file.h"
+#include "topology/base/atomic_file.h"
 
 #include <cerrno>
 #include <cstring>
@@ -10,8 +10,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "topology/progress.h"
-#include "topology/volume.h"
+#include "topology/base/progress.h"
+#include "topology/base/error.h"
 
 namespace topovol {
 

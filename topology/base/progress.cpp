@@ -1,5 +1,5 @@
 // Progress reporting and cancellation.
-#include "topology/progress.h"
+#include "topology/base/progress.h"
 
 #include <algorithm>
 #include <chrono>

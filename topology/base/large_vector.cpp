@@ -1,5 +1,5 @@
 // The cache of large blocks behind LargeVector.
-#include "topology/large_vector.h"
+#include "topology/base/large_vector.h"
 
 #include <cstdlib>
 #include <map>
