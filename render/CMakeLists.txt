@@ -17,8 +17,6 @@ add_library(topovol_render STATIC
   transfer_function.cpp
   transfer_table.cpp
   vdb_export.cpp
-  vdb_volume.cpp
-  volume_file.cpp
 )
 target_include_directories(topovol_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(topovol_render

@@ -5,7 +5,7 @@
 
 #include "render/scene.h"
 #include "topology/base/vec3.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -9,7 +9,7 @@
 
 #include "render/transfer_function.h"
 #include "topology/base/atomic_file.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

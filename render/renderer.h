@@ -11,7 +11,7 @@
 #include "render/image.h"
 #include "render/scene.h"
 #include "topology/simplification.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "render/transfer_function.h"
-#include "render/volume_file.h"
-#include "topology/generate.h"
+#include "topology/input/volume_file.h"
+#include "topology/input/generate.h"
 #include "topology/tree_types.h"
 
 namespace topovol {

@@ -16,7 +16,7 @@
 
 #include "render/brick_pool.h"
 #include "topology/simplification.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "src/commands.h"
-#include "topology/raw_io.h"
+#include "topology/input/raw_io.h"
 
 namespace topovol {
 

@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

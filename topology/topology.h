@@ -8,7 +8,7 @@
 #include "topology/base/progress.h"
 #include "topology/simplification.h"
 #include "topology/tree.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -11,7 +11,7 @@
 #include "topology/interpolant_saddles.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

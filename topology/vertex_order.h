@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "topology/base/large_vector.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "topology/tree_types.h"
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

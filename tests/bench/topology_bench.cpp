@@ -22,9 +22,9 @@
 #include <tbb/global_control.h>
 
 #include "bench_util.h"
-#include "topology/generate.h"
+#include "topology/input/generate.h"
 #include "topology/base/large_vector.h"
-#include "topology/raw_io.h"
+#include "topology/input/raw_io.h"
 #include "topology/topology.h"
 
 using namespace topovol;

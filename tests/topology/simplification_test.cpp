@@ -6,8 +6,8 @@
 
 #include "tests/topology/test_volumes.h"
 #include "tests/topology/tree_checks.h"
-#include "topology/generate.h"
-#include "topology/raw_io.h"
+#include "topology/input/generate.h"
+#include "topology/input/raw_io.h"
 
 using namespace topovol;
 using namespace topovol::test;

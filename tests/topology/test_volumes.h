@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol::test {
 

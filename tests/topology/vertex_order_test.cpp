@@ -7,7 +7,7 @@
 #include <numeric>
 #include <random>
 
-#include "topology/generate.h"
+#include "topology/input/generate.h"
 #include "topology/vertex_order.h"
 
 using namespace topovol;

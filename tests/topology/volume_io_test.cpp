@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "topology/base/atomic_file.h"
-#include "topology/raw_io.h"
+#include "topology/input/raw_io.h"
 
 using namespace topovol;
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -1,5 +1,5 @@
 // Reading and writing raw volumes.
-#include "topology/raw_io.h"
+#include "topology/input/raw_io.h"
 
 #include <bit>
 #include <cmath>

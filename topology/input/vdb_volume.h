@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "topology/raw_io.h"
+#include "topology/input/raw_io.h"
 
 namespace topovol {
 

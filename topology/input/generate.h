@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 namespace topovol {
 

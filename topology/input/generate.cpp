@@ -1,5 +1,5 @@
 // Deterministic synthetic volumes.
-#include "topology/generate.h"
+#include "topology/input/generate.h"
 
 #include <algorithm>
 #include <cmath>

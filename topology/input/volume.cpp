@@ -1,5 +1,5 @@
 // Scalar types and the dense volume container.
-#include "topology/volume.h"
+#include "topology/input/volume.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,9 +1,9 @@
 // Volume file dispatch by extension.
-#include "render/volume_file.h"
+#include "topology/input/volume_file.h"
 
 #include <filesystem>
 
-#include "render/vdb_volume.h"
+#include "topology/input/vdb_volume.h"
 
 namespace topovol {
 

@@ -1,11 +1,11 @@
 // OpenVDB grid to dense volume.
-#include "render/vdb_volume.h"
+#include "topology/input/vdb_volume.h"
 
 #include <filesystem>
 
 #include <openvdb/openvdb.h>
 
-#include "topology/raw_io.h"
+#include "topology/input/raw_io.h"
 
 namespace topovol {
 
