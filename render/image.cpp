@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "render/transfer_function.h"
+#include "render/scene/transfer_function.h"
 
 namespace topovol {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "render/brick_bvh.h"
-#include "render/brick_pool.h"
-#include "render/camera.h"
+#include "render/grids/brick_pool.h"
+#include "render/scene/camera.h"
 #include "render/segment_rule.h"
 #include "render/transfer_table.h"
 #include "topology/segment_hierarchy.h"

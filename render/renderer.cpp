@@ -10,12 +10,12 @@
 #include <tbb/parallel_for.h>
 
 #include "render/brick_bvh.h"
-#include "render/camera.h"
+#include "render/scene/camera.h"
 #include "render/ray_marcher.h"
-#include "render/scene_segments.h"
+#include "render/scene/scene_segments.h"
 #include "render/segment_rule.h"
 #include "render/visible_cells.h"
-#include "render/segment_volume.h"
+#include "render/grids/segment_volume.h"
 #include "topology/base/hash.h"
 
 namespace topovol {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "render/image.h"
-#include "render/scene.h"
+#include "render/scene/scene.h"
 #include "topology/simplification.h"
 #include "topology/input/volume.h"
 

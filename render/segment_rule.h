@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/brick_pool.h"
+#include "render/grids/brick_pool.h"
 #include "topology/base/large_vector.h"
 #include "topology/segment_hierarchy.h"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "render/transfer_function.h"
+#include "render/scene/transfer_function.h"
 
 namespace topovol {
 

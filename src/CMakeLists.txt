@@ -10,7 +10,7 @@ add_executable(topovol
   status_line.cpp
 )
 target_include_directories(topovol PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(topovol PRIVATE topovol_topology topovol_render topovol_ui CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(topovol PRIVATE topovol_topology topovol_render topovol_output topovol_ui CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # What the binary finds beside it (src/resources.h): share/topovol/ with the bundled scenes and the
 # Blender script; copied into the build tree too, so build/src/topovol finds build/share/topovol.

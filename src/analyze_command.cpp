@@ -1,11 +1,11 @@
 // topovol analyze: tree, persistence and simplified segmentation of a volume.
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <map>
 
 #include "src/analysis_files.h"
 #include "src/commands.h"
+#include "render/scene/scene_data.h"
 #include "topology/base/atomic_file.h"
 
 namespace topovol {
@@ -39,22 +39,22 @@ void printPairs(const std::vector<PersistencePair>& pairs) {
 }  // namespace
 
 int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
   if (o.persistence < 0 || (o.relative && o.persistence > 1))
     throw InputError("--persistence must be >= 0" + std::string(o.relative ? " and <= 1 with --relative" : ""));
   for (const std::string* out : {&o.pairsCsv, &o.curveCsv, &o.treeJson, &o.segmentsRaw, &o.nodesCsv, &o.arcsCsv})
     if (!out->empty()) checkOutputPath(*out);
-  progress.begin("reading the volume");
-  auto start = Clock::now();
-  const Volume volume = loadVolumeFile(o.volumePath, o.volumeFile);
-  const double loadSeconds = seconds(start);
-  const Topology topology = computeTopology(volume, o.tree, o.mesh, progress);
-  const double threshold = o.relative ? absoluteThreshold(topology, o.persistence) : o.persistence;
-  progress.begin("segmenting");
-  start = Clock::now();
-  const Segmentation segmentation = segmentAtThreshold(topology.tree, topology.hierarchy, threshold, true);
-  const double segmentSeconds = seconds(start);
+  Scene scene;  // the volume file alone, with the command's tree and threshold
+  scene.volume.path = o.volumePath;
+  scene.volume.file = o.volumeFile;
+  scene.tree = o.tree;
+  scene.mesh = o.mesh;
+  scene.persistence = o.persistence;
+  scene.relative = o.relative;
+  const SceneData data = prepareScene(scene, progress);
+  const Volume& volume = data.volume;
+  const Topology& topology = data.topology;
+  const Segmentation& segmentation = data.segmentation;
+  const double threshold = data.threshold;
   progress.pause();
 
   std::cout << "volume    " << o.volumePath << ": " << volume.dims[0] << "x" << volume.dims[1] << "x"
@@ -67,10 +67,10 @@ int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
   std::cout << "simplified at persistence " << formatNumber(threshold) << ": " << topology.tree.arcs.size()
             << " arcs -> " << segmentation.segments.size() << " segments\n";
   const StageTimes& t = topology.times;
-  std::cout << std::fixed << std::setprecision(3) << "time (s)  load " << loadSeconds << ", sort " << t.sort;
+  std::cout << std::fixed << std::setprecision(3) << "time (s)  load " << data.loadSeconds << ", sort " << t.sort;
   if (o.mesh == MeshConvention::Trilinear) std::cout << ", saddles " << t.saddles;
   std::cout << ", join " << t.join << ", split " << t.split << ", merge " << t.merge << ", arcs " << t.build
-            << ", hierarchy " << t.hierarchy << ", segmentation " << segmentSeconds << "\n";
+            << ", hierarchy " << t.hierarchy << ", segmentation " << data.segmentSeconds << "\n";
   std::cout.unsetf(std::ios::floatfield);
 
   // All outputs or none: each to a temporary file, renamed only when every one is written.

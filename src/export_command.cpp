@@ -1,7 +1,7 @@
 // topovol export: the scene's classification as an OpenVDB file for Blender.
 #include <iostream>
 
-#include "render/vdb_export.h"
+#include "render/output/vdb_export.h"
 #include "src/commands.h"
 #include "src/resources.h"
 #include "topology/base/atomic_file.h"

@@ -4,9 +4,9 @@
 #include <iomanip>
 #include <iostream>
 
-#include "render/image_file.h"
+#include "render/output/image_file.h"
 #include "render/renderer.h"
-#include "render/scene_data.h"
+#include "render/scene/scene_data.h"
 #include "src/commands.h"
 
 namespace topovol {

@@ -22,7 +22,7 @@ add_executable(render_tests
   render/scene_test.cpp
   render/transfer_function_test.cpp
 )
-target_link_libraries(render_tests PRIVATE topovol_render TBB::tbb Catch2::Catch2WithMain)
+target_link_libraries(render_tests PRIVATE topovol_render topovol_output TBB::tbb Catch2::Catch2WithMain)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(render_tests)
@@ -44,6 +44,9 @@ add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
 
 add_test(NAME progress_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_progress_cli.py $<TARGET_FILE:topovol>
                                    ${PROJECT_SOURCE_DIR}/scenes)
+
+# Includes go one way between the rooms (README, "Layout"); headers keep heavy libraries out.
+add_test(NAME layers COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
 
 # `cmake --install` and the Debian package run the main job without the source tree.
 add_test(NAME install_tree COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_install.py ${PROJECT_BINARY_DIR}
@@ -125,7 +128,7 @@ target_include_directories(topology_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(topology_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
 
 add_executable(render_bench bench/render_bench.cpp)
-target_link_libraries(render_bench PRIVATE topovol_render)
+target_link_libraries(render_bench PRIVATE topovol_render topovol_output)
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}"
                                                 TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

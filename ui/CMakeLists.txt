@@ -16,4 +16,4 @@ add_library(topovol_ui STATIC
   viewer_script.cpp
 )
 target_include_directories(topovol_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(topovol_ui PUBLIC topovol_render PRIVATE glfw OpenGL::GL PkgConfig::IMGUI)
+target_link_libraries(topovol_ui PUBLIC topovol_render topovol_output PRIVATE glfw OpenGL::GL PkgConfig::IMGUI)

@@ -5,8 +5,8 @@
 
 #include <imgui.h>
 
-#include "render/scene_edit.h"
-#include "render/scene_segments.h"
+#include "render/scene/scene_edit.h"
+#include "render/scene/scene_segments.h"
 
 namespace topovol {
 

@@ -20,10 +20,10 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "render/camera.h"
-#include "render/image_file.h"
-#include "render/scene_data.h"
-#include "render/scene_edit.h"
+#include "render/scene/camera.h"
+#include "render/output/image_file.h"
+#include "render/scene/scene_data.h"
+#include "render/scene/scene_edit.h"
 #include "ui/background_job.h"
 #include "ui/persistence_panel.h"
 #include "ui/render_worker.h"

@@ -1,15 +1,15 @@
 // Opening a scene or volume for the window, and segmenting with histograms, off the UI thread.
 #include "ui/viewer_loading.h"
 
-#include "render/camera.h"
-#include "render/scene_edit.h"
+#include "render/scene/camera.h"
+#include "render/scene/scene_edit.h"
 
 namespace topovol {
 
 Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Segmentation known) {
   Segmented s{fraction, nullptr, {}};
   auto seg = known.segments.empty()
-                 ? std::make_shared<Segmentation>(segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, fraction), true))
+                 ? std::make_shared<Segmentation>(segmentTopology(t, fraction, true))
                  : std::make_shared<Segmentation>(std::move(known));
   s.histograms = segmentHistograms(volume, *seg, kHistogramBins, t.valueRange[0], t.valueRange[1]);
   s.segmentation = std::move(seg);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/scene_data.h"
+#include "render/scene/scene_data.h"
 
 namespace topovol {
 

@@ -22,8 +22,8 @@
 
 #include "bench_util.h"
 #include "render/renderer.h"
-#include "render/scene_data.h"
-#include "render/transfer_function.h"
+#include "render/scene/scene_data.h"
+#include "render/scene/transfer_function.h"
 
 using namespace topovol;
 using namespace topovol::bench;

@@ -11,7 +11,7 @@
 
 #include "render/brick_bvh.h"
 #include "render/renderer.h"
-#include "render/segment_volume.h"
+#include "render/grids/segment_volume.h"
 #include "render/transfer_table.h"
 #include "render/visible_cells.h"
 #include "topology/topology.h"

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "render/scene_edit.h"
-#include "render/scene_segments.h"
+#include "render/scene/scene_edit.h"
+#include "render/scene/scene_segments.h"
 
 using namespace topovol;
 

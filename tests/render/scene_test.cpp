@@ -6,7 +6,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "render/scene.h"
+#include "render/scene/scene.h"
 #include "topology/topology.h"
 
 using namespace topovol;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "render/transfer_function.h"
+#include "render/scene/transfer_function.h"
 
 using namespace topovol;
 

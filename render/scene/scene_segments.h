@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/scene.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

@@ -19,7 +19,7 @@
 //                color_range, by default the opacity points' values. Colours are sRGB in [0, 1].
 //
 // Any other key, a wrong type or a value out of range is an error naming the file and the key.
-#include "render/scene.h"
+#include "render/scene/scene.h"
 
 #include <cmath>
 #include <cstdlib>

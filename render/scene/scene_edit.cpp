@@ -1,8 +1,8 @@
-#include "render/scene_edit.h"
+#include "render/scene/scene_edit.h"
 
 #include <algorithm>
 
-#include "render/scene_segments.h"
+#include "render/scene/scene_segments.h"
 
 namespace topovol {
 

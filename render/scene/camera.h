@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "render/scene.h"
+#include "render/scene/scene.h"
 #include "topology/base/vec3.h"
 #include "topology/input/volume.h"
 

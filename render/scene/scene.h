@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/transfer_function.h"
+#include "render/scene/transfer_function.h"
 #include "topology/input/volume_file.h"
 #include "topology/input/generate.h"
 #include "topology/tree_types.h"

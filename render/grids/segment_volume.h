@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "render/brick_pool.h"
+#include "render/grids/brick_pool.h"
 #include "topology/simplification.h"
 #include "topology/input/volume.h"
 
@@ -45,7 +45,7 @@ class SegmentVolume {
   // The cells and bricks of the shown voxels (see BrickPool).
   BrickPool bricks() const;
 
-  struct Impl;  // the grids themselves: render/segment_volume_grids.h
+  struct Impl;  // the grids themselves: render/grids/segment_volume_grids.h
   const Impl& grids() const;
 
  private:

@@ -1,11 +1,11 @@
-#include "render/vdb_export.h"
+#include "render/output/vdb_export.h"
 
 
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tree/LeafManager.h>
 
-#include "render/scene_segments.h"
-#include "render/segment_volume_grids.h"
+#include "render/scene/scene_segments.h"
+#include "render/grids/segment_volume_grids.h"
 #include "topology/base/atomic_file.h"
 
 namespace topovol {

@@ -1,4 +1,4 @@
-#include "render/image_file.h"
+#include "render/output/image_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "render/transfer_function.h"
+#include "render/scene/transfer_function.h"
 #include "topology/base/atomic_file.h"
 #include "topology/input/volume.h"
 

@@ -1,7 +1,7 @@
 // The segment volume's grids from per-voxel segment ids, and the marcher's cells and bricks from
 // the grids.
-#include "render/segment_volume.h"
-#include "render/segment_volume_grids.h"
+#include "render/grids/segment_volume.h"
+#include "render/grids/segment_volume_grids.h"
 
 #include <algorithm>
 #include <cmath>

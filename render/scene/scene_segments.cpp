@@ -1,4 +1,4 @@
-#include "render/scene_segments.h"
+#include "render/scene/scene_segments.h"
 
 #include <string>
 

@@ -1,9 +1,9 @@
 // What a scene's description turns into before anything is drawn: its volume, the tree of that
-// volume and the segmentation at the scene's threshold. `topovol render`, the window and the export
-// all start here.
+// volume and the segmentation at the scene's threshold. `topovol analyze`, `render` and `export` and
+// the window all start here.
 #pragma once
 
-#include "render/scene.h"
+#include "render/scene/scene.h"
 #include "topology/topology.h"
 
 namespace topovol {
@@ -13,7 +13,12 @@ struct SceneData {
   Topology topology;
   double threshold = 0;  // absolute
   Segmentation segmentation;  // with per-voxel ids
+  double loadSeconds = 0, segmentSeconds = 0;  // the topology's stages are in topology.times
 };
+
+// The segmentation of `topology` at `persistence` (a fraction of the value range when `relative`),
+// with per-voxel ids; `threshold`, if given, receives the absolute threshold.
+Segmentation segmentTopology(const Topology& topology, double persistence, bool relative, double* threshold = nullptr);
 
 // Loads or generates the volume, computes the scene's tree and segments it at the scene's
 // persistence threshold, reporting each stage to `progress`. Throws InputError for a bad volume,

@@ -1,5 +1,5 @@
 // Transfer function evaluation and the named colour maps.
-#include "render/transfer_function.h"
+#include "render/scene/transfer_function.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 
 #include <openvdb/openvdb.h>
 
-#include "render/segment_volume.h"
+#include "render/grids/segment_volume.h"
 
 namespace topovol {
 
