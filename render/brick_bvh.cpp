@@ -103,8 +103,7 @@ BrickBvh::BrickBvh(const BrickPool& pool, const BrickBounds& bounds) : impl_(std
   if (!m.device) throw std::runtime_error("Embree: no device");
   m.scene = rtcNewScene(m.device);
   // Embree's fast (non-robust) traversal: its box tests may err by a few float ulps of the
-  // coordinates (1e-5 voxels here), far below the bricks' margin (kBoxMargin), and it is 15 %
-  // faster on bonsai than RTC_SCENE_FLAG_ROBUST.
+  // coordinates (1e-5 voxels here), far below the bricks' margin (kBoxMargin); robust mode is slower.
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
   const uint32_t segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
   m.geometries.resize(segmentCount);

@@ -1,3 +1,4 @@
+// Images: allocation, accumulation of passes, and conversion to 8-bit sRGB.
 #include "render/image.h"
 
 #include <algorithm>

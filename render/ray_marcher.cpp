@@ -1,3 +1,4 @@
+// The per-ray march: chunks of the ray's bricks, samples, the segment rule, compositing, shading.
 #include "render/ray_marcher.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The renderer: building grids, bricks and tables for a scene; tiles and passes over TBB.
 #include "render/renderer.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The segment rule: nearest voxel, or the exact rule's walk of the segment hierarchy.
 #include "render/segment_rule.h"
 
 #include <algorithm>

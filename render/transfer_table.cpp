@@ -1,3 +1,4 @@
+// Transfer tables: sampling a transfer function per step and their transparency over ranges.
 #include "render/transfer_table.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Visible space: per cell the voxel cells a table can show, and each brick's visible box.
 #include "render/visible_cells.h"
 
 #include <algorithm>

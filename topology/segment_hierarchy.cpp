@@ -1,3 +1,4 @@
+// Building the segment hierarchy and finding a value's segment along it.
 #include "topology/segment_hierarchy.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Drawing the persistence curve and diagram with the threshold line.
 #include "ui/persistence_panel.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The render thread: takes scenes, renders passes, hands out the latest image.
 #include "ui/render_worker.h"
 
 #include <sys/resource.h>
@@ -13,8 +14,8 @@ namespace {
 // The render threads yield to the UI thread and to the software OpenGL that shows the image: on a
 // 2-core machine they would otherwise take their time slices, and every frame of the window (and
 // the first image after a change) would wait. Linux gives each thread its own nice value; raising
-// it needs no privilege.
-// Nice 10 measured best on tooth at 1280x720 under Xvfb (5: p95 frame 21 ms; 19: slower previews).
+// it needs no privilege. The value is measured in the README (`topovol view`): smoother frames than 5,
+// faster previews than 19.
 void yieldToForeground() {
   constexpr int kNice = 10;
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kNice);

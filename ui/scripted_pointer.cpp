@@ -1,3 +1,4 @@
+// Feeding the script's mouse to ImGui.
 #include "ui/scripted_pointer.h"
 
 #include <imgui.h>

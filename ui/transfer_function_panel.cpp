@@ -1,3 +1,4 @@
+// The transfer-function editor: function choice, colour map, opacity points, histograms.
 #include "ui/transfer_function_panel.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Laying out and drawing the tree widget, and its selection by clicks.
 #include "ui/tree_panel.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Reading viewer scripts: one verb and argument a line, checked as read.
 #include "ui/viewer_script.h"
 
 #include <cctype>

@@ -1,3 +1,4 @@
+// PNG and EXR files through OpenImageIO, each through a temporary file.
 #include "render/output/image_file.h"
 
 #include <algorithm>

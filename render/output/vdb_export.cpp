@@ -1,3 +1,4 @@
+// The export: value, density and colour grids over the shown voxels, written with OpenVDB.
 #include "render/output/vdb_export.h"
 
 

@@ -1,3 +1,4 @@
+// Camera math: primary ray directions and the default framing view.
 #include "render/scene/camera.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Transfer-function and group edits on a Scene.
 #include "render/scene/scene_edit.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Per-segment transfer-function groups and visibility from a scene's groups and hidden list.
 #include "render/scene/scene_segments.h"
 
 #include <string>
