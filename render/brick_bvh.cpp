@@ -93,7 +93,8 @@ struct BrickBvh::Impl {
   }
   void check(const char* what) const {
     const RTCError e = rtcGetDeviceError(device);
-    if (e != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree: ") + what + " failed (error " + std::to_string(e) + ")");
+    if (e != RTC_ERROR_NONE)
+      throw std::runtime_error(std::string("Embree: ") + what + " failed (error " + std::to_string(e) + ")");
   }
 };
 

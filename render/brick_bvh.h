@@ -41,7 +41,7 @@ class RayHits {
     return nullptr;
   }
   static constexpr unsigned kSlots = 64;
-  uint64_t seen_ = 0;                  // bit h: some cell c with c % kSlots = h is in `cells`
+  uint64_t seen_ = 0;                   // bit h: some cell c with c % kSlots = h is in `cells`
   std::array<uint8_t, kSlots> slot_{};  // where the latest such cell is in `cells` (when it fits)
 };
 

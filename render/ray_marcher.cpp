@@ -63,9 +63,9 @@ constexpr double kChunkVoxels = 64;
 // One ray's progress through the volume, a chunk of kChunkVoxels at a time: most rays stop
 // (opaque) long before they leave the volume, so the rest of them is never collected.
 struct RayState {
-  Vec3 org{}, d{};      // index space; t stays the world distance from the eye
-  Vec3 halfway{};       // Blinn-Phong's half vector (shading only)
-  double offset = 0;    // samples at (k + offset) * step
+  Vec3 org{}, d{};    // index space; t stays the world distance from the eye
+  Vec3 halfway{};     // Blinn-Phong's half vector (shading only)
+  double offset = 0;  // samples at (k + offset) * step
   double ta = 0, t1 = 0, chunk = 0;
   double t0 = 0;  // where the ray enters the volume
   int64_t k = 0;
@@ -83,7 +83,9 @@ struct RayState {
 };
 
 // The point at distance t along the ray.
-Vec3 pointAt(const RayState& r, double t) { return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]}; }
+Vec3 pointAt(const RayState& r, double t) {
+  return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
+}
 
 // The cell holding index-space point p (-1: none), the point in its block and the value there,
 // read afresh (the marcher keeps them as it goes; this is for points between or before its samples).
@@ -102,8 +104,8 @@ template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, con
   return out;
 }
 
-template <class T>
-uint32_t exactSegmentAt(const MarchScene& scene, int32_t cell, const T* blocks, const std::array<float, 3>& q, float f) {
+template <class T> uint32_t exactSegmentAt(const MarchScene& scene, int32_t cell, const T* blocks,
+                                           const std::array<float, 3>& q, float f) {
   const BrickPool& pool = *scene.pool;
   return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell),
                       blocks + int64_t(cell) * pool.blockSize(), q, f);
@@ -113,9 +115,8 @@ uint32_t exactSegmentAt(const MarchScene& scene, int32_t cell, const T* blocks, 
 // the field itself, as its values along a ray are curved (near a peak a straight line between the
 // samples would cut the segment short, and always on the same side), then a straight line in the
 // last interval.
-template <class T>
-float crossing(const MarchScene& scene, const RayState& r, int64_t k, float before, float after, float s,
-               const T* blocks) {
+template <class T> float crossing(const MarchScene& scene, const RayState& r, int64_t k, float before, float after,
+                                  float s, const T* blocks) {
   constexpr int kHalvings = 5;  // to 1/32 of the step
   const double step = scene.settings.step, t0 = (double(k - 1) + r.offset) * step;
   double lo = 0, hi = 1;
@@ -124,8 +125,10 @@ float crossing(const MarchScene& scene, const RayState& r, int64_t k, float befo
     const double mid = 0.5 * (lo + hi);
     const auto [cell, q, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
     if (cell < 0) break;
-    if ((f - s) * (fLo - s) > 0) lo = mid, fLo = f;
-    else hi = mid, fHi = f;
+    if ((f - s) * (fLo - s) > 0)
+      lo = mid, fLo = f;
+    else
+      hi = mid, fHi = f;
   }
   return float(lo + (hi - lo) * std::clamp((s - fLo) / (fHi - fLo), 0.0f, 1.0f));
 }
@@ -133,11 +136,10 @@ float crossing(const MarchScene& scene, const RayState& r, int64_t k, float befo
 // With exact boundaries, the fraction of the step from the previous sample to this one that lies
 // before the boundary between their segments (the isosurface of their shared node's value), and
 // that value; nothing if the step crosses none.
-template <class T>
-std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, const RayState& r,
-                                                      const RayState::Sample& last, int64_t k, uint32_t table,
-                                                      int32_t cell, const T* blocks, const std::array<float, 3>& q,
-                                                      float value) {
+template <class T> std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, const RayState& r,
+                                                                         const RayState::Sample& last, int64_t k,
+                                                                         uint32_t table, int32_t cell, const T* blocks,
+                                                                         const std::array<float, 3>& q, float value) {
   if (last.k != k - 1 || last.table == table || last.cell < 0) return std::nullopt;
   const uint32_t before = exactSegmentAt(scene, last.cell, blocks, last.q, last.value);
   const uint32_t after = exactSegmentAt(scene, cell, blocks, q, value);
@@ -156,7 +158,8 @@ template <class T> RayState::Sample probe(const MarchScene& scene, const RayStat
   RayState::Sample out{k, kHiddenSegment, read.value, read.q, read.cell};
   if (out.cell < 0) return out;
   out.table = (*scene.cellTable)[out.cell];
-  if (out.table == kMixedCell) out.table = tableOf(*scene.segmentTable, exactSegmentAt(scene, out.cell, blocks, out.q, out.value));
+  if (out.table == kMixedCell)
+    out.table = tableOf(*scene.segmentTable, exactSegmentAt(scene, out.cell, blocks, out.q, out.value));
   return out;
 }
 
@@ -214,9 +217,8 @@ void spansOf(std::vector<CellHit>& hits, std::vector<std::array<double, 2>>& spa
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
 // image is the same with skipping off. Returns the samples taken inside shown segments.
-template <bool exact, class T>
-int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans,
-                   const T* blocks) {
+template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RayState& r,
+                                                  const std::vector<std::array<double, 2>>& spans, const T* blocks) {
   const BrickPool& pool = *scene.pool;
   const MarchSettings& s = scene.settings;
   const int side = pool.blockSide();
@@ -275,11 +277,13 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       Rgba before;
       if constexpr (exact) {
         // Entering after a sample the marcher skipped: read that one afresh.
-        const bool skipped = r.last.k != r.k - 1 ? table != kHiddenSegment : std::isnan(r.last.value) && r.last.table != table;
+        const bool skipped =
+            r.last.k != r.k - 1 ? table != kHiddenSegment : std::isnan(r.last.value) && r.last.table != table;
         const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
         if (const auto split = boundaryInStep(scene, r, previous, r.k, table, cell, blocks, q, value)) {
           const auto [fraction, boundary] = *split;
-          if (previous.table != kHiddenSegment) before = tables[previous.table].lookup(0.5f * (previous.value + boundary));
+          if (previous.table != kHiddenSegment)
+            before = tables[previous.table].lookup(0.5f * (previous.value + boundary));
           before.alpha = correctOpacity(before.alpha, fraction);
           sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
         }
@@ -295,7 +299,8 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
           qa[a] += 1;
           qb[a] -= 1;
           gradient[a] = (double(trilinear(block, side, qa[0], qa[1], qa[2])) -
-                         double(trilinear(block, side, qb[0], qb[1], qb[2]))) / (2 * scene.spacing[a]);
+                         double(trilinear(block, side, qb[0], qb[1], qb[2]))) /
+                        (2 * scene.spacing[a]);
         }
       auto composite = [&](const Rgba& part) {
         if (!(part.alpha > 0)) return;

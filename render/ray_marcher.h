@@ -40,7 +40,7 @@ struct MarchScene {
   const SegmentHierarchy* hierarchy = nullptr;
   const std::vector<uint64_t>* uniformCorners = nullptr;  // with it: uniformCornerCells
   const std::vector<uint64_t>* visibleCells = nullptr;    // visibleVoxelCells; null: march every sample
-  Vec3 origin{0, 0, 0}, spacing{1, 1, 1};               // index to world
+  Vec3 origin{0, 0, 0}, spacing{1, 1, 1};                 // index to world
   MarchSettings settings;
 };
 

@@ -11,12 +11,12 @@
 #include <tbb/parallel_for.h>
 
 #include "render/brick_bvh.h"
-#include "render/scene/camera.h"
+#include "render/grids/segment_volume.h"
 #include "render/ray_marcher.h"
+#include "render/scene/camera.h"
 #include "render/scene/scene_segments.h"
 #include "render/segment_rule.h"
 #include "render/visible_cells.h"
-#include "render/grids/segment_volume.h"
 #include "topology/base/hash.h"
 
 namespace topovol {
@@ -86,25 +86,25 @@ using Pixels = std::array<std::array<int, 2>, kPacketSize>;  // x, y
 // Calls shade(pixels, n, scratch) for every block of n <= kPacketSize pixels (4 wide, 2 high: rays
 // that stay close together, as Embree's packets like) of a width x height image, in parallel over
 // tiles.
-template <class F>
-PassStats forEachPacket(int width, int height, const std::atomic<bool>* cancel, F&& shade) {
+template <class F> PassStats forEachPacket(int width, int height, const std::atomic<bool>* cancel, F&& shade) {
   std::atomic<int64_t> samples{0}, cells{0};
-  tbb::parallel_for(tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
-                    [&](const tbb::blocked_range2d<int>& r) {
-                      if (cancel && cancel->load(std::memory_order_relaxed)) return;
-                      MarchScratch scratch;
-                      for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += 2)
-                        for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kPacketSize / 2) {
-                          Pixels pixels;
-                          int n = 0;
-                          for (int y = y0; y < std::min(y0 + 2, r.rows().end()); ++y)
-                            for (int x = x0; x < std::min(x0 + kPacketSize / 2, r.cols().end()); ++x) pixels[n++] = {x, y};
-                          shade(pixels, n, scratch);
-                        }
-                      samples += scratch.samples;
-                      cells += scratch.cells;
-                    },
-                    tbb::simple_partitioner());
+  tbb::parallel_for(
+      tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
+      [&](const tbb::blocked_range2d<int>& r) {
+        if (cancel && cancel->load(std::memory_order_relaxed)) return;
+        MarchScratch scratch;
+        for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += 2)
+          for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kPacketSize / 2) {
+            Pixels pixels;
+            int n = 0;
+            for (int y = y0; y < std::min(y0 + 2, r.rows().end()); ++y)
+              for (int x = x0; x < std::min(x0 + kPacketSize / 2, r.cols().end()); ++x) pixels[n++] = {x, y};
+            shade(pixels, n, scratch);
+          }
+        samples += scratch.samples;
+        cells += scratch.cells;
+      },
+      tbb::simple_partitioner());
   PassStats stats;
   stats.rays = int64_t(width) * height;
   stats.samples = samples;
@@ -126,7 +126,7 @@ struct Renderer::State {
   std::vector<char> built;  // segments with bricks
   double lo = 0, hi = 0;    // value range, as stored (float)
   double minSpacing = 1;
-  Camera framed;            // used when a scene has no camera
+  Camera framed;  // used when a scene has no camera
   BrickPool pool;
   std::vector<uint32_t> brickTable;  // per brick, the table the Embree scene was built for
   std::unique_ptr<BrickBvh> bvh;
@@ -134,11 +134,11 @@ struct Renderer::State {
 
   std::vector<TransferTable> tables;
   std::vector<TransferTable> previewTables;  // for the preview's step, when it differs
-  MarchScene previewMarch;                    // the preview: a step of at least a voxel
+  MarchScene previewMarch;                   // the preview: a step of at least a voxel
   std::vector<uint32_t> segmentTable;
   std::vector<uint32_t> cellTable;
-  bool exact = false;           // cellTable, uniformCorners and bvh were made for exact boundaries
-  SegmentHierarchy hierarchy;   // with pool.cornerLabels, when a scene asked for exact boundaries
+  bool exact = false;                    // cellTable, uniformCorners and bvh were made for exact boundaries
+  SegmentHierarchy hierarchy;            // with pool.cornerLabels, when a scene asked for exact boundaries
   std::vector<uint64_t> uniformCorners;  // uniformCornerCells for segmentTable (exact boundaries)
   std::vector<uint64_t> visibleCells;    // VisibleSpace::cellBits for cellTable and the functions below
   std::vector<TransferFunction> visibleFor;
@@ -195,7 +195,8 @@ Renderer::~Renderer() = default;
 bool Renderer::canApply(const Scene& scene) const {
   const State& st = *state_;
   if (scene.render.shading && st.pool.border < 2) return false;
-  if (scene.render.boundary == RenderSettings::Boundary::Exact && st.pool.cornerLabels.empty() && !st.pool.cells.empty())
+  if (scene.render.boundary == RenderSettings::Boundary::Exact && st.pool.cornerLabels.empty() &&
+      !st.pool.cells.empty())
     return false;
   const std::vector<char> shown = shownSegments(scene, st.segmentCount);
   for (size_t s = 0; s < st.segmentCount; ++s)
@@ -296,7 +297,8 @@ void Renderer::setScene(const Scene& scene) {
   if (st.sum.width != st.width || st.sum.height != st.height) {  // a camera move reuses the buffers
     st.sum = Image(st.width, st.height);
     st.pass = Image(st.width, st.height);
-    st.preview = Image((st.width + st.previewFactor - 1) / st.previewFactor, (st.height + st.previewFactor - 1) / st.previewFactor);
+    st.preview = Image((st.width + st.previewFactor - 1) / st.previewFactor,
+                       (st.height + st.previewFactor - 1) / st.previewFactor);
   } else {
     std::fill(st.sum.rgb.begin(), st.sum.rgb.end(), 0.0f);  // `pass` and `preview` are written whole
   }
@@ -308,19 +310,21 @@ PassStats Renderer::renderPreview() {
   State& st = *state_;
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
-  PassStats stats = forEachPacket(st.preview.width, st.preview.height, nullptr, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
-    std::array<Vec3, kPacketSize> dirs;
-    std::array<double, kPacketSize> offsets;
-    std::array<std::array<float, 3>, kPacketSize> colors;
-    for (int i = 0; i < n; ++i) {
-      const double px = std::min((pixels[i][0] + 0.5) * st.previewFactor, double(st.width));
-      const double py = std::min((pixels[i][1] + 0.5) * st.previewFactor, double(st.height));
-      dirs[i] = camera.direction(px, py);
-      offsets[i] = 0.5;
-    }
-    marchPacket(st.previewMarch, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
-    for (int i = 0; i < n; ++i) std::copy(colors[i].begin(), colors[i].end(), st.preview.pixel(pixels[i][0], pixels[i][1]));
-  });
+  PassStats stats = forEachPacket(
+      st.preview.width, st.preview.height, nullptr, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
+        std::array<Vec3, kPacketSize> dirs;
+        std::array<double, kPacketSize> offsets;
+        std::array<std::array<float, 3>, kPacketSize> colors;
+        for (int i = 0; i < n; ++i) {
+          const double px = std::min((pixels[i][0] + 0.5) * st.previewFactor, double(st.width));
+          const double py = std::min((pixels[i][1] + 0.5) * st.previewFactor, double(st.height));
+          dirs[i] = camera.direction(px, py);
+          offsets[i] = 0.5;
+        }
+        marchPacket(st.previewMarch, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
+        for (int i = 0; i < n; ++i)
+          std::copy(colors[i].begin(), colors[i].end(), st.preview.pixel(pixels[i][0], pixels[i][1]));
+      });
   stats.seconds = secondsSince(start);
   return stats;
 }
@@ -342,7 +346,8 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
       offsets[i] = jitter(pixel, pass, 2);
     }
     marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
-    for (int i = 0; i < n; ++i) std::copy(colors[i].begin(), colors[i].end(), st.pass.pixel(pixels[i][0], pixels[i][1]));
+    for (int i = 0; i < n; ++i)
+      std::copy(colors[i].begin(), colors[i].end(), st.pass.pixel(pixels[i][0], pixels[i][1]));
   });
   if (!stats.cancelled) {
     for (size_t i = 0; i < st.sum.rgb.size(); ++i) st.sum.rgb[i] += st.pass.rgb[i];

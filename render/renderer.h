@@ -10,8 +10,8 @@
 
 #include "render/image.h"
 #include "render/scene/scene.h"
-#include "topology/simplification.h"
 #include "topology/input/volume.h"
+#include "topology/simplification.h"
 
 namespace topovol {
 
@@ -61,7 +61,7 @@ class Renderer {
   PassStats renderPass(const std::atomic<bool>* cancel = nullptr);
 
   int passes() const;
-  Image image() const;         // the mean of the passes so far (black before the first)
+  Image image() const;           // the mean of the passes so far (black before the first)
   const Image& preview() const;  // the preview at its own size (1 / previewFactor)
   const Camera& camera() const;
   RenderMemory memory() const;

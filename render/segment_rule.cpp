@@ -36,7 +36,9 @@ std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vecto
           const uint32_t first = tableOf(segmentTable, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
           bool same = true;
           for (int k = 1; k < 8 && same; ++k)
-            same = tableOf(segmentTable, labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) + kCornerBlockSide * (z + (k >> 2)))]) == first;
+            same = tableOf(segmentTable,
+                           labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) +
+                                                                      kCornerBlockSide * (z + (k >> 2)))]) == first;
           const int i = x + kCornerCells * (y + kCornerCells * z);
           if (same) out[i >> 6] |= uint64_t{1} << (i & 63);
         }

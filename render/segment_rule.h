@@ -60,9 +60,8 @@ std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vecto
 // node. `block` is the cell's value block (BrickPool::blockSide()^3) and q the sample's position
 // in it (as the marcher computes it for interpolation); `uniform` the cells' bits from
 // uniformCornerCells, which spare the walk where all corners take one table.
-template <class T>
-uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform, uint32_t cell,
-                      const T* block, const std::array<float, 3>& q, float f) {
+template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
+                                         uint32_t cell, const T* block, const std::array<float, 3>& q, float f) {
   const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
   std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
   for (int a = 0; a < 3; ++a) {
@@ -79,7 +78,8 @@ uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const ui
   for (int k = 0; k < 8; ++k) {
     const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
     const float v = float(block[(at[0] + dx) + side * ((at[1] + dy) + side * (at[2] + dz))]);
-    const uint32_t label = labels[(corner[0] + dx) + kCornerBlockSide * ((corner[1] + dy) + kCornerBlockSide * (corner[2] + dz))];
+    const uint32_t label =
+        labels[(corner[0] + dx) + kCornerBlockSide * ((corner[1] + dy) + kCornerBlockSide * (corner[2] + dz))];
     if (v <= f && v >= below) below = v, low = label;
     if (v >= f && v <= above) above = v, high = label;
   }

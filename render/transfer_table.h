@@ -57,9 +57,9 @@ class TransferTable {
  private:
   double lo_ = 0, scale_ = 0, last_ = 0;
   float stepRatio_ = 1;
-  std::vector<Entry> entries_;  // size + 1: the last repeated, so lookup never reads past the end
-  std::vector<float> rawAlpha_;  // per entry, the opacity as the transfer function gives it
-  float exactFrom_ = INFINITY;   // the least corrected opacity of an entry whose raw one exceeds kExactAbove
+  std::vector<Entry> entries_;     // size + 1: the last repeated, so lookup never reads past the end
+  std::vector<float> rawAlpha_;    // per entry, the opacity as the transfer function gives it
+  float exactFrom_ = INFINITY;     // the least corrected opacity of an entry whose raw one exceeds kExactAbove
   std::vector<int> opaqueBefore_;  // entries with opacity > 0 before each index
 };
 

@@ -15,9 +15,8 @@ constexpr int kVoxelCells = kCornerCells * kCornerCells * kCornerCells;
 // The range of each of a cell's voxel cells' eight values (numbered as uniformCornerCells numbers
 // them), taken axis by axis over the block. Widened a little: interpolation in float can round
 // just past the corners' values.
-template <class T>
-void voxelCellRanges(const BrickPool& pool, const T* block, std::array<float, kVoxelCells>& lo,
-                     std::array<float, kVoxelCells>& hi) {
+template <class T> void voxelCellRanges(const BrickPool& pool, const T* block, std::array<float, kVoxelCells>& lo,
+                                        std::array<float, kVoxelCells>& hi) {
   const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
   constexpr int n = kCornerCells;
   float pairLo[n + 1][n + 1][n], pairHi[n + 1][n + 1][n];  // [z][y][x]: over x pairs
@@ -70,7 +69,8 @@ Box3 visibleBox(const BrickPool& pool, const Brick& brick, const VoxelCellRows& 
   for (int z = 0; z < kBrickSide; ++z)
     for (int y = 0; y < kBrickSide; ++y) {
       unsigned voxels = 0;  // bit x: voxel (x, y, z) is the brick's
-      for (int x = 0; x < kBrickSide; ++x) voxels |= unsigned(labels[x + kBrickSide * (y + kBrickSide * z)] == brick.segment) << x;
+      for (int x = 0; x < kBrickSide; ++x)
+        voxels |= unsigned(labels[x + kBrickSide * (y + kBrickSide * z)] == brick.segment) << x;
       if (!voxels) continue;
       // A voxel's cell is cut into eight octants by the voxel cells around the voxel: octant
       // (dx, dy, dz) of voxel x lies in voxel cell (x + dx, y + dy, z + dz).

@@ -37,8 +37,10 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ce
 // visible; true outside the cell's voxel cells too (a sample just past the volume's box, which
 // the exact rule's extra sample can be, clamped to the last cell).
 inline bool mayBeVisible(const uint64_t* cellBits, int border, float qx, float qy, float qz) {
-  const unsigned x = unsigned(int(qx) - border + 1), y = unsigned(int(qy) - border + 1), z = unsigned(int(qz) - border + 1);
-  if (qx < 0 || qy < 0 || qz < 0 || x >= unsigned(kCornerCells) || y >= unsigned(kCornerCells) || z >= unsigned(kCornerCells))
+  const unsigned x = unsigned(int(qx) - border + 1), y = unsigned(int(qy) - border + 1),
+                 z = unsigned(int(qz) - border + 1);
+  if (qx < 0 || qy < 0 || qz < 0 || x >= unsigned(kCornerCells) || y >= unsigned(kCornerCells) ||
+      z >= unsigned(kCornerCells))
     return true;
   const unsigned i = x + kCornerCells * (y + kCornerCells * z);
   return cellBits[i >> 6] >> (i & 63) & 1;

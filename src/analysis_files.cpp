@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-
 namespace topovol {
 
 std::string formatNumber(double value) {
@@ -35,8 +34,8 @@ void writeNodesCsv(const Topology& t, const Volume& volume, std::ostream& out) {
     const TreeNode& n = t.tree.nodes[k];
     const auto [x, y, z] = elementPosition(t, volume, n.vertex);
     out << k << ',' << n.vertex << ',' << formatNumber(x) << ',' << formatNumber(y) << ',' << formatNumber(z) << ','
-        << formatNumber(n.value) << ',' << nodeTypeName(n.type) << ',' << int(n.downDegree) << ','
-        << int(n.upDegree) << '\n';
+        << formatNumber(n.value) << ',' << nodeTypeName(n.type) << ',' << int(n.downDegree) << ',' << int(n.upDegree)
+        << '\n';
   }
 }
 
@@ -82,13 +81,9 @@ void writeTreeJson(const Topology& t, const Segmentation& s, const Volume& volum
                     {"bbox", {seg.stats.bboxMin, seg.stats.bboxMax}},
                     {"histogram", std::vector<int64_t>(first, first + bins)}});
   }
-  const json doc = {{"tree", treeTypeName(t.type)},
-                    {"threshold", s.threshold},
-                    {"dims", volume.dims},
-                    {"value_range", t.valueRange},
-                    {"histogram_bins", bins},
-                    {"nodes", nodes},
-                    {"arcs", arcs}};
+  const json doc = {
+      {"tree", treeTypeName(t.type)}, {"threshold", s.threshold}, {"dims", volume.dims}, {"value_range", t.valueRange},
+      {"histogram_bins", bins},       {"nodes", nodes},           {"arcs", arcs}};
   out << doc.dump(1) << '\n';
 }
 

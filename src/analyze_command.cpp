@@ -3,9 +3,9 @@
 #include <iostream>
 #include <map>
 
+#include "render/scene/scene_data.h"
 #include "src/analysis_files.h"
 #include "src/commands.h"
-#include "render/scene/scene_data.h"
 #include "topology/base/atomic_file.h"
 
 namespace topovol {
@@ -57,9 +57,9 @@ int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
   const double threshold = data.threshold;
   progress.pause();
 
-  std::cout << "volume    " << o.volumePath << ": " << volume.dims[0] << "x" << volume.dims[1] << "x"
-            << volume.dims[2] << " " << scalarTypeName(volume.type) << ", values "
-            << formatNumber(topology.valueRange[0]) << ".." << formatNumber(topology.valueRange[1]) << "\n";
+  std::cout << "volume    " << o.volumePath << ": " << volume.dims[0] << "x" << volume.dims[1] << "x" << volume.dims[2]
+            << " " << scalarTypeName(volume.type) << ", values " << formatNumber(topology.valueRange[0]) << ".."
+            << formatNumber(topology.valueRange[1]) << "\n";
   printTree(topology.tree);
   if (o.mesh == MeshConvention::Trilinear)
     std::cout << "mesh      trilinear: " << topology.saddles.size() << " face and body saddles\n";

@@ -6,10 +6,10 @@
 #include <optional>
 #include <string>
 
-#include "topology/input/generate.h"
 #include "topology/base/progress.h"
-#include "topology/tree_types.h"
+#include "topology/input/generate.h"
 #include "topology/input/volume_file.h"
+#include "topology/tree_types.h"
 
 namespace topovol {
 

@@ -19,7 +19,8 @@ int runExport(const ExportCommandOptions& o, Progress& progress) {
   progress.pause();
   std::cout << "scene     " << o.scenePath << ": " << data.segmentation.segments.size() << " segments, "
             << scene.hidden.size() << " hidden\n";
-  for (const ExportedGrid& g : grids) std::cout << "grid      " << g.name << ": " << g.activeVoxels << " active voxels\n";
+  for (const ExportedGrid& g : grids)
+    std::cout << "grid      " << g.name << ": " << g.activeVoxels << " active voxels\n";
   if (!grids.empty() && grids.front().activeVoxels == 0)
     std::cerr << "topovol: note: " << o.scenePath << " shows no voxel (every segment hidden): the grids are empty\n";
   std::cout << "wrote     " << o.output << "\n";

@@ -4,8 +4,8 @@
 #include <csignal>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
+#include <CLI/CLI.hpp>
 
 #include "src/commands.h"
 #include "src/resources.h"
@@ -137,7 +137,8 @@ int run(int argc, char** argv) {
   // view
   ViewerOptions view;
   CLI::App* w = app.add_subcommand("view", "open the interactive window on a scene or a volume");
-  w->add_option("path", view.path, "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
+  w->add_option("path", view.path,
+                "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
   w->add_option("--script", view.scriptPath, "run these steps, then quit (see ui/viewer_script.h)");
   w->add_option("--data", view.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
@@ -152,8 +153,7 @@ int run(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitBadInput;
   }
   std::unique_ptr<tbb::global_control> limit;
-  if (threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+  if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 
   Progress progress;
   const std::string command = app.get_subcommands().front()->get_name();
@@ -198,7 +198,10 @@ int main(int argc, char** argv) {
     return topovol::run(argc, argv);
   } catch (const topovol::Cancelled&) {
     const int signal = topovol::interruptSignal();
-    std::cerr << "topovol: interrupted" << (signal == SIGINT ? " (SIGINT)" : signal == SIGTERM ? " (SIGTERM)" : "")
+    std::cerr << "topovol: interrupted"
+              << (signal == SIGINT    ? " (SIGINT)"
+                  : signal == SIGTERM ? " (SIGTERM)"
+                                      : "")
               << ": no output written\n";
     return signal ? 128 + signal : topovol::kExitInternal;
   } catch (const topovol::InputError& e) {

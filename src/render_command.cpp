@@ -63,9 +63,10 @@ int runRender(const RenderOptions& o, Progress& progress) {
   const double perPass = median(passSeconds);
   std::cout << "render    " << scene.render.width << "x" << scene.render.height << ", step " << scene.render.step
             << ", preview " << std::setprecision(1) << 1e3 * preview.seconds << " ms, " << scene.render.passes
-            << " passes, median " << 1e3 * perPass << " ms/pass, "
-            << std::setprecision(1) << double(samples) / scene.render.passes / std::max(perPass, 1e-9) / 1e6
-            << " M samples/s, " << double(cells) / scene.render.passes / (double(scene.render.width) * scene.render.height) << " cells/ray\n";
+            << " passes, median " << 1e3 * perPass << " ms/pass, " << std::setprecision(1)
+            << double(samples) / scene.render.passes / std::max(perPass, 1e-9) / 1e6 << " M samples/s, "
+            << double(cells) / scene.render.passes / (double(scene.render.width) * scene.render.height)
+            << " cells/ray\n";
   std::cout << "wrote     " << o.output << "\n";
   return kExitOk;
 }

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <atomic>
 #include <climits>
-#include <stdexcept>
 #include <numeric>
 #include <span>
+#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
@@ -208,7 +208,7 @@ template <class T> class Merger {
   MergeTree join_, split_;
   const T* values_;
   LargeVector<uint8_t> isNode_;
-  std::vector<int32_t> nodes_;  // node vertices in vertex order; index = compact id
+  std::vector<int32_t> nodes_;      // node vertices in vertex order; index = compact id
   LargeVector<int32_t> compactOf_;  // per vertex, the node's compact id (set for nodes only)
   NodeTree J_{0}, S_{0};            // join and split trees over the nodes
   CutLists onJoinArc_, onSplitArc_;

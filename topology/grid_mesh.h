@@ -11,15 +11,30 @@
 namespace topovol {
 
 inline constexpr std::array<std::array<int, 3>, 14> kNeighborOffsets{{
-    {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {1, -1, 0},
-    {-1, 1, 0}, {1, 0, -1}, {-1, 0, 1}, {0, 1, 1}, {0, -1, -1}, {1, -1, -1}, {-1, 1, 1},
+    {1, 0, 0},
+    {-1, 0, 0},
+    {0, 1, 0},
+    {0, -1, 0},
+    {0, 0, 1},
+    {0, 0, -1},
+    {1, -1, 0},
+    {-1, 1, 0},
+    {1, 0, -1},
+    {-1, 0, 1},
+    {0, 1, 1},
+    {0, -1, -1},
+    {1, -1, -1},
+    {-1, 1, 1},
 }};
 
 class GridMesh {
  public:
   explicit GridMesh(const Dims& dims)
-      : dims_(dims), strideY_(dims[0]), strideZ_(dims[0] * dims[1]),
-        invStrideY_(1.0 / static_cast<double>(strideY_)), invStrideZ_(1.0 / static_cast<double>(strideZ_)) {
+      : dims_(dims),
+        strideY_(dims[0]),
+        strideZ_(dims[0] * dims[1]),
+        invStrideY_(1.0 / static_cast<double>(strideY_)),
+        invStrideZ_(1.0 / static_cast<double>(strideZ_)) {
     for (int k = 0; k < 14; ++k) {
       const auto& o = kNeighborOffsets[k];
       delta_[k] = static_cast<int32_t>(o[0] + o[1] * strideY_ + o[2] * strideZ_);

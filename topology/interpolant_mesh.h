@@ -23,7 +23,7 @@ class InterpolantMesh {
 
   int32_t vertexCount() const { return grid_.vertexCount(); }
   int32_t elementCount() const { return static_cast<int32_t>(rank_.size()); }
-  const VertexOrder& order() const { return order_; }       // every element, lowest first
+  const VertexOrder& order() const { return order_; }          // every element, lowest first
   const LargeVector<int32_t>& ranks() const { return rank_; }  // each element's place in order()
   const std::vector<InterpolantSaddle>& saddles() const { return saddles_; }
   std::vector<InterpolantSaddle> releaseSaddles() && { return std::move(saddles_); }

@@ -17,8 +17,13 @@ namespace {
 struct Trilinear {
   double a, b, c, d, e, g, h, k;
   explicit Trilinear(const std::array<double, 8>& f)
-      : a(f[0]), b(f[1] - f[0]), c(f[2] - f[0]), d(f[4] - f[0]), e(f[3] - f[1] - f[2] + f[0]),
-        g(f[5] - f[1] - f[4] + f[0]), h(f[6] - f[2] - f[4] + f[0]),
+      : a(f[0]),
+        b(f[1] - f[0]),
+        c(f[2] - f[0]),
+        d(f[4] - f[0]),
+        e(f[3] - f[1] - f[2] + f[0]),
+        g(f[5] - f[1] - f[4] + f[0]),
+        h(f[6] - f[2] - f[4] + f[0]),
         k(f[7] - f[3] - f[5] - f[6] + f[1] + f[2] + f[4] - f[0]) {}
   double at(const std::array<double, 3>& p) const {
     const auto [x, y, z] = p;

@@ -30,8 +30,8 @@ struct InterpolantSaddle {
 
 // The vertex id of corner c (0..7) of the cell at baseVertex.
 inline int32_t cornerVertex(const Dims& dims, int32_t baseVertex, int corner) {
-  return baseVertex + static_cast<int32_t>((corner & 1) + ((corner >> 1) & 1) * dims[0] +
-                                           ((corner >> 2) & 1) * dims[0] * dims[1]);
+  return baseVertex +
+         static_cast<int32_t>((corner & 1) + ((corner >> 1) & 1) * dims[0] + ((corner >> 2) & 1) * dims[0] * dims[1]);
 }
 
 // Every face and body saddle of the volume's interpolant, in a fixed order (whatever the thread

@@ -13,8 +13,8 @@ namespace topovol {
 void sortPairs(std::vector<PersistencePair>& pairs);
 
 struct CurvePoint {
-  double threshold = 0;  // persistence value
-  int64_t pairCount = 0; // pairs whose persistence is >= threshold
+  double threshold = 0;   // persistence value
+  int64_t pairCount = 0;  // pairs whose persistence is >= threshold
 };
 
 // The persistence curve: one point per distinct persistence value, rising thresholds; for t

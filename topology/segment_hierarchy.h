@@ -18,10 +18,10 @@ namespace topovol {
 constexpr uint32_t kNoParent = UINT32_MAX;
 
 struct SegmentHierarchy {
-  std::vector<uint32_t> parent;  // by segment; kNoParent at the root
-  std::vector<uint32_t> depth;   // segments between it and the root
+  std::vector<uint32_t> parent;             // by segment; kNoParent at the root
+  std::vector<uint32_t> depth;              // segments between it and the root
   std::vector<std::array<float, 2>> range;  // its nodes' values, low and high
-  std::vector<float> saddle;  // the value of its root-side node, where it meets its parent
+  std::vector<float> saddle;                // the value of its root-side node, where it meets its parent
 };
 
 SegmentHierarchy segmentHierarchy(const Segmentation& segmentation);

@@ -193,10 +193,10 @@ Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy&
   s.threshold = threshold;
   const auto arcCount = static_cast<int32_t>(h.arcEnds.size());
   // The events below the threshold are a prefix, since keys never decrease.
-  const auto applied = static_cast<int32_t>(
-      std::lower_bound(h.events.begin(), h.events.end(), threshold,
-                       [](const SimplificationEvent& e, double t) { return e.key < t; }) -
-      h.events.begin());
+  const auto applied =
+      static_cast<int32_t>(std::lower_bound(h.events.begin(), h.events.end(), threshold,
+                                            [](const SimplificationEvent& e, double t) { return e.key < t; }) -
+                           h.events.begin());
   // Each arc is absorbed once at most, into an arc that lives longer: walking the events backwards,
   // an arc absorbed by an applied event lives on as whatever its absorber lives on as.
   LargeVector<int32_t> liveAs(arcCount);

@@ -29,12 +29,12 @@ struct SimplificationHierarchy {
 // (minima) for join trees, upper leaves (maxima) for split trees, both for contour trees. A leaf is
 // pruned only where its inner node keeps another arc on the leaf's side, and never at the global
 // minimum or maximum; a node left with one arc below and one above is merged away. Equal
-// persistence is ordered by the vertex order (simulation of simplicity). The key of each event is the largest persistence pruned so
-// far, so a threshold t keeps exactly the events with key < t. Cost: O(a log a) for a arcs.
+// persistence is ordered by the vertex order (simulation of simplicity). The key of each event is the largest
+// persistence pruned so far, so a threshold t keeps exactly the events with key < t. Cost: O(a log a) for a arcs.
 SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree);
 
 struct Segment {
-  int32_t lowerNode = -1, upperNode = -1;  // indices into Tree::nodes
+  int32_t lowerNode = -1, upperNode = -1;                                 // indices into Tree::nodes
   NodeType lowerType = NodeType::Minimum, upperType = NodeType::Maximum;  // in the simplified tree
   RegionStats stats;
   int32_t lowerRank = -1, upperRank = -1;  // the nodes' places in the vertex order

@@ -84,8 +84,12 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
     computeTrees(
         t, volume.voxelCount(), progress,
         [&](TreeType direction) { return sweepMergeTree(volume, vo, direction, progress); },
-        [&](MergeTree&& join, MergeTree&& split) { return mergeContourTree(std::move(join), std::move(split), vo, volume); },
-        [&](LargeVector<int32_t>&& arcOf, const auto& arcs) { return buildTree(type, std::move(arcOf), arcs, vo, volume); });
+        [&](MergeTree&& join, MergeTree&& split) {
+          return mergeContourTree(std::move(join), std::move(split), vo, volume);
+        },
+        [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
+          return buildTree(type, std::move(arcOf), arcs, vo, volume);
+        });
   } else {
     progress.begin("finding the interpolant's saddles");
     start = Clock::now();
@@ -95,7 +99,9 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
     computeTrees(
         t, interpolant.elementCount(), progress,
         [&](TreeType direction) { return sweepMergeTree(interpolant, direction, progress); },
-        [&](MergeTree&& join, MergeTree&& split) { return mergeContourTree(std::move(join), std::move(split), interpolant); },
+        [&](MergeTree&& join, MergeTree&& split) {
+          return mergeContourTree(std::move(join), std::move(split), interpolant);
+        },
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
           return buildTree(type, std::move(arcOf), arcs, interpolant.order(), volume, interpolant.saddles());
         });

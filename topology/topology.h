@@ -4,11 +4,11 @@
 
 #include <vector>
 
-#include "topology/persistence.h"
 #include "topology/base/progress.h"
+#include "topology/input/volume.h"
+#include "topology/persistence.h"
 #include "topology/simplification.h"
 #include "topology/tree.h"
-#include "topology/input/volume.h"
 
 namespace topovol {
 

@@ -5,7 +5,6 @@
 #include <numeric>
 #include <stdexcept>
 
-
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
@@ -48,9 +47,9 @@ template <class T> void computeArcStats(Tree& tree, const T* values, const Dims&
   });
 }
 
-template <class T>
-Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
-                 const VertexOrder& vo, const T* values, const Dims& dims, std::span<const InterpolantSaddle> saddles) {
+template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc,
+                                    const std::vector<std::array<int32_t, 2>>& arcEnds, const VertexOrder& vo,
+                                    const T* values, const Dims& dims, std::span<const InterpolantSaddle> saddles) {
   const int32_t n = static_cast<int32_t>(vertexArc.size());
   const auto voxels = static_cast<int32_t>(dims[0] * dims[1] * dims[2]);
   auto valueOf = [&](int32_t e) { return e < voxels ? static_cast<double>(values[e]) : saddles[e - voxels].value; };
@@ -69,8 +68,7 @@ Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc, const std::vecto
   // Nodes in vertex order, with their position in it.
   LargeVector<uint8_t> isNode(n, 0);
   for (const auto& [lo, hi] : arcEnds) isNode[lo] = isNode[hi] = 1;
-  for (const auto& [position, v] : selectInOrder(isNode, vo))
-    tree.nodes.push_back({v, position, valueOf(v)});
+  for (const auto& [position, v] : selectInOrder(isNode, vo)) tree.nodes.push_back({v, position, valueOf(v)});
   LargeVector<int32_t> nodeIndex(n);  // read only at nodes
   for (int32_t k = 0; k < static_cast<int32_t>(tree.nodes.size()); ++k) nodeIndex[tree.nodes[k].vertex] = k;
   auto nodeOf = [&](int32_t v) { return nodeIndex[v]; };

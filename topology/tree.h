@@ -3,21 +3,21 @@
 
 #include <algorithm>
 #include <array>
-#include <utility>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
+#include "topology/input/volume.h"
 #include "topology/interpolant_saddles.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
-#include "topology/input/volume.h"
 
 namespace topovol {
 
 struct TreeNode {
   int32_t vertex = -1;  // a voxel, or in the trilinear mesh n + j for Topology::saddles[j]
-  int32_t rank = -1;  // position in the vertex order: breaks ties between equal values
+  int32_t rank = -1;    // position in the vertex order: breaks ties between equal values
   double value = 0;
   NodeType type = NodeType::Minimum;
   uint8_t downDegree = 0;  // arcs towards lower values
@@ -30,7 +30,7 @@ struct RegionStats {
   int64_t voxelCount = 0;
   double valueMin = 0, valueMax = 0;
   std::array<int32_t, 3> bboxMin{0, 0, 0}, bboxMax{0, 0, 0};  // inclusive voxel coordinates
-  void add(const RegionStats& other) {  // inline: re-thresholding calls it once per tree arc
+  void add(const RegionStats& other) {                        // inline: re-thresholding calls it once per tree arc
     if (other.voxelCount == 0) return;
     if (voxelCount == 0) {
       *this = other;

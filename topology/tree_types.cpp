@@ -5,9 +5,12 @@ namespace topovol {
 
 std::string_view treeTypeName(TreeType type) {
   switch (type) {
-    case TreeType::Join: return "join";
-    case TreeType::Split: return "split";
-    case TreeType::Contour: return "contour";
+    case TreeType::Join:
+      return "join";
+    case TreeType::Split:
+      return "split";
+    case TreeType::Contour:
+      return "contour";
   }
   return "?";
 }
@@ -38,11 +41,16 @@ bool parseMeshConvention(std::string_view name, MeshConvention& mesh) {
 
 std::string_view nodeTypeName(NodeType type) {
   switch (type) {
-    case NodeType::Minimum: return "min";
-    case NodeType::Maximum: return "max";
-    case NodeType::Saddle1: return "saddle1";
-    case NodeType::Saddle2: return "saddle2";
-    case NodeType::Degenerate: return "degenerate";
+    case NodeType::Minimum:
+      return "min";
+    case NodeType::Maximum:
+      return "max";
+    case NodeType::Saddle1:
+      return "saddle1";
+    case NodeType::Saddle2:
+      return "saddle2";
+    case NodeType::Degenerate:
+      return "degenerate";
   }
   return "?";
 }
@@ -57,9 +65,12 @@ NodeType classifyNode(int down, int up) {
 
 std::string_view pairTypeName(PairType type) {
   switch (type) {
-    case PairType::MinSaddle: return "min-saddle";
-    case PairType::SaddleMax: return "saddle-max";
-    case PairType::Global: return "global";
+    case PairType::MinSaddle:
+      return "min-saddle";
+    case PairType::SaddleMax:
+      return "saddle-max";
+    case PairType::Global:
+      return "global";
   }
   return "?";
 }

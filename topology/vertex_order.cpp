@@ -31,9 +31,8 @@ template <class T> auto orderedKey(T value) {
 constexpr int kChunks = 32;
 
 // One stable counting-sort pass on the digit (key >> shift) & mask, from (keys, ids) to (outKeys, outIds).
-template <class K>
-void radixPass(const LargeVector<K>& keys, const LargeVector<int32_t>& ids, LargeVector<K>& outKeys,
-               LargeVector<int32_t>& outIds, int shift, int bits, bool& skipped) {
+template <class K> void radixPass(const LargeVector<K>& keys, const LargeVector<int32_t>& ids, LargeVector<K>& outKeys,
+                                  LargeVector<int32_t>& outIds, int shift, int bits, bool& skipped) {
   const int64_t n = static_cast<int64_t>(keys.size());
   const std::size_t bins = std::size_t(1) << bits;
   const K mask = static_cast<K>(bins - 1);

@@ -39,7 +39,8 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
   const float x = lo.x + float(fraction) * (hi.x - lo.x);
   ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 200, 60, 255), 2.0f);
   float slider = float(fraction);
-  if (ImGui::SliderFloat("threshold", &slider, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) choice.threshold = slider;
+  if (ImGui::SliderFloat("threshold", &slider, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic))
+    choice.threshold = slider;
   ImGui::Text("%zu segments", segmentCount);
 
   // The diagram: each pair at (birth, death), the pairs that survive the threshold above the line
@@ -48,10 +49,12 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
   if (diagram_.empty()) {
     std::vector<PersistencePair> pairs = topology.pairs;
     const size_t n = std::min(pairs.size(), size_t(kDiagramPairs));
-    std::partial_sort(pairs.begin(), pairs.begin() + std::ptrdiff_t(n), pairs.end(),
-                      [](const PersistencePair& a, const PersistencePair& b) { return a.persistence() > b.persistence(); });
+    std::partial_sort(
+        pairs.begin(), pairs.begin() + std::ptrdiff_t(n), pairs.end(),
+        [](const PersistencePair& a, const PersistencePair& b) { return a.persistence() > b.persistence(); });
     for (size_t i = 0; i < n; ++i)
-      diagram_.push_back({float((pairs[i].birthValue - range[0]) / span), float((pairs[i].deathValue - range[0]) / span)});
+      diagram_.push_back(
+          {float((pairs[i].birthValue - range[0]) / span), float((pairs[i].deathValue - range[0]) / span)});
   }
   const float size = 160;
   const ImVec2 o = ImGui::GetCursorScreenPos();

@@ -12,8 +12,8 @@
 namespace topovol {
 
 struct PersistenceChoice {
-  std::optional<double> threshold;  // a new fraction of the value range
-  std::optional<TreeType> tree;     // another tree type
+  std::optional<double> threshold;     // a new fraction of the value range
+  std::optional<TreeType> tree;        // another tree type
   std::optional<MeshConvention> mesh;  // another mesh convention
 };
 
@@ -29,7 +29,7 @@ struct PersistencePanel {
   static constexpr int kCurveSamples = 200, kDiagramPairs = 4000;
 
  private:
-  std::vector<float> curve_;                     // log10(1 + pairs) at kCurveSamples thresholds
+  std::vector<float> curve_;                      // log10(1 + pairs) at kCurveSamples thresholds
   std::vector<std::pair<float, float>> diagram_;  // birth, death as fractions of the range
 };
 

@@ -42,7 +42,10 @@ RendererOptions everything() {
 
 RenderWorker::RenderWorker(const Volume& volume, std::shared_ptr<const Segmentation> segmentation, const Scene& scene,
                            std::function<void()> published)
-    : volume_(volume), published_(std::move(published)), pendingSegmentation_(std::move(segmentation)), pending_(scene) {
+    : volume_(volume),
+      published_(std::move(published)),
+      pendingSegmentation_(std::move(segmentation)),
+      pending_(scene) {
   thread_ = std::thread([this] { loop(); });
 }
 

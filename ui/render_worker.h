@@ -18,13 +18,13 @@
 namespace topovol {
 
 struct Frame {
-  Image image;          // linear RGB; the preview at its own (reduced) size
+  Image image;                // linear RGB; the preview at its own (reduced) size
   std::vector<uint8_t> srgb;  // the same as 8-bit sRGB, for the screen (made on the render thread)
-  int passes = 0;       // 0: the preview
-  double msPerPass = 0; // of the last pass
-  uint64_t version = 0; // increases with every published frame
-  uint64_t scene = 0;   // which update() it shows (0: the scene given at construction)
-  std::string error;    // why the last rebuild failed (the previous segmentation stays shown)
+  int passes = 0;             // 0: the preview
+  double msPerPass = 0;       // of the last pass
+  uint64_t version = 0;       // increases with every published frame
+  uint64_t scene = 0;         // which update() it shows (0: the scene given at construction)
+  std::string error;          // why the last rebuild failed (the previous segmentation stays shown)
 };
 
 class RenderWorker {
@@ -60,7 +60,7 @@ class RenderWorker {
   uint64_t pendingNumber_ = 0, renderingNumber_ = 0;
   int targetPasses_ = 0;
   bool stop_ = false;
-  std::atomic<bool> cancel_{false};  // set by update(): the pass in progress is for an old view
+  std::atomic<bool> cancel_{false};     // set by update(): the pass in progress is for an old view
   std::shared_ptr<const Frame> frame_;  // shared with the UI, never changed once published
   std::thread thread_;
 };

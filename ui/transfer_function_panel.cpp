@@ -23,8 +23,9 @@ ImU32 screenColor(const Rgba& c, float alpha = 1) {
 
 std::string groupLabel(const Scene& scene, int g, size_t segmentCount) {
   const size_t n = segmentsOfGroup(scene, g, segmentCount).size();
-  const std::string name = g < 0 ? "default" : scene.groups[size_t(g)].name.empty() ? "group " + std::to_string(g)
-                                                                                    : scene.groups[size_t(g)].name;
+  const std::string name = g < 0                                  ? "default"
+                           : scene.groups[size_t(g)].name.empty() ? "group " + std::to_string(g)
+                                                                  : scene.groups[size_t(g)].name;
   return name + " (" + std::to_string(n) + " segments)";
 }
 

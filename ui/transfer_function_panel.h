@@ -20,8 +20,8 @@ struct TransferFunctionPanel {
   // What the panel shows beside the scene.
   struct View {
     std::array<double, 2> valueRange{0, 1};
-    std::vector<float> histogram;  // bins over valueRange, scaled to [0, 1]
-    std::string histogramOf;       // whose values they are, e.g. "3 selected segments"
+    std::vector<float> histogram;                      // bins over valueRange, scaled to [0, 1]
+    std::string histogramOf;                           // whose values they are, e.g. "3 selected segments"
     const std::vector<uint32_t>* selection = nullptr;  // the tree widget's
     size_t segmentCount = 0;
   };

@@ -52,7 +52,8 @@ void TreePanel::layout(const Tree& tree, const Segmentation& segmentation, std::
   const double span = std::max(valueRange[1] - valueRange[0], 1e-300);
   for (size_t n = 0; n < nodes.size(); ++n)
     if (seen[n])
-      nodeAt_[n] = {leaves > 1 ? nodeAt_[n][0] / float(leaves - 1) : 0.5f, float((nodes[n].value - valueRange[0]) / span)};
+      nodeAt_[n] = {leaves > 1 ? nodeAt_[n][0] / float(leaves - 1) : 0.5f,
+                    float((nodes[n].value - valueRange[0]) / span)};
 }
 
 std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& segmentation,
@@ -86,9 +87,11 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
   for (uint32_t id : selection)
     if (id < picked.size()) picked[id] = 1;
   for (uint32_t s = 0; s < segments.size(); ++s) {
-    const ImU32 colour = picked[s] ? IM_COL32(255, 200, 60, 255) : s == nearest ? IM_COL32(255, 255, 255, 255)
-                                                                                 : IM_COL32(140, 150, 170, 255);
-    draw->AddLine(at(segments[s].lowerNode), at(segments[s].upperNode), colour, picked[s] || s == nearest ? 3.0f : 1.5f);
+    const ImU32 colour = picked[s]      ? IM_COL32(255, 200, 60, 255)
+                         : s == nearest ? IM_COL32(255, 255, 255, 255)
+                                        : IM_COL32(140, 150, 170, 255);
+    draw->AddLine(at(segments[s].lowerNode), at(segments[s].upperNode), colour,
+                  picked[s] || s == nearest ? 3.0f : 1.5f);
   }
   for (const Segment& s : segments)
     for (int32_t n : {s.lowerNode, s.upperNode}) {
@@ -109,7 +112,8 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
 }
 
 std::array<float, 2> TreePanel::screenAt(int32_t node) const {  // room on the right for labels
-  return {corner_[0] + 8 + nodeAt_[node][0] * (size_[0] - 80), corner_[1] + 8 + (1 - nodeAt_[node][1]) * (size_[1] - 16)};
+  return {corner_[0] + 8 + nodeAt_[node][0] * (size_[0] - 80),
+          corner_[1] + 8 + (1 - nodeAt_[node][1]) * (size_[1] - 16)};
 }
 
 std::optional<std::array<float, 2>> TreePanel::arcMiddle(const Segment& segment) const {

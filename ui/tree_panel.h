@@ -32,7 +32,7 @@ struct TreePanel {
   static constexpr size_t kMostDrawn = 3000, kMostLabelled = 40;
 
  private:
-  std::vector<std::array<float, 2>> nodeAt_;  // by tree node (x, y in [0, 1]); -1: not drawn
+  std::vector<std::array<float, 2>> nodeAt_;                // by tree node (x, y in [0, 1]); -1: not drawn
   mutable std::array<float, 2> corner_{0, 0}, size_{0, 0};  // of the diagram in the last frame
   std::array<float, 2> screenAt(int32_t node) const;
 };

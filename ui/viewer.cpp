@@ -20,8 +20,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "render/scene/camera.h"
 #include "render/output/image_file.h"
+#include "render/scene/camera.h"
 #include "render/scene/scene_data.h"
 #include "render/scene/scene_edit.h"
 #include "ui/background_job.h"
@@ -77,9 +77,12 @@ struct Viewer {
   SceneData data;  // its segmentation is moved into `segmentation`
   std::shared_ptr<const Segmentation> segmentation;
   std::vector<int64_t> histograms;
-  std::unique_ptr<RenderWorker> worker;  // exists once a scene is loaded
+  std::unique_ptr<RenderWorker> worker;     // exists once a scene is loaded
   std::shared_ptr<const Frame> shownFrame;  // the latest from the worker
-  const Frame& frame() const { static const Frame none; return shownFrame ? *shownFrame : none; }
+  const Frame& frame() const {
+    static const Frame none;
+    return shownFrame ? *shownFrame : none;
+  }
   GLuint texture = 0;
   int textureWidth = 0, textureHeight = 0;
   int width = 1280, height = 720;  // of the window's framebuffer
@@ -87,8 +90,8 @@ struct Viewer {
   std::vector<ScriptStep> script;
   size_t step = 0;
   bool quit = false;
-  int status = 0;  // the exit status: 2 once something failed in scripted mode
-  uint64_t sceneNumber = 0;  // of the last change handed to the worker
+  int status = 0;                               // the exit status: 2 once something failed in scripted mode
+  uint64_t sceneNumber = 0;                     // of the last change handed to the worker
   std::string sessionPath, imagePath, message;  // where the buttons save, and what they said
 
   // Background work: opening a scene or volume, another tree, another threshold.
@@ -106,7 +109,7 @@ struct Viewer {
   PersistencePanel persistence;
   TreePanel tree;
   TransferFunctionPanel transferFunctions;
-  std::vector<uint32_t> selection;  // segments picked in the tree widget; empty: no filter
+  std::vector<uint32_t> selection;                      // segments picked in the tree widget; empty: no filter
   std::vector<uint32_t> histogramSegments{UINT32_MAX};  // whose values `histogram` counts
   std::vector<float> histogram;
 
@@ -159,8 +162,10 @@ struct Viewer {
   void select(uint32_t id, bool add) {
     if (!add) selection.clear();
     auto at = std::find(selection.begin(), selection.end(), id);
-    if (at == selection.end()) selection.push_back(id);
-    else if (add) selection.erase(at);
+    if (at == selection.end())
+      selection.push_back(id);
+    else if (add)
+      selection.erase(at);
     changed();
   }
 
@@ -333,8 +338,8 @@ struct Viewer {
     const auto& segments = segmentation->segments;
     for (uint32_t id = 0; id < segments.size() && id < 256; ++id) {
       bool shown = std::find(scene.hidden.begin(), scene.hidden.end(), id) == scene.hidden.end();
-      const std::string label = "segment " + std::to_string(id) + " (" + std::to_string(segments[id].stats.voxelCount) +
-                                " voxels)";
+      const std::string label =
+          "segment " + std::to_string(id) + " (" + std::to_string(segments[id].stats.voxelCount) + " voxels)";
       if (ImGui::Checkbox(label.c_str(), &shown)) setHidden(id, !shown);
     }
     ImGui::End();
@@ -410,8 +415,10 @@ struct Viewer {
     ImGui::SetNextWindowSize(ImVec2(360, 350), ImGuiCond_FirstUseEver);
     ImGui::Begin("Persistence");
     char busyText[96] = "";
-    if (treeJob.running()) std::snprintf(busyText, sizeof busyText, "computing the tree... %.1f s", treeJob.seconds());
-    else if (segmentJob.running()) std::snprintf(busyText, sizeof busyText, "simplifying...");
+    if (treeJob.running())
+      std::snprintf(busyText, sizeof busyText, "computing the tree... %.1f s", treeJob.seconds());
+    else if (segmentJob.running())
+      std::snprintf(busyText, sizeof busyText, "simplifying...");
     const PersistenceChoice c = persistence.draw(data.topology, scene.tree, scene.mesh, scene.persistence,
                                                  segmentCount(), busyText[0] ? busyText : nullptr);
     if (c.tree || c.mesh) setTree(c.tree.value_or(scene.tree), c.mesh.value_or(scene.mesh));
@@ -443,10 +450,12 @@ struct Viewer {
     histogramSegments = ids;
     std::vector<double> counts(kHistogramBins, 0);
     for (uint32_t id : ids)
-      for (int b = 0; b < kHistogramBins; ++b) counts[size_t(b)] += double(histograms[size_t(id) * kHistogramBins + size_t(b)]);
+      for (int b = 0; b < kHistogramBins; ++b)
+        counts[size_t(b)] += double(histograms[size_t(id) * kHistogramBins + size_t(b)]);
     const double top = std::log1p(*std::max_element(counts.begin(), counts.end()));
     histogram.resize(kHistogramBins);
-    for (int b = 0; b < kHistogramBins; ++b) histogram[size_t(b)] = top > 0 ? float(std::log1p(counts[size_t(b)]) / top) : 0;
+    for (int b = 0; b < kHistogramBins; ++b)
+      histogram[size_t(b)] = top > 0 ? float(std::log1p(counts[size_t(b)]) / top) : 0;
   }
 
   void transferFunctionPanel() {
@@ -457,7 +466,8 @@ struct Viewer {
     TransferFunctionPanel::View view;
     view.valueRange = data.topology.valueRange;
     view.histogram = histogram;
-    view.histogramOf = std::to_string(histogramSegments.size()) + (selection.empty() ? " segments of this function" : " selected segments");
+    view.histogramOf = std::to_string(histogramSegments.size()) +
+                       (selection.empty() ? " segments of this function" : " selected segments");
     view.selection = &selection;
     view.segmentCount = segmentCount();
     if (transferFunctions.draw(scene, view)) changed();
@@ -486,7 +496,8 @@ struct Viewer {
       if (s.verb == "open") {
         open(s.argument);
       } else if (!loaded()) {
-        throw InputError("script: " + s.verb + ": no scene is open" + (loadError.empty() ? "" : " (" + loadError + ")"));
+        throw InputError("script: " + s.verb + ": no scene is open" +
+                         (loadError.empty() ? "" : " (" + loadError + ")"));
       } else if (!runSceneStep(s)) {
         return "";  // waiting
       }
@@ -531,8 +542,9 @@ struct Viewer {
       selection.clear();
       changed();
     } else if (s.verb == "function") {  // edit the group of that name, made if there is none
-      auto g = std::find_if(scene.groups.begin(), scene.groups.end(), [&](const SegmentGroup& x) { return x.name == s.argument; });
-      transferFunctions.editing = s.argument == "default" ? -1
+      auto g = std::find_if(scene.groups.begin(), scene.groups.end(),
+                            [&](const SegmentGroup& x) { return x.name == s.argument; });
+      transferFunctions.editing = s.argument == "default"   ? -1
                                   : g != scene.groups.end() ? int(g - scene.groups.begin())
                                                             : int(addGroup(scene, s.argument));
       changed();
@@ -540,7 +552,8 @@ struct Viewer {
       assignSegments(scene, transferFunctions.editing, {segmentArgument(s.argument)});
       changed();
     } else if (s.verb == "colormap") {
-      if (!setColorMap(transferFunctions.edited(scene), s.argument, data.topology.valueRange[0], data.topology.valueRange[1]))
+      if (!setColorMap(transferFunctions.edited(scene), s.argument, data.topology.valueRange[0],
+                       data.topology.valueRange[1]))
         throw InputError("script: unknown colour map '" + s.argument + "'");
       changed();
     } else if (s.verb == "opacity-axis") {
@@ -551,21 +564,28 @@ struct Viewer {
       double dx, dy;
       words >> dx >> dy;
       const std::array<float, 2> centre{float(width) / 2, float(height) / 2};
-      pointer.drag([centre] { return centre; }, [=] { return std::array<float, 2>{centre[0] + float(dx), centre[1] + float(dy)}; });
+      pointer.drag([centre] { return centre; },
+                   [=] {
+                     return std::array<float, 2>{centre[0] + float(dx), centre[1] + float(dy)};
+                   });
     } else if (s.verb == "tf-click" || s.verb == "tf-right-click") {
       double value, opacity;
       words >> value >> opacity;
-      pointer.click([this, value, opacity] { return transferFunctions.screenAt(value, opacity); }, s.verb == "tf-right-click", false);
+      pointer.click([this, value, opacity] { return transferFunctions.screenAt(value, opacity); },
+                    s.verb == "tf-right-click", false);
     } else if (s.verb == "tf-drag") {
       double v0, a0, v1, a1;
       words >> v0 >> a0 >> v1 >> a1;
       pointer.drag([this, v0, a0] { return transferFunctions.screenAt(v0, a0); },
-           [this, v1, a1] { return transferFunctions.screenAt(v1, a1); });
+                   [this, v1, a1] { return transferFunctions.screenAt(v1, a1); });
     } else if (s.verb == "tree-click" || s.verb == "tree-ctrl-click") {
       const Segment segment = segmentation->segments[segmentArgument(s.argument)];
       if (!tree.arcMiddle(segment)) throw InputError("script: " + s.verb + ": segment " + s.argument + " is not drawn");
-      pointer.click([this, segment] { return tree.arcMiddle(segment).value_or(std::array<float, 2>{0, 0}); }, false,
-            s.verb == "tree-ctrl-click");
+      pointer.click(
+          [this, segment] {
+            return tree.arcMiddle(segment).value_or(std::array<float, 2>{0, 0});
+          },
+          false, s.verb == "tree-ctrl-click");
     } else if (s.verb == "opacity") {
       double value, opacity;
       words >> value >> opacity;
@@ -584,8 +604,9 @@ double percentile(std::vector<double> v, double p) {
 
 void printStats(const Viewer& v) {
   const double medianFrame = percentile(v.frameSeconds, 0.5), slowFrame = percentile(v.frameSeconds, 0.95);
-  std::printf("stats     %zu frames: median %.1f fps, 95th-percentile frame %.1f ms (%.1f fps)\n", v.frameSeconds.size(),
-              medianFrame > 0 ? 1 / medianFrame : 0, 1e3 * slowFrame, slowFrame > 0 ? 1 / slowFrame : 0);
+  std::printf("stats     %zu frames: median %.1f fps, 95th-percentile frame %.1f ms (%.1f fps)\n",
+              v.frameSeconds.size(), medianFrame > 0 ? 1 / medianFrame : 0, 1e3 * slowFrame,
+              slowFrame > 0 ? 1 / slowFrame : 0);
   auto latency = [](const char* what, const std::vector<double>& s) {
     std::printf("stats     first image on screen after %s: median %.1f ms, max %.1f ms over %zu\n", what,
                 1e3 * percentile(s, 0.5), 1e3 * percentile(s, 1.0), s.size());

@@ -8,9 +8,8 @@ namespace topovol {
 
 Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Segmentation known) {
   Segmented s{fraction, nullptr, {}};
-  auto seg = known.segments.empty()
-                 ? std::make_shared<Segmentation>(segmentTopology(t, fraction, true))
-                 : std::make_shared<Segmentation>(std::move(known));
+  auto seg = known.segments.empty() ? std::make_shared<Segmentation>(segmentTopology(t, fraction, true))
+                                    : std::make_shared<Segmentation>(std::move(known));
   s.histograms = segmentHistograms(volume, *seg, kHistogramBins, t.valueRange[0], t.valueRange[1]);
   s.segmentation = std::move(seg);
   return s;
@@ -22,7 +21,8 @@ Loaded loadForViewing(const std::string& path, const std::vector<std::string>& d
   l.scene = sceneFile ? loadScene(path, dataDirs) : volumeScene(path);
   l.data = prepareScene(l.scene, progress);
   const auto& range = l.data.topology.valueRange;
-  if (l.scene.defaultTransferFunction.opacity.empty()) l.scene.defaultTransferFunction = rampTransferFunction(range[0], range[1]);
+  if (l.scene.defaultTransferFunction.opacity.empty())
+    l.scene.defaultTransferFunction = rampTransferFunction(range[0], range[1]);
   if (!l.scene.camera) l.scene.camera = frameVolume(l.data.volume, 30);
   if (!l.scene.relative) {  // the window's slider works in fractions of the value range
     l.scene.persistence = range[1] > range[0] ? l.data.threshold / (range[1] - range[0]) : 0;

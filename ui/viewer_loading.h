@@ -26,7 +26,7 @@ Segmented segmentAt(const Volume& volume, const Topology& topology, double fract
 
 // Everything a newly opened scene or volume brings.
 struct Loaded {
-  Scene scene;  // with a camera, a transfer function and a relative threshold
+  Scene scene;     // with a camera, a transfer function and a relative threshold
   SceneData data;  // its segmentation moved into `segmented`
   Segmented segmented;
 };

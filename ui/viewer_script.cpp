@@ -6,8 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "topology/tree_types.h"
 #include "topology/input/volume.h"
+#include "topology/tree_types.h"
 
 namespace topovol {
 
@@ -17,13 +17,33 @@ namespace {
 constexpr int kWord = -1;
 
 const std::map<std::string, int>& verbs() {
-  static const std::map<std::string, int> v{
-      {"orbit", 1},          {"hide", 1},          {"show", 1},           {"wait-passes", 1},
-      {"threshold", 1},      {"select", 1},        {"select-add", 1},     {"assign", 1},
-      {"opacity", 2},        {"opacity-axis", 1},  {"drag", 2},          {"tf-click", 2},       {"tf-right-click", 2},
-      {"tf-drag", 4},        {"tree-click", 1},    {"tree-ctrl-click", 1}, {"screenshot", kWord},
-      {"save-image", kWord}, {"save-scene", kWord}, {"open", kWord},      {"tree", kWord},
-      {"mesh", kWord},       {"function", kWord},   {"colormap", kWord},  {"boundary", kWord},  {"clear-selection", 0}, {"quit", 0}};
+  static const std::map<std::string, int> v{{"orbit", 1},
+                                            {"hide", 1},
+                                            {"show", 1},
+                                            {"wait-passes", 1},
+                                            {"threshold", 1},
+                                            {"select", 1},
+                                            {"select-add", 1},
+                                            {"assign", 1},
+                                            {"opacity", 2},
+                                            {"opacity-axis", 1},
+                                            {"drag", 2},
+                                            {"tf-click", 2},
+                                            {"tf-right-click", 2},
+                                            {"tf-drag", 4},
+                                            {"tree-click", 1},
+                                            {"tree-ctrl-click", 1},
+                                            {"screenshot", kWord},
+                                            {"save-image", kWord},
+                                            {"save-scene", kWord},
+                                            {"open", kWord},
+                                            {"tree", kWord},
+                                            {"mesh", kWord},
+                                            {"function", kWord},
+                                            {"colormap", kWord},
+                                            {"boundary", kWord},
+                                            {"clear-selection", 0},
+                                            {"quit", 0}};
   return v;
 }
 
@@ -47,10 +67,9 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
     ScriptStep step;
     if (!(words >> step.verb) || step.verb[0] == '#') continue;
     std::getline(words >> std::ws, step.argument);
-    while (!step.argument.empty() && std::isspace(static_cast<unsigned char>(step.argument.back()))) step.argument.pop_back();
-    auto fail = [&](const std::string& what) {
-      throw InputError(path + ":" + std::to_string(number) + ": " + what);
-    };
+    while (!step.argument.empty() && std::isspace(static_cast<unsigned char>(step.argument.back())))
+      step.argument.pop_back();
+    auto fail = [&](const std::string& what) { throw InputError(path + ":" + std::to_string(number) + ": " + what); };
     const auto verb = verbs().find(step.verb);
     if (verb == verbs().end()) {
       std::string known;
@@ -60,12 +79,14 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
     const int takes = verb->second;
     if (takes == kWord && step.argument.empty()) fail(step.verb + " needs an argument");
     if (takes == 0 && !step.argument.empty()) fail(step.verb + " takes nothing");
-    if (takes > 0 && !numbers(step.argument, takes)) fail(step.verb + (takes == 1 ? " needs a number" : " needs " + std::to_string(takes) + " numbers"));
+    if (takes > 0 && !numbers(step.argument, takes))
+      fail(step.verb + (takes == 1 ? " needs a number" : " needs " + std::to_string(takes) + " numbers"));
     TreeType type;
     if (step.verb == "tree" && !parseTreeType(step.argument, type)) fail("tree needs join, split or contour");
     MeshConvention mesh;
     if (step.verb == "mesh" && !parseMeshConvention(step.argument, mesh)) fail("mesh needs freudenthal or trilinear");
-    if (step.verb == "boundary" && step.argument != "voxel" && step.argument != "exact") fail("boundary needs voxel or exact");
+    if (step.verb == "boundary" && step.argument != "voxel" && step.argument != "exact")
+      fail("boundary needs voxel or exact");
     steps.push_back(step);
   }
   return steps;

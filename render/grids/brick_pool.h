@@ -56,7 +56,7 @@ struct BrickPool {
   int border = 1;
   std::array<int64_t, 3> dims{0, 0, 0};  // of the volume
   std::vector<BrickCell> cells;
-  std::vector<float> values;     // per cell, blockSide()^3 values, x fastest
+  std::vector<float> values;  // per cell, blockSide()^3 values, x fastest
   // The same as bytes when every value is an integer in [0, 255] (8-bit scans): exact, and a
   // quarter of the memory traffic; `values` is then empty.
   std::vector<uint8_t> bytes8;
@@ -65,7 +65,7 @@ struct BrickPool {
   // from one before the cell to one after it (clamped to the volume), x fastest: the corners of
   // every voxel cell a sample in the cell can lie in. Empty with the voxel rule.
   std::vector<uint32_t> cornerLabels;
-  std::vector<Brick> bricks;     // grouped by segment, in ascending segment order
+  std::vector<Brick> bricks;                 // grouped by segment, in ascending segment order
   std::array<int64_t, 3> cellDims{0, 0, 0};  // cells along each axis
   std::vector<int32_t> cellIndex;            // per 8^3 region of the volume: its cell, or -1
 
@@ -76,7 +76,8 @@ struct BrickPool {
   }
   int64_t bytes() const {
     return int64_t(cells.size() * sizeof(BrickCell) + values.size() * sizeof(float) + bytes8.size() +
-                   (labels.size() + cornerLabels.size()) * sizeof(uint32_t) + bricks.size() * sizeof(Brick) + cellIndex.size() * sizeof(int32_t));
+                   (labels.size() + cornerLabels.size()) * sizeof(uint32_t) + bricks.size() * sizeof(Brick) +
+                   cellIndex.size() * sizeof(int32_t));
   }
 };
 

@@ -33,9 +33,12 @@ CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxel
   const Dims& d = volume.dims;
   auto index = [&](int64_t x, int64_t y, int64_t z) { return x + d[0] * (y + d[1] * z); };
   bool near = false;
-  for (int64_t z = std::max<int64_t>(0, origin.z() - border); !near && z < std::min<int64_t>(d[2], origin.z() + kBrickSide + border); ++z)
-    for (int64_t y = std::max<int64_t>(0, origin.y() - border); !near && y < std::min<int64_t>(d[1], origin.y() + kBrickSide + border); ++y)
-      for (int64_t x = std::max<int64_t>(0, origin.x() - border); x < std::min<int64_t>(d[0], origin.x() + kBrickSide + border); ++x)
+  for (int64_t z = std::max<int64_t>(0, origin.z() - border);
+       !near && z < std::min<int64_t>(d[2], origin.z() + kBrickSide + border); ++z)
+    for (int64_t y = std::max<int64_t>(0, origin.y() - border);
+         !near && y < std::min<int64_t>(d[1], origin.y() + kBrickSide + border); ++y)
+      for (int64_t x = std::max<int64_t>(0, origin.x() - border);
+           x < std::min<int64_t>(d[0], origin.x() + kBrickSide + border); ++x)
         if (shown[voxelSegment[index(x, y, z)]]) {
           near = true;
           break;
@@ -50,7 +53,8 @@ CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxel
         for (int lz = 0; lz < kBrickSide; ++lz) {
           // Past the volume's far faces (a partial cell) the outermost voxels repeat, inactive.
           const int64_t x = origin.x() + lx, y = origin.y() + ly, z = origin.z() + lz;
-          const float value = storedValue(double(v[index(std::min(x, d[0] - 1), std::min(y, d[1] - 1), std::min(z, d[2] - 1))]));
+          const float value =
+              storedValue(double(v[index(std::min(x, d[0] - 1), std::min(y, d[1] - 1), std::min(z, d[2] - 1))]));
           out.values->setValueOnly(leafOffset(lx, ly, lz), value);
           if (x >= d[0] || y >= d[1] || z >= d[2]) continue;
           const uint32_t s = voxelSegment[index(x, y, z)];
@@ -161,14 +165,16 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
   const std::array<int64_t, 3> cells{(d[0] + 7) / 8, (d[1] + 7) / 8, (d[2] + 7) / 8};
   std::vector<CellLeaves> perCell(cells[0] * cells[1] * cells[2]);
   tbb::parallel_for(int64_t{0}, int64_t(perCell.size()), [&](int64_t c) {
-    const openvdb::Coord origin(int(c % cells[0]) * 8, int(c / cells[0] % cells[1]) * 8, int(c / (cells[0] * cells[1])) * 8);
+    const openvdb::Coord origin(int(c % cells[0]) * 8, int(c / cells[0] % cells[1]) * 8,
+                                int(c / (cells[0] * cells[1])) * 8);
     perCell[c] = leavesOfCell(volume, segmentation.voxelSegment, shown, border, reach, origin);
   });
   impl_->values = openvdb::FloatGrid::create(0.0f);
   impl_->values->setName("value");
   impl_->segments = openvdb::Int32Grid::create(-1);
   impl_->segments->setName("segment");
-  for (auto* grid : {static_cast<openvdb::GridBase*>(impl_->values.get()), static_cast<openvdb::GridBase*>(impl_->segments.get())})
+  for (auto* grid :
+       {static_cast<openvdb::GridBase*>(impl_->values.get()), static_cast<openvdb::GridBase*>(impl_->segments.get())})
     grid->setTransform(worldTransform(volume));
   for (CellLeaves& c : perCell) {
     if (c.values) impl_->values->tree().addLeaf(c.values.release());
@@ -212,7 +218,8 @@ BrickPool SegmentVolume::bricks() const {
     }
   });
   for (auto& bricks : cellBricks) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
-  if (std::all_of(pool.values.begin(), pool.values.end(), [](float v) { return v >= 0 && v <= 255 && v == std::floor(v); })) {
+  if (std::all_of(pool.values.begin(), pool.values.end(),
+                  [](float v) { return v >= 0 && v <= 255 && v == std::floor(v); })) {
     pool.bytes8.assign(pool.values.begin(), pool.values.end());
     pool.values = {};
   }

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "render/grids/brick_pool.h"
-#include "topology/simplification.h"
 #include "topology/input/volume.h"
+#include "topology/simplification.h"
 
 namespace topovol {
 

@@ -33,7 +33,8 @@ void checkImagePath(const std::string& path) {
 namespace {
 
 // Writes width x height x 3 values of `type` to `path` through a temporary file beside it.
-void writeAtomically(int width, int height, OIIO::TypeDesc type, const void* pixels, bool srgb, const std::string& path) {
+void writeAtomically(int width, int height, OIIO::TypeDesc type, const void* pixels, bool srgb,
+                     const std::string& path) {
   checkImagePath(path);
   // The temporary name keeps the extension: OpenImageIO picks the format by it.
   TemporaryFile temp(path, true);

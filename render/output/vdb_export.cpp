@@ -1,12 +1,11 @@
 // The export: value, density and colour grids over the shown voxels, written with OpenVDB.
 #include "render/output/vdb_export.h"
 
-
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tree/LeafManager.h>
 
-#include "render/scene/scene_segments.h"
 #include "render/grids/segment_volume_grids.h"
+#include "render/scene/scene_segments.h"
 #include "topology/base/atomic_file.h"
 
 namespace topovol {
@@ -22,7 +21,7 @@ typename GridT::Ptr gridOverShownVoxels(const openvdb::Int32Grid& topology, cons
   grid->setTransform(topology.transform().copy());
   grid->tree().topologyUnion(topology.tree());
   openvdb::tree::LeafManager<typename GridT::TreeType> leaves(grid->tree());
-  leaves.foreach([&](typename GridT::TreeType::LeafNodeType& leaf, size_t) {
+  leaves.foreach ([&](typename GridT::TreeType::LeafNodeType& leaf, size_t) {
     auto f = makeF();
     for (auto v = leaf.beginValueOn(); v; ++v) v.setValue(f(v.getCoord()));
   });
@@ -85,9 +84,8 @@ std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, c
       return std::pair{v.getValue(c), &groupTransferFunction(scene, groups[s.getValue(c)])};
     };
   };
-  auto value = gridOverShownVoxels<openvdb::FloatGrid>(segments, "value", [&] {
-    return [f = sampler()](const openvdb::Coord& c) mutable { return f(c).first; };
-  });
+  auto value = gridOverShownVoxels<openvdb::FloatGrid>(
+      segments, "value", [&] { return [f = sampler()](const openvdb::Coord& c) mutable { return f(c).first; }; });
   auto density = gridOverShownVoxels<openvdb::FloatGrid>(segments, "density", [&] {
     return [f = sampler()](const openvdb::Coord& c) mutable {
       const auto [v, tf] = f(c);
@@ -117,7 +115,8 @@ std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, c
   meta.insertMeta("topovol:persistence", openvdb::DoubleMetadata(scene.persistence));
   meta.insertMeta("topovol:relative", openvdb::BoolMetadata(scene.relative));
   meta.insertMeta("topovol:volume", openvdb::StringMetadata(data.volume.source));
-  meta.insertMeta("topovol:transfer_functions", openvdb::StringMetadata(segmentTransferFunctionsJson(scene, groups, shown)));
+  meta.insertMeta("topovol:transfer_functions",
+                  openvdb::StringMetadata(segmentTransferFunctionsJson(scene, groups, shown)));
   writeAtomically(grids, meta, path);
 
   std::vector<ExportedGrid> out;

@@ -6,10 +6,7 @@
 
 namespace topovol {
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 std::array<Vec3, 2> worldBounds(const Volume& v) {
   std::array<Vec3, 2> box;
@@ -36,8 +33,7 @@ Camera frameVolume(const Volume& volume, double fovDegrees) {
   return c;
 }
 
-PinholeCamera::PinholeCamera(const Camera& c, int width, int height)
-    : eye_(c.eye), width_(width), height_(height) {
+PinholeCamera::PinholeCamera(const Camera& c, int width, int height) : eye_(c.eye), width_(width), height_(height) {
   forward_ = normalized(sub(c.target, c.eye));
   right_ = normalized(cross(forward_, c.up));
   up_ = cross(right_, forward_);

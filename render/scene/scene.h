@@ -9,16 +9,16 @@
 #include <vector>
 
 #include "render/scene/transfer_function.h"
-#include "topology/input/volume_file.h"
 #include "topology/input/generate.h"
+#include "topology/input/volume_file.h"
 #include "topology/tree_types.h"
 
 namespace topovol {
 
 struct VolumeSource {
-  std::string path;                     // resolved file, or empty with a recipe
-  VolumeFileOptions file;               // layout of an unnamed raw file, grid of a .vdb file
-  std::optional<GenerateRecipe> recipe; // a generated volume instead of a file
+  std::string path;                              // resolved file, or empty with a recipe
+  VolumeFileOptions file;                        // layout of an unnamed raw file, grid of a .vdb file
+  std::optional<GenerateRecipe> recipe;          // a generated volume instead of a file
   std::optional<std::array<double, 3>> spacing;  // overrides the file's voxel size
 };
 
@@ -30,7 +30,7 @@ struct SegmentGroup {
 
 struct Camera {
   std::array<double, 3> eye{0, 0, 0}, target{0, 0, 0}, up{0, 0, 1};  // world units
-  double fovDegrees = 30;  // vertical
+  double fovDegrees = 30;                                            // vertical
 };
 
 struct Light {
@@ -58,7 +58,7 @@ struct Scene {
   TreeType tree = TreeType::Contour;
   MeshConvention mesh = MeshConvention::Freudenthal;  // whose topology: TTK's triangulation or the interpolant's
   double persistence = 0;
-  bool relative = false;  // persistence is a fraction of the value range
+  bool relative = false;                     // persistence is a fraction of the value range
   TransferFunction defaultTransferFunction;  // for segments in no group
   std::vector<SegmentGroup> groups;
   std::vector<uint32_t> hidden;

@@ -11,8 +11,8 @@ namespace topovol {
 struct SceneData {
   Volume volume;
   Topology topology;
-  double threshold = 0;  // absolute
-  Segmentation segmentation;  // with per-voxel ids
+  double threshold = 0;                        // absolute
+  Segmentation segmentation;                   // with per-voxel ids
   double loadSeconds = 0, segmentSeconds = 0;  // the topology's stages are in topology.times
 };
 

@@ -153,7 +153,8 @@ Dims dimsFrom(ObjectReader& r, const std::string& key) {
   const std::vector<double> d = r.numbers(r.raw(key), r.keyPath(key), 3);
   Dims dims{};
   for (int i = 0; i < 3; ++i) {
-    if (d[i] != std::floor(d[i]) || d[i] < 1 || d[i] > 1e9) r.fail(r.keyPath(key) + " must be three whole numbers >= 1");
+    if (d[i] != std::floor(d[i]) || d[i] < 1 || d[i] > 1e9)
+      r.fail(r.keyPath(key) + " must be three whole numbers >= 1");
     dims[i] = static_cast<int64_t>(d[i]);
   }
   return dims;
@@ -235,7 +236,8 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
   if (r.has("topology")) {
     ObjectReader t = r.object("topology");
     const std::string tree = t.text("tree", "contour");
-    if (!parseTreeType(tree, s.tree)) t.fail(t.keyPath("tree") + ": unknown tree '" + tree + "' (join, split, contour)");
+    if (!parseTreeType(tree, s.tree))
+      t.fail(t.keyPath("tree") + ": unknown tree '" + tree + "' (join, split, contour)");
     const std::string mesh = t.text("mesh", "freudenthal");
     if (!parseMeshConvention(mesh, s.mesh))
       t.fail(t.keyPath("mesh") + ": unknown mesh '" + mesh + "' (freudenthal, trilinear)");
@@ -287,7 +289,8 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     s.render.termination = o.number("termination", s.render.termination, 1e-3, 1);
     s.render.skipping = o.boolean("skipping", s.render.skipping);
     const std::string boundary = o.text("boundary", "exact");
-    if (boundary != "voxel" && boundary != "exact") o.fail(o.keyPath("boundary") + ": '" + boundary + "' is neither voxel nor exact");
+    if (boundary != "voxel" && boundary != "exact")
+      o.fail(o.keyPath("boundary") + ": '" + boundary + "' is neither voxel nor exact");
     s.render.boundary = boundary == "exact" ? RenderSettings::Boundary::Exact : RenderSettings::Boundary::Voxel;
     s.render.background = o.vec3("background", s.render.background);
     for (double c : s.render.background)
@@ -352,8 +355,9 @@ void saveScene(const Scene& s, const std::string& path) {
   json volume;
   if (s.volume.recipe) {
     const GenerateRecipe& r = *s.volume.recipe;
-    volume["generate"] = {{"name", r.name}, {"dims", r.dims}, {"type", scalarTypeName(r.type)}, {"seed", r.seed},
-                          {"count", r.count}, {"noise", r.noise}, {"levels", r.levels}};
+    volume["generate"] = {{"name", r.name},    {"dims", r.dims},   {"type", scalarTypeName(r.type)},
+                          {"seed", r.seed},    {"count", r.count}, {"noise", r.noise},
+                          {"levels", r.levels}};
   } else {
     volume["path"] = fs::absolute(s.volume.path).string();
     if (s.volume.file.layout) {
@@ -374,9 +378,11 @@ void saveScene(const Scene& s, const std::string& path) {
               {"image", {{"width", s.render.width}, {"height", s.render.height}}}};
   doc["groups"] = json::array();
   for (const SegmentGroup& g : s.groups)
-    doc["groups"].push_back({{"name", g.name}, {"segments", g.segments}, {"transfer_function", toJson(g.transferFunction)}});
+    doc["groups"].push_back(
+        {{"name", g.name}, {"segments", g.segments}, {"transfer_function", toJson(g.transferFunction)}});
   if (s.camera)
-    doc["camera"] = {{"eye", s.camera->eye}, {"target", s.camera->target}, {"up", s.camera->up}, {"fov", s.camera->fovDegrees}};
+    doc["camera"] = {
+        {"eye", s.camera->eye}, {"target", s.camera->target}, {"up", s.camera->up}, {"fov", s.camera->fovDegrees}};
   const Light& l = s.render.light;
   doc["render"] = {{"step", s.render.step},
                    {"passes", s.render.passes},
@@ -386,7 +392,10 @@ void saveScene(const Scene& s, const std::string& path) {
                    {"boundary", s.render.boundary == RenderSettings::Boundary::Exact ? "exact" : "voxel"},
                    {"background", s.render.background},
                    {"light",
-                    {{"direction", l.direction}, {"ambient", l.ambient}, {"diffuse", l.diffuse}, {"specular", l.specular},
+                    {{"direction", l.direction},
+                     {"ambient", l.ambient},
+                     {"diffuse", l.diffuse},
+                     {"specular", l.specular},
                      {"shininess", l.shininess}}}};
   writeFileAtomically(path, [&](std::ostream& out) { out << doc.dump(2) << '\n'; });
 }
@@ -398,7 +407,8 @@ std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<u
     if (!shown[id]) continue;
     const uint32_t g = groups[id];
     const TransferFunction& tf = g == 0 ? scene.defaultTransferFunction : scene.groups[g - 1].transferFunction;
-    segments.push_back({{"id", id}, {"group", g == 0 ? "" : scene.groups[g - 1].name}, {"transfer_function", toJson(tf)}});
+    segments.push_back(
+        {{"id", id}, {"group", g == 0 ? "" : scene.groups[g - 1].name}, {"transfer_function", toJson(tf)}});
   }
   return json{{"segments", segments}}.dump();
 }

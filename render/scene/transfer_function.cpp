@@ -17,9 +17,9 @@ const std::vector<Rgb> kViridis{
     {0.369214, 0.788888, 0.382914}, {0.678489, 0.863742, 0.189503}, {0.993248, 0.906157, 0.143936},
 };
 const std::vector<Rgb> kCoolWarm{
-    {0.2298057, 0.298717966, 0.753683153}, {0.38301334, 0.50941904, 0.917387822},
+    {0.2298057, 0.298717966, 0.753683153},   {0.38301334, 0.50941904, 0.917387822},
     {0.552953156, 0.688929332, 0.995375608}, {0.722193294, 0.813952739, 0.976574709},
-    {0.865395197, 0.86541021, 0.865395561}, {0.958852946, 0.769767752, 0.678007945},
+    {0.865395197, 0.86541021, 0.865395561},  {0.958852946, 0.769767752, 0.678007945},
     {0.958003065, 0.602842431, 0.481775914}, {0.869186849, 0.378313092, 0.300267182},
     {0.705673158, 0.01555616, 0.150232812},
 };
@@ -34,8 +34,7 @@ const std::vector<Rgb>* stopsOf(std::string_view name) {
 
 // Index of the last point whose value is <= x (0 below the first), and the blend to the next.
 template <class P> std::pair<std::size_t, double> locate(const std::vector<P>& points, double x) {
-  const auto next = std::upper_bound(points.begin(), points.end(), x,
-                                     [](double v, const P& p) { return v < p.value; });
+  const auto next = std::upper_bound(points.begin(), points.end(), x, [](double v, const P& p) { return v < p.value; });
   if (next == points.begin()) return {0, 0.0};
   if (next == points.end()) return {points.size() - 1, 0.0};
   const std::size_t i = static_cast<std::size_t>(next - points.begin()) - 1;
@@ -48,7 +47,8 @@ bool inUnit(double x) { return x >= 0 && x <= 1; }
 template <class P> std::string checkSorted(const std::vector<P>& points, const char* list) {
   if (points.empty()) return std::string(list) + " has no points";
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!std::isfinite(points[i].value)) return std::string(list) + " point " + std::to_string(i) + ": value is not finite";
+    if (!std::isfinite(points[i].value))
+      return std::string(list) + " point " + std::to_string(i) + ": value is not finite";
     if (i > 0 && points[i].value < points[i - 1].value)
       return std::string(list) + " point " + std::to_string(i) + ": values must not decrease";
   }

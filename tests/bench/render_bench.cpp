@@ -81,11 +81,13 @@ double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const C
   const std::string job = (std::filesystem::temp_directory_path() / "topovol_vtk_job.json").string();
   {
     std::ofstream f(job);
-    auto vec = [](const auto& a) { return "[" + std::to_string(a[0]) + "," + std::to_string(a[1]) + "," + std::to_string(a[2]) + "]"; };
+    auto vec = [](const auto& a) {
+      return "[" + std::to_string(a[0]) + "," + std::to_string(a[1]) + "," + std::to_string(a[2]) + "]";
+    };
     f << "{\"raw\": \"" << scene.volume.path << "\", \"dims\": " << vec(v.dims) << ", \"spacing\": " << vec(v.spacing)
       << ", \"eye\": " << vec(camera.eye) << ", \"target\": " << vec(camera.target) << ", \"up\": " << vec(camera.up)
-      << ", \"fov\": " << camera.fovDegrees << ", \"size\": " << size << ", \"step\": " << scene.render.step * v.spacing[0]
-      << ", \"runs\": " << runs << ", \"opacity\": [";
+      << ", \"fov\": " << camera.fovDegrees << ", \"size\": " << size
+      << ", \"step\": " << scene.render.step * v.spacing[0] << ", \"runs\": " << runs << ", \"opacity\": [";
     const TransferFunction& tf = scene.defaultTransferFunction;
     for (size_t i = 0; i < tf.opacity.size(); ++i)
       f << (i ? "," : "") << "[" << tf.opacity[i].value << "," << tf.opacity[i].opacity << "]";
@@ -95,7 +97,8 @@ double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const C
         << tf.color[i].srgb[2] << "]";
     f << "]}\n";
   }
-  const std::string command = "xvfb-run -a -s '-screen 0 1280x1280x24' /usr/bin/python3 " + o.vtkScript + " " + job + " 2>/dev/null";
+  const std::string command =
+      "xvfb-run -a -s '-screen 0 1280x1280x24' /usr/bin/python3 " + o.vtkScript + " " + job + " 2>/dev/null";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   double seconds = -1;
   char line[256];
@@ -107,9 +110,9 @@ double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const C
 void speedTable(const Options& o, const std::string& name) {
   Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
   scene.render.boundary = RenderSettings::Boundary::Voxel;  // as VTK: a sample's class costs nothing
-  scene.render.step = 1;  // one sample per voxel, as VTK's frame
+  scene.render.step = 1;                                    // one sample per voxel, as VTK's frame
   scene.render.shading = false;
-  scene.hidden.clear();   // every segment shown, with the default transfer function, as VTK's
+  scene.hidden.clear();  // every segment shown, with the default transfer function, as VTK's
   scene.groups.clear();
   resetPeakMemory();
   auto start = Clock::now();
@@ -139,16 +142,18 @@ void speedTable(const Options& o, const std::string& name) {
     const PassFigures oneNoSkip = timePasses(r, o.runs);
     const double vtk = vtkSeconds(o, scene, data.volume, r.camera(), size, o.runs);
     const RenderMemory m = r.memory();
-    std::printf("%-9s %5d  %6zu seg  topo %5.2f s  build %5.2f s  preview %6.1f ms  pass %7.1f ms (%5.1f Ms/s)  "
-                "no-skip %7.1f ms  | one segment (%lld vox): %6.1f ms, no-skip %7.1f ms (%4.1fx)  | VTK %s  | "
-                "grids %.0f MiB, bricks %.0f MiB, peak %.0f MiB\n",
-                name.c_str(), size, data.segmentation.segments.size(), topologySeconds, buildSeconds, previewMs,
-                shown.ms, shown.samplesPerSecond / 1e6, shownNoSkip.ms,
-                (long long)data.segmentation.segments[small].stats.voxelCount, oneShown.ms, oneNoSkip.ms,
-                oneNoSkip.ms / oneShown.ms,
-                vtk < 0 ? "n/a" : (std::to_string(int(std::lround(vtk * 1e3))) + " ms, ours " +
-                                   std::to_string(vtk * 1e3 / shown.ms).substr(0, 4) + "x faster").c_str(),
-                double(m.grids) / (1 << 20), double(m.bricks) / (1 << 20), peakMemoryMiB());
+    std::printf(
+        "%-9s %5d  %6zu seg  topo %5.2f s  build %5.2f s  preview %6.1f ms  pass %7.1f ms (%5.1f Ms/s)  "
+        "no-skip %7.1f ms  | one segment (%lld vox): %6.1f ms, no-skip %7.1f ms (%4.1fx)  | VTK %s  | "
+        "grids %.0f MiB, bricks %.0f MiB, peak %.0f MiB\n",
+        name.c_str(), size, data.segmentation.segments.size(), topologySeconds, buildSeconds, previewMs, shown.ms,
+        shown.samplesPerSecond / 1e6, shownNoSkip.ms, (long long)data.segmentation.segments[small].stats.voxelCount,
+        oneShown.ms, oneNoSkip.ms, oneNoSkip.ms / oneShown.ms,
+        vtk < 0 ? "n/a"
+                : (std::to_string(int(std::lround(vtk * 1e3))) + " ms, ours " +
+                   std::to_string(vtk * 1e3 / shown.ms).substr(0, 4) + "x faster")
+                      .c_str(),
+        double(m.grids) / (1 << 20), double(m.bricks) / (1 << 20), peakMemoryMiB());
     std::fflush(stdout);
   }
 }
@@ -221,11 +226,12 @@ void boundaryTable(const Options& o, const std::string& name) {
   };
   const auto [voxelRmse, voxelPsnr] = error(voxel);
   const auto [exactRmse, exactPsnr] = error(exact);
-  std::printf("%-8s %dx%d step %.2f: pass voxel %.1f ms, exact %.1f ms (%.2fx, medians of %d); against exact at step "
-              "1/16 (%d passes, %.0f s), 16 passes: voxel RMSE %.5f (%.2f dB), exact RMSE %.5f (%.2f dB)\n",
-              name.c_str(), scene.render.width, scene.render.height, scene.render.step, median(voxelMs), median(exactMs),
-              median(exactMs) / median(voxelMs), o.runs, o.referencePasses, referenceSeconds, voxelRmse, voxelPsnr,
-              exactRmse, exactPsnr);
+  std::printf(
+      "%-8s %dx%d step %.2f: pass voxel %.1f ms, exact %.1f ms (%.2fx, medians of %d); against exact at step "
+      "1/16 (%d passes, %.0f s), 16 passes: voxel RMSE %.5f (%.2f dB), exact RMSE %.5f (%.2f dB)\n",
+      name.c_str(), scene.render.width, scene.render.height, scene.render.step, median(voxelMs), median(exactMs),
+      median(exactMs) / median(voxelMs), o.runs, o.referencePasses, referenceSeconds, voxelRmse, voxelPsnr, exactRmse,
+      exactPsnr);
 }
 
 std::vector<int> parseSizes(const std::string& text) {
@@ -248,16 +254,26 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--data") o.data = value();
-    else if (a == "--scenes") o.scenes = value();
-    else if (a == "--runs") o.runs = std::stoi(value());
-    else if (a == "--sizes") o.sizes = parseSizes(value());
-    else if (a == "--only") o.only = value();
-    else if (a == "--vtk") o.vtkScript = value();
-    else if (a == "--accuracy") o.accuracy = true;
-    else if (a == "--accuracy-size") o.accuracySize = std::stoi(value());
-    else if (a == "--reference-passes") o.referencePasses = std::stoi(value());
-    else if (a == "--boundaries") o.boundaries = true;
+    if (a == "--data")
+      o.data = value();
+    else if (a == "--scenes")
+      o.scenes = value();
+    else if (a == "--runs")
+      o.runs = std::stoi(value());
+    else if (a == "--sizes")
+      o.sizes = parseSizes(value());
+    else if (a == "--only")
+      o.only = value();
+    else if (a == "--vtk")
+      o.vtkScript = value();
+    else if (a == "--accuracy")
+      o.accuracy = true;
+    else if (a == "--accuracy-size")
+      o.accuracySize = std::stoi(value());
+    else if (a == "--reference-passes")
+      o.referencePasses = std::stoi(value());
+    else if (a == "--boundaries")
+      o.boundaries = true;
     else {
       std::fprintf(stderr, "unknown option %s (see the comment at the top of render_bench.cpp)\n", a.c_str());
       return 2;

@@ -6,15 +6,15 @@
 //
 // usage: topology_bench [--data DIR] [--runs N] [--sizes 128,256,384] [--only NAME]
 //                       [--mesh freudenthal|trilinear|both]
-#include <algorithm>
-#include <cmath>
-#include <functional>
 #include <malloc.h>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -22,8 +22,8 @@
 #include <tbb/global_control.h>
 
 #include "bench_util.h"
-#include "topology/input/generate.h"
 #include "topology/base/large_vector.h"
+#include "topology/input/generate.h"
 #include "topology/input/raw_io.h"
 #include "topology/topology.h"
 
@@ -84,12 +84,13 @@ void runOnce(const std::function<Volume()>& load, MeshConvention mesh, Figures& 
 }
 
 void report(const std::string& name, int64_t voxels, int threads, MeshConvention mesh, const Figures& f) {
-  std::printf("| %s | %.1fM | %d | %s | %.3f | %.3f | %.3f (%.2fM) | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.1f / %.1f "
-              "| %.0f |",
-              name.c_str(), voxels / 1e6, threads, std::string(meshConventionName(mesh)).c_str(), median(f.load),
-              median(f.sort), median(f.saddles), f.saddleCount / 1e6, median(f.join), median(f.split), median(f.merge),
-              median(f.build), median(f.hierarchy), median(f.total), median(f.resimplify) * 1e3,
-              median(f.resimplifyMax) * 1e3, median(f.peak));
+  std::printf(
+      "| %s | %.1fM | %d | %s | %.3f | %.3f | %.3f (%.2fM) | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.1f / %.1f "
+      "| %.0f |",
+      name.c_str(), voxels / 1e6, threads, std::string(meshConventionName(mesh)).c_str(), median(f.load),
+      median(f.sort), median(f.saddles), f.saddleCount / 1e6, median(f.join), median(f.split), median(f.merge),
+      median(f.build), median(f.hierarchy), median(f.total), median(f.resimplify) * 1e3, median(f.resimplifyMax) * 1e3,
+      median(f.peak));
   if (!f.stdSort.empty()) std::printf(" %.3f |", median(f.stdSort));
   std::printf("\n");
   std::fflush(stdout);
@@ -104,9 +105,12 @@ int main(int argc, char** argv) {
   std::vector<MeshConvention> meshes{MeshConvention::Freudenthal};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
-    if (key == "--data") data = value;
-    else if (key == "--runs") runs = std::stoi(value);
-    else if (key == "--only") only = value;
+    if (key == "--data")
+      data = value;
+    else if (key == "--runs")
+      runs = std::stoi(value);
+    else if (key == "--only")
+      only = value;
     else if (key == "--mesh") {
       meshes.clear();
       for (MeshConvention m : {MeshConvention::Freudenthal, MeshConvention::Trilinear})
@@ -115,8 +119,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "--mesh: freudenthal, trilinear or both\n");
         return 2;
       }
-    }
-    else if (key == "--sizes") {
+    } else if (key == "--sizes") {
       sizes.clear();
       for (std::size_t p = 0; p < value.size();) {
         const std::size_t q = value.find(',', p);
@@ -146,8 +149,9 @@ int main(int argc, char** argv) {
   }
 
   std::printf("contour tree + segmentation, median of %d runs; seconds unless stated\n\n", runs);
-  std::printf("| volume | voxels | threads | mesh | load | sort | saddles (count) | join | split | merge | arcs | pruning "
-              "| total (no load) | re-simplify median / max ms | peak MiB | std::stable_sort |\n");
+  std::printf(
+      "| volume | voxels | threads | mesh | load | sort | saddles (count) | join | split | merge | arcs | pruning "
+      "| total (no load) | re-simplify median / max ms | peak MiB | std::stable_sort |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [name, load] : inputs) {
     if (!only.empty() && name.find(only) == std::string::npos) continue;
@@ -155,7 +159,8 @@ int main(int argc, char** argv) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
       std::vector<Figures> f(meshes.size());
       for (int run = 0; run < runs; ++run)
-        for (std::size_t m = 0; m < meshes.size(); ++m) runOnce(load, meshes[m], f[m], threads == 1 && run == 0 && m == 0);
+        for (std::size_t m = 0; m < meshes.size(); ++m)
+          runOnce(load, meshes[m], f[m], threads == 1 && run == 0 && m == 0);
       const Volume probe = load();
       for (std::size_t m = 0; m < meshes.size(); ++m) report(name, probe.voxelCount(), threads, meshes[m], f[m]);
     }

@@ -10,10 +10,10 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "../topology/test_volumes.h"
 #include "render/renderer.h"
 #include "topology/segment_hierarchy.h"
 #include "topology/topology.h"
-#include "../topology/test_volumes.h"
 
 using namespace topovol;
 using topovol::test::floatVolume;
@@ -113,7 +113,8 @@ TEST_CASE("the segment hierarchy is a tree rooted at the lowest node", "[boundar
     for (uint32_t other = 0; other < segments.size(); ++other) {
       const float above = float(s.saddle + 1e-3), below = float(s.saddle - 1e-3);
       CHECK(segmentOnPath(h, other, peak, above, kNoParent) != kNoParent);
-      if (h.range[other][0] <= below && below <= h.range[other][1]) CHECK(segmentOnPath(h, other, peak, below, 99) == other);
+      if (h.range[other][0] <= below && below <= h.range[other][1])
+        CHECK(segmentOnPath(h, other, peak, below, 99) == other);
     }
 }
 
@@ -136,8 +137,8 @@ TEST_CASE("exact boundaries follow the saddle isosurface; voxel boundaries do no
     const int64_t exactOff = differing(exact, expected), voxelOff = differing(voxel, expected);
     std::printf("boundary: skipping %d: %lld lit pixels; differ from the isosurface: exact %lld, voxel %lld\n",
                 int(skipping), (long long)lit(expected), (long long)exactOff, (long long)voxelOff);
-    CHECK(exactOff <= lit(expected) / 200);   // within half a percent of the silhouette
-    CHECK(voxelOff >= 5 * exactOff + 20);     // measurably worse
+    CHECK(exactOff <= lit(expected) / 200);  // within half a percent of the silhouette
+    CHECK(voxelOff >= 5 * exactOff + 20);    // measurably worse
   }
 }
 

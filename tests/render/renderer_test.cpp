@@ -9,13 +9,13 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "../topology/test_volumes.h"
 #include "render/brick_bvh.h"
-#include "render/renderer.h"
 #include "render/grids/segment_volume.h"
+#include "render/renderer.h"
 #include "render/transfer_table.h"
 #include "render/visible_cells.h"
 #include "topology/topology.h"
-#include "../topology/test_volumes.h"
 
 using namespace topovol;
 using topovol::test::floatVolume;
@@ -147,7 +147,8 @@ TEST_CASE("hiding a segment changes only pixels whose rays reach its voxels", "[
   CHECK(changed > 20);
   int outside = 0;
   for (size_t p = 0; p < all.rgb.size(); p += 3) {
-    const bool differs = all.rgb[p] != without.rgb[p] || all.rgb[p + 1] != without.rgb[p + 1] || all.rgb[p + 2] != without.rgb[p + 2];
+    const bool differs =
+        all.rgb[p] != without.rgb[p] || all.rgb[p + 1] != without.rgb[p + 1] || all.rgb[p + 2] != without.rgb[p + 2];
     const bool seen = footprint.rgb[p] > 0 || footprint.rgb[p + 1] > 0 || footprint.rgb[p + 2] > 0;
     if (differs && !seen) ++outside;
   }
@@ -240,7 +241,8 @@ TEST_CASE("a brick's visible box holds every sample of its segment that can be v
   const std::vector<TransferTable> tables{TransferTable(ramp(0.4, 1.2, 0.5), range[0], range[1], 1)};
   const std::vector<char> all(seg.segmentation.segments.size(), 1);
   const BrickPool pool = SegmentVolume(v, seg.segmentation, all, 1).bricks();
-  const std::vector<Box3> boxes = visibleSpace(pool, {}, std::vector<uint32_t>(pool.bricks.size(), 0), tables).brickBoxes;
+  const std::vector<Box3> boxes =
+      visibleSpace(pool, {}, std::vector<uint32_t>(pool.bricks.size(), 0), tables).brickBoxes;
   int tighter = 0, empty = 0;
   for (size_t b = 0; b < boxes.size(); ++b) {
     if (boxes[b].empty()) {
@@ -259,10 +261,13 @@ TEST_CASE("a brick's visible box holds every sample of its segment that can be v
   // segment of its nearest voxel: where that can be seen, it lies in that brick's box.
   auto value = [&](int x, int y, int z) {
     auto clamp = [](int i, int64_t n) { return std::clamp<int64_t>(i, 0, n - 1); };
-    return double(v.data<float>()[clamp(x, v.dims[0]) + v.dims[0] * (clamp(y, v.dims[1]) + v.dims[1] * clamp(z, v.dims[2]))]);
+    return double(
+        v.data<float>()[clamp(x, v.dims[0]) + v.dims[0] * (clamp(y, v.dims[1]) + v.dims[1] * clamp(z, v.dims[2]))]);
   };
   uint64_t state = 12345;
-  auto uniform = [&] { return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53); };
+  auto uniform = [&] {
+    return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53);
+  };
   int visible = 0;
   for (int n = 0; n < 200000; ++n) {
     std::array<double, 3> p;
@@ -277,12 +282,15 @@ TEST_CASE("a brick's visible box holds every sample of its segment that can be v
     double sample = 0;
     for (int k = 0; k < 8; ++k) {
       const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
-      sample += (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]) * value(i[0] + dx, i[1] + dy, i[2] + dz);
+      sample += (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]) *
+                value(i[0] + dx, i[1] + dy, i[2] + dz);
     }
     if (!(tables[0].lookup(sample).alpha > 0)) continue;
     ++visible;
-    const uint32_t segment = seg.segmentation.voxelSegment[nearest[0] + v.dims[0] * (nearest[1] + v.dims[1] * nearest[2])];
-    const int32_t cell = pool.cellIndex[nearest[0] / 8 + pool.cellDims[0] * (nearest[1] / 8 + pool.cellDims[1] * (nearest[2] / 8))];
+    const uint32_t segment =
+        seg.segmentation.voxelSegment[nearest[0] + v.dims[0] * (nearest[1] + v.dims[1] * nearest[2])];
+    const int32_t cell =
+        pool.cellIndex[nearest[0] / 8 + pool.cellDims[0] * (nearest[1] / 8 + pool.cellDims[1] * (nearest[2] / 8))];
     REQUIRE(cell >= 0);
     auto brick = std::find_if(pool.bricks.begin(), pool.bricks.end(),
                               [&](const Brick& k) { return k.cell == uint32_t(cell) && k.segment == segment; });
@@ -296,7 +304,8 @@ TEST_CASE("a brick's visible box holds every sample of its segment that can be v
 }
 
 TEST_CASE("blocks are bytes exactly when every value is one, and render the same", "[renderer]") {
-  const Volume f = floatVolume({20, 17, 15}, [](int x, int y, int z) { return std::round(200 * gaussian(x, y, z, 9, 8, 7, 4)); });
+  const Volume f =
+      floatVolume({20, 17, 15}, [](int x, int y, int z) { return std::round(200 * gaussian(x, y, z, 9, 8, 7, 4)); });
   Volume b = makeVolume(f.dims, ScalarType::UInt8, "bytes");
   for (int64_t i = 0; i < f.voxelCount(); ++i) b.data<uint8_t>()[i] = uint8_t(f.data<float>()[i]);
   Scene s = segmentedScene(f);
@@ -354,7 +363,9 @@ TEST_CASE("transparency of many ranges at once is never wrongly true, and rarely
     const TransferTable table(tf, c.lo, c.hi, 1);
     std::vector<float> lo, hi;
     uint64_t state = 99;
-    auto uniform = [&] { return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53); };
+    auto uniform = [&] {
+      return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53);
+    };
     for (int i = 0; i < 20000; ++i) {
       const double a = -20 + 300 * uniform(), b = a + 30 * uniform() * uniform();
       const double scale = c.hi - c.lo > 1e30 ? 1e36 : 1;  // spread over the huge range too
@@ -495,5 +506,6 @@ TEST_CASE("a scene naming segments that do not exist is an error naming the scen
                     Catch::Contains("my_scene.json") && Catch::Contains("hidden") && Catch::Contains("does not exist"));
   bad = s;
   bad.groups = {{"a", {0}, s.defaultTransferFunction}, {"b", {0}, s.defaultTransferFunction}};
-  CHECK_THROWS_WITH(Renderer(v, seg.segmentation, bad), Catch::Contains("groups[1]") && Catch::Contains("already in groups[0]"));
+  CHECK_THROWS_WITH(Renderer(v, seg.segmentation, bad),
+                    Catch::Contains("groups[1]") && Catch::Contains("already in groups[0]"));
 }

@@ -2,8 +2,8 @@
 // scene that validates, saves and loads back.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include "render/scene/scene_edit.h"
 #include "render/scene/scene_segments.h"
@@ -81,7 +81,8 @@ TEST_CASE("assigning segments moves them between groups, never into two", "[edit
   // The edited scene saves and loads back.
   s.volume.recipe = GenerateRecipe{};
   s.render.boundary = RenderSettings::Boundary::Exact;
-  const std::string path = (std::filesystem::temp_directory_path() / ("topovol_edit_" + std::to_string(::getpid()) + ".json")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("topovol_edit_" + std::to_string(::getpid()) + ".json")).string();
   saveScene(s, path);
   const Scene back = loadScene(path);
   std::filesystem::remove(path);
@@ -92,19 +93,30 @@ TEST_CASE("assigning segments moves them between groups, never into two", "[edit
 }
 
 TEST_CASE("the boundary rule is voxel or exact, nothing else", "[edit]") {
-  const std::string path = (std::filesystem::temp_directory_path() / ("topovol_rule_" + std::to_string(::getpid()) + ".json")).string();
-  { std::FILE* f = std::fopen(path.c_str(), "w");
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("topovol_rule_" + std::to_string(::getpid()) + ".json")).string();
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
     std::fputs(R"({"volume": {"generate": {"name": "phantom", "dims": [8, 8, 8]}},
-      "transfer_function": {"opacity": [[0, 0], [255, 1]], "color": "viridis"}, "render": {"boundary": "smooth"}})", f);
-    std::fclose(f); }
-  CHECK_THROWS_WITH(loadScene(path), Catch::Contains(path) && Catch::Contains("render.boundary") && Catch::Contains("smooth"));
+      "transfer_function": {"opacity": [[0, 0], [255, 1]], "color": "viridis"}, "render": {"boundary": "smooth"}})",
+               f);
+    std::fclose(f);
+  }
+  CHECK_THROWS_WITH(loadScene(path),
+                    Catch::Contains(path) && Catch::Contains("render.boundary") && Catch::Contains("smooth"));
   std::filesystem::remove(path);
 }
 
 TEST_CASE("a volume file alone makes a scene; a missing one is named", "[edit]") {
   CHECK_THROWS_WITH(volumeScene("/no/such/volume_8x8x8_uint8.raw"), Catch::Contains("/no/such/volume_8x8x8_uint8.raw"));
-  const std::string path = (std::filesystem::temp_directory_path() / ("topovol_vol_" + std::to_string(::getpid()) + "_2x2x2_uint8.raw")).string();
-  { std::FILE* f = std::fopen(path.c_str(), "wb"); std::fwrite("\0\1\2\3\4\5\6\7", 1, 8, f); std::fclose(f); }
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("topovol_vol_" + std::to_string(::getpid()) + "_2x2x2_uint8.raw"))
+          .string();
+  {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    std::fwrite("\0\1\2\3\4\5\6\7", 1, 8, f);
+    std::fclose(f);
+  }
   const Scene s = volumeScene(path);
   std::filesystem::remove(path);
   CHECK(s.volume.path == path);

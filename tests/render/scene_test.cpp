@@ -2,9 +2,9 @@
 // path, every mistake named with its file and key, and save/load round trips.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "render/scene/scene.h"
 #include "topology/topology.h"
@@ -71,7 +71,8 @@ TEST_CASE("volume paths resolve against the scene's folder, then the data path",
   const Scene s = loadScene(scene, {(dir.path / "elsewhere").string(), (dir.path / "data").string()});
   CHECK(fs::equivalent(s.volume.path, volume));
   CHECK(loadSceneVolume(s).voxelCount() == 8);
-  const std::string local = dir.write("t.json", R"({"volume": {"path": "data/v_2x2x2_uint8.raw", "spacing": [1, 2, 0.5]},
+  const std::string local =
+      dir.write("t.json", R"({"volume": {"path": "data/v_2x2x2_uint8.raw", "spacing": [1, 2, 0.5]},
       "transfer_function": {"opacity": [[0, 1]], "color": "grayscale"}})");
   CHECK(loadSceneVolume(loadScene(local)).spacing == std::array<double, 3>{1, 2, 0.5});
   ::setenv("TOPOVOL_DATA", "/nowhere:/also/nowhere", 1);
@@ -91,7 +92,8 @@ TEST_CASE("mistakes name the file and the key", "[render][scene]") {
   check("[1, 2]", "must be a JSON object");
   check(withTopLevel("colour", "1"), "unknown key colour");
   check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "zoom": 2})"), "unknown key camera.zoom");
-  check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "fov": "wide"})"), "camera.fov must be a number");
+  check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "fov": "wide"})"),
+        "camera.fov must be a number");
   check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 5]})"), "must differ");
   check(withTopLevel("camera", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 0, 2]})"), "parallel");
   check(withTopLevel("camera", R"({"eye": [0, 0], "target": [0, 0, 0]})"), "camera.eye must be an array of 3 numbers");
@@ -106,7 +108,8 @@ TEST_CASE("mistakes name the file and the key", "[render][scene]") {
   check(withTopLevel("render", R"({"light": {"direction": [0, 0, 0]}})"), "render.light.direction must not be zero");
   check(withTopLevel("topology", R"({"tree": "forest"})"), "topology.tree: unknown tree 'forest'");
   check(withTopLevel("topology", R"({"mesh": "tetrahedral"})"), "topology.mesh: unknown mesh 'tetrahedral'");
-  check(withTopLevel("topology", R"({"persistence": 2, "relative": true})"), "topology.persistence must be between 0 and 1");
+  check(withTopLevel("topology", R"({"persistence": 2, "relative": true})"),
+        "topology.persistence must be between 0 and 1");
   check(withTopLevel("hidden", "[1, -2]"), "hidden must hold segment ids");
   check(withTopLevel("groups", R"([{"segments": [1], "transfer_function": {"opacity": [], "color": "viridis"}}])"),
         "groups[0].transfer_function.opacity has no points");
@@ -114,14 +117,18 @@ TEST_CASE("mistakes name the file and the key", "[render][scene]") {
         "unknown colour map 'jet'");
   check(withTopLevel("groups", R"([{"segments": [1], "tf": {}}])"), "missing groups[0].transfer_function");
   check(R"({"transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})", "missing volume");
-  check(R"({"volume": {"path": "a.raw", "generate": {}}, "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})",
-        "one of them");
+  check(
+      R"({"volume": {"path": "a.raw", "generate": {}}, "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})",
+      "one of them");
   check(R"({"volume": {"generate": {"name": "phantom", "dims": [8, 0, 8]}},
-            "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})", "volume.generate.dims must be three whole numbers");
+            "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})",
+        "volume.generate.dims must be three whole numbers");
   check(R"({"volume": {"generate": {"name": "phantom", "type": "uint7"}},
-            "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})", "unknown value type 'uint7'");
+            "transfer_function": {"opacity": [[0, 1]], "color": "viridis"}})",
+        "unknown value type 'uint7'");
   check(R"({"volume": {"generate": {"name": "phantom"}},
-            "transfer_function": {"opacity": [[0, 1.5]], "color": "viridis"}})", "transfer_function.opacity point 0");
+            "transfer_function": {"opacity": [[0, 1.5]], "color": "viridis"}})",
+        "transfer_function.opacity point 0");
   CHECK_THAT(errorOf((dir.path / "missing.json").string()), Catch::Contains("missing.json"));
 }
 
@@ -177,7 +184,8 @@ TEST_CASE("the default scene's groups are the phantom's cavity and shell", "[ren
   const Topology t = computeTopology(v, s.tree);
   const Segmentation seg = segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, s.persistence), false);
   REQUIRE(seg.segments.size() == 3);
-  const RegionStats &background = seg.segments[0].stats, &cavity = seg.segments[1].stats, &shell = seg.segments[2].stats;
+  const RegionStats &background = seg.segments[0].stats, &cavity = seg.segments[1].stats,
+                    &shell = seg.segments[2].stats;
   CHECK(s.hidden == std::vector<uint32_t>{0});
   CHECK(background.bboxMin == std::array<int32_t, 3>{0, 0, 0});  // touches the volume's boundary
   for (int a = 0; a < 3; ++a) {

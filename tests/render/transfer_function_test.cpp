@@ -86,5 +86,6 @@ TEST_CASE("opacity correction is exact at the extremes", "[render][tf]") {
 }
 
 TEST_CASE("sRGB curves invert each other", "[render][tf]") {
-  for (float c : {0.0f, 0.001f, 0.04f, 0.2f, 0.5f, 0.9f, 1.0f}) CHECK(linearToSrgb(srgbToLinear(c)) == Approx(c).margin(1e-6));
+  for (float c : {0.0f, 0.001f, 0.04f, 0.2f, 0.5f, 0.9f, 1.0f})
+    CHECK(linearToSrgb(srgbToLinear(c)) == Approx(c).margin(1e-6));
 }

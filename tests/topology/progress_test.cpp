@@ -38,7 +38,8 @@ TEST_CASE("pause clears the stage and calls the listener before returning", "[to
 }
 
 TEST_CASE("a sweep counts every element once", "[topology]") {
-  const Volume v = floatVolume({17, 9, 5}, [](int x, int y, int z) { return std::sin(x * 0.7) + std::cos(y * z * 0.3); });
+  const Volume v =
+      floatVolume({17, 9, 5}, [](int x, int y, int z) { return std::sin(x * 0.7) + std::cos(y * z * 0.3); });
   const VertexOrder order = sortVertices(v);
   for (TreeType direction : {TreeType::Join, TreeType::Split}) {
     Progress p;

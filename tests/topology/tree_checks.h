@@ -27,8 +27,8 @@ template <class F> void forEachCellNeighbor(const Dims& dims, int32_t v, F&& f) 
 
 // True if the voxels with label[v] == id are connected under the mesh (TTK's triangulation, or
 // for the trilinear mesh any two voxels of a cell).
-template <class Labels>
-bool isConnected(const Dims& dims, const Labels& label, int64_t id, MeshConvention convention = MeshConvention::Freudenthal) {
+template <class Labels> bool isConnected(const Dims& dims, const Labels& label, int64_t id,
+                                         MeshConvention convention = MeshConvention::Freudenthal) {
   const GridMesh mesh(dims);
   const int32_t n = mesh.vertexCount();
   int32_t start = -1;
@@ -66,10 +66,9 @@ bool isConnected(const Dims& dims, const Labels& label, int64_t id, MeshConventi
 // under the mesh. (A single arc's voxels need not be: a thin shell of values between two saddles
 // holds scattered voxels, in TTK's segmentation as in ours.) `labels` gives each voxel's arc or
 // segment, and ends[k] the lower and upper node of arc or segment k.
-template <class Labels>
-void checkSubtreesConnected(const Dims& dims, TreeType type, const Labels& labels,
-                            const std::vector<std::array<int32_t, 2>>& ends,
-                            MeshConvention convention = MeshConvention::Freudenthal) {
+template <class Labels> void checkSubtreesConnected(const Dims& dims, TreeType type, const Labels& labels,
+                                                    const std::vector<std::array<int32_t, 2>>& ends,
+                                                    MeshConvention convention = MeshConvention::Freudenthal) {
   REQUIRE(type != TreeType::Contour);
   const bool join = type == TreeType::Join;
   // Each arc's parent: the arc leaving its root-side node towards the root.

@@ -44,7 +44,9 @@ double cellValue(const Volume& v, double x, double y, double z) {
 
 TEST_CASE("an ambiguous face: the two low corners meet at the bilinear saddle", "[topology][trilinear]") {
   // Corners (0,0) = 0, (1,0) = 1, (0,1) = 0.9, (1,1) = 0.2: the diagonals do not mix.
-  const Volume face = floatVolume({2, 2, 1}, [](int x, int y, int) { return std::array{0.0, 1.0, 0.9, 0.2}[x + 2 * y]; });
+  const Volume face = floatVolume({2, 2, 1}, [](int x, int y, int) {
+    return std::array{0.0, 1.0, 0.9, 0.2}[x + 2 * y];
+  });
   const Topology t = trilinear(face, TreeType::Join);
   const TreeNode& saddle = joinSaddle(t.tree);
   CHECK(saddle.vertex == 4);  // the first element past the voxels
@@ -99,8 +101,12 @@ TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and sma
     volumes.push_back(generateVolume(r));
   }
   uint64_t state = 5;
-  auto random = [&] { return static_cast<double>((state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11) / 9007199254740992.0; };
-  volumes.push_back(floatVolume({6, 5, 4}, [&](int, int, int) { return random() < 0.5 ? -3.4e38 : 3.4e38 * random(); }));
+  auto random = [&] {
+    return static_cast<double>((state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11) /
+           9007199254740992.0;
+  };
+  volumes.push_back(
+      floatVolume({6, 5, 4}, [&](int, int, int) { return random() < 0.5 ? -3.4e38 : 3.4e38 * random(); }));
   volumes.push_back(floatVolume({1, 1, 1}, [](int, int, int) { return 2.0; }));
   volumes.push_back(floatVolume({5, 4, 3}, [](int, int, int) { return 7.0; }));
   volumes.push_back(floatVolume({1, 6, 9}, [&](int, int, int) { return random(); }));
@@ -118,12 +124,15 @@ TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and sma
   }
 }
 
-TEST_CASE("a mirrored volume has the same trilinear pairs; TTK's triangulation has a direction", "[topology][trilinear]") {
+TEST_CASE("a mirrored volume has the same trilinear pairs; TTK's triangulation has a direction",
+          "[topology][trilinear]") {
   uint64_t state = 11;
   std::vector<double> values(9 * 8 * 7);
-  for (double& v : values) v = static_cast<double>((state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11);
+  for (double& v : values)
+    v = static_cast<double>((state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11);
   const Volume v = floatVolume({9, 8, 7}, [&](int x, int y, int z) { return values[x + 9 * (y + 8 * z)]; });
-  const Volume mirrored = floatVolume({9, 8, 7}, [&](int x, int y, int z) { return values[(8 - x) + 9 * (y + 8 * z)]; });
+  const Volume mirrored =
+      floatVolume({9, 8, 7}, [&](int x, int y, int z) { return values[(8 - x) + 9 * (y + 8 * z)]; });
   auto pairValues = [](const Volume& volume, MeshConvention mesh) {
     std::vector<std::pair<double, double>> out;
     for (const PersistencePair& p : computeTopology(volume, TreeType::Contour, mesh).pairs)
@@ -162,7 +171,8 @@ TEST_CASE("the trilinear tree does not depend on the thread count", "[topology][
 
 // (The merge trees' brute-force subtree checks run on the random volumes above; here the contour
 // tree, whose merge would throw on join and split trees that disagree.)
-TEST_CASE("nucleon and tooth from the shared data: trilinear trees keep every invariant", "[topology][trilinear][data]") {
+TEST_CASE("nucleon and tooth from the shared data: trilinear trees keep every invariant",
+          "[topology][trilinear][data]") {
   for (const char* file : {"nucleon_41x41x41_uint8.raw", "tooth_103x94x161_uint8.raw"}) {
     const Volume v = readRawVolume(sharedData(file));
     const Topology t = trilinear(v, TreeType::Contour);

@@ -46,7 +46,8 @@ TEST_CASE("integer types sort by value then id", "[topology][order]") {
   checkAgainstStdSort(randomValues<uint16_t>(5000, 0, 65535, 3));
   checkAgainstStdSort(randomValues<int16_t>(5000, -32768, 32767, 4));
   checkAgainstStdSort(randomValues<uint32_t>(5000, 0, std::numeric_limits<uint32_t>::max(), 5));
-  checkAgainstStdSort(randomValues<int32_t>(5000, std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(), 6));
+  checkAgainstStdSort(
+      randomValues<int32_t>(5000, std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(), 6));
   checkAgainstStdSort(randomValues<int32_t>(5000, -3, 3, 7));  // many ties
 }
 

@@ -1,11 +1,11 @@
 // Raw volume input: names, sizes, types and every way a file can be wrong.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <unistd.h>
 
 #include "topology/base/atomic_file.h"
 #include "topology/input/raw_io.h"

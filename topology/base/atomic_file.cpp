@@ -10,8 +10,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "topology/base/progress.h"
 #include "topology/base/error.h"
+#include "topology/base/progress.h"
 
 namespace topovol {
 

@@ -22,8 +22,8 @@ std::vector<Bump> randomBumps(const GenerateRecipe& r) {
   const double size = static_cast<double>(*std::min_element(r.dims.begin(), r.dims.end()));
   for (int k = 0; k < r.count; ++k) {
     auto u = [&](int i) { return unitInterval(mixBits(r.seed * 1000003ull + static_cast<uint64_t>(k) * 16 + i)); };
-    bumps.push_back({(0.15 + 0.7 * u(0)) * r.dims[0], (0.15 + 0.7 * u(1)) * r.dims[1],
-                     (0.15 + 0.7 * u(2)) * r.dims[2], (0.05 + 0.12 * u(3)) * size, 0.4 + 0.6 * u(4)});
+    bumps.push_back({(0.15 + 0.7 * u(0)) * r.dims[0], (0.15 + 0.7 * u(1)) * r.dims[1], (0.15 + 0.7 * u(2)) * r.dims[2],
+                     (0.05 + 0.12 * u(3)) * size, 0.4 + 0.6 * u(4)});
   }
   return bumps;
 }
@@ -40,7 +40,7 @@ double phantom(const Dims& dims, double x, double y, double z) {
   const double nx = (x - 0.5 * (dims[0] - 1)) / s, ny = (y - 0.5 * (dims[1] - 1)) / s,
                nz = (z - 0.5 * (dims[2] - 1)) / s;
   const double outer = std::sqrt(nx * nx / 0.16 + ny * ny / 0.12 + nz * nz / 0.16) - 1.0;  // shell surface
-  const double inner = std::sqrt(nx * nx + ny * ny + nz * nz) / 0.17 - 1.0;              // cavity surface
+  const double inner = std::sqrt(nx * nx + ny * ny + nz * nz) / 0.17 - 1.0;                // cavity surface
   const double edge = 1.2 / s;
   const double background = 0.25, shell = 0.62, cap = 0.9;
   const double inShell = smoothStep(-outer, edge * 3) * smoothStep(inner, edge * 3);

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <limits>
 
-#include <tbb/parallel_reduce.h>
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 namespace topovol {
 
@@ -16,9 +16,8 @@ struct TypeInfo {
   std::size_t size;
 };
 constexpr TypeInfo kTypes[] = {
-    {ScalarType::UInt8, "uint8", 1},     {ScalarType::Int8, "int8", 1},
-    {ScalarType::UInt16, "uint16", 2},   {ScalarType::Int16, "int16", 2},
-    {ScalarType::UInt32, "uint32", 4},   {ScalarType::Int32, "int32", 4},
+    {ScalarType::UInt8, "uint8", 1},     {ScalarType::Int8, "int8", 1},       {ScalarType::UInt16, "uint16", 2},
+    {ScalarType::Int16, "int16", 2},     {ScalarType::UInt32, "uint32", 4},   {ScalarType::Int32, "int32", 4},
     {ScalarType::Float32, "float32", 4}, {ScalarType::Float64, "float64", 8},
 };
 const TypeInfo& info(ScalarType type) {
@@ -30,9 +29,7 @@ const TypeInfo& info(ScalarType type) {
 
 std::string_view scalarTypeName(ScalarType type) { return info(type).name; }
 std::size_t scalarTypeSize(ScalarType type) { return info(type).size; }
-bool isFloatingPoint(ScalarType type) {
-  return type == ScalarType::Float32 || type == ScalarType::Float64;
-}
+bool isFloatingPoint(ScalarType type) { return type == ScalarType::Float32 || type == ScalarType::Float64; }
 
 bool parseScalarType(std::string_view name, ScalarType& type) {
   for (const auto& t : kTypes) {
@@ -47,14 +44,14 @@ bool parseScalarType(std::string_view name, ScalarType& type) {
 void checkDims(const Dims& dims, const std::string& what) {
   for (int64_t d : dims) {
     if (d < 1)
-      throw InputError(what + ": dimensions " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
-                       "x" + std::to_string(dims[2]) + " have a dimension below 1");
+      throw InputError(what + ": dimensions " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+                       std::to_string(dims[2]) + " have a dimension below 1");
   }
   int64_t product = 1;
   for (int64_t d : dims) {
     if (__builtin_mul_overflow(product, d, &product) || product > kMaxVoxels)
-      throw InputError(what + ": dimensions " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
-                       "x" + std::to_string(dims[2]) + " give more than 2^31-1 voxels, the most TopoVol supports");
+      throw InputError(what + ": dimensions " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+                       std::to_string(dims[2]) + " give more than 2^31-1 voxels, the most TopoVol supports");
   }
 }
 
@@ -86,7 +83,9 @@ std::array<double, 2> valueRange(const Volume& v) {
           }
           return acc;
         },
-        [](Range a, const Range& b) { return Range{std::min(a[0], b[0]), std::max(a[1], b[1])}; });
+        [](Range a, const Range& b) {
+          return Range{std::min(a[0], b[0]), std::max(a[1], b[1])};
+        });
   });
 }
 

@@ -51,13 +51,20 @@ void checkDims(const Dims& dims, const std::string& what);
 
 // The ScalarType of a C++ value type.
 template <class T> constexpr ScalarType scalarTypeOf() {
-  if constexpr (std::is_same_v<T, uint8_t>) return ScalarType::UInt8;
-  else if constexpr (std::is_same_v<T, int8_t>) return ScalarType::Int8;
-  else if constexpr (std::is_same_v<T, uint16_t>) return ScalarType::UInt16;
-  else if constexpr (std::is_same_v<T, int16_t>) return ScalarType::Int16;
-  else if constexpr (std::is_same_v<T, uint32_t>) return ScalarType::UInt32;
-  else if constexpr (std::is_same_v<T, int32_t>) return ScalarType::Int32;
-  else if constexpr (std::is_same_v<T, float>) return ScalarType::Float32;
+  if constexpr (std::is_same_v<T, uint8_t>)
+    return ScalarType::UInt8;
+  else if constexpr (std::is_same_v<T, int8_t>)
+    return ScalarType::Int8;
+  else if constexpr (std::is_same_v<T, uint16_t>)
+    return ScalarType::UInt16;
+  else if constexpr (std::is_same_v<T, int16_t>)
+    return ScalarType::Int16;
+  else if constexpr (std::is_same_v<T, uint32_t>)
+    return ScalarType::UInt32;
+  else if constexpr (std::is_same_v<T, int32_t>)
+    return ScalarType::Int32;
+  else if constexpr (std::is_same_v<T, float>)
+    return ScalarType::Float32;
   else {
     static_assert(std::is_same_v<T, double>, "not a volume value type");
     return ScalarType::Float64;
@@ -67,14 +74,22 @@ template <class T> constexpr ScalarType scalarTypeOf() {
 // Calls f(const T* values) with the volume's values in their own type.
 template <class F> decltype(auto) visitValues(const Volume& v, F&& f) {
   switch (v.type) {
-    case ScalarType::UInt8: return f(v.data<uint8_t>());
-    case ScalarType::Int8: return f(v.data<int8_t>());
-    case ScalarType::UInt16: return f(v.data<uint16_t>());
-    case ScalarType::Int16: return f(v.data<int16_t>());
-    case ScalarType::UInt32: return f(v.data<uint32_t>());
-    case ScalarType::Int32: return f(v.data<int32_t>());
-    case ScalarType::Float32: return f(v.data<float>());
-    case ScalarType::Float64: return f(v.data<double>());
+    case ScalarType::UInt8:
+      return f(v.data<uint8_t>());
+    case ScalarType::Int8:
+      return f(v.data<int8_t>());
+    case ScalarType::UInt16:
+      return f(v.data<uint16_t>());
+    case ScalarType::Int16:
+      return f(v.data<int16_t>());
+    case ScalarType::UInt32:
+      return f(v.data<uint32_t>());
+    case ScalarType::Int32:
+      return f(v.data<int32_t>());
+    case ScalarType::Float32:
+      return f(v.data<float>());
+    case ScalarType::Float64:
+      return f(v.data<double>());
   }
   throw std::logic_error("unknown scalar type");
 }
