@@ -27,6 +27,13 @@ template <class T>
   return lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz);
 }
 
+// Whether trilinear() at q, and `reach` voxels either side of it on each axis (the gradient's),
+// reads only the block's own values.
+inline bool insideBlock(const std::array<float, 3>& q, int side, int reach) {
+  const float first = float(reach - 1), last = float(side - 1 - reach);
+  return q[0] > first && q[0] < last && q[1] > first && q[1] < last && q[2] > first && q[2] < last;
+}
+
 // The slab intersection of a ray with the volume's index-space box [-0.5, dims - 0.5].
 bool clipToVolume(const Vec3& org, const Vec3& dir, const std::array<int64_t, 3>& dims, double& t0, double& t1) {
   t0 = 0;
@@ -43,6 +50,15 @@ bool clipToVolume(const Vec3& org, const Vec3& dir, const std::array<int64_t, 3>
     t1 = std::min(t1, tb);
   }
   return t0 < t1;
+}
+
+// Whether Embree can take the ray in float (its limit is 1.8e18 on every coordinate): one it cannot
+// (a camera far beyond kMaxCameraCoordinate, which scene files refuse) is not traced.
+bool fitsFloatRay(const Vec3& org, const Vec3& dir, double t1) {
+  constexpr double kLimit = 1e18;
+  for (int a = 0; a < 3; ++a)
+    if (!(std::abs(org[a]) < kLimit && std::abs(dir[a]) < kLimit)) return false;
+  return t1 < kLimit;
 }
 
 // Blinn-Phong with a two-sided normal: isosurfaces in a volume have no outside.
@@ -87,8 +103,9 @@ Vec3 pointAt(const RayState& r, double t) {
   return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
 }
 
-// The cell holding index-space point p (-1: none), the point in its block and the value there,
-// read afresh (the marcher keeps them as it goes; this is for points between or before its samples).
+// The cell holding index-space point p (-1: none, also for a point outside the volume, such as a
+// skipped sample past its end), the point in its block and the value there, read afresh (the
+// marcher keeps them as it goes; this is for points between or before its samples).
 struct PointRead {
   int32_t cell = -1;
   std::array<float, 3> q{};
@@ -96,6 +113,10 @@ struct PointRead {
 };
 template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, const T* blocks) {
   PointRead out;
+  // The volume spans [-0.5, dims - 0.5]; a quarter voxel of slack for rounding keeps the block
+  // reads in range (border >= 1). NaN fails too.
+  for (int a = 0; a < 3; ++a)
+    if (!(p[a] >= -0.75 && p[a] <= double(pool.dims[a]) - 0.25)) return out;
   out.cell = cellOf(pool, nearestVoxel(pool, p));
   if (out.cell < 0) return out;
   const std::array<int32_t, 3>& o = pool.cells[out.cell].origin;
@@ -171,7 +192,7 @@ RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, dou
     r.d[a] = dir[a] / scene.spacing[a];
   }
   r.offset = offset;
-  r.active = clipToVolume(r.org, r.d, scene.pool->dims, r.ta, r.t1);
+  r.active = clipToVolume(r.org, r.d, scene.pool->dims, r.ta, r.t1) && fitsFloatRay(r.org, r.d, r.t1);
   r.t0 = r.ta;
   r.chunk = kChunkVoxels / length(r.d);
   if (s.shading) {
@@ -193,6 +214,12 @@ struct CellRegion {
       lo[a] = c[a] == 0 ? -INFINITY : double(kBrickSide * c[a] + 1);
       hi[a] = kBrickSide * (c[a] + 1) >= pool.dims[a] ? INFINITY : double(kBrickSide * (c[a] + 1) + 1);
     }
+  }
+  // An edge cell's region reaches to infinity past the volume's faces.
+  bool unbounded() const {
+    bool out = false;
+    for (int a = 0; a < 3; ++a) out |= std::isinf(lo[a]) || std::isinf(hi[a]);
+    return out;
   }
   bool contains(const Vec3& p) const {
     bool in = true;
@@ -231,6 +258,7 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
   Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
   const T* block = nullptr;
   uint32_t cellTable = kMixedCell;
+  bool edgeCell = false;  // region.unbounded()
   // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
   const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
@@ -243,6 +271,7 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
       if (!region.contains(p)) {
         const std::array<int64_t, 3> v = nearestVoxel(pool, p);
         region = CellRegion(pool, {v[0] >> 3, v[1] >> 3, v[2] >> 3});
+        edgeCell = region.unbounded();
         cell = cellOf(pool, v);
         if (cell >= 0) {
           const BrickCell& c = pool.cells[cell];
@@ -255,6 +284,9 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
       if (cell < 0 || (cellTable == kHiddenSegment && !leaving)) continue;
       // Within the block, float holds the position to 1e-6 voxels.
       const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
+      // Past the volume's faces (the exact rule's sample after a span, a huge step) a sample can
+      // lie beyond its cell's block: it has nothing to read.
+      if (edgeCell && !insideBlock(q, side, s.shading ? 1 : 0)) continue;
       // A sample its cell's table cannot make visible contributes nothing; with exact boundaries
       // only where the step from the previous sample stays in that table (no split to draw). The
       // next sample reads its value afresh if it needs it.

@@ -207,19 +207,19 @@ bool Renderer::canApply(const Scene& scene) const {
 void Renderer::setScene(const Scene& scene) {
   if (!canApply(scene)) throw std::logic_error("Renderer::setScene: the scene needs a rebuild");
   State& st = *state_;
-  const std::vector<uint32_t> groups = segmentGroups(scene, st.segmentCount);
+  const std::vector<GroupId> groups = segmentGroups(scene, st.segmentCount);
   // One table per distinct transfer function: groups that share one share a table, so that no
   // boundary is drawn (or split) between them.
   std::vector<const TransferFunction*> functions;  // by table
-  std::vector<uint32_t> tableOfGroup;
-  for (uint32_t g = 0; g <= scene.groups.size(); ++g) {
-    const TransferFunction& tf = groupTransferFunction(scene, g);
+  std::vector<uint32_t> tableOfGroup;              // by GroupId::code()
+  for (size_t code = 0; code <= scene.groups.size(); ++code) {
+    const TransferFunction& tf = groupTransferFunction(scene, code == 0 ? GroupId() : GroupId::group(code - 1));
     auto same = std::find_if(functions.begin(), functions.end(), [&](const TransferFunction* f) { return *f == tf; });
     tableOfGroup.push_back(uint32_t(same - functions.begin()));
     if (same == functions.end()) functions.push_back(&tf);
   }
   std::vector<uint32_t> segmentTable(groups.size());
-  for (size_t id = 0; id < groups.size(); ++id) segmentTable[id] = tableOfGroup[groups[id]];
+  for (size_t id = 0; id < groups.size(); ++id) segmentTable[id] = tableOfGroup[groups[id].code()];
   for (uint32_t id : scene.hidden) segmentTable[id] = kHiddenSegment;
   const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty();
   const bool ruleChanged = exact != st.exact;
@@ -241,7 +241,7 @@ void Renderer::setScene(const Scene& scene) {
   // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
   // rebuilt (hidden segments are switched off in it, below); the cells' bits change with hiding too.
   std::vector<uint32_t> brickTable(st.pool.bricks.size());
-  for (size_t b = 0; b < brickTable.size(); ++b) brickTable[b] = tableOfGroup[groups[st.pool.bricks[b].segment]];
+  for (size_t b = 0; b < brickTable.size(); ++b) brickTable[b] = tableOfGroup[groups[st.pool.bricks[b].segment].code()];
   const bool newCellBits = newCells || !sameFunctions;  // not on a camera move
   const bool newBricks = !st.bvh || brickTable != st.brickTable || !sameFunctions || ruleChanged;
   VisibleSpace visible;

@@ -21,18 +21,18 @@ ImU32 screenColor(const Rgba& c, float alpha = 1) {
       ImVec4(linearToSrgb(c.rgb[0]), linearToSrgb(c.rgb[1]), linearToSrgb(c.rgb[2]), alpha));
 }
 
-std::string groupLabel(const Scene& scene, int g, size_t segmentCount) {
+std::string groupLabel(const Scene& scene, GroupId g, size_t segmentCount) {
   const size_t n = segmentsOfGroup(scene, g, segmentCount).size();
-  const std::string name = g < 0                                  ? "default"
-                           : scene.groups[size_t(g)].name.empty() ? "group " + std::to_string(g)
-                                                                  : scene.groups[size_t(g)].name;
+  const std::string name = g.isDefault()                 ? "default"
+                           : groupName(scene, g).empty() ? "group " + std::to_string(g.index())
+                                                         : groupName(scene, g);
   return name + " (" + std::to_string(n) + " segments)";
 }
 
 }  // namespace
 
 bool TransferFunctionPanel::draw(Scene& scene, const View& view) {
-  if (editing >= int(scene.groups.size())) editing = -1;
+  if (!editing.isDefault() && editing.index() >= scene.groups.size()) editing = GroupId();
   bool changed = groupList(scene, view);
   TransferFunction& tf = edited(scene);
   const std::vector<std::string>& maps = colorMapNames();
@@ -59,19 +59,21 @@ bool TransferFunctionPanel::draw(Scene& scene, const View& view) {
 bool TransferFunctionPanel::groupList(Scene& scene, const View& view) {
   bool changed = false;
   if (ImGui::BeginCombo("edit", groupLabel(scene, editing, view.segmentCount).c_str())) {
-    for (int g = -1; g < int(scene.groups.size()); ++g)
+    for (size_t code = 0; code <= scene.groups.size(); ++code) {
+      const GroupId g = code == 0 ? GroupId() : GroupId::group(code - 1);
       if (ImGui::Selectable(groupLabel(scene, g, view.segmentCount).c_str(), g == editing)) editing = g, dragging = -1;
+    }
     ImGui::EndCombo();
   }
   if (ImGui::Button("new transfer function")) {
-    editing = int(addGroup(scene, "group " + std::to_string(scene.groups.size())));
+    editing = addGroup(scene, "group " + std::to_string(scene.groups.size()));
     changed = true;
   }
-  if (editing >= 0) {
+  if (!editing.isDefault()) {
     ImGui::SameLine();
     if (ImGui::Button("delete")) {  // its segments go back to the default
-      scene.groups.erase(scene.groups.begin() + editing);
-      editing = -1;
+      scene.groups.erase(scene.groups.begin() + std::ptrdiff_t(editing.index()));
+      editing = GroupId();
       return true;
     }
   }
@@ -83,12 +85,12 @@ bool TransferFunctionPanel::groupList(Scene& scene, const View& view) {
     changed = true;
   }
   ImGui::EndDisabled();
-  if (editing >= 0 && ImGui::CollapsingHeader("apply to segments")) {
-    const std::vector<uint32_t> groups = segmentGroups(scene, view.segmentCount);
+  if (!editing.isDefault() && ImGui::CollapsingHeader("apply to segments")) {
+    const std::vector<GroupId> groups = segmentGroups(scene, view.segmentCount);
     for (uint32_t id = 0; id < view.segmentCount && id < 256; ++id) {
-      bool in = int(groups[id]) - 1 == editing;
+      bool in = groups[id] == editing;
       if (ImGui::Checkbox(("segment " + std::to_string(id)).c_str(), &in)) {
-        assignSegments(scene, in ? editing : -1, {id});
+        assignSegments(scene, in ? editing : GroupId(), {id});
         changed = true;
       }
     }

@@ -13,7 +13,7 @@
 namespace topovol {
 
 struct TransferFunctionPanel {
-  int editing = -1;   // the transfer function edited: -1 the default, else a group index
+  GroupId editing;    // whose transfer function is edited
   int dragging = -1;  // the opacity point under the mouse button, or -1
   float axisTop = 1;  // the opacity at the top of the editor's plot
 
@@ -33,7 +33,7 @@ struct TransferFunctionPanel {
   std::array<float, 2> screenAt(double value, double opacity) const;
 
   TransferFunction& edited(Scene& scene) const {
-    return editing < 0 ? scene.defaultTransferFunction : scene.groups[size_t(editing)].transferFunction;
+    return editing.isDefault() ? scene.defaultTransferFunction : scene.groups[editing.index()].transferFunction;
   }
 
  private:

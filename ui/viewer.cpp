@@ -59,8 +59,13 @@ void orbit(Camera& c, double azimuthDegrees, double elevationDegrees) {
   for (int a = 0; a < 3; ++a) c.eye[a] = c.target[a] + offset[a];
 }
 
+// Moves the eye towards or away from the target, no farther out than scene files allow.
 void zoom(Camera& c, double factor) {
-  for (int a = 0; a < 3; ++a) c.eye[a] = c.target[a] + (c.eye[a] - c.target[a]) * factor;
+  Camera zoomed = c;
+  for (int a = 0; a < 3; ++a) zoomed.eye[a] = c.target[a] + (c.eye[a] - c.target[a]) * factor;
+  for (double x : zoomed.eye)
+    if (!(std::abs(x) <= kMaxCameraCoordinate)) return;
+  if (zoomed.eye != c.target) c = zoomed;
 }
 
 std::vector<uint8_t> readWindow(int width, int height) {
@@ -544,9 +549,9 @@ struct Viewer {
     } else if (s.verb == "function") {  // edit the group of that name, made if there is none
       auto g = std::find_if(scene.groups.begin(), scene.groups.end(),
                             [&](const SegmentGroup& x) { return x.name == s.argument; });
-      transferFunctions.editing = s.argument == "default"   ? -1
-                                  : g != scene.groups.end() ? int(g - scene.groups.begin())
-                                                            : int(addGroup(scene, s.argument));
+      transferFunctions.editing = s.argument == "default"   ? GroupId()
+                                  : g != scene.groups.end() ? GroupId::group(size_t(g - scene.groups.begin()))
+                                                            : addGroup(scene, s.argument);
       changed();
     } else if (s.verb == "assign") {
       assignSegments(scene, transferFunctions.editing, {segmentArgument(s.argument)});

@@ -72,7 +72,7 @@ std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, c
                                     const ExportOptions& options) {
   checkOutputPath(path);
   const size_t segmentCount = data.segmentation.segments.size();
-  const std::vector<uint32_t> groups = segmentGroups(scene, segmentCount);
+  const std::vector<GroupId> groups = segmentGroups(scene, segmentCount);
   const std::vector<char> shown = shownSegments(scene, segmentCount);
   const SegmentVolume volume(data.volume, data.segmentation, shown, 0);
   const openvdb::FloatGrid& values = *volume.grids().values;

@@ -22,11 +22,32 @@ struct VolumeSource {
   std::optional<std::array<double, 3>> spacing;  // overrides the file's voxel size
 };
 
+// Which transfer function a segment takes: the scene's default, or that of scene.groups[index()].
+// The one numbering of groups everywhere (code() is 0 for the default and g + 1 for groups[g], so
+// that a zeroed array of them means "every segment takes the default").
+class GroupId {
+ public:
+  constexpr GroupId() = default;  // the default transfer function
+  static constexpr GroupId group(size_t index) { return GroupId(uint32_t(index + 1)); }
+  constexpr bool isDefault() const { return code_ == 0; }
+  constexpr size_t index() const { return code_ - 1; }  // of a group, not the default
+  constexpr uint32_t code() const { return code_; }
+  friend constexpr bool operator==(GroupId, GroupId) = default;
+
+ private:
+  explicit constexpr GroupId(uint32_t code) : code_(code) {}
+  uint32_t code_ = 0;
+};
+
 struct SegmentGroup {
   std::string name;
   std::vector<uint32_t> segments;  // segment ids at the scene's threshold
   TransferFunction transferFunction;
 };
+
+// Camera positions are refused beyond this distance from the origin (world units), where rays'
+// positions and sample numbers would no longer be exact.
+inline constexpr double kMaxCameraCoordinate = 1e9;
 
 struct Camera {
   std::array<double, 3> eye{0, 0, 0}, target{0, 0, 0}, up{0, 0, 1};  // world units
@@ -86,7 +107,7 @@ void saveScene(const Scene& scene, const std::string& path);
 // JSON text with each shown segment's group name and transfer function (`groups` and `shown` as
 // segmentGroups and shownSegments give them), for the metadata of exported files:
 // {"segments": [{"id": 1, "group": "cavity", "transfer_function": {...}}, ...]}.
-std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<uint32_t>& groups,
+std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<GroupId>& groups,
                                          const std::vector<char>& shown);
 
 // The scene's volume: read from its file or generated.

@@ -44,26 +44,26 @@ TransferFunction rampTransferFunction(double lo, double hi) {
   return tf;
 }
 
-size_t addGroup(Scene& scene, const std::string& name) {
+GroupId addGroup(Scene& scene, const std::string& name) {
   scene.groups.push_back({name, {}, scene.defaultTransferFunction});
-  return scene.groups.size() - 1;
+  return GroupId::group(scene.groups.size() - 1);
 }
 
-void assignSegments(Scene& scene, int group, const std::vector<uint32_t>& segments) {
+void assignSegments(Scene& scene, GroupId group, const std::vector<uint32_t>& segments) {
   auto listed = [&](uint32_t id) { return std::find(segments.begin(), segments.end(), id) != segments.end(); };
   for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, listed);
-  if (group < 0 || size_t(group) >= scene.groups.size()) return;
-  std::vector<uint32_t>& to = scene.groups[size_t(group)].segments;
+  if (group.isDefault() || group.index() >= scene.groups.size()) return;
+  std::vector<uint32_t>& to = scene.groups[group.index()].segments;
   to.insert(to.end(), segments.begin(), segments.end());
   std::sort(to.begin(), to.end());
   to.erase(std::unique(to.begin(), to.end()), to.end());
 }
 
-std::vector<uint32_t> segmentsOfGroup(const Scene& scene, int group, size_t segmentCount) {
-  const std::vector<uint32_t> groups = segmentGroups(scene, segmentCount);
+std::vector<uint32_t> segmentsOfGroup(const Scene& scene, GroupId group, size_t segmentCount) {
+  const std::vector<GroupId> groups = segmentGroups(scene, segmentCount);
   std::vector<uint32_t> out;
   for (uint32_t id = 0; id < segmentCount; ++id)
-    if (int(groups[id]) - 1 == group) out.push_back(id);
+    if (groups[id] == group) out.push_back(id);
   return out;
 }
 

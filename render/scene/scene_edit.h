@@ -28,15 +28,13 @@ bool setColorMap(TransferFunction& tf, const std::string& name, double lo, doubl
 // tenth (air, background), rising to 0.2 at hi, viridis over the range.
 TransferFunction rampTransferFunction(double lo, double hi);
 
-// Adds a group with a copy of the default transfer function and no segments; returns its index
-// in scene.groups.
-size_t addGroup(Scene& scene, const std::string& name);
+// Adds a group with a copy of the default transfer function and no segments.
+GroupId addGroup(Scene& scene, const std::string& name);
 
-// Gives `segments` the transfer function of `group` (an index in scene.groups, or -1 for the
-// default), taking them out of whichever group had them.
-void assignSegments(Scene& scene, int group, const std::vector<uint32_t>& segments);
+// Gives `segments` the transfer function of `group`, taking them out of whichever group had them.
+void assignSegments(Scene& scene, GroupId group, const std::vector<uint32_t>& segments);
 
-// The segments of `group` (-1: those in no group) among `segmentCount`.
-std::vector<uint32_t> segmentsOfGroup(const Scene& scene, int group, size_t segmentCount);
+// The segments of `group` (the default: those in no group) among `segmentCount`.
+std::vector<uint32_t> segmentsOfGroup(const Scene& scene, GroupId group, size_t segmentCount);
 
 }  // namespace topovol

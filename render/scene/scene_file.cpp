@@ -20,21 +20,31 @@
 //
 // Any other key, a wrong type or a value out of range is an error naming the file and the key.
 #include "render/scene/scene.h"
+#include "render/scene/scene_segments.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "topology/base/atomic_file.h"
+#include "topology/base/vec3.h"
 
 namespace topovol {
 
 namespace {
+
+// A number in a message: six significant digits, never hundreds of them.
+std::string shortNumber(double x) {
+  std::ostringstream out;
+  out << std::setprecision(6) << x;
+  return out.str();
+}
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -268,11 +278,18 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     cam.up = c.vec3("up", cam.up);
     cam.fovDegrees = c.number("fov", cam.fovDegrees, 1e-3, 179);
     c.finish();
+    // Ray positions and sample numbers stay exact in double (and Embree's float rays valid) within
+    // kMaxCameraCoordinate of the origin.
+    for (const auto& [key, p] : {std::pair{"eye", cam.eye}, std::pair{"target", cam.target}})
+      for (double x : p)
+        if (std::abs(x) > kMaxCameraCoordinate)
+          c.fail(c.keyPath(key) + ": " + shortNumber(x) + " is too far out (at most " +
+                 shortNumber(kMaxCameraCoordinate) + " in absolute value)");
     if (cam.eye == cam.target) c.fail(c.keyPath("eye") + " and " + c.keyPath("target") + " must differ");
-    const std::array<double, 3> d{cam.target[0] - cam.eye[0], cam.target[1] - cam.eye[1], cam.target[2] - cam.eye[2]};
-    const std::array<double, 3> x{d[1] * cam.up[2] - d[2] * cam.up[1], d[2] * cam.up[0] - d[0] * cam.up[2],
-                                  d[0] * cam.up[1] - d[1] * cam.up[0]};
-    if (x[0] == 0 && x[1] == 0 && x[2] == 0) c.fail(c.keyPath("up") + " must not be parallel to the view direction");
+    // The camera's axes are normalized: each vector's length must not underflow.
+    if (!(length(cam.up) > 0)) c.fail(c.keyPath("up") + " must not be zero (nor so small that its length is 0)");
+    if (!(length(cross(normalized(sub(cam.target, cam.eye)), normalized(cam.up))) > 1e-9))
+      c.fail(c.keyPath("up") + " must not be parallel to the view direction");
     s.camera = cam;
   }
   if (r.has("image")) {
@@ -400,15 +417,14 @@ void saveScene(const Scene& s, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) { out << doc.dump(2) << '\n'; });
 }
 
-std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<uint32_t>& groups,
+std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<GroupId>& groups,
                                          const std::vector<char>& shown) {
   json segments = json::array();
   for (uint32_t id = 0; id < groups.size(); ++id) {
     if (!shown[id]) continue;
-    const uint32_t g = groups[id];
-    const TransferFunction& tf = g == 0 ? scene.defaultTransferFunction : scene.groups[g - 1].transferFunction;
-    segments.push_back(
-        {{"id", id}, {"group", g == 0 ? "" : scene.groups[g - 1].name}, {"transfer_function", toJson(tf)}});
+    segments.push_back({{"id", id},
+                        {"group", groupName(scene, groups[id])},
+                        {"transfer_function", toJson(groupTransferFunction(scene, groups[id]))}});
   }
   return json{{"segments", segments}}.dump();
 }

@@ -5,21 +5,21 @@
 
 namespace topovol {
 
-std::vector<uint32_t> segmentGroups(const Scene& scene, size_t segmentCount) {
+std::vector<GroupId> segmentGroups(const Scene& scene, size_t segmentCount) {
   auto check = [&](uint32_t id, const std::string& where) {
     if (id >= segmentCount)
       throw InputError(scene.file + ": " + where + ": segment " + std::to_string(id) + " does not exist (" +
                        std::to_string(segmentCount) + " segments at this threshold)");
   };
-  std::vector<uint32_t> groups(segmentCount, 0);
+  std::vector<GroupId> groups(segmentCount);
   for (size_t g = 0; g < scene.groups.size(); ++g)
     for (uint32_t id : scene.groups[g].segments) {
       const std::string where = "groups[" + std::to_string(g) + "].segments";
       check(id, where);
-      if (groups[id] != 0 && groups[id] != g + 1)
+      if (!groups[id].isDefault() && groups[id] != GroupId::group(g))
         throw InputError(scene.file + ": " + where + ": segment " + std::to_string(id) + " is already in groups[" +
-                         std::to_string(groups[id] - 1) + "]");
-      groups[id] = uint32_t(g + 1);
+                         std::to_string(groups[id].index()) + "]");
+      groups[id] = GroupId::group(g);
     }
   for (uint32_t id : scene.hidden) check(id, "hidden");
   return groups;
@@ -32,8 +32,13 @@ std::vector<char> shownSegments(const Scene& scene, size_t segmentCount) {
   return shown;
 }
 
-const TransferFunction& groupTransferFunction(const Scene& scene, uint32_t g) {
-  return g == 0 ? scene.defaultTransferFunction : scene.groups[g - 1].transferFunction;
+const TransferFunction& groupTransferFunction(const Scene& scene, GroupId g) {
+  return g.isDefault() ? scene.defaultTransferFunction : scene.groups[g.index()].transferFunction;
+}
+
+const std::string& groupName(const Scene& scene, GroupId g) {
+  static const std::string none;
+  return g.isDefault() ? none : scene.groups[g.index()].name;
 }
 
 }  // namespace topovol

@@ -9,15 +9,15 @@
 
 namespace topovol {
 
-// Per segment, its transfer function: 0 the scene's default, g + 1 that of groups[g]. Throws
-// InputError naming the scene and the key for a group or `hidden` entry that names no segment
-// (there are `segmentCount`) and for a segment in two groups.
-std::vector<uint32_t> segmentGroups(const Scene& scene, size_t segmentCount);
+// Per segment, its group. Throws InputError naming the scene and the key for a group or `hidden`
+// entry that names no segment (there are `segmentCount`) and for a segment in two groups.
+std::vector<GroupId> segmentGroups(const Scene& scene, size_t segmentCount);
 
 // Per segment, 1 unless the scene hides it.
 std::vector<char> shownSegments(const Scene& scene, size_t segmentCount);
 
-// The transfer function of group index g as segmentGroups numbers them.
-const TransferFunction& groupTransferFunction(const Scene& scene, uint32_t g);
+// The transfer function of a group, and its name ("" for the default).
+const TransferFunction& groupTransferFunction(const Scene& scene, GroupId g);
+const std::string& groupName(const Scene& scene, GroupId g);
 
 }  // namespace topovol

@@ -129,6 +129,27 @@ class RenderCli(CliCase):
             self.assertIn("segments", p.stdout)
             self.assertTrue(os.path.getsize(out) > 0)
 
+    def test_huge_steps_with_exact_boundaries(self):
+        # A skipped sample past the volume's end was read from outside its block (segfault at 1e6).
+        for step in ("32", "100", "1e6"):
+            out = self.path(f"step{step}.png")
+            run("render", os.path.join(SCENES, "neghip.json"), "-o", out, "--data", DATA, "--step", step,
+                "--width", "48", "--height", "48", "--passes", "2", check=0)
+            self.assertTrue(os.path.getsize(out) > 0)
+
+    def test_cameras_at_the_extremes(self):
+        target = [47.5, 47.5, 47.5]
+        far = self.scene("far.json", camera={"eye": [1e308, 1e308, 1e308], "target": target, "up": [0, 0, 1]})
+        self.assert_bad_input("render", far, "-o", self.path("x.png"), says=("camera.eye: 1e+308 is too far out",))
+        tiny = self.scene("tiny.json", camera={"eye": [150, -110, 120], "target": target, "up": [1e-320, 0, 0]})
+        self.assert_bad_input("render", tiny, "-o", self.path("x.png"), says=("camera.up must not be zero",))
+        for name, camera in (("ok_up", {"eye": [150, -110, 120], "target": target, "up": [1e-300, 0, 1]}),
+                             ("ok_far", {"eye": [1e9, -1e9, 1e9], "target": target, "up": [0, 0, 1]})):
+            out = self.path(name + ".png")
+            run("render", self.scene(name + ".json", camera=camera), "-o", out, "--width", "32", "--height", "32",
+                "--passes", "1", check=0)
+            self.assertTrue(os.path.getsize(out) > 0)
+
 
 if __name__ == "__main__":
     cli_case.TOPOVOL, SCENES, DATA = (os.path.abspath(a) for a in sys.argv[1:4])

@@ -445,6 +445,21 @@ TEST_CASE("extreme inputs give finite pixels", "[renderer]") {
       if (step < 1) CHECK(litPixels(image) > 0);  // at 100 voxels most rays take no sample at all
     }
   }
+  SECTION("huge steps with exact boundaries read nothing outside the volume") {
+    for (double step : {32.0, 1e6}) {
+      Scene s = sceneFor(bumps);
+      s.render.boundary = RenderSettings::Boundary::Exact;
+      s.render.step = step;
+      CHECK(allFinite(render(bumps, s, 2)));
+    }
+  }
+  SECTION("a camera beyond what Embree's float rays hold is not traced, and does not abort") {
+    Scene s = sceneFor(bumps);
+    s.camera = Camera{{1e300, 1e300, 1e300}, {10, 9.5, 8.5}, {0, 0, 1}, 30};
+    const Image image = render(bumps, s, 1);
+    CHECK(allFinite(image));
+    CHECK(litPixels(image) == 0);
+  }
   SECTION("opacity 1 everywhere stops at the first sample") {
     Scene s = sceneFor(bumps, 1.0);
     s.defaultTransferFunction.opacity = {{0, 1}};

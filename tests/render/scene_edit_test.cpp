@@ -65,17 +65,20 @@ TEST_CASE("assigning segments moves them between groups, never into two", "[edit
   Scene s;
   s.file = "edited.json";
   s.defaultTransferFunction = threePoints();
-  const size_t a = addGroup(s, "a"), b = addGroup(s, "b");
-  CHECK(s.groups[a].transferFunction.opacity.size() == 3);  // a copy of the default
-  assignSegments(s, int(a), {1, 2, 2, 3});
-  CHECK(s.groups[a].segments == std::vector<uint32_t>{1, 2, 3});
-  assignSegments(s, int(b), {2});
-  CHECK(s.groups[a].segments == std::vector<uint32_t>{1, 3});
-  CHECK(s.groups[b].segments == std::vector<uint32_t>{2});
-  assignSegments(s, -1, {3});  // back to the default
-  CHECK(s.groups[a].segments == std::vector<uint32_t>{1});
-  CHECK(segmentsOfGroup(s, -1, 5) == std::vector<uint32_t>{0, 3, 4});
-  CHECK(segmentsOfGroup(s, int(b), 5) == std::vector<uint32_t>{2});
+  const GroupId a = addGroup(s, "a"), b = addGroup(s, "b");
+  CHECK(a == GroupId::group(0));
+  CHECK(!a.isDefault());
+  CHECK(GroupId().isDefault());
+  CHECK(s.groups[a.index()].transferFunction.opacity.size() == 3);  // a copy of the default
+  assignSegments(s, a, {1, 2, 2, 3});
+  CHECK(s.groups[a.index()].segments == std::vector<uint32_t>{1, 2, 3});
+  assignSegments(s, b, {2});
+  CHECK(s.groups[a.index()].segments == std::vector<uint32_t>{1, 3});
+  CHECK(s.groups[b.index()].segments == std::vector<uint32_t>{2});
+  assignSegments(s, GroupId(), {3});  // back to the default
+  CHECK(s.groups[a.index()].segments == std::vector<uint32_t>{1});
+  CHECK(segmentsOfGroup(s, GroupId(), 5) == std::vector<uint32_t>{0, 3, 4});
+  CHECK(segmentsOfGroup(s, b, 5) == std::vector<uint32_t>{2});
   CHECK_NOTHROW(segmentGroups(s, 5));  // what the renderer checks
 
   // The edited scene saves and loads back.
