@@ -3,6 +3,7 @@
 // 1 internal error, 128 + N after signal N). CLI11 is compiled here only.
 #include <csignal>
 #include <iostream>
+#include <limits>
 
 #include <tbb/global_control.h>
 #include <CLI/CLI.hpp>
@@ -55,16 +56,39 @@ void installSignalHandlers() {
   for (int signal : {SIGINT, SIGTERM}) sigaction(signal, &action, nullptr);
 }
 
+// A range check that, unlike CLI::Range, refuses NaN.
+CLI::Validator finiteIn(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double x = 0;
+        if (!CLI::detail::lexical_cast(text, x) || !(x >= lo && x <= hi))
+          return "must be a number from " + CLI::detail::to_string(lo) + " to " + CLI::detail::to_string(hi);
+        return {};
+      },
+      "NUMBER in [" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]");
+}
+
+// A whole number >= 0, with a short message (CLI::NonNegativeNumber prints double's largest value).
+CLI::Validator nonNegativeWhole() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int64_t x = 0;
+        if (!CLI::detail::lexical_cast(text, x) || x < 0) return "must be a whole number >= 0";
+        return {};
+      },
+      "INTEGER >= 0");
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"TopoVol: topology-guided volume exploration on CPUs"};
   app.require_subcommand(1);
   int threads = 0;
   bool quiet = false;
   app.add_option("--threads", threads, "worker threads (default: all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeWhole());
   app.add_flag("-q,--quiet", quiet, "no progress line on the terminal");
   auto common = [&](CLI::App& cmd) {
-    cmd.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+    cmd.add_option("--threads", threads, "worker threads (default: all cores)")->check(nonNegativeWhole());
     cmd.add_flag("-q,--quiet", quiet, "no progress line on the terminal");
   };
 
@@ -79,7 +103,9 @@ int run(int argc, char** argv) {
   a->add_option("--tree", tree, "join, split or contour")->capture_default_str();
   a->add_option("--mesh", mesh, "freudenthal (TTK's triangulation) or trilinear (the rendered interpolant)")
       ->capture_default_str();
-  a->add_option("--persistence", analyze.persistence, "simplification threshold (value units)")->capture_default_str();
+  a->add_option("--persistence", analyze.persistence, "simplification threshold (value units)")
+      ->check(finiteIn(0, std::numeric_limits<double>::max()))
+      ->capture_default_str();
   a->add_flag("--relative", analyze.relative, "--persistence is a fraction of the value range");
   common(*a);
   a->add_option("--pairs", analyze.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)");
@@ -96,16 +122,20 @@ int run(int argc, char** argv) {
   GenerateOptions gen;
   std::vector<int64_t> genDims;
   std::string genType = "uint8";
-  int64_t size = -1;  // unset
+  int64_t size = 0;
   CLI::App* g = app.add_subcommand("generate", "write a synthetic volume (gaussians, phantom or noise)");
   g->add_option("name", gen.recipe.name, "gaussians, phantom or noise")->required();
   g->add_option("-o,--output", gen.output, "raw file to write")->required();
   g->add_option("--dims", genDims, "X,Y,Z (default 64,64,64)")->delimiter(',')->expected(3);
   g->add_option("--size", size, "N for an N^3 volume");
   g->add_option("--type", genType, "value type")->capture_default_str();
-  g->add_option("--seed", gen.recipe.seed, "random seed")->capture_default_str();
+  g->add_option("--seed", gen.recipe.seed, "random seed (a whole number >= 0)")
+      ->check(nonNegativeWhole())
+      ->capture_default_str();
   g->add_option("--count", gen.recipe.count, "gaussians: number of bumps")->capture_default_str();
-  g->add_option("--noise", gen.recipe.noise, "noise amplitude, fraction of the value range")->capture_default_str();
+  g->add_option("--noise", gen.recipe.noise, "noise amplitude, fraction of the value range")
+      ->check(finiteIn(0, 1))
+      ->capture_default_str();
   g->add_option("--levels", gen.recipe.levels, "noise: number of distinct values")->capture_default_str();
   common(*g);
 
@@ -120,7 +150,7 @@ int run(int argc, char** argv) {
   r->add_option("--passes", passes, "jittered passes averaged (default: the scene's)")->check(CLI::Range(1, 1 << 16));
   r->add_option("--width", width, "image width (default: the scene's)")->check(CLI::Range(1, 16384));
   r->add_option("--height", height, "image height (default: the scene's)")->check(CLI::Range(1, 16384));
-  r->add_option("--step", step, "sample distance in voxels (default: the scene's)")->check(CLI::Range(1e-6, 1e6));
+  r->add_option("--step", step, "sample distance in voxels (default: the scene's)")->check(finiteIn(1e-6, 1e6));
   r->add_option("--data", render.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   common(*r);
 
@@ -143,7 +173,7 @@ int run(int argc, char** argv) {
   w->add_option("--data", view.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
   w->add_option("--height", view.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
-  w->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  w->add_option("--threads", threads, "worker threads (default: all cores)")->check(nonNegativeWhole());
   w->add_flag("--stats", view.stats, "print frame rates and the time to the first image after each change");
 
   try {
@@ -179,11 +209,11 @@ int run(int argc, char** argv) {
     if (passes > 0) render.passes = passes;
     if (width > 0) render.width = width;
     if (height > 0) render.height = height;
-    if (step > 0) render.step = step;
+    if (r->count("--step")) render.step = step;
     return runRender(render, progress);
   }
-  if (!genDims.empty() && size >= 0) throw InputError("generate: give --dims or --size, not both");
-  if (size >= 0) gen.recipe.dims = {size, size, size};
+  if (!genDims.empty() && g->count("--size")) throw InputError("generate: give --dims or --size, not both");
+  if (g->count("--size")) gen.recipe.dims = {size, size, size};
   if (!genDims.empty()) gen.recipe.dims = {genDims[0], genDims[1], genDims[2]};
   if (!parseScalarType(genType, gen.recipe.type)) throw InputError("--type: unknown value type '" + genType + "'");
   return runGenerate(gen, progress);

@@ -2,8 +2,12 @@
 #include "ui/viewer_script.h"
 
 #include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "topology/input/volume.h"
@@ -47,6 +51,17 @@ const std::map<std::string, int>& verbs() {
   return v;
 }
 
+// A whole number from 0 to `most`, digits only ("2.5", "3e30" and "-1" are not).
+bool wholeNumber(const std::string& text, uint64_t most) {
+  if (text.empty() || text.size() > 19) return false;
+  uint64_t x = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+    x = x * 10 + uint64_t(c - '0');
+  }
+  return x <= most;
+}
+
 bool numbers(const std::string& text, int count) {
   std::istringstream in(text);
   double x;
@@ -58,6 +73,11 @@ bool numbers(const std::string& text, int count) {
 }  // namespace
 
 std::vector<ScriptStep> readViewerScript(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not a script");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(path + ": is not a regular file (a FIFO or a device?)");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the script");
   std::vector<ScriptStep> steps;
@@ -87,8 +107,20 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
     if (step.verb == "mesh" && !parseMeshConvention(step.argument, mesh)) fail("mesh needs freudenthal or trilinear");
     if (step.verb == "boundary" && step.argument != "voxel" && step.argument != "exact")
       fail("boundary needs voxel or exact");
+    static const std::set<std::string> idVerbs{"hide",   "show",       "select",         "select-add",
+                                               "assign", "tree-click", "tree-ctrl-click"};
+    if (idVerbs.count(step.verb) && !wholeNumber(step.argument, UINT32_MAX))
+      fail(step.verb + " needs a segment id, a whole number (got '" + step.argument.substr(0, 40) + "')");
+    if (step.verb == "wait-passes" && !(wholeNumber(step.argument, 1 << 16) && step.argument != "0"))
+      fail("wait-passes needs a whole number from 1 to 65536");
+    if (step.verb == "threshold" && !(std::stod(step.argument) >= 0 && std::stod(step.argument) <= 1))
+      fail("threshold needs a fraction of the value range, from 0 to 1");
+    if (step.verb == "orbit" && !(std::abs(std::stod(step.argument)) <= 1e6))
+      fail("orbit needs degrees from -1e6 to 1e6");
     steps.push_back(step);
   }
+  // The window quits after the last step, whether or not the script says so.
+  if (steps.empty() || steps.back().verb != "quit") steps.push_back({"quit", ""});
   return steps;
 }
 

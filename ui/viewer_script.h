@@ -24,7 +24,8 @@
 //   quit
 // A step that cannot run (no scene open, a segment that does not exist) ends the script with exit
 // status 2; so does a scene or volume that fails to open, after the remaining steps.
-// Blank lines and lines starting with # are skipped.
+// Blank lines and lines starting with # are skipped; after the last step the window quits (an
+// empty script opens the window and closes it). Segment ids are whole numbers ("2.5" is refused).
 #pragma once
 
 #include <string>

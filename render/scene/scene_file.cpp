@@ -357,12 +357,20 @@ std::vector<std::string> dataSearchPath(const std::string& option) {
 }
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs) {
+  // Only a regular file is opened: a folder cannot be read, and a FIFO or device could block.
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw InputError(path + ": no such scene file");
+  if (fs::is_directory(status)) throw InputError(path + ": is a folder, not a scene file");
+  if (!fs::is_regular_file(status)) throw InputError(path + ": is not a regular file (a FIFO or a device?)");
+  constexpr std::uintmax_t kMaxSceneBytes = 64 << 20;
+  if (fs::file_size(path, ec) > kMaxSceneBytes) throw InputError(path + ": larger than a scene file can be (64 MiB)");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the scene file");
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax, and numbers beyond double's range (1e999)
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   return readScene(doc, path, dataDirs);

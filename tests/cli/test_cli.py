@@ -151,6 +151,21 @@ class Cli(CliCase):
         self.assert_bad_input("generate", "unicorn", "-o", self.path("u.raw"), says=("unicorn",))
         self.assert_bad_input("generate", "noise", "--size", "0", "-o", self.path("u.raw"), says=("below 1",))
 
+    def test_numbers_are_parsed_strictly(self):
+        u = self.path("u.raw")
+        self.assert_bad_input("generate", "phantom", "--size", "-5", "-o", u, says=("below 1",))  # was 64^3
+        self.assert_bad_input("generate", "gaussians", "--count", "2000000000", "-o", u,
+                              says=("--count must be between 1 and 100000",))  # was 5.2 GB, then exit 1
+        self.assert_bad_input("generate", "phantom", "--seed", "-1", "-o", u, says=("--seed: must be a whole number",))
+        self.assert_bad_input("generate", "phantom", "--noise", "nan", "-o", u, says=("--noise",))
+        self.assertFalse(os.path.exists(u))
+        p = self.assert_bad_input("--threads", "-1", "analyze", u, says=("--threads: must be a whole number >= 0",))
+        self.assertLess(len(p.stderr), 200)  # no 309-digit bound
+        vol = self.path("phantom_8x8x8_uint8.raw")
+        run("generate", "phantom", "--size", "8", "-o", vol, check=0)
+        self.assert_bad_input("analyze", vol, "--persistence", "nan", says=("--persistence",))  # was exit 0
+        self.assert_bad_input("analyze", vol, "--persistence", "inf", says=("--persistence",))
+
     def test_extreme_volumes(self):
         cases = {
             "one_1x1x1_float32.raw": np.array([1.5], np.float32),

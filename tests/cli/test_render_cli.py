@@ -20,6 +20,10 @@ def iinfo(path):
     return subprocess.run(["iinfo", "-v", path], capture_output=True, text=True, check=True).stdout
 
 
+def default_scene():
+    return os.path.join(SCENES, "default.json")
+
+
 class RenderCli(CliCase):
     def scene(self, name, **changes):
         with open(os.path.join(SCENES, "default.json")) as f:
@@ -116,6 +120,14 @@ class RenderCli(CliCase):
         with open(script, "w") as f:
             f.write("orbit\n")
         self.assert_bad_input("view", default, "--script", script, says=("bad.txt:1", "orbit needs a number"))
+        for text, says in (("hide 2.5\n", "hide needs a segment id"), ("hide 3e30\n", "hide needs a segment id"),
+                           ("hide 99999999999999999999\n", "hide needs a segment id"),
+                           ("threshold -1\n", "threshold needs a fraction"), ("orbit 1e308\n", "orbit needs degrees"),
+                           ("wait-passes 0\n", "wait-passes needs a whole number")):
+            with open(script, "w") as f:
+                f.write(text)
+            self.assert_bad_input("view", default, "--script", script, says=("bad.txt:1", says))
+        self.assert_bad_input("view", default, "--script", self.dir, says=("is a folder, not a script",))
         env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
         p = subprocess.run([cli_case.TOPOVOL, "view", default], capture_output=True, text=True, env=env)
         self.assertEqual(p.returncode, 2, p.stderr)
@@ -128,6 +140,22 @@ class RenderCli(CliCase):
                     "--width", "32", "--height", "32", "--passes", "1", check=0)
             self.assertIn("segments", p.stdout)
             self.assertTrue(os.path.getsize(out) > 0)
+
+    def test_scene_files_that_are_not_scenes(self):
+        out = self.path("x.png")
+        big = self.path("big.json")
+        with open(big, "w") as f:
+            f.write('{"volume": {"generate": {"name": "phantom"}}, "transfer_function": {"opacity": [[0, 1e999]]}}')
+        self.assert_bad_input("render", big, "-o", out, says=("big.json: not valid JSON", "1e999"))  # was exit 1
+        os.mkdir(self.path("folder.json"))
+        self.assert_bad_input("render", self.path("folder.json"), "-o", out, says=("is a folder, not a scene file",))
+        fifo = self.path("fifo.json")
+        os.mkfifo(fifo)
+        p = subprocess.run([cli_case.TOPOVOL, "render", fifo, "-o", out], capture_output=True, text=True, timeout=20)
+        self.assertEqual(p.returncode, 2, p.stderr)  # it blocked forever
+        self.assertIn("not a regular file", p.stderr)
+        self.assert_bad_input("render", default_scene(), "-o", out, "--step", "nan", says=("--step",))  # was ignored
+        self.assertFalse(os.path.exists(out))
 
     def test_huge_steps_with_exact_boundaries(self):
         # A skipped sample past the volume's end was read from outside its block (segfault at 1e6).

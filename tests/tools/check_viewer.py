@@ -153,6 +153,10 @@ def check_opening(work):
 def main():
     work = tempfile.mkdtemp(prefix="topovol_view_")
     try:
+        # A script that is empty, or lacks quit, runs its steps and closes the window (it hung).
+        view_script(work, "empty", [SCENE], "# nothing\n")
+        view_script(work, "no_quit", [SCENE], f"wait-passes 2\nsave-image {work}/no_quit.png\n")
+        assert os.path.getsize(f"{work}/no_quit.png") > 0
         view(work, "a")
         view(work, "b")
         window = png_pixels(f"{work}/a_window.png", work)

@@ -85,7 +85,9 @@ const std::vector<std::string>& recipeNames() {
 Volume generateVolume(const GenerateRecipe& r) {
   if (std::find(recipeNames().begin(), recipeNames().end(), r.name) == recipeNames().end())
     throw InputError("generate: unknown volume '" + r.name + "' (known: gaussians, phantom, noise)");
-  if (r.name == "gaussians" && r.count < 1) throw InputError("generate: --count must be at least 1");
+  if (r.name == "gaussians" && !(r.count >= 1 && r.count <= kMaxBumps))
+    throw InputError("generate: --count must be between 1 and " + std::to_string(kMaxBumps) + " (got " +
+                     std::to_string(r.count) + ")");
   if (r.name == "noise" && r.levels < 1) throw InputError("generate: --levels must be at least 1");
   if (!(r.noise >= 0 && r.noise <= 1)) throw InputError("generate: --noise must be in [0, 1]");
   Volume v = makeVolume(r.dims, r.type, "generated " + r.name);

@@ -19,6 +19,9 @@ struct GenerateRecipe {
   int levels = 4;      // noise: number of distinct values (many ties)
 };
 
+// Most bumps a gaussians volume may have: each costs a pass over the voxels near it.
+inline constexpr int kMaxBumps = 100000;
+
 // The recipe names generateVolume knows.
 const std::vector<std::string>& recipeNames();
 
