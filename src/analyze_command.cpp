@@ -43,6 +43,7 @@ int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
     throw InputError("--persistence must be >= 0" + std::string(o.relative ? " and <= 1 with --relative" : ""));
   for (const std::string* out : {&o.pairsCsv, &o.curveCsv, &o.treeJson, &o.segmentsRaw, &o.nodesCsv, &o.arcsCsv})
     if (!out->empty()) checkOutputPath(*out);
+  checkOutputsApart({o.pairsCsv, o.curveCsv, o.treeJson, o.segmentsRaw, o.nodesCsv, o.arcsCsv}, {o.volumePath});
   Scene scene;  // the volume file alone, with the command's tree and threshold
   scene.volume.path = o.volumePath;
   scene.volume.file = o.volumeFile;

@@ -1,4 +1,5 @@
 // topovol export: the scene's classification as an OpenVDB file for Blender.
+#include <filesystem>
 #include <iostream>
 
 #include "render/output/vdb_export.h"
@@ -10,7 +11,10 @@ namespace topovol {
 
 int runExport(const ExportCommandOptions& o, Progress& progress) {
   checkOutputPath(o.output);
+  if (std::filesystem::path(o.output).extension() != ".vdb")
+    throw InputError(o.output + ": the export is an OpenVDB file: name it .vdb");
   const Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
+  checkOutputsApart({o.output}, {o.scenePath, scene.volume.path});
   const SceneData data = prepareScene(scene, progress);
   progress.begin("building and writing the grids");
   ExportOptions options;

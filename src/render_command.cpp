@@ -8,6 +8,7 @@
 #include "render/renderer.h"
 #include "render/scene/scene_data.h"
 #include "src/commands.h"
+#include "topology/base/atomic_file.h"
 
 namespace topovol {
 
@@ -32,6 +33,7 @@ double mebibytes(int64_t bytes) { return double(bytes) / (1 << 20); }
 int runRender(const RenderOptions& o, Progress& progress) {
   checkImagePath(o.output);
   Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
+  checkOutputsApart({o.output}, {o.scenePath, scene.volume.path});
   applyOverrides(o, scene);
   const auto start = std::chrono::steady_clock::now();
   const SceneData data = prepareScene(scene, progress);

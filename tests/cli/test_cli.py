@@ -4,7 +4,7 @@ outputs, determinism across thread counts, and the files analyze writes.
 
 usage: test_cli.py TOPOVOL
 """
-import csv, json, os, sys, unittest
+import csv, json, os, stat, sys, unittest
 
 import numpy as np
 
@@ -150,6 +150,30 @@ class Cli(CliCase):
         self.assertIn("--dims 8,8,8", p.stdout)
         self.assert_bad_input("generate", "unicorn", "-o", self.path("u.raw"), says=("unicorn",))
         self.assert_bad_input("generate", "noise", "--size", "0", "-o", self.path("u.raw"), says=("below 1",))
+
+    def test_outputs_never_replace_inputs_links_or_devices(self):
+        vol = self.path("phantom_8x8x8_uint8.raw")
+        run("generate", "phantom", "--size", "8", "-o", vol, check=0)
+        before = read(vol, "rb")
+        self.assert_bad_input("analyze", vol, "--segments", vol, says=("is an input of this command",))
+        self.assertEqual(read(vol, "rb"), before)  # it was overwritten with exit 0
+        a = self.path("a.csv")
+        self.assert_bad_input("analyze", vol, "--pairs", a, "--curve", os.path.join(self.dir, ".", "a.csv"),
+                              says=("named for two outputs",))
+        self.assertFalse(os.path.exists(a))
+        fifo = self.path("fifo.csv")
+        os.mkfifo(fifo)
+        self.assert_bad_input("analyze", vol, "--pairs", fifo, says=("is not a regular file",))
+        self.assertTrue(stat.S_ISFIFO(os.lstat(fifo).st_mode))  # was replaced by a regular file
+        target = self.path("target.csv")
+        with open(target, "w") as f:
+            f.write("kept\n")
+        os.symlink(target, self.path("link.csv"))
+        self.assert_bad_input("analyze", vol, "--pairs", self.path("link.csv"), says=("is a symbolic link",))
+        self.assertTrue(os.path.islink(self.path("link.csv")))
+        self.assertEqual(read(target), "kept\n")
+        self.assert_bad_input("export", "default", "-o", self.path("x.png"), says=("name it .vdb",))  # wrote a VDB
+        self.assertFalse(os.path.exists(self.path("x.png")))
 
     def test_numbers_are_parsed_strictly(self):
         u = self.path("u.raw")

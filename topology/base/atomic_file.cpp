@@ -34,9 +34,31 @@ bool syncPath(const fs::path& path, int flags) {
 
 void checkOutputPath(const std::string& path) {
   if (path.empty()) throw InputError("an output file name is empty");
-  if (fs::is_directory(path)) throw InputError(path + ": is a folder, not a file");
+  std::error_code ec;
+  const fs::file_status link = fs::symlink_status(path, ec);
+  if (fs::is_symlink(link)) throw InputError(path + ": is a symbolic link: give the file it points to");
+  if (fs::is_directory(link)) throw InputError(path + ": is a folder, not a file");
+  if (fs::exists(link) && !fs::is_regular_file(link))
+    throw InputError(path + ": is not a regular file (a device or a FIFO): it would be replaced");
   const fs::path folder = folderOf(path);
   if (!fs::is_directory(folder)) throw InputError(path + ": folder " + folder.string() + " does not exist");
+}
+
+void checkOutputsApart(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
+  // Compared as absolute, normalized paths, and as the same file where both exist (hard links).
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (fs::weakly_canonical(fs::absolute(a, ec), ec) == fs::weakly_canonical(fs::absolute(b, ec), ec)) return true;
+    return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+  };
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i].empty()) continue;
+    for (const std::string& in : inputs)
+      if (!in.empty() && same(outputs[i], in))
+        throw InputError(outputs[i] + ": is an input of this command; writing it would destroy it");
+    for (size_t j = 0; j < i; ++j)
+      if (!outputs[j].empty() && same(outputs[i], outputs[j])) throw InputError(outputs[i] + ": named for two outputs");
+  }
 }
 
 TemporaryFile::TemporaryFile(const std::string& target, bool keepExtension) : target_(target) {

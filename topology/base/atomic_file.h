@@ -10,9 +10,14 @@
 
 namespace topovol {
 
-// Throws InputError unless `path` could be written: its folder exists and it is not a folder.
-// Commands call it before long work so a typo fails at once.
+// Throws InputError unless `path` could be written: its folder exists, and it is not a folder, a
+// symbolic link or a device (which renaming over would replace). Commands call it before long
+// work so a typo fails at once.
 void checkOutputPath(const std::string& path);
+
+// Throws InputError if an output is one of the inputs (it would be destroyed) or two outputs are
+// the same file. Empty names are skipped.
+void checkOutputsApart(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
 // A temporary file ".NAME.tmpPID" beside `target` (ending in NAME's extension again when
 // `keepExtension`, for writers that choose the format by it), removed unless committed.
