@@ -4,7 +4,7 @@ outputs, determinism across thread counts, and the files analyze writes.
 
 usage: test_cli.py TOPOVOL
 """
-import csv, json, os, stat, sys, unittest
+import csv, json, os, stat, subprocess, sys, unittest
 
 import numpy as np
 
@@ -174,6 +174,21 @@ class Cli(CliCase):
         self.assertEqual(read(target), "kept\n")
         self.assert_bad_input("export", "default", "-o", self.path("x.png"), says=("name it .vdb",))  # wrote a VDB
         self.assertFalse(os.path.exists(self.path("x.png")))
+
+    def test_temporary_files_of_killed_runs_are_cleaned(self):
+        vol = self.path("phantom_8x8x8_uint8.raw")
+        run("generate", "phantom", "--size", "8", "-o", vol, check=0)
+        gone = subprocess.Popen(["true"])
+        gone.wait()  # its PID is free now: as a run killed with -9
+        stale, live = self.path(f".p.csv.tmp{gone.pid}"), self.path(f".p.csv.tmp{os.getpid()}")
+        other = self.path(f".q.csv.tmp{gone.pid}")  # another output's: left for its own next run
+        for name in (stale, live, other):
+            with open(name, "w") as f:
+                f.write("partial")
+        run("analyze", vol, "--pairs", self.path("p.csv"), check=0)
+        self.assertFalse(os.path.exists(stale))
+        self.assertTrue(os.path.exists(live))  # its process (this test) still runs
+        self.assertTrue(os.path.exists(other))
 
     def test_numbers_are_parsed_strictly(self):
         u = self.path("u.raw")

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include "topology/base/error.h"
@@ -61,9 +62,30 @@ void checkOutputsApart(const std::vector<std::string>& outputs, const std::vecto
   }
 }
 
+namespace {
+// Removes the temporary files of `target` that a killed run of ours left (kill -9, a crash):
+// ".NAME.tmpPID" and ".NAME.tmpPID.EXT" whose process no longer exists.
+void removeStaleTemporaries(const fs::path& target) {
+  const std::string prefix = "." + target.filename().string() + ".tmp";
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(folderOf(target), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0 || !e.is_regular_file(ec)) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::string tail = rest.substr(0, rest.find('.'));  // the PID
+    const std::string suffix = rest.substr(tail.size());
+    if (tail.empty() || tail.size() > 9 || tail.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (!suffix.empty() && suffix != target.extension().string()) continue;
+    const pid_t pid = pid_t(std::stol(tail));
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
+}
+}  // namespace
+
 TemporaryFile::TemporaryFile(const std::string& target, bool keepExtension) : target_(target) {
   checkOutputPath(target);
   const fs::path t(target);
+  removeStaleTemporaries(t);
   temp_ = (folderOf(t) / ("." + t.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())) +
                           (keepExtension ? t.extension().string() : std::string())))
               .string();
