@@ -113,10 +113,10 @@ std::vector<ScriptStep> readViewerScript(const std::string& path) {
       fail(step.verb + " needs a segment id, a whole number (got '" + step.argument.substr(0, 40) + "')");
     if (step.verb == "wait-passes" && !(wholeNumber(step.argument, 1 << 16) && step.argument != "0"))
       fail("wait-passes needs a whole number from 1 to 65536");
-    if (step.verb == "threshold" && !(std::stod(step.argument) >= 0 && std::stod(step.argument) <= 1))
+    const double first = takes > 0 ? std::stod(step.argument) : 0;  // checked by numbers() above
+    if (step.verb == "threshold" && !(first >= 0 && first <= 1))
       fail("threshold needs a fraction of the value range, from 0 to 1");
-    if (step.verb == "orbit" && !(std::abs(std::stod(step.argument)) <= 1e6))
-      fail("orbit needs degrees from -1e6 to 1e6");
+    if (step.verb == "orbit" && !(std::abs(first) <= 1e6)) fail("orbit needs degrees from -1e6 to 1e6");
     steps.push_back(step);
   }
   // The window quits after the last step, whether or not the script says so.

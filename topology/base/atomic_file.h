@@ -30,7 +30,6 @@ class TemporaryFile {
   TemporaryFile& operator=(const TemporaryFile&) = delete;
 
   const std::string& path() const { return temp_; }
-  const std::string& target() const { return target_; }
   // Flushes the written file to disk (fsync). Throws InputError naming the target if that fails,
   // Cancelled if the process was interrupted (see interrupt()).
   void sync() const;
