@@ -169,12 +169,14 @@ int run(int argc, char** argv) {
   CLI::App* w = app.add_subcommand("view", "open the interactive window on a scene or a volume");
   w->add_option("path", view.path,
                 "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
-  w->add_option("--script", view.scriptPath, "run these steps, then quit (see ui/viewer_script.h)");
+  w->add_option("--script", view.scriptPath, "run these steps, one a line, then quit (listed below)");
   w->add_option("--data", view.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
   w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
   w->add_option("--height", view.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
   w->add_option("--threads", threads, "worker threads (default: all cores)")->check(nonNegativeWhole());
   w->add_flag("--stats", view.stats, "print frame rates and the time to the first image after each change");
+  w->footer("Script steps (--script; each waits for the work before it; # starts a comment line):\n" +
+            scriptReference());
 
   try {
     app.parse(argc, argv);

@@ -27,6 +27,15 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(render_tests)
 
+add_executable(ui_tests
+  ui/script_test.cpp
+  ui/session_test.cpp
+)
+target_link_libraries(ui_tests PRIVATE topovol_ui Catch2::Catch2WithMain)
+target_include_directories(ui_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(ui_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(ui_tests)
+
 # Real data and independent tools' outputs live in ../shared beside the checkout (CI has it too).
 set(TOPOVOL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "folder with data/ and reference/")
 if(NOT EXISTS "${TOPOVOL_SHARED_DIR}/data/MANIFEST.md")

@@ -6,14 +6,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
 
 add_library(topovol_ui STATIC
+  panels.cpp
   persistence_panel.cpp
   render_worker.cpp
+  script.cpp
   scripted_pointer.cpp
+  session.cpp
   transfer_function_panel.cpp
   tree_panel.cpp
-  viewer.cpp
   viewer_loading.cpp
-  viewer_script.cpp
+  window.cpp
 )
 target_include_directories(topovol_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(topovol_ui PUBLIC topovol_render topovol_output PRIVATE glfw OpenGL::GL PkgConfig::IMGUI)

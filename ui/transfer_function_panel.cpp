@@ -31,10 +31,10 @@ std::string groupLabel(const Scene& scene, GroupId g, size_t segmentCount) {
 
 }  // namespace
 
-bool TransferFunctionPanel::draw(Scene& scene, const View& view) {
+bool TransferFunctionPanel::draw(Scene& scene, GroupId& editing, const View& view) {
   if (!editing.isDefault() && editing.index() >= scene.groups.size()) editing = GroupId();
-  bool changed = groupList(scene, view);
-  TransferFunction& tf = edited(scene);
+  bool changed = groupList(scene, editing, view);
+  TransferFunction& tf = groupTransferFunction(scene, editing);
   const std::vector<std::string>& maps = colorMapNames();
   const auto current = std::find(maps.begin(), maps.end(), tf.colorMapName);
   if (ImGui::BeginCombo("colour map", current == maps.end() ? "(points)" : current->c_str())) {
@@ -56,7 +56,7 @@ bool TransferFunctionPanel::draw(Scene& scene, const View& view) {
   return changed;
 }
 
-bool TransferFunctionPanel::groupList(Scene& scene, const View& view) {
+bool TransferFunctionPanel::groupList(Scene& scene, GroupId& editing, const View& view) {
   bool changed = false;
   if (ImGui::BeginCombo("edit", groupLabel(scene, editing, view.segmentCount).c_str())) {
     for (size_t code = 0; code <= scene.groups.size(); ++code) {

@@ -13,7 +13,6 @@
 namespace topovol {
 
 struct TransferFunctionPanel {
-  GroupId editing;    // whose transfer function is edited
   int dragging = -1;  // the opacity point under the mouse button, or -1
   float axisTop = 1;  // the opacity at the top of the editor's plot
 
@@ -26,15 +25,12 @@ struct TransferFunctionPanel {
     size_t segmentCount = 0;
   };
 
-  // Draws the panel; true if it changed the scene.
-  bool draw(Scene& scene, const View& view);
+  // Draws the panel for the transfer function of `editing` (which the panel may change: the
+  // list of groups picks another); true if it changed the scene.
+  bool draw(Scene& scene, GroupId& editing, const View& view);
 
   // Where (value, opacity) was on the screen in the last frame drawn, for scripted clicks.
   std::array<float, 2> screenAt(double value, double opacity) const;
-
-  TransferFunction& edited(Scene& scene) const {
-    return editing.isDefault() ? scene.defaultTransferFunction : scene.groups[editing.index()].transferFunction;
-  }
 
  private:
   bool editor(TransferFunction& tf, const View& view);
@@ -43,7 +39,7 @@ struct TransferFunctionPanel {
   std::array<float, 2> plotCorner_{0, 0};
   float plotWidth_ = 1, plotHeight_ = 1;
   double valueLo_ = 0, valueSpan_ = 1;
-  bool groupList(Scene& scene, const View& view);
+  bool groupList(Scene& scene, GroupId& editing, const View& view);
 };
 
 }  // namespace topovol

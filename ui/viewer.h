@@ -9,12 +9,15 @@ namespace topovol {
 struct ViewerOptions {
   std::string path;  // a scene file (.json) or a volume file; empty: open one from the window
   std::string dataDir;
-  std::string scriptPath;  // steps to run, then quit (see viewer_script.h); empty: interactive
+  std::string scriptPath;  // steps to run, then quit (scriptReference); empty: interactive
   int width = 1280, height = 720;
   bool stats = false;  // print frame rates and the latency of the first image after each change
 };
 
 // Runs the window until it is closed (or the script quits). Returns the process exit status.
 int runViewer(const ViewerOptions& options);
+
+// The steps a script can take, with their arguments and what they do, a line each.
+std::string scriptReference();
 
 }  // namespace topovol

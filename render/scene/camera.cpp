@@ -1,4 +1,4 @@
-// Camera math: primary ray directions and the default framing view.
+// Camera math: primary ray directions, the default framing view and the camera moves.
 #include "render/scene/camera.h"
 
 #include <cmath>
@@ -6,7 +6,37 @@
 
 namespace topovol {
 
-namespace {}  // namespace
+namespace {
+
+Vec3 rotated(const Vec3& v, const Vec3& axis, double radians) {  // Rodrigues, axis a unit vector
+  const double c = std::cos(radians), s = std::sin(radians);
+  const double d = dot(v, axis);
+  const Vec3 x = cross(axis, v);
+  Vec3 out;
+  for (int a = 0; a < 3; ++a) out[a] = v[a] * c + x[a] * s + axis[a] * d * (1 - c);
+  return out;
+}
+
+}  // namespace
+
+void orbit(Camera& c, double azimuthDegrees, double elevationDegrees) {
+  Vec3 offset = sub(c.eye, c.target);
+  const Vec3 up = normalized(c.up);
+  offset = rotated(offset, up, azimuthDegrees * std::numbers::pi / 180);
+  const Vec3 right = normalized(cross(up, offset));
+  const Vec3 raised = rotated(offset, right, elevationDegrees * std::numbers::pi / 180);
+  const Vec3 dir = normalized(raised);
+  if (std::abs(dot(dir, up)) < 0.98) offset = raised;
+  for (int a = 0; a < 3; ++a) c.eye[a] = c.target[a] + offset[a];
+}
+
+void zoom(Camera& c, double factor) {
+  Camera zoomed = c;
+  for (int a = 0; a < 3; ++a) zoomed.eye[a] = c.target[a] + (c.eye[a] - c.target[a]) * factor;
+  for (double x : zoomed.eye)
+    if (!(std::abs(x) <= kMaxCameraCoordinate)) return;
+  if (zoomed.eye != c.target) c = zoomed;
+}
 
 std::array<Vec3, 2> worldBounds(const Volume& v) {
   std::array<Vec3, 2> box;

@@ -1,4 +1,5 @@
-// Pinhole camera: primary rays through an image's pixels, and a default view framing a volume.
+// Pinhole camera: primary rays through an image's pixels, a default view framing a volume, and the
+// window's camera moves.
 #pragma once
 
 #include <array>
@@ -12,6 +13,14 @@ namespace topovol {
 // The volume's world-space box: voxel centres at origin + index * spacing, each voxel owning the
 // cell within half a voxel of its centre.
 std::array<Vec3, 2> worldBounds(const Volume& volume);
+
+// Turns the eye about the target: `azimuth` degrees about the up axis, `elevation` about the
+// camera's right axis (a turn that would come within about 11 degrees of a pole is left out).
+void orbit(Camera& camera, double azimuthDegrees, double elevationDegrees);
+
+// Moves the eye towards (factor < 1) or away from the target; a move that would reach the target
+// or leave the coordinates scene files allow (kMaxCameraCoordinate) is not made.
+void zoom(Camera& camera, double factor);
 
 // A three-quarter view from above that fits the volume's bounding sphere into the field of view.
 Camera frameVolume(const Volume& volume, double fovDegrees = 30);

@@ -1,6 +1,8 @@
 // Per-segment transfer-function groups and visibility from a scene's groups and hidden list.
 #include "render/scene/scene_segments.h"
 
+#include <utility>
+
 #include <string>
 
 namespace topovol {
@@ -34,6 +36,10 @@ std::vector<char> shownSegments(const Scene& scene, size_t segmentCount) {
 
 const TransferFunction& groupTransferFunction(const Scene& scene, GroupId g) {
   return g.isDefault() ? scene.defaultTransferFunction : scene.groups[g.index()].transferFunction;
+}
+
+TransferFunction& groupTransferFunction(Scene& scene, GroupId g) {
+  return const_cast<TransferFunction&>(groupTransferFunction(std::as_const(scene), g));
 }
 
 const std::string& groupName(const Scene& scene, GroupId g) {

@@ -18,6 +18,7 @@ std::vector<char> shownSegments(const Scene& scene, size_t segmentCount);
 
 // The transfer function of a group, and its name ("" for the default).
 const TransferFunction& groupTransferFunction(const Scene& scene, GroupId g);
+TransferFunction& groupTransferFunction(Scene& scene, GroupId g);
 const std::string& groupName(const Scene& scene, GroupId g);
 
 }  // namespace topovol

@@ -1,0 +1,155 @@
+// The window's session without a window: opening in the background, hiding, selecting,
+// re-thresholding, another tree, refining to N passes, a failed open that keeps the session.
+#include "ui/session.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "render/scene/scene_edit.h"
+
+using namespace topovol;
+
+namespace {
+
+const std::string kDefaultScene = std::string(TOPOVOL_SOURCE_DIR) + "/scenes/default.json";
+
+// Polls as the window's loop does until `done`; fails after two minutes.
+template <class Done> void waitFor(Session& s, Done done) {
+  const auto until = Session::Clock::now() + std::chrono::minutes(2);
+  for (;;) {
+    s.poll();
+    s.takeFrame();
+    if (done()) return;
+    REQUIRE(Session::Clock::now() < until);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+void openDefault(Session& s) {
+  s.imageSize = {48, 40};
+  s.open(kDefaultScene);
+  waitFor(s, [&] { return !s.busy(); });
+  REQUIRE(s.loaded());
+}
+
+std::set<uint32_t> hiddenIn(const Scene& scene) { return {scene.hidden.begin(), scene.hidden.end()}; }
+
+}  // namespace
+
+TEST_CASE("a scene opens in the background with its segments, histograms and image size", "[ui]") {
+  Session s({});
+  CHECK_FALSE(s.loaded());
+  openDefault(s);
+  CHECK(s.sceneVersion == 1);
+  CHECK(s.segmentCount() >= 3);
+  CHECK(s.histograms.size() == s.segmentCount() * kHistogramBins);
+  CHECK(s.scene.render.width == 48);
+  CHECK(s.scene.camera.has_value());
+  CHECK(s.sessionPath == kDefaultScene.substr(0, kDefaultScene.size() - 5) + ".session.json");
+  CHECK_FALSE(s.failed);
+}
+
+TEST_CASE("a selection shows only the selected segments; ctrl-click adds and takes out", "[ui]") {
+  Session s({});
+  openDefault(s);
+  const std::set<uint32_t> hiddenBefore = hiddenIn(s.scene);
+  s.select(1, false);
+  std::set<uint32_t> others;
+  for (uint32_t id = 0; id < s.segmentCount(); ++id)
+    if (id != 1) others.insert(id);
+  CHECK(hiddenIn(s.shownScene()) == others);
+  CHECK(hiddenIn(s.scene) == hiddenBefore);  // the scene itself is not changed
+  s.select(2, true);
+  CHECK(s.selection == std::vector<uint32_t>{1, 2});
+  s.select(2, true);
+  CHECK(s.selection == std::vector<uint32_t>{1});
+  s.select(2, false);
+  CHECK(s.selection == std::vector<uint32_t>{2});
+  s.clearSelection();
+  CHECK(hiddenIn(s.shownScene()) == hiddenBefore);
+}
+
+TEST_CASE("hiding and showing edit the scene's hidden list once per segment", "[ui]") {
+  Session s({});
+  openDefault(s);
+  s.setHidden(2, true);
+  s.setHidden(2, true);
+  CHECK(std::count(s.scene.hidden.begin(), s.scene.hidden.end(), 2u) == 1);
+  s.setHidden(2, false);
+  CHECK(std::count(s.scene.hidden.begin(), s.scene.hidden.end(), 2u) == 0);
+}
+
+TEST_CASE("a new threshold re-segments in the background and drops ids that are gone", "[ui]") {
+  Session s({});
+  openDefault(s);
+  const size_t before = s.segmentCount();
+  const uint32_t last = uint32_t(before - 1);
+  s.setHidden(last, true);
+  s.select(0, false);
+  s.setThreshold(0.9);
+  s.setThreshold(1.0);  // while the first runs: the latest wins
+  waitFor(s, [&] { return !s.busy(); });
+  CHECK(s.scene.persistence == 1.0);
+  CHECK(s.segmentCount() == 1);  // above the range one segment is left
+  CHECK(s.segmentationVersion >= 2);
+  CHECK(s.selection.empty());
+  CHECK(std::none_of(s.scene.hidden.begin(), s.scene.hidden.end(), [&](uint32_t id) { return id >= 1; }));
+  for (const SegmentGroup& g : s.scene.groups) CHECK(g.segments.empty());
+}
+
+TEST_CASE("another tree is computed in the background and replaces the shown one", "[ui]") {
+  Session s({});
+  openDefault(s);
+  const uint64_t topologies = s.topologyVersion;
+  s.setTree(TreeType::Join, s.scene.mesh);
+  CHECK(s.treeSeconds() >= 0);
+  waitFor(s, [&] { return !s.busy(); });
+  CHECK(s.data.topology.type == TreeType::Join);
+  CHECK(s.topologyVersion == topologies + 1);
+  CHECK(s.segmentCount() == s.segmentation->segments.size());
+}
+
+TEST_CASE("waiting for N passes ends with an image of exactly N passes", "[ui]") {
+  Session s({});
+  openDefault(s);
+  waitFor(s, [&] { return s.waitPasses(2); });
+  CHECK(s.frame().passes == 2);
+  CHECK(s.frame().image.width == 48);
+  s.setHidden(1, true);
+  CHECK_FALSE(s.waitPasses(2));  // the image shown is of the scene before
+  waitFor(s, [&] { return s.waitPasses(2); });
+}
+
+TEST_CASE("a file that fails to open is reported and the open session stays", "[ui]") {
+  Session s({});
+  openDefault(s);
+  const size_t segments = s.segmentCount();
+  s.open("/no/such/scene.json");
+  waitFor(s, [&] { return !s.busy(); });
+  CHECK(s.failed);
+  CHECK_THAT(s.loadError, Catch::Contains("/no/such/scene.json"));
+  CHECK(s.loaded());
+  CHECK(s.segmentCount() == segments);
+  CHECK(s.sceneVersion == 1);
+}
+
+TEST_CASE("the histogram counts the selection, or the edited function's segments", "[ui]") {
+  Session s({});
+  openDefault(s);
+  const std::vector<float>& all = s.histogram();
+  REQUIRE(all.size() == size_t(kHistogramBins));
+  CHECK(*std::max_element(all.begin(), all.end()) == 1.0f);
+  CHECK(s.histogramSegmentCount() == segmentsOfGroup(s.scene, GroupId(), s.segmentCount()).size());
+  s.select(1, false);
+  const std::vector<float> one = s.histogram();
+  CHECK(s.histogramSegmentCount() == 1);
+  for (float x : one) CHECK((x >= 0 && x <= 1));
+  s.editing = GroupId::group(0);  // the default scene's first group, "cavity"
+  s.clearSelection();
+  s.histogram();
+  CHECK(s.histogramSegmentCount() == s.scene.groups[0].segments.size());
+}

@@ -1,0 +1,41 @@
+// The window's panels over the image: render settings and files, the segment list, persistence,
+// the tree widget and the transfer functions. They draw a Session and make their edits through it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "ui/persistence_panel.h"
+#include "ui/scripted_pointer.h"
+#include "ui/session.h"
+#include "ui/transfer_function_panel.h"
+#include "ui/tree_panel.h"
+
+namespace topovol {
+
+struct Panels {
+  PersistencePanel persistence;
+  TreePanel tree;
+  TransferFunctionPanel transferFunctions;
+  ScriptedPointer pointer;  // the script's mouse, fed to ImGui by the window
+
+  // Draws every panel (between ImGui::NewFrame and ImGui::Render).
+  void draw(Session& session);
+  // Whether the panels have been drawn for the scene open now (scripted clicks need the layout).
+  bool drawnFor(const Session& session) const { return drawnScene_ == session.sceneVersion; }
+
+ private:
+  void follow(const Session& session);  // forgets the layouts of what the session replaced
+  void scenePanel(Session& session);
+  void segmentsPanel(Session& session);
+  void persistencePanel(Session& session);
+  void treePanel(Session& session);
+  void transferFunctionPanel(Session& session);
+
+  std::array<char, 1024> openField_{};
+  std::string fieldPath_;  // the session's loadingPath last copied into openField_
+  uint64_t drawnScene_ = 0, plottedTopology_ = 0, laidOutSegmentation_ = 0;
+};
+
+}  // namespace topovol

@@ -1,0 +1,116 @@
+// The window's session without the window: the open scene and what was computed from it, the
+// background jobs (open, another tree, another threshold), the edits the panels and the script
+// make, and the render thread. Nothing here draws, so tests drive it as the window does.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ui/background_job.h"
+#include "ui/render_worker.h"
+#include "ui/viewer_loading.h"
+
+namespace topovol {
+
+struct Session {
+  using Clock = std::chrono::steady_clock;
+  struct Change {  // a scene handed to the render thread
+    Clock::time_point at;
+    bool cameraMove = false;
+  };
+
+  // `published` is called on the render thread after each new frame (the window wakes on it).
+  explicit Session(std::vector<std::string> dataDirs, std::function<void()> published = {});
+  ~Session() { close(); }
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  Scene scene;
+  SceneData data;  // its segmentation is moved into `segmentation`
+  std::shared_ptr<const Segmentation> segmentation;
+  std::vector<int64_t> histograms;          // kHistogramBins per segment
+  std::vector<uint32_t> selection;          // segments picked in the tree widget; empty: no filter
+  GroupId editing;                          // whose transfer function the editor edits
+  std::array<int, 2> imageSize{1280, 720};  // of the window's framebuffer
+  std::string sessionPath, imagePath;       // where the buttons save
+  std::string message, loadError;           // what the last save or job said; why the last open failed
+  std::string loadingPath;                  // of the last open()
+  bool failed = false;                      // something failed (the script's exit status)
+  // Count the scenes opened, the trees and the segmentations taken (panels redo their layouts).
+  uint64_t sceneVersion = 0, topologyVersion = 0, segmentationVersion = 0;
+  std::shared_ptr<Progress> jobProgress = std::make_shared<Progress>();  // of the open or tree job
+
+  bool loaded() const { return worker_ != nullptr; }
+  bool busy() const { return loadJob_.running() || treeJob_.running() || segmentJob_.running(); }
+  bool opening() const { return loadJob_.running() || treeJob_.running(); }            // the open button waits
+  double treeSeconds() const { return treeJob_.running() ? treeJob_.seconds() : -1; }  // -1: no tree computing
+  bool simplifying() const { return segmentJob_.running(); }
+  size_t segmentCount() const { return segmentation ? segmentation->segments.size() : 0; }
+
+  // What is shown: the scene, and with a selection only the selected segments.
+  Scene shownScene() const;
+
+  // Opens a scene file or a volume file in the background; the current session stays until the
+  // new one is ready, and stays if it fails.
+  void open(const std::string& path);
+  // Takes what the background jobs finished; call once a frame.
+  void poll();
+
+  // Edits: each hands the changed scene to the render thread.
+  void changed();  // after an edit made on `scene` directly
+  void moved();    // after a camera move
+  void setHidden(uint32_t id, bool hidden);
+  void select(uint32_t id, bool add);  // add: ctrl-click, adds to or takes from the selection
+  void clearSelection();
+  void setBoundary(bool exact);  // the render thread rebuilds the first time exact ones are asked for
+  // A new threshold (a fraction of the value range): re-simplified in the background from the
+  // hierarchy computed once; asked for again while it runs, the latest wins.
+  void setThreshold(double fraction);
+  // Another tree: computed in the background while the current one stays shown.
+  void setTree(TreeType type, MeshConvention mesh);
+  // Refines to exactly `passes` passes; true once the image shown has them.
+  bool waitPasses(int passes);
+  TransferFunction& editedTransferFunction();
+
+  // The latest frame from the render thread, if newer than the one shown; with it, the change
+  // whose first image it is, if it is one.
+  bool takeFrame(std::optional<Change>* firstImageOf = nullptr);
+  const Frame& frame() const;
+
+  // The value histogram (log-scaled to [0, 1], kHistogramBins) of the selected segments, or
+  // without a selection of those the edited transfer function colours, and how many it counts.
+  const std::vector<float>& histogram();
+  size_t histogramSegmentCount() const { return histogramSegments_.size(); }
+
+  // Stops a tree still being computed (at its next check) and the render thread.
+  void close();
+
+ private:
+  void fail(const std::string& what);
+  void noteChange(uint64_t number, bool cameraMove);
+  void takeSegmentation(Segmented s, bool rebuild);
+  void pollLoad(), pollTree(), pollSegmentation();
+
+  std::vector<std::string> dataDirs_;
+  std::function<void()> published_;
+  std::unique_ptr<RenderWorker> worker_;     // exists once a scene is loaded
+  std::shared_ptr<const Frame> shownFrame_;  // the latest from the worker
+  uint64_t sceneNumber_ = 0;                 // of the last change handed to the worker
+  std::map<uint64_t, Change> changedAt_;
+  BackgroundJob<Loaded> loadJob_;
+  BackgroundJob<std::pair<Topology, Segmented>> treeJob_;
+  BackgroundJob<Segmented> segmentJob_;
+  std::optional<double> pendingThreshold_;               // asked for while segmentJob_ ran
+  std::vector<uint32_t> histogramSegments_{UINT32_MAX};  // whose values histogram_ counts
+  std::vector<float> histogram_;
+};
+
+}  // namespace topovol
