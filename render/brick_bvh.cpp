@@ -17,7 +17,7 @@ namespace {
 // compact record instead of chasing an index into the pool.
 struct BrickBox {
   Box3 hit;  // widened by kBoxMargin
-  uint32_t cell;
+  uint32_t leaf;
 };
 
 // The ray interval inside the box, within [enter, leave] (empty: enter >= leave).
@@ -41,7 +41,7 @@ struct CollectContext {
   RTCIntersectContext base;
   const RayPacket* packet;
   std::array<std::array<float, 3>, kPacketSize> inverseDir;
-  const Box3* cellSpans;  // widened by kBoxMargin
+  const Box3* leafSpans;  // widened by kBoxMargin
   RayHits* hits;          // one per lane
 };
 
@@ -63,9 +63,9 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
     // The lane travels in the ray id: Embree may trace a packet's rays one by one.
     const unsigned lane = RTCRayN_id(ray, args->N, i);
     RayHits& hits = context->hits[lane];
-    // A cell of a noisy field holds dozens of bricks: the first one a ray crosses records the
-    // cell's span (the marcher finds each sample's segment itself), the others cost a lookup.
-    if (hits.contains(b.cell)) continue;
+    // A leaf of a noisy field holds dozens of bricks: the first one a ray crosses records the
+    // leaf's span (the marcher finds each sample's segment itself), the others cost a lookup.
+    if (hits.contains(b.leaf)) continue;
     const std::array<float, 3>& org = context->packet->org[lane];
     const std::array<float, 3>& inverseDir = context->inverseDir[lane];
     const float tnear = RTCRayN_tnear(ray, args->N, i), tfar = RTCRayN_tfar(ray, args->N, i);
@@ -73,8 +73,8 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
     slab(b.hit, org, inverseDir, enter, leave);
     if (!(enter < leave)) continue;
     enter = tnear, leave = tfar;
-    slab(context->cellSpans[b.cell], org, inverseDir, enter, leave);
-    hits.add(b.cell, enter, leave);
+    slab(context->leafSpans[b.leaf], org, inverseDir, enter, leave);
+    hits.add(b.leaf, enter, leave);
   }
 }
 
@@ -84,7 +84,7 @@ struct BrickBvh::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<SegmentGeometry> geometries;  // by segment id
-  std::vector<Box3> cellSpans;              // by cell, widened by kBoxMargin
+  std::vector<Box3> leafSpans;              // by leaf, widened by kBoxMargin
   std::vector<char> hasBricks, enabled;     // by segment id
 
   ~Impl() {
@@ -111,8 +111,8 @@ BrickBvh::BrickBvh(const BrickPool& pool, const BrickBounds& bounds) : impl_(std
   m.hasBricks.assign(segmentCount, 0);
   for (uint32_t i = 0; i < pool.bricks.size(); ++i)
     if (!bounds.hit[i].empty())
-      m.geometries[pool.bricks[i].segment].boxes.push_back({bounds.hit[i].widened(kBoxMargin), pool.bricks[i].cell});
-  for (const Box3& span : bounds.cellSpan) m.cellSpans.push_back(span.widened(kBoxMargin));
+      m.geometries[pool.bricks[i].segment].boxes.push_back({bounds.hit[i].widened(kBoxMargin), pool.bricks[i].leaf});
+  for (const Box3& span : bounds.leafSpan) m.leafSpans.push_back(span.widened(kBoxMargin));
   for (uint32_t s = 0; s < segmentCount; ++s) {
     SegmentGeometry& g = m.geometries[s];
     if (g.boxes.empty()) continue;
@@ -155,7 +155,7 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   rtcInitIntersectContext(&context.base);
   context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels
   context.packet = &packet;
-  context.cellSpans = impl_->cellSpans.data();
+  context.leafSpans = impl_->leafSpans.data();
   context.hits = hits;
   alignas(32) RTCRayHit8 rays{};
   alignas(32) int valid[kPacketSize];
@@ -175,17 +175,17 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   rtcIntersect8(valid, impl_->scene, &context.base, &rays);
 }
 
-void RayHits::add(uint32_t cell, float enter, float exit) {
-  if (const CellHit* found = find(cell)) {
-    CellHit& c = cells[size_t(found - cells.data())];
+void RayHits::add(uint32_t leaf, float enter, float exit) {
+  if (const LeafHit* found = find(leaf)) {
+    LeafHit& c = leaves[size_t(found - leaves.data())];
     c.enter = std::min(c.enter, enter);
     c.exit = std::max(c.exit, exit);
     return;
   }
-  const unsigned h = cell % kSlots;
-  if (!(seen_ >> h & 1) || cells.size() <= UINT8_MAX) slot_[h] = uint8_t(std::min<size_t>(cells.size(), UINT8_MAX));
+  const unsigned h = leaf % kSlots;
+  if (!(seen_ >> h & 1) || leaves.size() <= UINT8_MAX) slot_[h] = uint8_t(std::min<size_t>(leaves.size(), UINT8_MAX));
   seen_ |= uint64_t{1} << h;
-  cells.push_back({enter, exit, cell});
+  leaves.push_back({enter, exit, leaf});
 }
 
 }  // namespace topovol

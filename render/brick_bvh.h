@@ -12,37 +12,37 @@
 
 namespace topovol {
 
-struct CellHit {
-  float enter = 0, exit = 0;  // the union of the ray intervals inside the cell's visible bricks
-  uint32_t cell = 0;          // index into BrickPool::cells
+struct LeafHit {
+  float enter = 0, exit = 0;  // the union of the ray intervals inside the leaf's visible bricks
+  uint32_t leaf = 0;          // index into BrickPool::leaves
 };
 
-// What one ray collects: each cell once, however many segments' bricks it crosses there (a cell
+// What one ray collects: each leaf once, however many segments' bricks it crosses there (a leaf
 // of a noisy field holds dozens). Reused from ray to ray, so collecting allocates nothing.
 class RayHits {
  public:
-  std::vector<CellHit> cells;
+  std::vector<LeafHit> leaves;
 
-  void clear() { cells.clear(), seen_ = 0; }
-  // Adds [enter, exit) to the cell's interval.
-  void add(uint32_t cell, float enter, float exit);
-  bool contains(uint32_t cell) const { return find(cell) != nullptr; }
+  void clear() { leaves.clear(), seen_ = 0; }
+  // Adds [enter, exit) to the leaf's interval.
+  void add(uint32_t leaf, float enter, float exit);
+  bool contains(uint32_t leaf) const { return find(leaf) != nullptr; }
 
  private:
-  // A chunk of a ray crosses a few dozen cells at most (about 30 with kChunkVoxels = 64), each of
-  // whose bricks asks: a one-word filter answers most new cells, a slot per cell % 64 most known
+  // A chunk of a ray crosses a few dozen leaves at most (about 30 with kChunkVoxels = 64), each of
+  // whose bricks asks: a one-word filter answers most new leaves, a slot per leaf % 64 most known
   // ones, a search the rest. Clearing costs one word.
-  const CellHit* find(uint32_t cell) const {
-    const unsigned h = cell % kSlots;
+  const LeafHit* find(uint32_t leaf) const {
+    const unsigned h = leaf % kSlots;
     if (!(seen_ >> h & 1)) return nullptr;
-    if (cells[slot_[h]].cell == cell) return &cells[slot_[h]];
-    for (size_t i = cells.size(); i-- > 0;)
-      if (cells[i].cell == cell) return &cells[i];
+    if (leaves[slot_[h]].leaf == leaf) return &leaves[slot_[h]];
+    for (size_t i = leaves.size(); i-- > 0;)
+      if (leaves[i].leaf == leaf) return &leaves[i];
     return nullptr;
   }
   static constexpr unsigned kSlots = 64;
-  uint64_t seen_ = 0;                   // bit h: some cell c with c % kSlots = h is in `cells`
-  std::array<uint8_t, kSlots> slot_{};  // where the latest such cell is in `cells` (when it fits)
+  uint64_t seen_ = 0;                   // bit h: some leaf c with c % kSlots = h is in `leaves`
+  std::array<uint8_t, kSlots> slot_{};  // where the latest such leaf is in `leaves` (when it fits)
 };
 
 constexpr int kPacketSize = 8;  // rays traced together (Embree's 8-wide packets)
@@ -55,12 +55,12 @@ struct RayPacket {
 };
 
 // What Embree is given: per brick of the pool, the box a ray must cross to collect the brick's
-// cell (empty: the brick can add nothing, as its transfer function is transparent there, and is
-// left out), and per cell the box whose ray interval the marcher then samples. The first brick of
-// a cell a ray crosses records the cell; the others cost a lookup.
+// leaf (empty: the brick can add nothing, as its transfer function is transparent there, and is
+// left out), and per leaf the box whose ray interval the marcher then samples. The first brick of
+// a leaf a ray crosses records the leaf; the others cost a lookup.
 struct BrickBounds {
   std::vector<Box3> hit;       // by brick
-  std::vector<Box3> cellSpan;  // by cell
+  std::vector<Box3> leafSpan;  // by leaf
 };
 
 class BrickBvh {
@@ -75,9 +75,9 @@ class BrickBvh {
   // and segments without bricks are ignored). Not thread-safe against collect().
   void setVisible(const std::vector<char>& visible);
 
-  // For each active ray of the packet, clears hits[i], then collects the cell of every visible
+  // For each active ray of the packet, clears hits[i], then collects the leaf of every visible
   // brick whose hit box the ray org + t dir crosses for t in [tnear, tfar], with the interval of
-  // the cell's span within that range.
+  // the leaf's span within that range.
   // Boxes are widened by kBoxMargin so that float rounding never loses a sample at a brick's face.
   // Order unspecified; the same hits as tracing the ray alone. Thread-safe.
   void collect(const RayPacket& packet, RayHits* hits) const;

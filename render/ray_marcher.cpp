@@ -91,10 +91,10 @@ struct RayState {
   // The previous sample, for splitting a step where it crosses a segment boundary (exact rule).
   struct Sample {
     int64_t k = -2;
-    uint32_t table = kHiddenSegment;
+    uint32_t table = kNoTable;
     float value = 0;
-    std::array<float, 3> q{};  // in its cell's block
-    int32_t cell = -1;
+    std::array<float, 3> q{};  // in its leaf's block
+    int32_t leaf = -1;
   } last;
 };
 
@@ -103,11 +103,11 @@ Vec3 pointAt(const RayState& r, double t) {
   return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
 }
 
-// The cell holding index-space point p (-1: none, also for a point outside the volume, such as a
+// The leaf holding index-space point p (-1: none, also for a point outside the volume, such as a
 // skipped sample past its end), the point in its block and the value there, read afresh (the
 // marcher keeps them as it goes; this is for points between or before its samples).
 struct PointRead {
-  int32_t cell = -1;
+  int32_t leaf = -1;
   std::array<float, 3> q{};
   float value = 0;
 };
@@ -117,19 +117,19 @@ template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, con
   // reads in range (border >= 1). NaN fails too.
   for (int a = 0; a < 3; ++a)
     if (!(p[a] >= -0.75 && p[a] <= double(pool.dims[a]) - 0.25)) return out;
-  out.cell = cellOf(pool, nearestVoxel(pool, p));
-  if (out.cell < 0) return out;
-  const std::array<int32_t, 3>& o = pool.cells[out.cell].origin;
+  out.leaf = leafOf(pool, nearestVoxel(pool, p));
+  if (out.leaf < 0) return out;
+  const std::array<int32_t, 3>& o = pool.leaves[out.leaf].origin;
   for (int a = 0; a < 3; ++a) out.q[a] = float(p[a] - double(o[a] - pool.border));
-  out.value = trilinear(blocks + int64_t(out.cell) * pool.blockSize(), pool.blockSide(), out.q[0], out.q[1], out.q[2]);
+  out.value = trilinear(blocks + int64_t(out.leaf) * pool.blockSize(), pool.blockSide(), out.q[0], out.q[1], out.q[2]);
   return out;
 }
 
-template <class T> uint32_t exactSegmentAt(const MarchScene& scene, int32_t cell, const T* blocks,
+template <class T> uint32_t exactSegmentAt(const MarchScene& scene, int32_t leaf, const T* blocks,
                                            const std::array<float, 3>& q, float f) {
   const BrickPool& pool = *scene.pool;
-  return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(cell),
-                      blocks + int64_t(cell) * pool.blockSize(), q, f);
+  return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(leaf),
+                      blocks + int64_t(leaf) * pool.blockSize(), q, f);
 }
 
 // Where between samples k - 1 and k (as a fraction of the step) the field crosses s: bisection on
@@ -144,8 +144,8 @@ template <class T> float crossing(const MarchScene& scene, const RayState& r, in
   float fLo = before, fHi = after;
   for (int i = 0; i < kHalvings; ++i) {
     const double mid = 0.5 * (lo + hi);
-    const auto [cell, q, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
-    if (cell < 0) break;
+    const auto [leaf, q, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
+    if (leaf < 0) break;
     if ((f - s) * (fLo - s) > 0)
       lo = mid, fLo = f;
     else
@@ -159,11 +159,11 @@ template <class T> float crossing(const MarchScene& scene, const RayState& r, in
 // that value; nothing if the step crosses none.
 template <class T> std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, const RayState& r,
                                                                          const RayState::Sample& last, int64_t k,
-                                                                         uint32_t table, int32_t cell, const T* blocks,
+                                                                         uint32_t table, int32_t leaf, const T* blocks,
                                                                          const std::array<float, 3>& q, float value) {
-  if (last.k != k - 1 || last.table == table || last.cell < 0) return std::nullopt;
-  const uint32_t before = exactSegmentAt(scene, last.cell, blocks, last.q, last.value);
-  const uint32_t after = exactSegmentAt(scene, cell, blocks, q, value);
+  if (last.k != k - 1 || last.table == table || last.leaf < 0) return std::nullopt;
+  const uint32_t before = exactSegmentAt(scene, last.leaf, blocks, last.q, last.value);
+  const uint32_t after = exactSegmentAt(scene, leaf, blocks, q, value);
   if (before == kNoSegment || after == kNoSegment) return std::nullopt;
   const float s = sharedNodeValue(*scene.hierarchy, before, after);
   if (!((s - last.value) * (s - value) < 0)) return std::nullopt;  // NaN, or not between them
@@ -171,16 +171,16 @@ template <class T> std::optional<std::pair<float, float>> boundaryInStep(const M
 }
 
 // The sample k of a ray, read afresh (the marcher keeps what it needs as it goes; this is for a
-// sample it skipped): its cell (-1: none), value and table.
+// sample it skipped): its leaf (-1: none), value and table.
 template <class T> RayState::Sample probe(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
   const double t = (double(k) + r.offset) * scene.settings.step;
-  if (t < r.t0) return {k, kHiddenSegment, 0, {}, -1};  // outside the volume
+  if (t < r.t0) return {k, kNoTable, 0, {}, -1};  // outside the volume
   const PointRead read = readPoint(*scene.pool, pointAt(r, t), blocks);
-  RayState::Sample out{k, kHiddenSegment, read.value, read.q, read.cell};
-  if (out.cell < 0) return out;
-  out.table = (*scene.cellTable)[out.cell];
-  if (out.table == kMixedCell)
-    out.table = tableOf(*scene.segmentTable, exactSegmentAt(scene, out.cell, blocks, out.q, out.value));
+  RayState::Sample out{k, kNoTable, read.value, read.q, read.leaf};
+  if (out.leaf < 0) return out;
+  out.table = (*scene.tableOfLeaf)[out.leaf];
+  if (out.table == kMixedLeaf)
+    out.table = tableOf(*scene.tableOfSegment, exactSegmentAt(scene, out.leaf, blocks, out.q, out.value));
   return out;
 }
 
@@ -203,19 +203,19 @@ RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, dou
   return r;
 }
 
-// Where samples keep the cell they are in: the points whose nearest voxel (nearestVoxel's rounding
-// and clamping) lies in cell region c, as bounds on p + 1.5 per axis. Testing them is cheaper than
+// Where samples keep the leaf they are in: the points whose nearest voxel (nearestVoxel's rounding
+// and clamping) lies in leaf region c, as bounds on p + 1.5 per axis. Testing them is cheaper than
 // rounding every sample, and agrees with it exactly.
-struct CellRegion {
+struct LeafRegion {
   std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};  // empty
-  CellRegion() = default;
-  CellRegion(const BrickPool& pool, const std::array<int64_t, 3>& c) {
+  LeafRegion() = default;
+  LeafRegion(const BrickPool& pool, const std::array<int64_t, 3>& c) {
     for (int a = 0; a < 3; ++a) {
       lo[a] = c[a] == 0 ? -INFINITY : double(kBrickSide * c[a] + 1);
       hi[a] = kBrickSide * (c[a] + 1) >= pool.dims[a] ? INFINITY : double(kBrickSide * (c[a] + 1) + 1);
     }
   }
-  // An edge cell's region reaches to infinity past the volume's faces.
+  // An edge leaf's region reaches to infinity past the volume's faces.
   bool unbounded() const {
     bool out = false;
     for (int a = 0; a < 3; ++a) out |= std::isinf(lo[a]) || std::isinf(hi[a]);
@@ -228,13 +228,13 @@ struct CellRegion {
   }
 };
 
-// The collected cells as sorted, disjoint spans to march.
-void spansOf(std::vector<CellHit>& hits, std::vector<std::array<double, 2>>& spans) {
+// The collected leaves as sorted, disjoint spans to march.
+void spansOf(std::vector<LeafHit>& hits, std::vector<std::array<double, 2>>& spans) {
   spans.clear();
-  std::sort(hits.begin(), hits.end(), [](const CellHit& a, const CellHit& b) {
-    return a.enter != b.enter ? a.enter < b.enter : a.cell < b.cell;
+  std::sort(hits.begin(), hits.end(), [](const LeafHit& a, const LeafHit& b) {
+    return a.enter != b.enter ? a.enter < b.enter : a.leaf < b.leaf;
   });
-  for (const CellHit& h : hits)
+  for (const LeafHit& h : hits)
     if (!spans.empty() && h.enter <= spans.back()[1])
       spans.back()[1] = std::max(spans.back()[1], double(h.exit));
     else
@@ -250,15 +250,15 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
   const MarchSettings& s = scene.settings;
   const int side = pool.blockSide();
   const TransferTable* tables = scene.tables->data();
-  const uint32_t* cellTables = scene.cellTable->data();
+  const uint32_t* tablesOfLeaves = scene.tableOfLeaf->data();
   int64_t samples = 0;
-  // The cell of the last sample, and what reading it needs: consecutive samples mostly share one.
-  CellRegion region;
-  int32_t cell = -1;
-  Vec3 base{0, 0, 0};  // index-space position of the cell's block's first value
+  // The leaf of the last sample, and what reading it needs: consecutive samples mostly share one.
+  LeafRegion region;
+  int32_t leaf = -1;
+  Vec3 base{0, 0, 0};  // index-space position of the leaf's block's first value
   const T* block = nullptr;
-  uint32_t cellTable = kMixedCell;
-  bool edgeCell = false;  // region.unbounded()
+  uint32_t tableOfLeaf = kMixedLeaf;
+  bool edgeLeaf = false;  // region.unbounded()
   // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
   const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
@@ -270,58 +270,58 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
       const Vec3 p = pointAt(r, t);
       if (!region.contains(p)) {
         const std::array<int64_t, 3> v = nearestVoxel(pool, p);
-        region = CellRegion(pool, {v[0] >> 3, v[1] >> 3, v[2] >> 3});
-        edgeCell = region.unbounded();
-        cell = cellOf(pool, v);
-        if (cell >= 0) {
-          const BrickCell& c = pool.cells[cell];
+        region = LeafRegion(pool, {v[0] >> 3, v[1] >> 3, v[2] >> 3});
+        edgeLeaf = region.unbounded();
+        leaf = leafOf(pool, v);
+        if (leaf >= 0) {
+          const Leaf& c = pool.leaves[leaf];
           for (int a = 0; a < 3; ++a) base[a] = double(c.origin[a] - pool.border);
-          block = blocks + int64_t(cell) * pool.blockSize();
-          cellTable = cellTables[cell];
+          block = blocks + int64_t(leaf) * pool.blockSize();
+          tableOfLeaf = tablesOfLeaves[leaf];
         }
       }
-      const bool leaving = exact && r.last.k == r.k - 1 && r.last.table != kHiddenSegment;
-      if (cell < 0 || (cellTable == kHiddenSegment && !leaving)) continue;
+      const bool leaving = exact && r.last.k == r.k - 1 && r.last.table != kNoTable;
+      if (leaf < 0 || (tableOfLeaf == kNoTable && !leaving)) continue;
       // Within the block, float holds the position to 1e-6 voxels.
       const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
       // Past the volume's faces (the exact rule's sample after a span, a huge step) a sample can
-      // lie beyond its cell's block: it has nothing to read.
-      if (edgeCell && !insideBlock(q, side, s.shading ? 1 : 0)) continue;
-      // A sample its cell's table cannot make visible contributes nothing; with exact boundaries
+      // lie beyond its leaf's block: it has nothing to read.
+      if (edgeLeaf && !insideBlock(q, side, s.shading ? 1 : 0)) continue;
+      // A sample its leaf's table cannot make visible contributes nothing; with exact boundaries
       // only where the step from the previous sample stays in that table (no split to draw). The
       // next sample reads its value afresh if it needs it.
-      if (visible && cellTable < kMixedCell &&
-          !mayBeVisible(visible + int64_t(cell) * kUniformWords, pool.border, q[0], q[1], q[2]) &&
-          (!exact || (r.last.k == r.k - 1 && r.last.table == cellTable))) {
-        if constexpr (exact) r.last = {r.k, cellTable, NAN, q, cell};
+      if (visible && tableOfLeaf < kMixedLeaf &&
+          !mayBeVisible(visible + int64_t(leaf) * kUniformWords, pool.border, q[0], q[1], q[2]) &&
+          (!exact || (r.last.k == r.k - 1 && r.last.table == tableOfLeaf))) {
+        if constexpr (exact) r.last = {r.k, tableOfLeaf, NAN, q, leaf};
         ++samples;
         continue;
       }
       const float value = trilinear(block, side, q[0], q[1], q[2]);
-      uint32_t table = cellTable;
-      if (table == kMixedCell) {  // (kHiddenSegment passes through: only the split can draw)
-        table = tableOf(*scene.segmentTable, exact ? exactSegmentAt(scene, cell, blocks, q, value)
-                                                   : nearestVoxelSegment(pool, uint32_t(cell), nearestVoxel(pool, p)));
+      uint32_t table = tableOfLeaf;
+      if (table == kMixedLeaf) {  // (kNoTable passes through: only the split can draw)
+        table =
+            tableOf(*scene.tableOfSegment, exact ? exactSegmentAt(scene, leaf, blocks, q, value)
+                                                 : nearestVoxelSegment(pool, uint32_t(leaf), nearestVoxel(pool, p)));
       }
       // A step crossing a boundary is split there: the part before takes the previous segment's
       // transfer function (at the mean value of that part), the rest this one's.
-      Rgba sample = table == kHiddenSegment ? Rgba{} : tables[table].lookup(value);
+      Rgba sample = table == kNoTable ? Rgba{} : tables[table].lookup(value);
       Rgba before;
       if constexpr (exact) {
         // Entering after a sample the marcher skipped: read that one afresh.
         const bool skipped =
-            r.last.k != r.k - 1 ? table != kHiddenSegment : std::isnan(r.last.value) && r.last.table != table;
+            r.last.k != r.k - 1 ? table != kNoTable : std::isnan(r.last.value) && r.last.table != table;
         const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
-        if (const auto split = boundaryInStep(scene, r, previous, r.k, table, cell, blocks, q, value)) {
+        if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value)) {
           const auto [fraction, boundary] = *split;
-          if (previous.table != kHiddenSegment)
-            before = tables[previous.table].lookup(0.5f * (previous.value + boundary));
+          if (previous.table != kNoTable) before = tables[previous.table].lookup(0.5f * (previous.value + boundary));
           before.alpha = correctOpacity(before.alpha, fraction);
           sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
         }
       }
-      if constexpr (exact) r.last = {r.k, table, value, q, cell};
-      if (table == kHiddenSegment && !(before.alpha > 0)) continue;
+      if constexpr (exact) r.last = {r.k, table, value, q, leaf};
+      if (table == kNoTable && !(before.alpha > 0)) continue;
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
       Vec3 gradient{0, 0, 0};  // world units; in double, as differences of values near float's limits overflow
@@ -386,8 +386,8 @@ void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, con
       RayState& r = rays[i];
       const double tb = std::min(r.t1, r.ta + r.chunk);
       if (s.skipping) {
-        scratch.cells += int64_t(scratch.hits[i].cells.size());
-        spansOf(scratch.hits[i].cells, scratch.spans);
+        scratch.leaves += int64_t(scratch.hits[i].leaves.size());
+        spansOf(scratch.hits[i].leaves, scratch.spans);
       } else {
         scratch.spans.assign(1, {r.ta, tb});
       }

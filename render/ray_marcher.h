@@ -21,7 +21,7 @@ struct MarchSettings {
   float stepVoxels = 1;        // the same in voxels: the opacity correction's step ratio
   float termination = 0.99f;   // stop once the ray's opacity reaches it
   bool shading = false;        // Blinn-Phong from central-difference gradients
-  bool skipping = true;        // only inside the bricks Embree finds; else every cell on the ray
+  bool skipping = true;        // only inside the bricks Embree finds; else every leaf on the ray
   Vec3 towardsLight{1, 1, 1};  // unit
   float ambient = 0.3f, diffuse = 0.7f, specular = 0.2f, shininess = 32;
   std::array<float, 3> background{0, 0, 0};  // linear
@@ -32,10 +32,10 @@ struct MarchScene {
   const BrickPool* pool = nullptr;
   const BrickBvh* bvh = nullptr;
   const std::vector<TransferTable>* tables = nullptr;
-  const std::vector<uint32_t>* segmentTable = nullptr;  // segment id -> index into tables, or kHiddenSegment
-  // Per cell, the table all its voxels take (kHiddenSegment: none is shown), or kMixedCell: then
+  const std::vector<uint32_t>* tableOfSegment = nullptr;  // segment id -> index into tables, or kNoTable
+  // Per leaf, the table all its voxels take (kNoTable: none is shown), or kMixedLeaf: then
   // the segment rule decides sample by sample.
-  const std::vector<uint32_t>* cellTable = nullptr;
+  const std::vector<uint32_t>* tableOfLeaf = nullptr;
   // Exact boundaries (pool->cornerLabels filled); null: the nearest voxel's segment.
   const SegmentHierarchy* hierarchy = nullptr;
   const std::vector<uint64_t>* uniformCorners = nullptr;  // with it: uniformCornerCells
@@ -49,7 +49,7 @@ struct MarchScratch {
   std::array<RayHits, kPacketSize> hits;
   std::vector<std::array<double, 2>> spans;
   int64_t samples = 0;  // samples taken inside a shown segment, summed over rays
-  int64_t cells = 0;    // cells with visible bricks crossed, summed over rays
+  int64_t leaves = 0;   // leaves with visible bricks crossed, summed over rays
 };
 
 // The colours (linear RGB, composited over the background) of `count` (<= kPacketSize) rays from

@@ -25,53 +25,53 @@ namespace {
 
 constexpr int kTile = 16;
 
-// Per cell, the table every sample in it takes, or kMixedCell. With exact boundaries a sample can
-// take the segment of any corner of its voxel cell, so the voxels one beyond the cell count too.
-std::vector<uint32_t> cellTables(const BrickPool& pool, const std::vector<uint32_t>& segmentTable, bool exact) {
-  std::vector<uint32_t> out(pool.cells.size());
-  const size_t count = exact ? kCornerBlockSize : kCellVoxels;
+// Per leaf, the table every sample in it takes, or kMixedLeaf. With exact boundaries a sample can
+// take the segment of any corner of its voxel cell, so the voxels one beyond the leaf count too.
+std::vector<uint32_t> tablesOfLeaves(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment, bool exact) {
+  std::vector<uint32_t> out(pool.leaves.size());
+  const size_t count = exact ? kCornerBlockSize : kLeafVoxels;
   tbb::parallel_for(size_t{0}, out.size(), [&](size_t c) {
     const uint32_t* labels = (exact ? pool.cornerLabels.data() : pool.labels.data()) + c * count;
-    const uint32_t first = tableOf(segmentTable, labels[0]);
-    out[c] = std::all_of(labels, labels + count, [&](uint32_t l) { return tableOf(segmentTable, l) == first; })
+    const uint32_t first = tableOf(tableOfSegment, labels[0]);
+    out[c] = std::all_of(labels, labels + count, [&](uint32_t l) { return tableOf(tableOfSegment, l) == first; })
                  ? first
-                 : kMixedCell;
+                 : kMixedLeaf;
   });
   return out;
 }
 
 // What Embree bounds with the nearest-voxel rule: a ray need sample only where a brick's own
-// samples can be visible (`visibleBoxes`, VisibleSpace::brickBoxes); in a cell it samples the union
-// of those boxes of all the cell's bricks (hidden segments' too: hiding rebuilds nothing, and their
+// samples can be visible (`visibleBoxes`, VisibleSpace::brickBoxes); in a leaf it samples the union
+// of those boxes of all the leaf's bricks (hidden segments' too: hiding rebuilds nothing, and their
 // samples are skipped).
 BrickBounds nearestVoxelBounds(const BrickPool& pool, std::vector<Box3>&& visibleBoxes) {
   BrickBounds out;
-  out.cellSpan.resize(pool.cells.size());
+  out.leafSpan.resize(pool.leaves.size());
   out.hit = std::move(visibleBoxes);
   for (size_t b = 0; b < out.hit.size(); ++b)
-    if (!out.hit[b].empty()) out.cellSpan[pool.bricks[b].cell].extend(out.hit[b].lo, out.hit[b].hi);
+    if (!out.hit[b].empty()) out.leafSpan[pool.bricks[b].leaf].extend(out.hit[b].lo, out.hit[b].hi);
   return out;
 }
 
 // With exact boundaries a sample can take a brick's segment up to half a voxel beyond its voxels'
-// cells (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
+// boxes (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
 // which need not have a brick there: a ray crossing a brick whose values its table can show
-// samples the whole cell, a voxel wider.
-BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& brickTable,
+// samples the whole leaf, a voxel wider.
+BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
                         const std::vector<TransferTable>& tables) {
   constexpr float kReach = 0.5f;
   BrickBounds out;
   out.hit.resize(pool.bricks.size());
   for (size_t b = 0; b < out.hit.size(); ++b) {
     const Brick& brick = pool.bricks[b];
-    if (!tables[brickTable[b]].transparentOver(brick.lo, brick.hi)) out.hit[b] = brick.box.widened(kReach);
+    if (!tables[tableOfBrick[b]].transparentOver(brick.lo, brick.hi)) out.hit[b] = brick.box.widened(kReach);
   }
-  out.cellSpan.resize(pool.cells.size());
-  for (size_t c = 0; c < pool.cells.size(); ++c) {
-    const std::array<int32_t, 3>& o = pool.cells[c].origin;
-    out.cellSpan[c].extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
+  out.leafSpan.resize(pool.leaves.size());
+  for (size_t c = 0; c < pool.leaves.size(); ++c) {
+    const std::array<int32_t, 3>& o = pool.leaves[c].origin;
+    out.leafSpan[c].extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
                            {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
-    out.cellSpan[c] = out.cellSpan[c].widened(2 * kReach);
+    out.leafSpan[c] = out.leafSpan[c].widened(2 * kReach);
   }
   return out;
 }
@@ -87,7 +87,7 @@ using Pixels = std::array<std::array<int, 2>, kPacketSize>;  // x, y
 // that stay close together, as Embree's packets like) of a width x height image, in parallel over
 // tiles.
 template <class F> PassStats forEachPacket(int width, int height, const std::atomic<bool>* cancel, F&& shade) {
-  std::atomic<int64_t> samples{0}, cells{0};
+  std::atomic<int64_t> samples{0}, leaves{0};
   tbb::parallel_for(
       tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
       [&](const tbb::blocked_range2d<int>& r) {
@@ -102,13 +102,13 @@ template <class F> PassStats forEachPacket(int width, int height, const std::ato
             shade(pixels, n, scratch);
           }
         samples += scratch.samples;
-        cells += scratch.cells;
+        leaves += scratch.leaves;
       },
       tbb::simple_partitioner());
   PassStats stats;
   stats.rays = int64_t(width) * height;
   stats.samples = samples;
-  stats.cells = cells;
+  stats.leaves = leaves;
   stats.cancelled = cancel && cancel->load();
   return stats;
 }
@@ -128,19 +128,19 @@ struct Renderer::State {
   double minSpacing = 1;
   Camera framed;  // used when a scene has no camera
   BrickPool pool;
-  std::vector<uint32_t> brickTable;  // per brick, the table the Embree scene was built for
+  std::vector<uint32_t> tableOfBrick;  // per brick, the table the Embree scene was built for
   std::unique_ptr<BrickBvh> bvh;
   RenderMemory memory;
 
   std::vector<TransferTable> tables;
   std::vector<TransferTable> previewTables;  // for the preview's step, when it differs
   MarchScene previewMarch;                   // the preview: a step of at least a voxel
-  std::vector<uint32_t> segmentTable;
-  std::vector<uint32_t> cellTable;
-  bool exact = false;                    // cellTable, uniformCorners and bvh were made for exact boundaries
+  std::vector<uint32_t> tableOfSegment;
+  std::vector<uint32_t> tableOfLeaf;
+  bool exact = false;                    // tableOfLeaf, uniformCorners and bvh were made for exact boundaries
   SegmentHierarchy hierarchy;            // with pool.cornerLabels, when a scene asked for exact boundaries
-  std::vector<uint64_t> uniformCorners;  // uniformCornerCells for segmentTable (exact boundaries)
-  std::vector<uint64_t> visibleCells;    // VisibleSpace::cellBits for cellTable and the functions below
+  std::vector<uint64_t> uniformCorners;  // uniformCornerCells for tableOfSegment (exact boundaries)
+  std::vector<uint64_t> visibleCells;    // VisibleSpace::voxelCellBits for tableOfLeaf and the functions below
   std::vector<TransferFunction> visibleFor;
   MarchScene march;
   Camera camera;
@@ -181,8 +181,8 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   st.framed = frameVolume(volume);
   st.march.pool = &st.pool;
   st.march.tables = &st.tables;
-  st.march.segmentTable = &st.segmentTable;
-  st.march.cellTable = &st.cellTable;
+  st.march.tableOfSegment = &st.tableOfSegment;
+  st.march.tableOfLeaf = &st.tableOfLeaf;
   st.march.origin = volume.origin;
   st.march.spacing = volume.spacing;
   setScene(scene);
@@ -196,7 +196,7 @@ bool Renderer::canApply(const Scene& scene) const {
   const State& st = *state_;
   if (scene.render.shading && st.pool.border < 2) return false;
   if (scene.render.boundary == RenderSettings::Boundary::Exact && st.pool.cornerLabels.empty() &&
-      !st.pool.cells.empty())
+      !st.pool.leaves.empty())
     return false;
   const std::vector<char> shown = shownSegments(scene, st.segmentCount);
   for (size_t s = 0; s < st.segmentCount; ++s)
@@ -218,17 +218,17 @@ void Renderer::setScene(const Scene& scene) {
     tableOfGroup.push_back(uint32_t(same - functions.begin()));
     if (same == functions.end()) functions.push_back(&tf);
   }
-  std::vector<uint32_t> segmentTable(groups.size());
-  for (size_t id = 0; id < groups.size(); ++id) segmentTable[id] = tableOfGroup[groups[id].code()];
-  for (uint32_t id : scene.hidden) segmentTable[id] = kHiddenSegment;
+  std::vector<uint32_t> tableOfSegment(groups.size());
+  for (size_t id = 0; id < groups.size(); ++id) tableOfSegment[id] = tableOfGroup[groups[id].code()];
+  for (uint32_t id : scene.hidden) tableOfSegment[id] = kNoTable;
   const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty();
   const bool ruleChanged = exact != st.exact;
   st.exact = exact;
-  const bool newCells = segmentTable != st.segmentTable || st.cellTable.empty() || ruleChanged;
-  if (newCells) {  // not on a camera move
-    st.segmentTable = std::move(segmentTable);
-    st.cellTable = cellTables(st.pool, st.segmentTable, exact);
-    st.uniformCorners = exact ? uniformCornerCells(st.pool, st.segmentTable) : std::vector<uint64_t>{};
+  const bool newLeafTables = tableOfSegment != st.tableOfSegment || st.tableOfLeaf.empty() || ruleChanged;
+  if (newLeafTables) {  // not on a camera move
+    st.tableOfSegment = std::move(tableOfSegment);
+    st.tableOfLeaf = tablesOfLeaves(st.pool, st.tableOfSegment, exact);
+    st.uniformCorners = exact ? uniformCornerCells(st.pool, st.tableOfSegment) : std::vector<uint64_t>{};
   }
   st.march.hierarchy = exact ? &st.hierarchy : nullptr;
   st.march.uniformCorners = &st.uniformCorners;
@@ -239,26 +239,27 @@ void Renderer::setScene(const Scene& scene) {
   const bool sameFunctions = std::equal(functions.begin(), functions.end(), st.visibleFor.begin(), st.visibleFor.end(),
                                         [](const TransferFunction* f, const TransferFunction& g) { return *f == g; });
   // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
-  // rebuilt (hidden segments are switched off in it, below); the cells' bits change with hiding too.
-  std::vector<uint32_t> brickTable(st.pool.bricks.size());
-  for (size_t b = 0; b < brickTable.size(); ++b) brickTable[b] = tableOfGroup[groups[st.pool.bricks[b].segment].code()];
-  const bool newCellBits = newCells || !sameFunctions;  // not on a camera move
-  const bool newBricks = !st.bvh || brickTable != st.brickTable || !sameFunctions || ruleChanged;
+  // rebuilt (hidden segments are switched off in it, below); the leaves' bits change with hiding too.
+  std::vector<uint32_t> tableOfBrick(st.pool.bricks.size());
+  for (size_t b = 0; b < tableOfBrick.size(); ++b)
+    tableOfBrick[b] = tableOfGroup[groups[st.pool.bricks[b].segment].code()];
+  const bool newVoxelCellBits = newLeafTables || !sameFunctions;  // not on a camera move
+  const bool newBricks = !st.bvh || tableOfBrick != st.tableOfBrick || !sameFunctions || ruleChanged;
   VisibleSpace visible;
-  if (newCellBits || (newBricks && !exact))
-    visible = visibleSpace(st.pool, newCellBits ? st.cellTable : std::vector<uint32_t>{},
-                           newBricks && !exact ? brickTable : std::vector<uint32_t>{}, st.tables);
-  if (newCellBits) {
-    st.visibleCells = std::move(visible.cellBits);
+  if (newVoxelCellBits || (newBricks && !exact))
+    visible = visibleSpace(st.pool, newVoxelCellBits ? st.tableOfLeaf : std::vector<uint32_t>{},
+                           newBricks && !exact ? tableOfBrick : std::vector<uint32_t>{}, st.tables);
+  if (newVoxelCellBits) {
+    st.visibleCells = std::move(visible.voxelCellBits);
     st.visibleFor.clear();
     for (const TransferFunction* tf : functions) st.visibleFor.push_back(*tf);
   }
   st.march.visibleCells = &st.visibleCells;
   if (newBricks) {
     st.bvh.reset();
-    st.bvh = std::make_unique<BrickBvh>(st.pool, exact ? exactBounds(st.pool, brickTable, st.tables)
+    st.bvh = std::make_unique<BrickBvh>(st.pool, exact ? exactBounds(st.pool, tableOfBrick, st.tables)
                                                        : nearestVoxelBounds(st.pool, std::move(visible.brickBoxes)));
-    st.brickTable = std::move(brickTable);
+    st.tableOfBrick = std::move(tableOfBrick);
     st.march.bvh = st.bvh.get();
   }
   st.bvh->setVisible(shownSegments(scene, st.segmentCount));

@@ -25,7 +25,7 @@ struct PassStats {
   double seconds = 0;
   int64_t rays = 0;
   int64_t samples = 0;  // taken inside shown segments
-  int64_t cells = 0;    // cells with visible bricks the rays crossed
+  int64_t leaves = 0;   // leaves with visible bricks the rays crossed
   bool cancelled = false;
 };
 

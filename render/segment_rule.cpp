@@ -9,10 +9,10 @@
 namespace topovol {
 
 void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment) {
-  pool.cornerLabels.resize(pool.cells.size() * kCornerBlockSize);
+  pool.cornerLabels.resize(pool.leaves.size() * kCornerBlockSize);
   const auto& d = pool.dims;
-  tbb::parallel_for(size_t{0}, pool.cells.size(), [&](size_t c) {
-    const std::array<int32_t, 3>& o = pool.cells[c].origin;
+  tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
+    const std::array<int32_t, 3>& o = pool.leaves[c].origin;
     uint32_t* out = pool.cornerLabels.data() + c * kCornerBlockSize;
     for (int z = 0; z < kCornerBlockSide; ++z)
       for (int y = 0; y < kCornerBlockSide; ++y)
@@ -25,18 +25,18 @@ void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment)
   });
 }
 
-std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& segmentTable) {
-  std::vector<uint64_t> bits(pool.cells.size() * kUniformWords, 0);
-  tbb::parallel_for(size_t{0}, pool.cells.size(), [&](size_t c) {
+std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment) {
+  std::vector<uint64_t> bits(pool.leaves.size() * kUniformWords, 0);
+  tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
     const uint32_t* labels = pool.cornerLabels.data() + c * kCornerBlockSize;
     uint64_t* out = bits.data() + c * kUniformWords;
     for (int z = 0; z < kCornerCells; ++z)
       for (int y = 0; y < kCornerCells; ++y)
         for (int x = 0; x < kCornerCells; ++x) {
-          const uint32_t first = tableOf(segmentTable, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
+          const uint32_t first = tableOf(tableOfSegment, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
           bool same = true;
           for (int k = 1; k < 8 && same; ++k)
-            same = tableOf(segmentTable,
+            same = tableOf(tableOfSegment,
                            labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) +
                                                                       kCornerBlockSide * (z + (k >> 2)))]) == first;
           const int i = x + kCornerCells * (y + kCornerCells * z);

@@ -13,12 +13,12 @@
 
 namespace topovol {
 
-constexpr uint32_t kHiddenSegment = UINT32_MAX;  // the "table" of hidden segments and of no segment
-constexpr uint32_t kMixedCell = UINT32_MAX - 1;  // a cell whose voxels take different tables
+constexpr uint32_t kNoTable = UINT32_MAX;        // the table index of hidden segments and of no segment: none
+constexpr uint32_t kMixedLeaf = UINT32_MAX - 1;  // a leaf whose voxels take different tables
 
-// The table a segment's samples take (segmentTable: segment id -> table); kNoSegment takes none.
-inline uint32_t tableOf(const std::vector<uint32_t>& segmentTable, uint32_t segment) {
-  return segment == kNoSegment ? kHiddenSegment : segmentTable[segment];
+// The table a segment's samples take (tableOfSegment: segment id -> table index); kNoSegment none.
+inline uint32_t tableOf(const std::vector<uint32_t>& tableOfSegment, uint32_t segment) {
+  return segment == kNoSegment ? kNoTable : tableOfSegment[segment];
 }
 
 // The voxel nearest to index-space position p (inside the volume's box, give or take
@@ -33,35 +33,35 @@ inline std::array<int64_t, 3> nearestVoxel(const BrickPool& pool, const std::arr
   return v;
 }
 
-// The cell holding voxel v, or -1 if no shown segment has a voxel there.
-inline int32_t cellOf(const BrickPool& pool, const std::array<int64_t, 3>& v) {
-  return pool.cellIndex[(v[0] >> 3) + pool.cellDims[0] * ((v[1] >> 3) + pool.cellDims[1] * (v[2] >> 3))];
+// The leaf holding voxel v, or -1 if no shown segment has a voxel there.
+inline int32_t leafOf(const BrickPool& pool, const std::array<int64_t, 3>& v) {
+  return pool.leafIndex[(v[0] >> 3) + pool.leafDims[0] * ((v[1] >> 3) + pool.leafDims[1] * (v[2] >> 3))];
 }
 
 // The nearest-voxel rule of the original TopoVol: a sample takes the segment of the voxel nearest
-// to it, `v`, which lies in `cell`.
-inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t cell, const std::array<int64_t, 3>& v) {
-  return pool.label(cell, int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
+// to it, `v`, which lies in `leaf`.
+inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t leaf, const std::array<int64_t, 3>& v) {
+  return pool.label(leaf, int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
 }
 
-// Voxel cells a sample in a cell can lie in, per axis (the cell's 8 voxels and the one before),
-// and per cell the words of a bit set over them.
+// Voxel cells a sample in a leaf can lie in, per axis (the leaf's 8 voxels and the one before),
+// and per leaf the words of a bit set over them.
 constexpr int kCornerCells = kBrickSide + 1;
 constexpr int kUniformWords = (kCornerCells * kCornerCells * kCornerCells + 63) / 64;
 
-// Per cell, kUniformWords words: bit i set where voxel cell i's eight corners all take one table
-// (segmentTable: segment id -> table), so that a sample there needs no walk.
-std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& segmentTable);
+// Per leaf, kUniformWords words: bit i set where voxel cell i's eight corners all take one table
+// (tableOfSegment: segment id -> table), so that a sample there needs no walk.
+std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment);
 
 // The exact rule (Weber et al. 2007): a sample of value f at index-space point p, whose nearest
-// voxel lies in `cell`, takes the segment the hierarchy finds between the corners of the voxel cell
+// voxel lies in `leaf`, takes the segment the hierarchy finds between the corners of the voxel cell
 // around p: the corner with the largest value <= f and the one with the smallest value >= f. So
-// inside a cell the boundary between two segments is the isosurface at the value of their shared
-// node. `block` is the cell's value block (BrickPool::blockSide()^3) and q the sample's position
-// in it (as the marcher computes it for interpolation); `uniform` the cells' bits from
+// inside a voxel cell the boundary between two segments is the isosurface at the value of their shared
+// node. `block` is the leaf's value block (BrickPool::blockSide()^3) and q the sample's position
+// in it (as the marcher computes it for interpolation); `uniform` the leaves' bits from
 // uniformCornerCells, which spare the walk where all corners take one table.
 template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
-                                         uint32_t cell, const T* block, const std::array<float, 3>& q, float f) {
+                                         uint32_t leaf, const T* block, const std::array<float, 3>& q, float f) {
   const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
   std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
   for (int a = 0; a < 3; ++a) {
@@ -69,9 +69,9 @@ template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHie
     corner[a] = std::clamp(int(q[a]) - first, 0, kCornerCells - 1);
     at[a] = corner[a] + first;
   }
-  const uint32_t* labels = pool.cornerLabels.data() + size_t(cell) * kCornerBlockSize;
+  const uint32_t* labels = pool.cornerLabels.data() + size_t(leaf) * kCornerBlockSize;
   const int i = corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]);
-  if ((uniform[size_t(cell) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1)  // any corner will do
+  if ((uniform[size_t(leaf) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1)  // any corner will do
     return labels[corner[0] + kCornerBlockSide * (corner[1] + kCornerBlockSide * corner[2])];
   float below = -INFINITY, above = INFINITY;
   uint32_t low = kNoSegment, high = kNoSegment;

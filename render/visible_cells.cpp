@@ -1,4 +1,4 @@
-// Visible space: per cell the voxel cells a table can show, and each brick's visible box.
+// Visible space: per leaf the voxel cells a table can show, and each brick's visible box.
 #include "render/visible_cells.h"
 
 #include <algorithm>
@@ -12,7 +12,7 @@ namespace {
 
 constexpr int kVoxelCells = kCornerCells * kCornerCells * kCornerCells;
 
-// The range of each of a cell's voxel cells' eight values (numbered as uniformCornerCells numbers
+// The range of each of a leaf's voxel cells' eight values (numbered as uniformCornerCells numbers
 // them), taken axis by axis over the block. Widened a little: interpolation in float can round
 // just past the corners' values.
 template <class T> void voxelCellRanges(const BrickPool& pool, const T* block, std::array<float, kVoxelCells>& lo,
@@ -39,15 +39,15 @@ template <class T> void voxelCellRanges(const BrickPool& pool, const T* block, s
       }
 }
 
-void voxelCellRanges(const BrickPool& pool, size_t cell, std::array<float, kVoxelCells>& lo,
+void voxelCellRanges(const BrickPool& pool, size_t leaf, std::array<float, kVoxelCells>& lo,
                      std::array<float, kVoxelCells>& hi) {
   if (pool.bytes8.empty())
-    voxelCellRanges(pool, pool.values.data() + int64_t(cell) * pool.blockSize(), lo, hi);
+    voxelCellRanges(pool, pool.values.data() + int64_t(leaf) * pool.blockSize(), lo, hi);
   else
-    voxelCellRanges(pool, pool.bytes8.data() + int64_t(cell) * pool.blockSize(), lo, hi);
+    voxelCellRanges(pool, pool.bytes8.data() + int64_t(leaf) * pool.blockSize(), lo, hi);
 }
 
-// Which voxel cells of a cell a table can make visible, as rows along x: bit x of [z][y].
+// Which voxel cells of a leaf a table can make visible, as rows along x: bit x of [z][y].
 using VoxelCellRows = std::array<std::array<uint16_t, kCornerCells>, kCornerCells>;
 
 VoxelCellRows visibleRows(const std::array<float, kVoxelCells>& lo, const std::array<float, kVoxelCells>& hi,
@@ -63,8 +63,8 @@ VoxelCellRows visibleRows(const std::array<float, kVoxelCells>& lo, const std::a
 
 // The box of a brick's visible points (see visibleBrickBoxes), a row of voxels at a time.
 Box3 visibleBox(const BrickPool& pool, const Brick& brick, const VoxelCellRows& visible) {
-  const uint32_t* labels = pool.labels.data() + size_t(brick.cell) * kCellVoxels;
-  const std::array<int32_t, 3>& o = pool.cells[brick.cell].origin;
+  const uint32_t* labels = pool.labels.data() + size_t(brick.leaf) * kLeafVoxels;
+  const std::array<int32_t, 3>& o = pool.leaves[brick.leaf].origin;
   Box3 box;
   for (int z = 0; z < kBrickSide; ++z)
     for (int y = 0; y < kBrickSide; ++y) {
@@ -72,7 +72,7 @@ Box3 visibleBox(const BrickPool& pool, const Brick& brick, const VoxelCellRows& 
       for (int x = 0; x < kBrickSide; ++x)
         voxels |= unsigned(labels[x + kBrickSide * (y + kBrickSide * z)] == brick.segment) << x;
       if (!voxels) continue;
-      // A voxel's cell is cut into eight octants by the voxel cells around the voxel: octant
+      // A voxel's box is cut into eight octants by the voxel cells around the voxel: octant
       // (dx, dy, dz) of voxel x lies in voxel cell (x + dx, y + dy, z + dz).
       for (int k = 0; k < 8; ++k) {
         const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
@@ -89,43 +89,43 @@ Box3 visibleBox(const BrickPool& pool, const Brick& brick, const VoxelCellRows& 
 
 }  // namespace
 
-VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
-                          const std::vector<uint32_t>& brickTable, const std::vector<TransferTable>& tables) {
+VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
+                          const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables) {
   VisibleSpace out;
-  const bool cells = !cellTable.empty(), boxes = !brickTable.empty();
-  if (cells) out.cellBits.assign(pool.cells.size() * kUniformWords, 0);
+  const bool bits = !tableOfLeaf.empty(), boxes = !tableOfBrick.empty();
+  if (bits) out.voxelCellBits.assign(pool.leaves.size() * kUniformWords, 0);
   if (boxes) out.brickBoxes.resize(pool.bricks.size());
-  // The bricks of each cell (pool.bricks is grouped by segment).
-  std::vector<uint32_t> firstOfCell(pool.cells.size() + 1, 0), byCell(boxes ? pool.bricks.size() : 0);
+  // The bricks of each leaf (pool.bricks is grouped by segment).
+  std::vector<uint32_t> firstOfLeaf(pool.leaves.size() + 1, 0), byLeaf(boxes ? pool.bricks.size() : 0);
   if (boxes) {
-    for (const Brick& b : pool.bricks) ++firstOfCell[b.cell + 1];
-    for (size_t c = 0; c < pool.cells.size(); ++c) firstOfCell[c + 1] += firstOfCell[c];
-    std::vector<uint32_t> next(firstOfCell.begin(), firstOfCell.end() - 1);
-    for (uint32_t b = 0; b < pool.bricks.size(); ++b) byCell[next[pool.bricks[b].cell]++] = b;
+    for (const Brick& b : pool.bricks) ++firstOfLeaf[b.leaf + 1];
+    for (size_t c = 0; c < pool.leaves.size(); ++c) firstOfLeaf[c + 1] += firstOfLeaf[c];
+    std::vector<uint32_t> next(firstOfLeaf.begin(), firstOfLeaf.end() - 1);
+    for (uint32_t b = 0; b < pool.bricks.size(); ++b) byLeaf[next[pool.bricks[b].leaf]++] = b;
   }
-  tbb::parallel_for(size_t{0}, pool.cells.size(), [&](size_t c) {
-    const uint32_t table = cells ? cellTable[c] : kHiddenSegment;  // the cell's own (kHiddenSegment: no bits to set)
-    if (table == kMixedCell) std::fill_n(out.cellBits.data() + c * kUniformWords, kUniformWords, ~uint64_t{0});
-    const bool cellNeedsRows = table < kMixedCell;
-    if (!cellNeedsRows && firstOfCell[c] == firstOfCell[c + 1]) return;
+  tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
+    const uint32_t table = bits ? tableOfLeaf[c] : kNoTable;  // the leaf's own (kNoTable: no bits to set)
+    if (table == kMixedLeaf) std::fill_n(out.voxelCellBits.data() + c * kUniformWords, kUniformWords, ~uint64_t{0});
+    const bool leafNeedsRows = table < kMixedLeaf;
+    if (!leafNeedsRows && firstOfLeaf[c] == firstOfLeaf[c + 1]) return;
     std::array<float, kVoxelCells> lo, hi;
     voxelCellRanges(pool, c, lo, hi);
     VoxelCellRows visible;
-    uint32_t visibleFor = kHiddenSegment;  // the table `visible` is for: a cell's bricks mostly share its one
+    uint32_t visibleFor = kNoTable;  // the table `visible` is for: a leaf's bricks mostly share its one
     auto rowsFor = [&](uint32_t t) -> const VoxelCellRows& {
       if (t != visibleFor) visible = visibleRows(lo, hi, tables[t]), visibleFor = t;
       return visible;
     };
-    if (cellNeedsRows) {  // the rows laid end to end
+    if (leafNeedsRows) {  // the rows laid end to end
       const VoxelCellRows& rows = rowsFor(table);
-      uint64_t* bits = out.cellBits.data() + c * kUniformWords;
+      uint64_t* bits = out.voxelCellBits.data() + c * kUniformWords;
       for (int z = 0, i = 0; z < kCornerCells; ++z)
         for (int y = 0; y < kCornerCells; ++y)
           for (int x = 0; x < kCornerCells; ++x, ++i) bits[i >> 6] |= uint64_t(rows[z][y] >> x & 1) << (i & 63);
     }
-    for (uint32_t i = firstOfCell[c]; i < firstOfCell[c + 1]; ++i) {
-      const uint32_t b = byCell[i];
-      if (brickTable[b] != kHiddenSegment) out.brickBoxes[b] = visibleBox(pool, pool.bricks[b], rowsFor(brickTable[b]));
+    for (uint32_t i = firstOfLeaf[c]; i < firstOfLeaf[c + 1]; ++i) {
+      const uint32_t b = byLeaf[i];
+      if (tableOfBrick[b] != kNoTable) out.brickBoxes[b] = visibleBox(pool, pool.bricks[b], rowsFor(tableOfBrick[b]));
     }
   });
   return out;

@@ -1,4 +1,4 @@
-// Empty space inside the bricks: per cell, which of the voxel cells its samples can lie in could
+// Empty space inside the bricks: per leaf, which of the voxel cells its samples can lie in could
 // give a visible sample (the marcher skips the others without interpolating them), and per brick
 // the box of its points that could (Embree's bounds, so rays skip the rest of the brick).
 #pragma once
@@ -14,36 +14,36 @@ namespace topovol {
 
 // Where samples can be visible, as the marcher and Embree need it.
 struct VisibleSpace {
-  // Per cell, kUniformWords words of bits over the kCornerCells^3 voxel cells a sample in it can
-  // lie in (numbered as uniformCornerCells numbers them): set unless the cell's one table
-  // (cellTable) is transparent over the range of that voxel cell's eight values. A sample's value
+  // Per leaf, kUniformWords words of bits over the kCornerCells^3 voxel cells a sample in it can
+  // lie in (numbered as uniformCornerCells numbers them): set unless the leaf's one table
+  // (tableOfLeaf) is transparent over the range of that voxel cell's eight values. A sample's value
   // lies in that range, so where the bit is clear its opacity is 0. Cells without one table
   // (mixed) have every bit set.
-  std::vector<uint64_t> cellBits;
+  std::vector<uint64_t> voxelCellBits;
   // Per brick of the pool, the box of the points where a sample can take the brick's segment by
-  // the nearest-voxel rule and be visible: the parts of its voxels' own cells (within half a voxel
-  // of each) that lie in a voxel cell over whose eight values the brick's table (brickTable: per
-  // brick, kHiddenSegment for none) is not transparent. Empty where there are none. Tighter than
+  // the nearest-voxel rule and be visible: the parts of its voxels' own boxes (within half a voxel
+  // of each) that lie in a voxel cell over whose eight values the brick's table (tableOfBrick: per
+  // brick, kNoTable for none) is not transparent. Empty where there are none. Tighter than
   // the brick's box wherever the transfer function hides part of it, so rays skip that part too.
   std::vector<Box3> brickBoxes;
 };
 
-// Either part or both in one pass over the cells (they share most of the work); a part whose
+// Either part or both in one pass over the leaves (they share most of the work); a part whose
 // tables are given empty is left empty.
-VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& cellTable,
-                          const std::vector<uint32_t>& brickTable, const std::vector<TransferTable>& tables);
+VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
+                          const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables);
 
-// Whether a sample at block coordinates (qx, qy, qz) of a cell with bits `cellBits` may be
-// visible; true outside the cell's voxel cells too (a sample just past the volume's box, which
-// the exact rule's extra sample can be, clamped to the last cell).
-inline bool mayBeVisible(const uint64_t* cellBits, int border, float qx, float qy, float qz) {
+// Whether a sample at block coordinates (qx, qy, qz) of a leaf with bits `voxelCellBits` may be
+// visible; true outside the leaf's voxel cells too (a sample just past the volume's box, which
+// the exact rule's extra sample can be, clamped to the last leaf).
+inline bool mayBeVisible(const uint64_t* voxelCellBits, int border, float qx, float qy, float qz) {
   const unsigned x = unsigned(int(qx) - border + 1), y = unsigned(int(qy) - border + 1),
                  z = unsigned(int(qz) - border + 1);
   if (qx < 0 || qy < 0 || qz < 0 || x >= unsigned(kCornerCells) || y >= unsigned(kCornerCells) ||
       z >= unsigned(kCornerCells))
     return true;
   const unsigned i = x + kCornerCells * (y + kCornerCells * z);
-  return cellBits[i >> 6] >> (i & 63) & 1;
+  return voxelCellBits[i >> 6] >> (i & 63) & 1;
 }
 
 }  // namespace topovol

@@ -51,12 +51,12 @@ int runRender(const RenderOptions& o, Progress& progress) {
   const PassStats preview = renderer.renderPreview();
   progress.begin("rendering", scene.render.passes, "passes");
   std::vector<double> passSeconds;
-  int64_t samples = 0, cells = 0;
+  int64_t samples = 0, leaves = 0;
   for (int p = 0; p < scene.render.passes; ++p) {
     const PassStats s = renderer.renderPass();
     passSeconds.push_back(s.seconds);
     samples += s.samples;
-    cells += s.cells;
+    leaves += s.leaves;
     progress.advance(1);
   }
   progress.begin("writing the image");
@@ -67,8 +67,8 @@ int runRender(const RenderOptions& o, Progress& progress) {
             << ", preview " << std::setprecision(1) << 1e3 * preview.seconds << " ms, " << scene.render.passes
             << " passes, median " << 1e3 * perPass << " ms/pass, " << std::setprecision(1)
             << double(samples) / scene.render.passes / std::max(perPass, 1e-9) / 1e6 << " M samples/s, "
-            << double(cells) / scene.render.passes / (double(scene.render.width) * scene.render.height)
-            << " cells/ray\n";
+            << double(leaves) / scene.render.passes / (double(scene.render.width) * scene.render.height)
+            << " leaves/ray\n";
   std::cout << "wrote     " << o.output << "\n";
   return kExitOk;
 }

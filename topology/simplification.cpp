@@ -16,7 +16,7 @@ namespace {
 // arc takes over the slots of the two it replaces, so a node's slot count never grows.
 class PruningState {
  public:
-  explicit PruningState(const Tree& tree, SimplificationHierarchy& h) : tree_(tree), h_(h) {
+  explicit PruningState(const Tree& tree, PruningSequence& h) : tree_(tree), h_(h) {
     const auto nodeCount = tree.nodes.size();
     slotBegin_.assign(nodeCount + 1, 0);
     for (const auto& a : tree.arcs) {
@@ -121,7 +121,7 @@ class PruningState {
   }
 
   const Tree& tree_;
-  SimplificationHierarchy& h_;
+  PruningSequence& h_;
   std::vector<int32_t> slotBegin_, slots_, absorbedBy_;
   std::vector<uint8_t> up_, down_, live_;
 };
@@ -139,8 +139,8 @@ struct Candidate {
 
 }  // namespace
 
-SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree) {
-  SimplificationHierarchy h;
+PruningSequence pruningSequence(const Tree& tree) {
+  PruningSequence h;
   h.treeArcCount = static_cast<int32_t>(tree.arcs.size());
   PruningState state(tree, h);
   if (tree.arcs.size() <= 1) return h;
@@ -188,14 +188,14 @@ SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree) {
   return h;
 }
 
-Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy& h, double threshold, bool perVoxel) {
+Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& h, double threshold, bool perVoxel) {
   Segmentation s;
   s.threshold = threshold;
   const auto arcCount = static_cast<int32_t>(h.arcEnds.size());
   // The events below the threshold are a prefix, since keys never decrease.
   const auto applied =
       static_cast<int32_t>(std::lower_bound(h.events.begin(), h.events.end(), threshold,
-                                            [](const SimplificationEvent& e, double t) { return e.key < t; }) -
+                                            [](const PruningEvent& e, double t) { return e.key < t; }) -
                            h.events.begin());
   // Each arc is absorbed once at most, into an arc that lives longer: walking the events backwards,
   // an arc absorbed by an applied event lives on as whatever its absorber lives on as.

@@ -11,7 +11,7 @@
 namespace topovol {
 
 // Arc `absorbed` joins arc `into` once the threshold is above `key`.
-struct SimplificationEvent {
+struct PruningEvent {
   int32_t absorbed = -1;
   int32_t into = -1;
   double key = 0;
@@ -19,10 +19,10 @@ struct SimplificationEvent {
 
 // Arcs are the tree's arcs, then the arcs made when a node left regular by pruning merges its two
 // arcs into one.
-struct SimplificationHierarchy {
+struct PruningSequence {
   int32_t treeArcCount = 0;
   std::vector<std::array<int32_t, 2>> arcEnds;  // lower and upper node of every arc
-  std::vector<SimplificationEvent> events;      // keys never decrease
+  std::vector<PruningEvent> events;             // keys never decrease
 };
 
 // Prunes leaf arcs, lowest persistence (value difference along the arc) first: lower leaves
@@ -31,7 +31,7 @@ struct SimplificationHierarchy {
 // minimum or maximum; a node left with one arc below and one above is merged away. Equal
 // persistence is ordered by the vertex order (simulation of simplicity). The key of each event is the largest
 // persistence pruned so far, so a threshold t keeps exactly the events with key < t. Cost: O(a log a) for a arcs.
-SimplificationHierarchy buildSimplificationHierarchy(const Tree& tree);
+PruningSequence pruningSequence(const Tree& tree);
 
 struct Segment {
   int32_t lowerNode = -1, upperNode = -1;                                 // indices into Tree::nodes
@@ -53,7 +53,7 @@ struct Segmentation {
 // The segments at persistence threshold t: the arcs of the simplified tree; a pruned leaf's voxels
 // join the arc it hung from. The same threshold gives the same ids. Cost: O(a) plus, with
 // `perVoxel`, a parallel pass over the voxels.
-Segmentation segmentAtThreshold(const Tree& tree, const SimplificationHierarchy& hierarchy, double threshold,
+Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& pruning, double threshold,
                                 bool perVoxel = true);
 
 // Histograms of the voxel values per segment: `bins` bins over [lo, hi], segment-major.

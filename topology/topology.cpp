@@ -110,10 +110,10 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
   if (type == TreeType::Contour) t.pairs.push_back(global);
   sortPairs(t.pairs);
 
-  progress.begin("simplification hierarchy");
+  progress.begin("pruning order");
   start = Clock::now();
-  t.hierarchy = buildSimplificationHierarchy(t.tree);
-  t.times.hierarchy = secondsSince(start);
+  t.pruning = pruningSequence(t.tree);
+  t.times.pruning = secondsSince(start);
   return t;
 }
 

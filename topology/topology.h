@@ -13,7 +13,7 @@
 namespace topovol {
 
 struct StageTimes {  // seconds
-  double sort = 0, saddles = 0, join = 0, split = 0, merge = 0, build = 0, hierarchy = 0;
+  double sort = 0, saddles = 0, join = 0, split = 0, merge = 0, build = 0, pruning = 0;
 };
 
 struct Topology {
@@ -22,13 +22,13 @@ struct Topology {
   std::vector<InterpolantSaddle> saddles;  // trilinear mesh: element n + j of nodes and pairs is saddles[j]
   Tree tree;
   std::vector<PersistencePair> pairs;  // of the unsimplified tree, sorted by sortPairs
-  SimplificationHierarchy hierarchy;
+  PruningSequence pruning;
   std::array<double, 2> valueRange{0, 0};
   StageTimes times;
 };
 
 // Computes the augmented tree of `type` on the mesh `mesh`, its pairs (join: min-saddle; split:
-// saddle-max; contour: both and the global min-max pair) and its simplification hierarchy. The
+// saddle-max; contour: both and the global min-max pair) and its pruning sequence. The
 // join and split sweeps of a contour tree run in parallel. Threads come from the TBB arena;
 // results do not depend on their number. Peak memory about 27 bytes a voxel for a contour tree
 // of 8-bit data on the Freudenthal mesh; the trilinear mesh's saddles (about half as many as the

@@ -1,9 +1,9 @@
-// The ray marcher's view of the segment volume. The volume is cut into cells of 8^3 voxels
-// (OpenVDB's leaf nodes); every cell holding a shown voxel keeps a dense copy of the values around
+// The ray marcher's view of the segment volume. The volume is cut into leaves of 8^3 voxels
+// (OpenVDB's leaf nodes); every leaf holding a shown voxel keeps a dense copy of the values around
 // it and the segment id of each of its voxels, so that a sample costs plain array reads. A brick is
-// one segment's part of one cell: the box around that segment's voxels in it, which Embree bounds.
+// one segment's part of one leaf: the box around that segment's voxels in it, which Embree bounds.
 //
-// Coordinates are index space: voxel (i, j, k) is the point (i, j, k) and owns the cell within half
+// Coordinates are index space: voxel (i, j, k) is the point (i, j, k) and owns the box within half
 // a voxel of it; the volume spans [-0.5, dims - 0.5] on each axis.
 #pragma once
 
@@ -17,7 +17,7 @@
 namespace topovol {
 
 constexpr int kBrickSide = 8;  // OpenVDB's leaf node
-constexpr int kCellVoxels = kBrickSide * kBrickSide * kBrickSide;
+constexpr int kLeafVoxels = kBrickSide * kBrickSide * kBrickSide;
 constexpr uint32_t kNoSegment = UINT32_MAX;  // a voxel of no shown segment
 constexpr int kCornerBlockSide = kBrickSide + 2;
 constexpr int kCornerBlockSize = kCornerBlockSide * kCornerBlockSide * kCornerBlockSide;
@@ -37,47 +37,47 @@ struct Box3 {
   }
 };
 
-struct BrickCell {
+struct Leaf {
   std::array<int32_t, 3> origin{0, 0, 0};  // first voxel
 };
 
 struct Brick {
-  uint32_t cell = 0;
+  uint32_t leaf = 0;
   uint32_t segment = 0;
-  Box3 box;  // the cells of the segment's voxels in it
+  Box3 box;  // the boxes of the segment's voxels in it
   // The values its samples can take (those within one voxel of its voxels): where the segment's
   // transfer function is 0 over them all, the brick is left out of Embree's scene.
   float lo = 0, hi = 0;
 };
 
 struct BrickPool {
-  // Values kept beyond a cell on each side: 1 for trilinear interpolation anywhere in the cell's
-  // voxels' cells, 2 when gradients (central differences) are needed too.
+  // Values kept beyond a leaf on each side: 1 for trilinear interpolation anywhere in the leaf's
+  // voxels' boxes, 2 when gradients (central differences) are needed too.
   int border = 1;
   std::array<int64_t, 3> dims{0, 0, 0};  // of the volume
-  std::vector<BrickCell> cells;
-  std::vector<float> values;  // per cell, blockSide()^3 values, x fastest
+  std::vector<Leaf> leaves;
+  std::vector<float> values;  // per leaf, blockSide()^3 values, x fastest
   // The same as bytes when every value is an integer in [0, 255] (8-bit scans): exact, and a
   // quarter of the memory traffic; `values` is then empty.
   std::vector<uint8_t> bytes8;
-  std::vector<uint32_t> labels;  // per cell, kCellVoxels segment ids, x fastest (kNoSegment: not shown)
-  // For exact boundaries: per cell, kCornerBlockSide^3 segment ids of every voxel (shown or not)
-  // from one before the cell to one after it (clamped to the volume), x fastest: the corners of
-  // every voxel cell a sample in the cell can lie in. Empty with the voxel rule.
+  std::vector<uint32_t> labels;  // per leaf, kLeafVoxels segment ids, x fastest (kNoSegment: not shown)
+  // For exact boundaries: per leaf, kCornerBlockSide^3 segment ids of every voxel (shown or not)
+  // from one before the leaf to one after it (clamped to the volume), x fastest: the corners of
+  // every voxel cell a sample in the leaf can lie in. Empty with the voxel rule.
   std::vector<uint32_t> cornerLabels;
   std::vector<Brick> bricks;                 // grouped by segment, in ascending segment order
-  std::array<int64_t, 3> cellDims{0, 0, 0};  // cells along each axis
-  std::vector<int32_t> cellIndex;            // per 8^3 region of the volume: its cell, or -1
+  std::array<int64_t, 3> leafDims{0, 0, 0};  // leaves along each axis
+  std::vector<int32_t> leafIndex;            // per 8^3 region of the volume: its leaf, or -1
 
   int blockSide() const { return kBrickSide + 2 * border; }
   int64_t blockSize() const { return int64_t{blockSide()} * blockSide() * blockSide(); }
-  uint32_t label(uint32_t cell, int x, int y, int z) const {
-    return labels[size_t(cell) * kCellVoxels + x + kBrickSide * (y + kBrickSide * z)];
+  uint32_t label(uint32_t leaf, int x, int y, int z) const {
+    return labels[size_t(leaf) * kLeafVoxels + x + kBrickSide * (y + kBrickSide * z)];
   }
   int64_t bytes() const {
-    return int64_t(cells.size() * sizeof(BrickCell) + values.size() * sizeof(float) + bytes8.size() +
+    return int64_t(leaves.size() * sizeof(Leaf) + values.size() * sizeof(float) + bytes8.size() +
                    (labels.size() + cornerLabels.size()) * sizeof(uint32_t) + bricks.size() * sizeof(Brick) +
-                   cellIndex.size() * sizeof(int32_t));
+                   leafIndex.size() * sizeof(int32_t));
   }
 };
 

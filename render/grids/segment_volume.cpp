@@ -1,4 +1,4 @@
-// The segment volume's grids from per-voxel segment ids, and the marcher's cells and bricks from
+// The segment volume's grids from per-voxel segment ids, and the marcher's leaves and bricks from
 // the grids.
 #include "render/grids/segment_volume.h"
 #include "render/grids/segment_volume_grids.h"
@@ -23,13 +23,13 @@ float storedValue(double v) {
 
 int leafOffset(int x, int y, int z) { return (x << 6) | (y << 3) | z; }  // OpenVDB's order in a leaf
 
-struct CellLeaves {
-  std::unique_ptr<ValueLeaf> values;      // if a shown voxel is within the border of the cell
-  std::unique_ptr<SegmentLeaf> segments;  // if the cell holds a shown voxel
+struct LeafPair {
+  std::unique_ptr<ValueLeaf> values;      // if a shown voxel is within the border of the leaf
+  std::unique_ptr<SegmentLeaf> segments;  // if the leaf holds a shown voxel
 };
 
-CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxelSegment, const std::vector<char>& shown,
-                        int border, bool reach, const openvdb::Coord& origin) {
+LeafPair leavesAt(const Volume& volume, const LargeVector<uint32_t>& voxelSegment, const std::vector<char>& shown,
+                  int border, bool reach, const openvdb::Coord& origin) {
   const Dims& d = volume.dims;
   auto index = [&](int64_t x, int64_t y, int64_t z) { return x + d[0] * (y + d[1] * z); };
   bool near = false;
@@ -43,7 +43,7 @@ CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxel
           near = true;
           break;
         }
-  CellLeaves out;
+  LeafPair out;
   if (!near) return out;
   out.values = std::make_unique<ValueLeaf>(origin, 0.0f, false);
   if (reach) out.segments = std::make_unique<SegmentLeaf>(origin, -1, false);
@@ -51,7 +51,7 @@ CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxel
     for (int lx = 0; lx < kBrickSide; ++lx)
       for (int ly = 0; ly < kBrickSide; ++ly)
         for (int lz = 0; lz < kBrickSide; ++lz) {
-          // Past the volume's far faces (a partial cell) the outermost voxels repeat, inactive.
+          // Past the volume's far faces (a partial leaf) the outermost voxels repeat, inactive.
           const int64_t x = origin.x() + lx, y = origin.y() + ly, z = origin.z() + lz;
           const float value =
               storedValue(double(v[index(std::min(x, d[0] - 1), std::min(y, d[1] - 1), std::min(z, d[2] - 1))]));
@@ -67,7 +67,7 @@ CellLeaves leavesOfCell(const Volume& volume, const LargeVector<uint32_t>& voxel
   return out;
 }
 
-// The values of a cell and `pool.border` voxels around it; clamped coordinates, so that sampling at
+// The values of a leaf and `pool.border` voxels around it; clamped coordinates, so that sampling at
 // the volume's faces repeats the outermost voxels.
 void fillBlock(openvdb::FloatGrid::ConstAccessor& values, const Dims& d, const BrickPool& pool, const openvdb::Coord& o,
                float* block) {
@@ -82,10 +82,10 @@ void fillBlock(openvdb::FloatGrid::ConstAccessor& values, const Dims& d, const B
       }
 }
 
-// For each voxel of a cell, the range of the values within one voxel of it (x fastest): every
+// For each voxel of a leaf, the range of the values within one voxel of it (x fastest): every
 // sample the voxel owns interpolates only those. Separable: a running min/max per axis.
-void neighbourhoodRanges(const float* block, const BrickPool& pool, std::array<float, kCellVoxels>& lo,
-                         std::array<float, kCellVoxels>& hi) {
+void neighbourhoodRanges(const float* block, const BrickPool& pool, std::array<float, kLeafVoxels>& lo,
+                         std::array<float, kLeafVoxels>& hi) {
   const int side = pool.blockSide(), b = pool.border;
   const int64_t size = pool.blockSize();
   std::vector<float> mn(block, block + size), mx(block, block + size), tmn(size), tmx(size);
@@ -111,11 +111,12 @@ void neighbourhoodRanges(const float* block, const BrickPool& pool, std::array<f
       }
 }
 
-// The cell's labels (x fastest) and one brick per shown segment in it: the box of its voxels'
-// cells and the range of the values its samples can take.
-std::vector<Brick> bricksOfCell(const SegmentLeaf& leaf, uint32_t cell, const BrickPool& pool, const float* block,
+// The labels of pool leaf `index` (x fastest), from the segment grid's leaf there, and one brick
+// per shown segment in it: the box of its voxels' boxes and the range of the values its samples
+// can take.
+std::vector<Brick> bricksOfLeaf(const SegmentLeaf& leaf, uint32_t index, const BrickPool& pool, const float* block,
                                 uint32_t* labels) {
-  std::array<float, kCellVoxels> lo, hi;
+  std::array<float, kLeafVoxels> lo, hi;
   neighbourhoodRanges(block, pool, lo, hi);
   const openvdb::Coord o = leaf.origin();
   std::vector<Brick> bricks;
@@ -129,7 +130,7 @@ std::vector<Brick> bricksOfCell(const SegmentLeaf& leaf, uint32_t cell, const Br
         const std::array<float, 3> at{float(o.x() + x), float(o.y() + y), float(o.z() + z)};
         auto b = std::find_if(bricks.begin(), bricks.end(), [&](const Brick& k) { return k.segment == uint32_t(s); });
         if (b == bricks.end()) {
-          bricks.push_back({cell, uint32_t(s), Box3{}, lo[local], hi[local]});
+          bricks.push_back({index, uint32_t(s), Box3{}, lo[local], hi[local]});
           b = bricks.end() - 1;
         }
         b->box.extend({at[0] - 0.5f, at[1] - 0.5f, at[2] - 0.5f}, {at[0] + 0.5f, at[1] + 0.5f, at[2] + 0.5f});
@@ -162,12 +163,12 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
   impl_->border = border;
   impl_->dims = volume.dims;
   const Dims& d = volume.dims;
-  const std::array<int64_t, 3> cells{(d[0] + 7) / 8, (d[1] + 7) / 8, (d[2] + 7) / 8};
-  std::vector<CellLeaves> perCell(cells[0] * cells[1] * cells[2]);
-  tbb::parallel_for(int64_t{0}, int64_t(perCell.size()), [&](int64_t c) {
-    const openvdb::Coord origin(int(c % cells[0]) * 8, int(c / cells[0] % cells[1]) * 8,
-                                int(c / (cells[0] * cells[1])) * 8);
-    perCell[c] = leavesOfCell(volume, segmentation.voxelSegment, shown, border, reach, origin);
+  const std::array<int64_t, 3> leaves{(d[0] + 7) / 8, (d[1] + 7) / 8, (d[2] + 7) / 8};
+  std::vector<LeafPair> byOrigin(leaves[0] * leaves[1] * leaves[2]);
+  tbb::parallel_for(int64_t{0}, int64_t(byOrigin.size()), [&](int64_t c) {
+    const openvdb::Coord origin(int(c % leaves[0]) * 8, int(c / leaves[0] % leaves[1]) * 8,
+                                int(c / (leaves[0] * leaves[1])) * 8);
+    byOrigin[c] = leavesAt(volume, segmentation.voxelSegment, shown, border, reach, origin);
   });
   impl_->values = openvdb::FloatGrid::create(0.0f);
   impl_->values->setName("value");
@@ -176,7 +177,7 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
   for (auto* grid :
        {static_cast<openvdb::GridBase*>(impl_->values.get()), static_cast<openvdb::GridBase*>(impl_->segments.get())})
     grid->setTransform(worldTransform(volume));
-  for (CellLeaves& c : perCell) {
+  for (LeafPair& c : byOrigin) {
     if (c.values) impl_->values->tree().addLeaf(c.values.release());
     if (c.segments) impl_->segments->tree().addLeaf(c.segments.release());
   }
@@ -197,34 +198,34 @@ BrickPool SegmentVolume::bricks() const {
   pool.dims = impl_->dims;
   std::vector<const SegmentLeaf*> leaves;
   for (auto leaf = impl_->segments->tree().cbeginLeaf(); leaf; ++leaf) leaves.push_back(leaf.getLeaf());
-  pool.cellDims = {(pool.dims[0] + 7) / 8, (pool.dims[1] + 7) / 8, (pool.dims[2] + 7) / 8};
-  pool.cellIndex.assign(pool.cellDims[0] * pool.cellDims[1] * pool.cellDims[2], -1);
+  pool.leafDims = {(pool.dims[0] + 7) / 8, (pool.dims[1] + 7) / 8, (pool.dims[2] + 7) / 8};
+  pool.leafIndex.assign(pool.leafDims[0] * pool.leafDims[1] * pool.leafDims[2], -1);
   for (size_t c = 0; c < leaves.size(); ++c) {
     const openvdb::Coord o = leaves[c]->origin();
-    pool.cellIndex[o.x() / 8 + pool.cellDims[0] * (o.y() / 8 + pool.cellDims[1] * (o.z() / 8))] = int32_t(c);
+    pool.leafIndex[o.x() / 8 + pool.leafDims[0] * (o.y() / 8 + pool.leafDims[1] * (o.z() / 8))] = int32_t(c);
   }
-  pool.cells.resize(leaves.size());
+  pool.leaves.resize(leaves.size());
   pool.values.resize(leaves.size() * pool.blockSize());
-  pool.labels.resize(leaves.size() * kCellVoxels);
-  std::vector<std::vector<Brick>> cellBricks(leaves.size());
+  pool.labels.resize(leaves.size() * kLeafVoxels);
+  std::vector<std::vector<Brick>> leafBricks(leaves.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size()), [&](const tbb::blocked_range<size_t>& r) {
     auto values = impl_->values->getConstAccessor();
     for (size_t c = r.begin(); c < r.end(); ++c) {
       const openvdb::Coord o = leaves[c]->origin();
-      pool.cells[c].origin = {o.x(), o.y(), o.z()};
+      pool.leaves[c].origin = {o.x(), o.y(), o.z()};
       float* block = pool.values.data() + c * pool.blockSize();
       fillBlock(values, impl_->dims, pool, o, block);
-      cellBricks[c] = bricksOfCell(*leaves[c], uint32_t(c), pool, block, pool.labels.data() + c * kCellVoxels);
+      leafBricks[c] = bricksOfLeaf(*leaves[c], uint32_t(c), pool, block, pool.labels.data() + c * kLeafVoxels);
     }
   });
-  for (auto& bricks : cellBricks) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
+  for (auto& bricks : leafBricks) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
   if (std::all_of(pool.values.begin(), pool.values.end(),
                   [](float v) { return v >= 0 && v <= 255 && v == std::floor(v); })) {
     pool.bytes8.assign(pool.values.begin(), pool.values.end());
     pool.values = {};
   }
   std::sort(pool.bricks.begin(), pool.bricks.end(), [](const Brick& a, const Brick& b) {
-    return a.segment != b.segment ? a.segment < b.segment : a.cell < b.cell;
+    return a.segment != b.segment ? a.segment < b.segment : a.leaf < b.leaf;
   });
   return pool;
 }

@@ -11,7 +11,7 @@
 namespace topovol {
 
 // The volume's world-space box: voxel centres at origin + index * spacing, each voxel owning the
-// cell within half a voxel of its centre.
+// box within half a voxel of its centre.
 std::array<Vec3, 2> worldBounds(const Volume& volume);
 
 // Turns the eye about the target: `azimuth` degrees about the up axis, `elevation` about the

@@ -14,7 +14,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 Segmentation segmentTopology(const Topology& topology, double persistence, bool relative, double* threshold) {
   const double absolute = relative ? absoluteThreshold(topology, persistence) : persistence;
   if (threshold) *threshold = absolute;
-  return segmentAtThreshold(topology.tree, topology.hierarchy, absolute, true);
+  return segmentAtThreshold(topology.tree, topology.pruning, absolute, true);
 }
 
 SceneData prepareScene(const Scene& scene, Progress& progress) {

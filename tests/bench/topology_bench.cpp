@@ -33,7 +33,7 @@ using namespace topovol::bench;
 namespace {
 
 struct Figures {
-  std::vector<double> load, sort, saddles, join, split, merge, build, hierarchy, segment, total, resimplify,
+  std::vector<double> load, sort, saddles, join, split, merge, build, pruning, segment, total, resimplify,
       resimplifyMax, peak, stdSort;
   std::size_t saddleCount = 0;
 };
@@ -57,7 +57,7 @@ void runOnce(const std::function<Volume()>& load, MeshConvention mesh, Figures& 
   f.load.push_back(since(t));
   t = Clock::now();
   const Topology topo = computeTopology(v, TreeType::Contour, mesh);
-  const Segmentation s = segmentAtThreshold(topo.tree, topo.hierarchy, 0.0);
+  const Segmentation s = segmentAtThreshold(topo.tree, topo.pruning, 0.0);
   const double total = since(t);
   f.sort.push_back(topo.times.sort);
   f.saddles.push_back(topo.times.saddles);
@@ -66,14 +66,14 @@ void runOnce(const std::function<Volume()>& load, MeshConvention mesh, Figures& 
   f.split.push_back(topo.times.split);
   f.merge.push_back(topo.times.merge);
   f.build.push_back(topo.times.build);
-  f.hierarchy.push_back(topo.times.hierarchy);
+  f.pruning.push_back(topo.times.pruning);
   f.total.push_back(total);
   // Re-simplification: ten thresholds from 0.1% to 50% of the range, with per-voxel labels.
   std::vector<double> times;
   for (int k = 0; k < 10; ++k) {
     const double fraction = 0.001 * std::pow(500.0, k / 9.0);
     t = Clock::now();
-    const Segmentation r = segmentAtThreshold(topo.tree, topo.hierarchy, absoluteThreshold(topo, fraction));
+    const Segmentation r = segmentAtThreshold(topo.tree, topo.pruning, absoluteThreshold(topo, fraction));
     times.push_back(since(t));
   }
   f.segment.push_back(times.front());
@@ -89,7 +89,7 @@ void report(const std::string& name, int64_t voxels, int threads, MeshConvention
       "| %.0f |",
       name.c_str(), voxels / 1e6, threads, std::string(meshConventionName(mesh)).c_str(), median(f.load),
       median(f.sort), median(f.saddles), f.saddleCount / 1e6, median(f.join), median(f.split), median(f.merge),
-      median(f.build), median(f.hierarchy), median(f.total), median(f.resimplify) * 1e3, median(f.resimplifyMax) * 1e3,
+      median(f.build), median(f.pruning), median(f.total), median(f.resimplify) * 1e3, median(f.resimplifyMax) * 1e3,
       median(f.peak));
   if (!f.stdSort.empty()) std::printf(" %.3f |", median(f.stdSort));
   std::printf("\n");

@@ -41,7 +41,7 @@ struct Setup {
   double saddle = 0;
   std::vector<uint32_t> peaks;
   Setup() {
-    segmentation = segmentAtThreshold(topology.tree, topology.hierarchy, absoluteThreshold(topology, 0.03), true);
+    segmentation = segmentAtThreshold(topology.tree, topology.pruning, absoluteThreshold(topology, 0.03), true);
     for (uint32_t s = 0; s < segmentation.segments.size(); ++s)
       if (segmentation.segments[s].upperType == NodeType::Maximum) {
         peaks.push_back(s);
@@ -122,7 +122,7 @@ TEST_CASE("exact boundaries follow the saddle isosurface; voxel boundaries do no
   const Setup s;
   REQUIRE(s.peaks.size() == 2);
   // The reference: no segments, opaque at and above the saddle value.
-  Segmentation whole = segmentAtThreshold(s.topology.tree, s.topology.hierarchy, 1e300, true);
+  Segmentation whole = segmentAtThreshold(s.topology.tree, s.topology.pruning, 1e300, true);
   REQUIRE(whole.segments.size() == 1);
   Scene reference = s.scene(RenderSettings::Boundary::Voxel, true);
   const auto& r = s.topology.valueRange;
@@ -164,7 +164,7 @@ TEST_CASE("steps split at boundaries approach the fine-step image", "[boundary]"
   };
   const Image fine = render(s.volume, s.segmentation, semi(1.0 / 16));
   const Image split = render(s.volume, s.segmentation, semi(2));
-  Segmentation whole = segmentAtThreshold(s.topology.tree, s.topology.hierarchy, 1e300, true);
+  Segmentation whole = segmentAtThreshold(s.topology.tree, s.topology.pruning, 1e300, true);
   Scene unsplit = semi(2);
   unsplit.groups.clear();
   unsplit.defaultTransferFunction = flat(r[0], r[1], {{s.saddle - 1e-9 * (r[1] - r[0]), 0}, {s.saddle, 0.3}});

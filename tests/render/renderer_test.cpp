@@ -65,7 +65,7 @@ struct Segmented {
 Segmented segment(const Volume& v, const Scene& s) {
   Segmented out{computeTopology(v, s.tree), {}};
   const double threshold = s.relative ? absoluteThreshold(out.topology, s.persistence) : s.persistence;
-  out.segmentation = segmentAtThreshold(out.topology.tree, out.topology.hierarchy, threshold, true);
+  out.segmentation = segmentAtThreshold(out.topology.tree, out.topology.pruning, threshold, true);
   return out;
 }
 
@@ -211,7 +211,7 @@ TEST_CASE("skipping empty space moves no sample: the image is the same with it o
   }
 }
 
-TEST_CASE("a ray's hits find each cell once, however many share a slot", "[renderer]") {
+TEST_CASE("a ray's hits find each leaf once, however many share a slot", "[renderer]") {
   RayHits hits;
   for (int round = 0; round < 2; ++round) {  // the second after clear(): nothing of the first is left
     hits.clear();
@@ -223,13 +223,13 @@ TEST_CASE("a ray's hits find each cell once, however many share a slot", "[rende
     }
     for (uint32_t c : added) CHECK(hits.contains(c));
     for (uint32_t c : {1u, 65u, 129u, 100000u, 6400001u}) CHECK_FALSE(hits.contains(c));
-    const size_t count = hits.cells.size();
-    hits.add(added.back(), -5, 0);  // merges into the cell's interval
+    const size_t count = hits.leaves.size();
+    hits.add(added.back(), -5, 0);  // merges into the leaf's interval
     hits.add(added[1], 1e6f, 2e6f);
-    CHECK(hits.cells.size() == count);
-    for (const CellHit& h : hits.cells) {
-      if (h.cell == added.back()) CHECK((h.enter == -5 && h.exit == float(h.cell) + 1));
-      if (h.cell == added[1]) CHECK((h.enter == float(h.cell) && h.exit == 2e6f));
+    CHECK(hits.leaves.size() == count);
+    for (const LeafHit& h : hits.leaves) {
+      if (h.leaf == added.back()) CHECK((h.enter == -5 && h.exit == float(h.leaf) + 1));
+      if (h.leaf == added[1]) CHECK((h.enter == float(h.leaf) && h.exit == 2e6f));
     }
   }
 }
@@ -289,11 +289,11 @@ TEST_CASE("a brick's visible box holds every sample of its segment that can be v
     ++visible;
     const uint32_t segment =
         seg.segmentation.voxelSegment[nearest[0] + v.dims[0] * (nearest[1] + v.dims[1] * nearest[2])];
-    const int32_t cell =
-        pool.cellIndex[nearest[0] / 8 + pool.cellDims[0] * (nearest[1] / 8 + pool.cellDims[1] * (nearest[2] / 8))];
-    REQUIRE(cell >= 0);
+    const int32_t leaf =
+        pool.leafIndex[nearest[0] / 8 + pool.leafDims[0] * (nearest[1] / 8 + pool.leafDims[1] * (nearest[2] / 8))];
+    REQUIRE(leaf >= 0);
     auto brick = std::find_if(pool.bricks.begin(), pool.bricks.end(),
-                              [&](const Brick& k) { return k.cell == uint32_t(cell) && k.segment == segment; });
+                              [&](const Brick& k) { return k.leaf == uint32_t(leaf) && k.segment == segment; });
     REQUIRE(brick != pool.bricks.end());
     const Box3& box = boxes[brick - pool.bricks.begin()];
     bool inside = !box.empty();
@@ -318,14 +318,14 @@ TEST_CASE("blocks are bytes exactly when every value is one, and render the same
   const std::vector<char> all(seg.segmentation.segments.size(), 1);
   const BrickPool pool = SegmentVolume(b, seg.segmentation, all, 2).bricks();
   CHECK(pool.values.empty());
-  CHECK(pool.bytes8.size() == pool.cells.size() * pool.blockSize());
+  CHECK(pool.bytes8.size() == pool.leaves.size() * pool.blockSize());
   Volume fractional = f;
   fractional.data<float>()[0] = 0.5f;
   const Segmented seg2 = segment(fractional, s);
   const std::vector<char> all2(seg2.segmentation.segments.size(), 1);
   const BrickPool floats = SegmentVolume(fractional, seg2.segmentation, all2, 2).bricks();
   CHECK(floats.bytes8.empty());
-  CHECK(floats.values.size() == floats.cells.size() * floats.blockSize());
+  CHECK(floats.values.size() == floats.leaves.size() * floats.blockSize());
 }
 
 TEST_CASE("the transfer table follows evaluate and correctOpacity", "[renderer]") {

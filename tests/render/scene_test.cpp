@@ -182,7 +182,7 @@ TEST_CASE("the default scene's groups are the phantom's cavity and shell", "[ren
   const Scene s = loadScene(std::string(TOPOVOL_SOURCE_DIR) + "/scenes/default.json");
   const Volume v = loadSceneVolume(s);
   const Topology t = computeTopology(v, s.tree);
-  const Segmentation seg = segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, s.persistence), false);
+  const Segmentation seg = segmentAtThreshold(t.tree, t.pruning, absoluteThreshold(t, s.persistence), false);
   REQUIRE(seg.segments.size() == 3);
   const RegionStats &background = seg.segments[0].stats, &cavity = seg.segments[1].stats,
                     &shell = seg.segments[2].stats;

@@ -47,11 +47,11 @@ TEST_CASE("threshold 0 changes nothing; above the range one segment is left", "[
     const Volume v = testVolumes(which);
     for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {
       const Topology t = computeTopology(v, type);
-      const Segmentation none = segmentAtThreshold(t.tree, t.hierarchy, 0);
+      const Segmentation none = segmentAtThreshold(t.tree, t.pruning, 0);
       REQUIRE(none.segments.size() == t.tree.arcs.size());
       for (std::size_t a = 0; a < t.tree.arcs.size(); ++a) CHECK(none.arcSegment[a] == static_cast<int32_t>(a));
       const double range = t.valueRange[1] - t.valueRange[0];
-      const Segmentation all = segmentAtThreshold(t.tree, t.hierarchy, range * 1.01 + 1);
+      const Segmentation all = segmentAtThreshold(t.tree, t.pruning, range * 1.01 + 1);
       REQUIRE(all.segments.size() == 1);
       if (type == TreeType::Contour) {  // the global branch
         CHECK(t.tree.nodes[all.segments[0].lowerNode].vertex == t.tree.nodes.front().vertex);
@@ -70,8 +70,8 @@ TEST_CASE("merge trees keep one leaf per pair at least as persistent as the thre
     const double range = join.valueRange[1] - join.valueRange[0];
     for (double f : {0.0, 0.001, 0.01, 0.03, 0.1, 0.3, 0.7}) {
       const double t = f * range;
-      const Segmentation js = segmentAtThreshold(join.tree, join.hierarchy, t);
-      const Segmentation ss = segmentAtThreshold(split.tree, split.hierarchy, t);
+      const Segmentation js = segmentAtThreshold(join.tree, join.pruning, t);
+      const Segmentation ss = segmentAtThreshold(split.tree, split.pruning, t);
       CHECK(endsOfType(js, NodeType::Minimum) == 1 + pairsAtLeast(join.pairs, t));
       CHECK(endsOfType(ss, NodeType::Maximum) == 1 + pairsAtLeast(split.pairs, t));
     }
@@ -86,14 +86,14 @@ TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree seg
       const double range = t.valueRange[1] - t.valueRange[0];
       std::size_t previous = t.tree.arcs.size() + 1;
       for (double f : {0.0, 0.002, 0.02, 0.05, 0.2, 0.5}) {
-        const Segmentation s = segmentAtThreshold(t.tree, t.hierarchy, f * range);
+        const Segmentation s = segmentAtThreshold(t.tree, t.pruning, f * range);
         CHECK(s.segments.size() <= previous);
         previous = s.segments.size();
         checkSegmentation(v, s);
         if (type != TreeType::Contour && which != 0)
           checkSubtreesConnected(v.dims, type, s.voxelSegment, segmentEnds(s));
         // The same threshold gives the same ids, with or without per-voxel labels.
-        const Segmentation again = segmentAtThreshold(t.tree, t.hierarchy, f * range, false);
+        const Segmentation again = segmentAtThreshold(t.tree, t.pruning, f * range, false);
         CHECK(again.arcSegment == s.arcSegment);
         CHECK(again.voxelSegment.empty());
       }
@@ -104,7 +104,7 @@ TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree seg
 TEST_CASE("segment histograms count each voxel once", "[topology][simplify]") {
   const Volume v = testVolumes(0);
   const Topology t = computeTopology(v, TreeType::Contour);
-  const Segmentation s = segmentAtThreshold(t.tree, t.hierarchy, 20);
+  const Segmentation s = segmentAtThreshold(t.tree, t.pruning, 20);
   const int bins = 16;
   const auto h = segmentHistograms(v, s, bins, t.valueRange[0], t.valueRange[1]);
   REQUIRE(h.size() == s.segments.size() * bins);

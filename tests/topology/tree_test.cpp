@@ -102,7 +102,7 @@ TEST_CASE("the smallest volumes: 1x1x1, 2x1x1 and 1xNxM slabs", "[topology][tree
   const Volume one = floatVolume({1, 1, 1}, [](int, int, int) { return 3.0; });
   for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {
     const Topology t = checked(one, type);
-    const Segmentation s = segmentAtThreshold(t.tree, t.hierarchy, 0);
+    const Segmentation s = segmentAtThreshold(t.tree, t.pruning, 0);
     CHECK(s.segments.size() == 1);
     CHECK(s.voxelSegment[0] == 0);
   }

@@ -119,7 +119,7 @@ TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and sma
       CHECK(p.birthValue <= p.deathValue);
       CHECK(std::isfinite(p.persistence()));
     }
-    const Segmentation s = segmentAtThreshold(contour.tree, contour.hierarchy, 0);
+    const Segmentation s = segmentAtThreshold(contour.tree, contour.pruning, 0);
     checkSegmentation(v, s);
   }
 }
@@ -176,6 +176,6 @@ TEST_CASE("nucleon and tooth from the shared data: trilinear trees keep every in
   for (const char* file : {"nucleon_41x41x41_uint8.raw", "tooth_103x94x161_uint8.raw"}) {
     const Volume v = readRawVolume(sharedData(file));
     const Topology t = trilinear(v, TreeType::Contour);
-    checkSegmentation(v, segmentAtThreshold(t.tree, t.hierarchy, absoluteThreshold(t, 0.02)));
+    checkSegmentation(v, segmentAtThreshold(t.tree, t.pruning, absoluteThreshold(t, 0.02)));
   }
 }
