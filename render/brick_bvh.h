@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "render/grids/brick_pool.h"
+#include "render/grids/segment_volume.h"
 
 namespace topovol {
 

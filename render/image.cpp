@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "render/scene/transfer_function.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

@@ -241,6 +241,60 @@ void spansOf(std::vector<LeafHit>& hits, std::vector<std::array<double, 2>>& spa
       spans.push_back({h.enter, h.exit});
 }
 
+// The leaf a ray's samples are in, and what reading it needs: consecutive samples mostly share one.
+template <class T> struct LeafCursor {
+  LeafRegion region;
+  int32_t leaf = -1;
+  Vec3 base{0, 0, 0};  // index-space position of the leaf's block's first value
+  const T* block = nullptr;
+  uint32_t table = kMixedLeaf;  // the leaf's
+  bool edge = false;            // region.unbounded()
+
+  void moveTo(const BrickPool& pool, const T* blocks, const uint32_t* tablesOfLeaves, const Vec3& p) {
+    const std::array<int64_t, 3> v = nearestVoxel(pool, p);
+    region = LeafRegion(pool, {v[0] >> 3, v[1] >> 3, v[2] >> 3});
+    edge = region.unbounded();
+    leaf = leafOf(pool, v);
+    if (leaf < 0) return;
+    const Leaf& c = pool.leaves[leaf];
+    for (int a = 0; a < 3; ++a) base[a] = double(c.origin[a] - pool.border);
+    block = blocks + int64_t(leaf) * pool.blockSize();
+    table = tablesOfLeaves[leaf];
+  }
+};
+
+// Central differences, world units; in double, as differences of values near float's limits overflow.
+template <class T> Vec3 gradientAt(const T* block, int side, const std::array<float, 3>& q, const Vec3& spacing) {
+  Vec3 gradient;
+  for (int a = 0; a < 3; ++a) {
+    std::array<float, 3> qa = q, qb = q;
+    qa[a] += 1;
+    qb[a] -= 1;
+    gradient[a] =
+        (double(trilinear(block, side, qa[0], qa[1], qa[2])) - double(trilinear(block, side, qb[0], qb[1], qb[2]))) /
+        (2 * spacing[a]);
+  }
+  return gradient;
+}
+
+// With exact boundaries, a step crossing one is split there: returns the part before it (the
+// previous segment's transfer function at the mean value of that part) and leaves the rest in
+// `sample`, each with its opacity corrected for its share of the step.
+template <class T> Rgba splitStep(const MarchScene& scene, const RayState& r, uint32_t table, int32_t leaf,
+                                  const T* blocks, const std::array<float, 3>& q, float value, Rgba& sample) {
+  // Entering after a sample the marcher skipped: read that one afresh.
+  const bool skipped = r.last.k != r.k - 1 ? table != kNoTable : std::isnan(r.last.value) && r.last.table != table;
+  const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
+  Rgba before;
+  if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value)) {
+    const auto [fraction, boundary] = *split;
+    if (previous.table != kNoTable) before = (*scene.tables)[previous.table].lookup(0.5f * (previous.value + boundary));
+    before.alpha = correctOpacity(before.alpha, fraction);
+    sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
+  }
+  return before;
+}
+
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
 // image is the same with skipping off. Returns the samples taken inside shown segments.
@@ -252,13 +306,7 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
   const TransferTable* tables = scene.tables->data();
   const uint32_t* tablesOfLeaves = scene.tableOfLeaf->data();
   int64_t samples = 0;
-  // The leaf of the last sample, and what reading it needs: consecutive samples mostly share one.
-  LeafRegion region;
-  int32_t leaf = -1;
-  Vec3 base{0, 0, 0};  // index-space position of the leaf's block's first value
-  const T* block = nullptr;
-  uint32_t tableOfLeaf = kMixedLeaf;
-  bool edgeLeaf = false;  // region.unbounded()
+  LeafCursor<T> at;
   // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
   const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
@@ -268,25 +316,17 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
     for (double t = (double(r.k) + r.offset) * s.step; t < end && r.alpha < s.termination;
          t = (double(++r.k) + r.offset) * s.step) {
       const Vec3 p = pointAt(r, t);
-      if (!region.contains(p)) {
-        const std::array<int64_t, 3> v = nearestVoxel(pool, p);
-        region = LeafRegion(pool, {v[0] >> 3, v[1] >> 3, v[2] >> 3});
-        edgeLeaf = region.unbounded();
-        leaf = leafOf(pool, v);
-        if (leaf >= 0) {
-          const Leaf& c = pool.leaves[leaf];
-          for (int a = 0; a < 3; ++a) base[a] = double(c.origin[a] - pool.border);
-          block = blocks + int64_t(leaf) * pool.blockSize();
-          tableOfLeaf = tablesOfLeaves[leaf];
-        }
-      }
+      if (!at.region.contains(p)) at.moveTo(pool, blocks, tablesOfLeaves, p);
+      const int32_t leaf = at.leaf;
+      const uint32_t tableOfLeaf = at.table;
+      const T* block = at.block;
       const bool leaving = exact && r.last.k == r.k - 1 && r.last.table != kNoTable;
       if (leaf < 0 || (tableOfLeaf == kNoTable && !leaving)) continue;
       // Within the block, float holds the position to 1e-6 voxels.
-      const std::array<float, 3> q{float(p[0] - base[0]), float(p[1] - base[1]), float(p[2] - base[2])};
+      const std::array<float, 3> q{float(p[0] - at.base[0]), float(p[1] - at.base[1]), float(p[2] - at.base[2])};
       // Past the volume's faces (the exact rule's sample after a span, a huge step) a sample can
       // lie beyond its leaf's block: it has nothing to read.
-      if (edgeLeaf && !insideBlock(q, side, s.shading ? 1 : 0)) continue;
+      if (at.edge && !insideBlock(q, side, s.shading ? 1 : 0)) continue;
       // A sample its leaf's table cannot make visible contributes nothing; with exact boundaries
       // only where the step from the previous sample stays in that table (no split to draw). The
       // next sample reads its value afresh if it needs it.
@@ -304,36 +344,16 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
             tableOf(*scene.tableOfSegment, exact ? exactSegmentAt(scene, leaf, blocks, q, value)
                                                  : nearestVoxelSegment(pool, uint32_t(leaf), nearestVoxel(pool, p)));
       }
-      // A step crossing a boundary is split there: the part before takes the previous segment's
-      // transfer function (at the mean value of that part), the rest this one's.
       Rgba sample = table == kNoTable ? Rgba{} : tables[table].lookup(value);
       Rgba before;
       if constexpr (exact) {
-        // Entering after a sample the marcher skipped: read that one afresh.
-        const bool skipped =
-            r.last.k != r.k - 1 ? table != kNoTable : std::isnan(r.last.value) && r.last.table != table;
-        const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
-        if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value)) {
-          const auto [fraction, boundary] = *split;
-          if (previous.table != kNoTable) before = tables[previous.table].lookup(0.5f * (previous.value + boundary));
-          before.alpha = correctOpacity(before.alpha, fraction);
-          sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
-        }
+        before = splitStep(scene, r, table, leaf, blocks, q, value, sample);
+        r.last = {r.k, table, value, q, leaf};
       }
-      if constexpr (exact) r.last = {r.k, table, value, q, leaf};
       if (table == kNoTable && !(before.alpha > 0)) continue;
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
-      Vec3 gradient{0, 0, 0};  // world units; in double, as differences of values near float's limits overflow
-      if (s.shading)
-        for (int a = 0; a < 3; ++a) {
-          std::array<float, 3> qa = q, qb = q;
-          qa[a] += 1;
-          qb[a] -= 1;
-          gradient[a] = (double(trilinear(block, side, qa[0], qa[1], qa[2])) -
-                         double(trilinear(block, side, qb[0], qb[1], qb[2]))) /
-                        (2 * scene.spacing[a]);
-        }
+      const Vec3 gradient = s.shading ? gradientAt(block, side, q, scene.spacing) : Vec3{0, 0, 0};
       auto composite = [&](const Rgba& part) {
         if (!(part.alpha > 0)) return;
         const std::array<float, 3> rgb = s.shading ? shade(part.rgb, gradient, r.halfway, s) : part.rgb;

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "render/brick_bvh.h"
-#include "render/grids/brick_pool.h"
-#include "render/scene/camera.h"
+#include "render/grids/segment_volume.h"
+#include "render/scene/scene.h"
 #include "render/segment_rule.h"
 #include "render/transfer_table.h"
-#include "topology/segment_hierarchy.h"
+#include "topology/topology.h"
 
 namespace topovol {
 

@@ -13,11 +13,10 @@
 #include "render/brick_bvh.h"
 #include "render/grids/segment_volume.h"
 #include "render/ray_marcher.h"
-#include "render/scene/camera.h"
-#include "render/scene/scene_segments.h"
+#include "render/scene/scene.h"
 #include "render/segment_rule.h"
 #include "render/visible_cells.h"
-#include "topology/base/hash.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 
@@ -117,6 +116,52 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// One table per distinct transfer function: groups that share one share a table, so that no
+// boundary is drawn (or split) between them.
+struct SceneTables {
+  std::vector<const TransferFunction*> functions;  // by table
+  std::vector<uint32_t> tableOfSegment;            // kNoTable for hidden segments
+  std::vector<uint32_t> tableOfBrick;              // hidden ones too: Embree switches those off
+};
+
+SceneTables sceneTables(const Scene& scene, size_t segmentCount, const BrickPool& pool) {
+  SceneTables t;
+  const std::vector<GroupId> groups = segmentGroups(scene, segmentCount);
+  std::vector<uint32_t> tableOfGroup;  // by GroupId::code()
+  for (size_t code = 0; code <= scene.groups.size(); ++code) {
+    const TransferFunction& tf = groupTransferFunction(scene, code == 0 ? GroupId() : GroupId::group(code - 1));
+    auto same =
+        std::find_if(t.functions.begin(), t.functions.end(), [&](const TransferFunction* f) { return *f == tf; });
+    tableOfGroup.push_back(uint32_t(same - t.functions.begin()));
+    if (same == t.functions.end()) t.functions.push_back(&tf);
+  }
+  t.tableOfSegment.resize(groups.size());
+  for (size_t id = 0; id < groups.size(); ++id) t.tableOfSegment[id] = tableOfGroup[groups[id].code()];
+  for (uint32_t id : scene.hidden) t.tableOfSegment[id] = kNoTable;
+  t.tableOfBrick.resize(pool.bricks.size());
+  for (size_t b = 0; b < t.tableOfBrick.size(); ++b)
+    t.tableOfBrick[b] = tableOfGroup[groups[pool.bricks[b].segment].code()];
+  return t;
+}
+
+MarchSettings marchSettings(const RenderSettings& r, double minSpacing) {
+  MarchSettings m;
+  m.step = r.step * minSpacing;
+  m.stepVoxels = float(r.step);
+  m.termination = float(r.termination);
+  m.shading = r.shading;
+  m.skipping = r.skipping;
+  const auto& l = r.light.direction;
+  const double n = length(l);
+  m.towardsLight = {-l[0] / n, -l[1] / n, -l[2] / n};
+  m.ambient = float(r.light.ambient);
+  m.diffuse = float(r.light.diffuse);
+  m.specular = float(r.light.specular);
+  m.shininess = float(r.light.shininess);
+  for (int c = 0; c < 3; ++c) m.background[c] = srgbToLinear(float(r.background[c]));
+  return m;
+}
+
 }  // namespace
 
 struct Renderer::State {
@@ -147,6 +192,11 @@ struct Renderer::State {
   int width = 0, height = 0;
   Image sum, pass, preview;
   int passes = 0;
+
+  // Tables, leaf tables, visible space and the Embree scene for `t`, each rebuilt only if it changed.
+  void useTables(SceneTables& t, bool exactRule, float stepVoxels);
+  void setPreview(const std::vector<const TransferFunction*>& functions, double step);
+  void setImageSize(int width, int height);
 };
 
 Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const Scene& scene, RendererOptions options)
@@ -207,104 +257,80 @@ bool Renderer::canApply(const Scene& scene) const {
 void Renderer::setScene(const Scene& scene) {
   if (!canApply(scene)) throw std::logic_error("Renderer::setScene: the scene needs a rebuild");
   State& st = *state_;
-  const std::vector<GroupId> groups = segmentGroups(scene, st.segmentCount);
-  // One table per distinct transfer function: groups that share one share a table, so that no
-  // boundary is drawn (or split) between them.
-  std::vector<const TransferFunction*> functions;  // by table
-  std::vector<uint32_t> tableOfGroup;              // by GroupId::code()
-  for (size_t code = 0; code <= scene.groups.size(); ++code) {
-    const TransferFunction& tf = groupTransferFunction(scene, code == 0 ? GroupId() : GroupId::group(code - 1));
-    auto same = std::find_if(functions.begin(), functions.end(), [&](const TransferFunction* f) { return *f == tf; });
-    tableOfGroup.push_back(uint32_t(same - functions.begin()));
-    if (same == functions.end()) functions.push_back(&tf);
-  }
-  std::vector<uint32_t> tableOfSegment(groups.size());
-  for (size_t id = 0; id < groups.size(); ++id) tableOfSegment[id] = tableOfGroup[groups[id].code()];
-  for (uint32_t id : scene.hidden) tableOfSegment[id] = kNoTable;
-  const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty();
-  const bool ruleChanged = exact != st.exact;
-  st.exact = exact;
-  const bool newLeafTables = tableOfSegment != st.tableOfSegment || st.tableOfLeaf.empty() || ruleChanged;
-  if (newLeafTables) {  // not on a camera move
-    st.tableOfSegment = std::move(tableOfSegment);
-    st.tableOfLeaf = tablesOfLeaves(st.pool, st.tableOfSegment, exact);
-    st.uniformCorners = exact ? uniformCornerCells(st.pool, st.tableOfSegment) : std::vector<uint64_t>{};
-  }
-  st.march.hierarchy = exact ? &st.hierarchy : nullptr;
-  st.march.uniformCorners = &st.uniformCorners;
   const RenderSettings& r = scene.render;
-  const float stepVoxels = float(r.step);
-  st.tables.clear();
-  for (const TransferFunction* tf : functions) st.tables.emplace_back(*tf, st.lo, st.hi, stepVoxels);
-  const bool sameFunctions = std::equal(functions.begin(), functions.end(), st.visibleFor.begin(), st.visibleFor.end(),
+  SceneTables tables = sceneTables(scene, st.segmentCount, st.pool);
+  st.useTables(tables, r.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty(), float(r.step));
+  st.bvh->setVisible(shownSegments(scene, st.segmentCount));
+  st.march.settings = marchSettings(r, st.minSpacing);
+  st.setPreview(tables.functions, r.step);
+  st.camera = scene.camera ? *scene.camera : st.framed;
+  st.setImageSize(r.width, r.height);
+}
+
+void Renderer::State::useTables(SceneTables& t, bool exactRule, float stepVoxels) {
+  const bool ruleChanged = exactRule != exact;
+  exact = exactRule;
+  const bool newLeafTables = t.tableOfSegment != tableOfSegment || tableOfLeaf.empty() || ruleChanged;
+  if (newLeafTables) {  // not on a camera move
+    tableOfSegment = std::move(t.tableOfSegment);
+    tableOfLeaf = tablesOfLeaves(pool, tableOfSegment, exact);
+    uniformCorners = exact ? uniformCornerCells(pool, tableOfSegment) : std::vector<uint64_t>{};
+  }
+  march.hierarchy = exact ? &hierarchy : nullptr;
+  march.uniformCorners = &uniformCorners;
+  tables.clear();
+  for (const TransferFunction* tf : t.functions) tables.emplace_back(*tf, lo, hi, stepVoxels);
+  const bool sameFunctions = std::equal(t.functions.begin(), t.functions.end(), visibleFor.begin(), visibleFor.end(),
                                         [](const TransferFunction* f, const TransferFunction& g) { return *f == g; });
   // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
-  // rebuilt (hidden segments are switched off in it, below); the leaves' bits change with hiding too.
-  std::vector<uint32_t> tableOfBrick(st.pool.bricks.size());
-  for (size_t b = 0; b < tableOfBrick.size(); ++b)
-    tableOfBrick[b] = tableOfGroup[groups[st.pool.bricks[b].segment].code()];
+  // rebuilt (hidden segments are switched off in it); the voxel cells' bits change with hiding too.
   const bool newVoxelCellBits = newLeafTables || !sameFunctions;  // not on a camera move
-  const bool newBricks = !st.bvh || tableOfBrick != st.tableOfBrick || !sameFunctions || ruleChanged;
+  const bool newBricks = !bvh || t.tableOfBrick != tableOfBrick || !sameFunctions || ruleChanged;
   VisibleSpace visible;
   if (newVoxelCellBits || (newBricks && !exact))
-    visible = visibleSpace(st.pool, newVoxelCellBits ? st.tableOfLeaf : std::vector<uint32_t>{},
-                           newBricks && !exact ? tableOfBrick : std::vector<uint32_t>{}, st.tables);
+    visible = visibleSpace(pool, newVoxelCellBits ? tableOfLeaf : std::vector<uint32_t>{},
+                           newBricks && !exact ? t.tableOfBrick : std::vector<uint32_t>{}, tables);
   if (newVoxelCellBits) {
-    st.visibleCells = std::move(visible.voxelCellBits);
-    st.visibleFor.clear();
-    for (const TransferFunction* tf : functions) st.visibleFor.push_back(*tf);
+    visibleCells = std::move(visible.voxelCellBits);
+    visibleFor.clear();
+    for (const TransferFunction* tf : t.functions) visibleFor.push_back(*tf);
   }
-  st.march.visibleCells = &st.visibleCells;
+  march.visibleCells = &visibleCells;
   if (newBricks) {
-    st.bvh.reset();
-    st.bvh = std::make_unique<BrickBvh>(st.pool, exact ? exactBounds(st.pool, tableOfBrick, st.tables)
-                                                       : nearestVoxelBounds(st.pool, std::move(visible.brickBoxes)));
-    st.tableOfBrick = std::move(tableOfBrick);
-    st.march.bvh = st.bvh.get();
+    bvh.reset();
+    bvh = std::make_unique<BrickBvh>(pool, exact ? exactBounds(pool, t.tableOfBrick, tables)
+                                                 : nearestVoxelBounds(pool, std::move(visible.brickBoxes)));
+    tableOfBrick = std::move(t.tableOfBrick);
+    march.bvh = bvh.get();
   }
-  st.bvh->setVisible(shownSegments(scene, st.segmentCount));
+}
 
-  MarchSettings& m = st.march.settings;
-  m.step = r.step * st.minSpacing;
-  m.stepVoxels = stepVoxels;
-  m.termination = float(r.termination);
-  m.shading = r.shading;
-  m.skipping = r.skipping;
-  const auto& l = r.light.direction;
-  const double n = length(l);
-  m.towardsLight = {-l[0] / n, -l[1] / n, -l[2] / n};
-  m.ambient = float(r.light.ambient);
-  m.diffuse = float(r.light.diffuse);
-  m.specular = float(r.light.specular);
-  m.shininess = float(r.light.shininess);
-  for (int c = 0; c < 3; ++c) m.background[c] = srgbToLinear(float(r.background[c]));
+// The preview marches at least a voxel a step (half the work of the scenes' finer steps; the
+// opacity correction keeps its look) and takes each sample's segment from its nearest voxel: at
+// one ray per previewFactor^2 pixels exact boundaries would show nothing more.
+void Renderer::State::setPreview(const std::vector<const TransferFunction*>& functions, double step) {
+  previewMarch = march;
+  previewMarch.hierarchy = nullptr;
+  if (step >= 1) return;
+  previewTables.clear();
+  for (const TransferFunction* tf : functions) previewTables.emplace_back(*tf, lo, hi, 1.0f);
+  previewMarch.tables = &previewTables;
+  previewMarch.settings.step = minSpacing;
+  previewMarch.settings.stepVoxels = 1;
+}
 
-  // The preview marches at least a voxel a step (half the work of the scenes' finer steps; the
-  // opacity correction keeps its look) and takes each sample's segment from its nearest voxel: at
-  // one ray per previewFactor^2 pixels exact boundaries would show nothing more.
-  st.previewMarch = st.march;
-  st.previewMarch.hierarchy = nullptr;
-  if (r.step < 1) {
-    st.previewTables.clear();
-    for (const TransferFunction* tf : functions) st.previewTables.emplace_back(*tf, st.lo, st.hi, 1.0f);
-    st.previewMarch.tables = &st.previewTables;
-    st.previewMarch.settings.step = st.minSpacing;
-    st.previewMarch.settings.stepVoxels = 1;
-  }
-
-  st.camera = scene.camera ? *scene.camera : st.framed;
-  st.width = r.width;
-  st.height = r.height;
-  if (st.sum.width != st.width || st.sum.height != st.height) {  // a camera move reuses the buffers
-    st.sum = Image(st.width, st.height);
-    st.pass = Image(st.width, st.height);
-    st.preview = Image((st.width + st.previewFactor - 1) / st.previewFactor,
-                       (st.height + st.previewFactor - 1) / st.previewFactor);
+void Renderer::State::setImageSize(int w, int h) {
+  width = w;
+  height = h;
+  if (sum.width != w || sum.height != h) {  // a camera move reuses the buffers
+    sum = Image(w, h);
+    pass = Image(w, h);
+    preview = Image((w + previewFactor - 1) / previewFactor, (h + previewFactor - 1) / previewFactor);
   } else {
-    std::fill(st.sum.rgb.begin(), st.sum.rgb.end(), 0.0f);  // `pass` and `preview` are written whole
+    std::fill(sum.rgb.begin(), sum.rgb.end(), 0.0f);  // `pass` and `preview` are written whole
   }
-  st.passes = 0;
-  st.memory.frame = int64_t((st.sum.rgb.size() + st.pass.rgb.size() + st.preview.rgb.size()) * sizeof(float));
+  passes = 0;
+  memory.frame = int64_t((sum.rgb.size() + pass.rgb.size() + preview.rgb.size()) * sizeof(float));
 }
 
 PassStats Renderer::renderPreview() {

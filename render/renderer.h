@@ -10,8 +10,8 @@
 
 #include "render/image.h"
 #include "render/scene/scene.h"
-#include "topology/input/volume.h"
-#include "topology/simplification.h"
+#include "topology/input/input.h"
+#include "topology/topology.h"
 
 namespace topovol {
 

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/grids/brick_pool.h"
-#include "topology/base/large_vector.h"
-#include "topology/segment_hierarchy.h"
+#include "render/grids/segment_volume.h"
+#include "topology/base/base.h"
+#include "topology/topology.h"
 
 namespace topovol {
 

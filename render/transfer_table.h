@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "render/scene/transfer_function.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

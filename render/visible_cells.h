@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/grids/brick_pool.h"
+#include "render/grids/segment_volume.h"
 #include "render/segment_rule.h"
 #include "render/transfer_table.h"
 

@@ -3,10 +3,10 @@
 #include <iostream>
 #include <map>
 
-#include "render/scene/scene_data.h"
+#include "render/scene/scene.h"
 #include "src/analysis_files.h"
 #include "src/commands.h"
-#include "topology/base/atomic_file.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

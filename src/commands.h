@@ -6,10 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "topology/base/progress.h"
-#include "topology/input/generate.h"
-#include "topology/input/volume_file.h"
-#include "topology/tree_types.h"
+#include "topology/base/base.h"
+#include "topology/input/input.h"
+#include "topology/topology.h"
 
 namespace topovol {
 

@@ -2,10 +2,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "render/output/vdb_export.h"
+#include "render/output/output.h"
 #include "src/commands.h"
 #include "src/resources.h"
-#include "topology/base/atomic_file.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

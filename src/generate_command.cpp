@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "src/commands.h"
-#include "topology/input/raw_io.h"
+#include "topology/input/input.h"
 
 namespace topovol {
 

@@ -79,105 +79,177 @@ CLI::Validator nonNegativeWhole() {
       "INTEGER >= 0");
 }
 
+// A scene argument and where to look for its volume (render, export).
+void addSceneOptions(CLI::App& cmd, std::string& scenePath, std::string& dataDir) {
+  cmd.add_option("scene", scenePath, "scene file (see README, \"Scene files\"), or a bundled scene's name")->required();
+  cmd.add_option("--data", dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
+}
+
+// The options every command takes.
+struct CommonOptions {
+  int threads = 0;
+  bool quiet = false;
+  void add(CLI::App& cmd, const std::string& threadsHelp) {
+    cmd.add_option("--threads", threads, threadsHelp)->check(nonNegativeWhole());
+    cmd.add_flag("-q,--quiet", quiet, "no progress line on the terminal");
+  }
+};
+
+// Each command: its options as CLI11 fills them, and how it runs once parsed.
+struct AnalyzeCommand {
+  AnalyzeOptions options;
+  std::vector<int64_t> dims;
+  std::string type, grid, tree = "contour", mesh = "freudenthal";
+  CLI::App* cmd = nullptr;
+
+  void add(CLI::App& app, CommonOptions& common) {
+    cmd = app.add_subcommand("analyze", "compute the tree, persistence pairs and the simplified segmentation");
+    cmd->add_option("volume", options.volumePath, "volume file (.raw named <name>_<X>x<Y>x<Z>_<type>.raw, or .vdb)")
+        ->required();
+    addVolumeOptions(*cmd, dims, type, grid);
+    cmd->add_option("--tree", tree, "join, split or contour")->capture_default_str();
+    cmd->add_option("--mesh", mesh, "freudenthal (TTK's triangulation) or trilinear (the rendered interpolant)")
+        ->capture_default_str();
+    cmd->add_option("--persistence", options.persistence, "simplification threshold (value units)")
+        ->check(finiteIn(0, std::numeric_limits<double>::max()))
+        ->capture_default_str();
+    cmd->add_flag("--relative", options.relative, "--persistence is a fraction of the value range");
+    common.add(*cmd, "worker threads (default: all cores)");
+    cmd->add_option("--pairs", options.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)");
+    cmd->add_option("--curve", options.curveCsv, "write the persistence curve: pairs with persistence >= t (CSV)");
+    cmd->add_option("--tree-json", options.treeJson, "write the simplified tree (JSON)");
+    cmd->add_option("--segments", options.segmentsRaw, "write the segment id of every voxel (uint32 raw)");
+    cmd->add_option("--nodes", options.nodesCsv, "write the unsimplified tree's nodes (CSV, TTK's columns)");
+    cmd->add_option("--arcs", options.arcsCsv, "write the unsimplified tree's arcs (CSV, TTK's columns)");
+    cmd->add_option("--histogram-bins", options.histogramBins, "bins of each segment's histogram in the JSON")
+        ->check(CLI::Range(1, 65536))
+        ->capture_default_str();
+  }
+  int run(Progress& progress) {
+    options.volumeFile.layout = layoutFrom(dims, type);
+    options.volumeFile.gridName = grid;
+    options.tree = treeFrom(tree);
+    if (!parseMeshConvention(mesh, options.mesh))
+      throw InputError("--mesh: unknown mesh '" + mesh + "' (freudenthal or trilinear)");
+    return runAnalyze(options, progress);
+  }
+};
+
+struct GenerateCommand {
+  GenerateOptions options;
+  std::vector<int64_t> dims;
+  std::string type = "uint8";
+  int64_t size = 0;
+  CLI::App* cmd = nullptr;
+
+  void add(CLI::App& app, CommonOptions& common) {
+    cmd = app.add_subcommand("generate", "write a synthetic volume (gaussians, phantom or noise)");
+    cmd->add_option("name", options.recipe.name, "gaussians, phantom or noise")->required();
+    cmd->add_option("-o,--output", options.output, "raw file to write")->required();
+    cmd->add_option("--dims", dims, "X,Y,Z (default 64,64,64)")->delimiter(',')->expected(3);
+    cmd->add_option("--size", size, "N for an N^3 volume");
+    cmd->add_option("--type", type, "value type")->capture_default_str();
+    cmd->add_option("--seed", options.recipe.seed, "random seed (a whole number >= 0)")
+        ->check(nonNegativeWhole())
+        ->capture_default_str();
+    cmd->add_option("--count", options.recipe.count, "gaussians: number of bumps")->capture_default_str();
+    cmd->add_option("--noise", options.recipe.noise, "noise amplitude, fraction of the value range")
+        ->check(finiteIn(0, 1))
+        ->capture_default_str();
+    cmd->add_option("--levels", options.recipe.levels, "noise: number of distinct values")->capture_default_str();
+    common.add(*cmd, "worker threads (default: all cores)");
+  }
+  int run(Progress& progress) {
+    if (!dims.empty() && cmd->count("--size")) throw InputError("generate: give --dims or --size, not both");
+    if (cmd->count("--size")) options.recipe.dims = {size, size, size};
+    if (!dims.empty()) options.recipe.dims = {dims[0], dims[1], dims[2]};
+    if (!parseScalarType(type, options.recipe.type)) throw InputError("--type: unknown value type '" + type + "'");
+    return runGenerate(options, progress);
+  }
+};
+
+struct RenderCommand {
+  RenderOptions options;
+  int passes = 0, width = 0, height = 0;
+  double step = 0;
+  CLI::App* cmd = nullptr;
+
+  void add(CLI::App& app, CommonOptions& common) {
+    cmd = app.add_subcommand("render", "render a scene (JSON) to a PNG (8-bit sRGB) or EXR (float) image");
+    addSceneOptions(*cmd, options.scenePath, options.dataDir);
+    cmd->add_option("-o,--output", options.output, "image to write: .png or .exr")->required();
+    cmd->add_option("--passes", passes, "jittered passes averaged (default: the scene's)")
+        ->check(CLI::Range(1, 1 << 16));
+    cmd->add_option("--width", width, "image width (default: the scene's)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", height, "image height (default: the scene's)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--step", step, "sample distance in voxels (default: the scene's)")->check(finiteIn(1e-6, 1e6));
+    common.add(*cmd, "worker threads (default: all cores)");
+  }
+  int run(Progress& progress) {
+    options.scenePath = sceneArgument(options.scenePath);
+    if (passes > 0) options.passes = passes;
+    if (width > 0) options.width = width;
+    if (height > 0) options.height = height;
+    if (cmd->count("--step")) options.step = step;
+    return runRender(options, progress);
+  }
+};
+
+struct ExportCommand {
+  ExportCommandOptions options;
+  CLI::App* cmd = nullptr;
+
+  void add(CLI::App& app, CommonOptions& common) {
+    cmd = app.add_subcommand("export", "write what a scene shows as an OpenVDB file (for Blender)");
+    addSceneOptions(*cmd, options.scenePath, options.dataDir);
+    cmd->add_option("-o,--output", options.output, ".vdb file to write")->required();
+    cmd->add_flag("--per-segment", options.perSegment, "also a float mask grid segment_<id> per shown segment");
+    common.add(*cmd, "worker threads (default: all cores)");
+  }
+  int run(Progress& progress) {
+    options.scenePath = sceneArgument(options.scenePath);
+    return runExport(options, progress);
+  }
+};
+
+struct ViewCommand {
+  ViewerOptions options;
+  CLI::App* cmd = nullptr;
+
+  void add(CLI::App& app, CommonOptions& common) {
+    cmd = app.add_subcommand("view", "open the interactive window on a scene or a volume");
+    cmd->add_option("path", options.path,
+                    "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
+    cmd->add_option("--script", options.scriptPath, "run these steps, one a line, then quit (listed below)");
+    cmd->add_option("--data", options.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
+    cmd->add_option("--width", options.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
+    cmd->add_option("--height", options.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
+    cmd->add_option("--threads", common.threads, "worker threads (default: all cores)")->check(nonNegativeWhole());
+    cmd->add_flag("--stats", options.stats, "print frame rates and the time to the first image after each change");
+    cmd->footer("Script steps (--script; each waits for the work before it; # starts a comment line):\n" +
+                scriptReference());
+  }
+  int run() {
+    options.path = sceneArgument(options.path);
+    return runViewer(options);
+  }
+};
+
 int run(int argc, char** argv) {
   CLI::App app{"TopoVol: topology-guided volume exploration on CPUs"};
   app.require_subcommand(1);
-  int threads = 0;
-  bool quiet = false;
-  app.add_option("--threads", threads, "worker threads (default: all cores); results do not depend on it")
-      ->check(nonNegativeWhole());
-  app.add_flag("-q,--quiet", quiet, "no progress line on the terminal");
-  auto common = [&](CLI::App& cmd) {
-    cmd.add_option("--threads", threads, "worker threads (default: all cores)")->check(nonNegativeWhole());
-    cmd.add_flag("-q,--quiet", quiet, "no progress line on the terminal");
-  };
-
-  // analyze
-  AnalyzeOptions analyze;
-  std::vector<int64_t> dims;
-  std::string type, grid, tree = "contour", mesh = "freudenthal";
-  CLI::App* a = app.add_subcommand("analyze", "compute the tree, persistence pairs and the simplified segmentation");
-  a->add_option("volume", analyze.volumePath, "volume file (.raw named <name>_<X>x<Y>x<Z>_<type>.raw, or .vdb)")
-      ->required();
-  addVolumeOptions(*a, dims, type, grid);
-  a->add_option("--tree", tree, "join, split or contour")->capture_default_str();
-  a->add_option("--mesh", mesh, "freudenthal (TTK's triangulation) or trilinear (the rendered interpolant)")
-      ->capture_default_str();
-  a->add_option("--persistence", analyze.persistence, "simplification threshold (value units)")
-      ->check(finiteIn(0, std::numeric_limits<double>::max()))
-      ->capture_default_str();
-  a->add_flag("--relative", analyze.relative, "--persistence is a fraction of the value range");
-  common(*a);
-  a->add_option("--pairs", analyze.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)");
-  a->add_option("--curve", analyze.curveCsv, "write the persistence curve: pairs with persistence >= t (CSV)");
-  a->add_option("--tree-json", analyze.treeJson, "write the simplified tree (JSON)");
-  a->add_option("--segments", analyze.segmentsRaw, "write the segment id of every voxel (uint32 raw)");
-  a->add_option("--nodes", analyze.nodesCsv, "write the unsimplified tree's nodes (CSV, TTK's columns)");
-  a->add_option("--arcs", analyze.arcsCsv, "write the unsimplified tree's arcs (CSV, TTK's columns)");
-  a->add_option("--histogram-bins", analyze.histogramBins, "bins of each segment's histogram in the JSON")
-      ->check(CLI::Range(1, 65536))
-      ->capture_default_str();
-
-  // generate
-  GenerateOptions gen;
-  std::vector<int64_t> genDims;
-  std::string genType = "uint8";
-  int64_t size = 0;
-  CLI::App* g = app.add_subcommand("generate", "write a synthetic volume (gaussians, phantom or noise)");
-  g->add_option("name", gen.recipe.name, "gaussians, phantom or noise")->required();
-  g->add_option("-o,--output", gen.output, "raw file to write")->required();
-  g->add_option("--dims", genDims, "X,Y,Z (default 64,64,64)")->delimiter(',')->expected(3);
-  g->add_option("--size", size, "N for an N^3 volume");
-  g->add_option("--type", genType, "value type")->capture_default_str();
-  g->add_option("--seed", gen.recipe.seed, "random seed (a whole number >= 0)")
-      ->check(nonNegativeWhole())
-      ->capture_default_str();
-  g->add_option("--count", gen.recipe.count, "gaussians: number of bumps")->capture_default_str();
-  g->add_option("--noise", gen.recipe.noise, "noise amplitude, fraction of the value range")
-      ->check(finiteIn(0, 1))
-      ->capture_default_str();
-  g->add_option("--levels", gen.recipe.levels, "noise: number of distinct values")->capture_default_str();
-  common(*g);
-
-  // render
-  RenderOptions render;
-  int passes = 0, width = 0, height = 0;
-  double step = 0;
-  CLI::App* r = app.add_subcommand("render", "render a scene (JSON) to a PNG (8-bit sRGB) or EXR (float) image");
-  r->add_option("scene", render.scenePath, "scene file (see README, \"Scene files\"), or a bundled scene's name")
-      ->required();
-  r->add_option("-o,--output", render.output, "image to write: .png or .exr")->required();
-  r->add_option("--passes", passes, "jittered passes averaged (default: the scene's)")->check(CLI::Range(1, 1 << 16));
-  r->add_option("--width", width, "image width (default: the scene's)")->check(CLI::Range(1, 16384));
-  r->add_option("--height", height, "image height (default: the scene's)")->check(CLI::Range(1, 16384));
-  r->add_option("--step", step, "sample distance in voxels (default: the scene's)")->check(finiteIn(1e-6, 1e6));
-  r->add_option("--data", render.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
-  common(*r);
-
-  // export
-  ExportCommandOptions exportOptions;
-  CLI::App* x = app.add_subcommand("export", "write what a scene shows as an OpenVDB file (for Blender)");
-  x->add_option("scene", exportOptions.scenePath, "scene file (see README, \"Scene files\"), or a bundled scene's name")
-      ->required();
-  x->add_option("-o,--output", exportOptions.output, ".vdb file to write")->required();
-  x->add_flag("--per-segment", exportOptions.perSegment, "also a float mask grid segment_<id> per shown segment");
-  x->add_option("--data", exportOptions.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
-  common(*x);
-
-  // view
-  ViewerOptions view;
-  CLI::App* w = app.add_subcommand("view", "open the interactive window on a scene or a volume");
-  w->add_option("path", view.path,
-                "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
-  w->add_option("--script", view.scriptPath, "run these steps, one a line, then quit (listed below)");
-  w->add_option("--data", view.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
-  w->add_option("--width", view.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
-  w->add_option("--height", view.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
-  w->add_option("--threads", threads, "worker threads (default: all cores)")->check(nonNegativeWhole());
-  w->add_flag("--stats", view.stats, "print frame rates and the time to the first image after each change");
-  w->footer("Script steps (--script; each waits for the work before it; # starts a comment line):\n" +
-            scriptReference());
-
+  CommonOptions common;
+  common.add(app, "worker threads (default: all cores); results do not depend on it");
+  AnalyzeCommand analyze;
+  GenerateCommand generate;
+  RenderCommand render;
+  ExportCommand exportCommand;
+  ViewCommand view;
+  analyze.add(app, common);
+  generate.add(app, common);
+  render.add(app, common);
+  exportCommand.add(app, common);
+  view.add(app, common);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -185,40 +257,17 @@ int run(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitBadInput;
   }
   std::unique_ptr<tbb::global_control> limit;
-  if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+  if (common.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, common.threads);
 
   Progress progress;
   const std::string command = app.get_subcommands().front()->get_name();
-  StatusLine status("topovol " + command, progress, quiet || *w);
-  if (*a) {
-    analyze.volumeFile.layout = layoutFrom(dims, type);
-    analyze.volumeFile.gridName = grid;
-    analyze.tree = treeFrom(tree);
-    if (!parseMeshConvention(mesh, analyze.mesh))
-      throw InputError("--mesh: unknown mesh '" + mesh + "' (freudenthal or trilinear)");
-    return runAnalyze(analyze, progress);
-  }
-  if (*x) {
-    exportOptions.scenePath = sceneArgument(exportOptions.scenePath);
-    return runExport(exportOptions, progress);
-  }
-  if (*w) {
-    view.path = sceneArgument(view.path);
-    return runViewer(view);
-  }
-  if (*r) {
-    render.scenePath = sceneArgument(render.scenePath);
-    if (passes > 0) render.passes = passes;
-    if (width > 0) render.width = width;
-    if (height > 0) render.height = height;
-    if (r->count("--step")) render.step = step;
-    return runRender(render, progress);
-  }
-  if (!genDims.empty() && g->count("--size")) throw InputError("generate: give --dims or --size, not both");
-  if (g->count("--size")) gen.recipe.dims = {size, size, size};
-  if (!genDims.empty()) gen.recipe.dims = {genDims[0], genDims[1], genDims[2]};
-  if (!parseScalarType(genType, gen.recipe.type)) throw InputError("--type: unknown value type '" + genType + "'");
-  return runGenerate(gen, progress);
+  StatusLine status("topovol " + command, progress, common.quiet || *view.cmd);
+  if (*analyze.cmd) return analyze.run(progress);
+  if (*exportCommand.cmd) return exportCommand.run(progress);
+  if (*view.cmd) return view.run();
+  if (*render.cmd) return render.run(progress);
+  return generate.run(progress);
 }
 
 }  // namespace

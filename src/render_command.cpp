@@ -4,11 +4,11 @@
 #include <iomanip>
 #include <iostream>
 
-#include "render/output/image_file.h"
+#include "render/output/output.h"
 #include "render/renderer.h"
-#include "render/scene/scene_data.h"
+#include "render/scene/scene.h"
 #include "src/commands.h"
-#include "topology/base/atomic_file.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "topology/base/progress.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

@@ -2,48 +2,47 @@
 find_package(Catch2 2 CONFIG REQUIRED)
 include(Catch)
 
-add_executable(topology_tests
-  topology/persistence_test.cpp
-  topology/progress_test.cpp
-  topology/simplification_test.cpp
-  topology/tree_test.cpp
-  topology/trilinear_test.cpp
-  topology/vertex_order_test.cpp
-  topology/volume_io_test.cpp
-)
-target_link_libraries(topology_tests PRIVATE topovol_topology Catch2::Catch2WithMain)
-target_include_directories(topology_tests PRIVATE ${PROJECT_SOURCE_DIR})
-catch_discover_tests(topology_tests)
-
-add_executable(render_tests
-  render/boundary_test.cpp
-  render/renderer_test.cpp
-  render/scene_edit_test.cpp
-  render/scene_test.cpp
-  render/transfer_function_test.cpp
-)
-target_link_libraries(render_tests PRIVATE topovol_render topovol_output TBB::tbb Catch2::Catch2WithMain)
-target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(render_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(render_tests)
-
-add_executable(ui_tests
-  ui/script_test.cpp
-  ui/session_test.cpp
-)
-target_link_libraries(ui_tests PRIVATE topovol_ui Catch2::Catch2WithMain)
-target_include_directories(ui_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(ui_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(ui_tests)
-
 # Real data and independent tools' outputs live in ../shared beside the checkout (CI has it too).
 set(TOPOVOL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "folder with data/ and reference/")
 if(NOT EXISTS "${TOPOVOL_SHARED_DIR}/data/MANIFEST.md")
   message(FATAL_ERROR "The tests need the shared data: no ${TOPOVOL_SHARED_DIR}/data/MANIFEST.md. "
                       "Set -DTOPOVOL_SHARED_DIR=... or -DBUILD_TESTING=OFF.")
 endif()
-target_compile_definitions(topology_tests PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
-target_compile_definitions(render_tests PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
+
+# One Catch2 binary per room, linking only that room's library (and what it links), its cases
+# tagged with the room's name; a file per file tested, helpers in support/.
+function(room_tests name library)
+  add_executable(${name}_tests ${ARGN})
+  target_link_libraries(${name}_tests PRIVATE ${library} Catch2::Catch2WithMain)
+  target_include_directories(${name}_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name}_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
+  catch_discover_tests(${name}_tests)
+endfunction()
+
+room_tests(base topovol_base base/atomic_file_test.cpp base/progress_test.cpp)
+room_tests(input topovol_input input/raw_io_test.cpp)
+room_tests(topology topovol_topology
+  topology/interpolant_mesh_test.cpp
+  topology/merge_tree_test.cpp
+  topology/persistence_test.cpp
+  topology/segment_hierarchy_test.cpp
+  topology/simplification_test.cpp
+  topology/tree_test.cpp
+  topology/vertex_order_test.cpp
+)
+room_tests(scene topovol_scene scene/scene_edit_test.cpp scene/scene_file_test.cpp scene/transfer_function_test.cpp)
+room_tests(grids topovol_grids grids/segment_volume_test.cpp)
+room_tests(render topovol_render
+  render/brick_bvh_test.cpp
+  render/renderer_test.cpp
+  render/segment_rule_test.cpp
+  render/transfer_table_test.cpp
+  render/visible_cells_test.cpp
+)
+target_link_libraries(render_tests PRIVATE TBB::tbb)
+room_tests(ui topovol_ui ui/script_test.cpp ui/session_test.cpp)
+
 set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (see shared/notes/STACK.md)
 set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 

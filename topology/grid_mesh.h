@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "topology/input/volume.h"
+#include "topology/input/input.h"
 
 namespace topovol {
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "topology/input/volume.h"
+#include "topology/input/input.h"
 
 namespace topovol {
 

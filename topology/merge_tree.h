@@ -6,8 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "topology/base/large_vector.h"
-#include "topology/base/progress.h"
+#include "topology/base/base.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"
 

@@ -4,11 +4,13 @@
 
 #include <vector>
 
-#include "topology/base/progress.h"
-#include "topology/input/volume.h"
+#include "topology/base/base.h"
+#include "topology/input/input.h"
 #include "topology/persistence.h"
+#include "topology/segment_hierarchy.h"
 #include "topology/simplification.h"
 #include "topology/tree.h"
+#include "topology/tree_types.h"
 
 namespace topovol {
 

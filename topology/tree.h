@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "topology/input/volume.h"
+#include "topology/input/input.h"
 #include "topology/interpolant_saddles.h"
 #include "topology/tree_types.h"
 #include "topology/vertex_order.h"

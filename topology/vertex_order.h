@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "topology/base/large_vector.h"
-#include "topology/input/volume.h"
+#include "topology/base/base.h"
+#include "topology/input/input.h"
 
 namespace topovol {
 

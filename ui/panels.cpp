@@ -6,8 +6,8 @@
 
 #include <imgui.h>
 
-#include "render/output/image_file.h"
-#include "render/scene/scene_data.h"
+#include "render/output/output.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

@@ -14,8 +14,7 @@ namespace {
 // The render threads yield to the UI thread and to the software OpenGL that shows the image: on a
 // 2-core machine they would otherwise take their time slices, and every frame of the window (and
 // the first image after a change) would wait. Linux gives each thread its own nice value; raising
-// it needs no privilege. The value is measured in the README (`topovol view`): smoother frames than 5,
-// faster previews than 19.
+// it needs no privilege. The README's `topovol view` section gives the measurements behind the value.
 void yieldToForeground() {
   constexpr int kNice = 10;
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kNice);

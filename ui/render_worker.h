@@ -12,7 +12,6 @@
 #include <string>
 #include <thread>
 
-#include "render/image.h"
 #include "render/renderer.h"
 
 namespace topovol {

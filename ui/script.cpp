@@ -11,12 +11,10 @@
 #include <sstream>
 #include <string_view>
 
-#include "render/output/image_file.h"
-#include "render/scene/camera.h"
-#include "render/scene/scene_data.h"
-#include "render/scene/scene_edit.h"
-#include "topology/base/error.h"
-#include "topology/tree_types.h"
+#include "render/output/output.h"
+#include "render/scene/scene.h"
+#include "topology/base/base.h"
+#include "topology/topology.h"
 #include "ui/panels.h"
 #include "ui/session.h"
 

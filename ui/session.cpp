@@ -5,8 +5,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "render/scene/scene_edit.h"
-#include "render/scene/scene_segments.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

@@ -6,8 +6,7 @@
 
 #include <imgui.h>
 
-#include "render/scene/scene_edit.h"
-#include "render/scene/scene_segments.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

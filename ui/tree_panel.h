@@ -8,8 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "topology/simplification.h"
-#include "topology/tree.h"
+#include "topology/topology.h"
 
 namespace topovol {
 

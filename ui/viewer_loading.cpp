@@ -1,8 +1,7 @@
 // Opening a scene or volume for the window, and segmenting with histograms, off the UI thread.
 #include "ui/viewer_loading.h"
 
-#include "render/scene/camera.h"
-#include "render/scene/scene_edit.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

@@ -14,9 +14,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "render/output/image_file.h"
-#include "render/scene/camera.h"
-#include "render/scene/scene_data.h"
+#include "render/output/output.h"
+#include "render/scene/scene.h"
 #include "ui/panels.h"
 #include "ui/script.h"
 #include "ui/session.h"

@@ -5,9 +5,8 @@
 //
 // Why not one float grid per segment: each OpenVDB grid carries its own internal nodes (about
 // 270 KB for the standard 5-4-3 tree) and each segment touching a leaf duplicates its 2 KB of
-// values. On bonsai at 5 % persistence (18649 segments) that took 8.5 GiB, against tens of MiB here;
-// the renderer still keeps one Embree geometry per segment (see BrickBvh). OpenVDB stays inside
-// segment_volume.cpp.
+// values, gigabytes for a finely segmented scan (the README's "Bricks" gives the figures); the renderer still keeps one
+// Embree geometry per segment (see BrickBvh). OpenVDB stays inside segment_volume.cpp.
 #pragma once
 
 #include <cstdint>
@@ -15,8 +14,8 @@
 #include <vector>
 
 #include "render/grids/brick_pool.h"
-#include "topology/input/volume.h"
-#include "topology/simplification.h"
+#include "topology/input/input.h"
+#include "topology/topology.h"
 
 namespace topovol {
 

@@ -8,9 +8,9 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "render/scene/transfer_function.h"
-#include "topology/base/atomic_file.h"
-#include "topology/input/volume.h"
+#include "render/scene/scene.h"
+#include "topology/base/base.h"
+#include "topology/input/input.h"
 
 namespace topovol {
 

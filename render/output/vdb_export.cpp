@@ -5,8 +5,8 @@
 #include <openvdb/tree/LeafManager.h>
 
 #include "render/grids/segment_volume_grids.h"
-#include "render/scene/scene_segments.h"
-#include "topology/base/atomic_file.h"
+#include "render/scene/scene.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "render/scene/scene_data.h"
+#include "render/scene/scene.h"
 
 namespace topovol {
 

@@ -4,9 +4,9 @@
 
 #include <array>
 
-#include "render/scene/scene.h"
-#include "topology/base/vec3.h"
-#include "topology/input/volume.h"
+#include "render/scene/scene_description.h"
+#include "topology/base/base.h"
+#include "topology/input/input.h"
 
 namespace topovol {
 

@@ -3,7 +3,7 @@
 // the window all start here.
 #pragma once
 
-#include "render/scene/scene.h"
+#include "render/scene/scene_description.h"
 #include "topology/topology.h"
 
 namespace topovol {

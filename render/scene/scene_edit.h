@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/scene/scene.h"
+#include "render/scene/scene_description.h"
 
 namespace topovol {
 

@@ -19,7 +19,7 @@
 //                color_range, by default the opacity points' values. Colours are sRGB in [0, 1].
 //
 // Any other key, a wrong type or a value out of range is an error naming the file and the key.
-#include "render/scene/scene.h"
+#include "render/scene/scene_description.h"
 #include "render/scene/scene_segments.h"
 
 #include <cmath>
@@ -32,8 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "topology/base/atomic_file.h"
-#include "topology/base/vec3.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/scene/scene.h"
+#include "render/scene/scene_description.h"
 
 namespace topovol {
 

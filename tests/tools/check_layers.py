@@ -2,7 +2,8 @@
 
 Each room (a folder and its CMake library) may include only rooms below it, as its CMake library
 links only those: base <- input <- topology <- scene <- grids <- render <- output <- ui <- src.
-(grids sits beside scene, neither includes the other.) Headers of a room keep the heavy libraries
+(grids sits beside scene, neither includes the other.) From outside, a room is reached through its
+one public header (FACE), which includes what it offers; the rest are its own. Headers of a room keep the heavy libraries
 (OpenVDB, Embree, CLI11, nlohmann-json, OpenImageIO, GLFW, ImGui) out, so that they stay in the few
 .cpp files that use them; render/grids/segment_volume_grids.h, the grids' OpenVDB face for the
 export, is the one exception.
@@ -24,6 +25,17 @@ BELOW = {
     "src": {"ui", "render/output", "render", "render/scene", "render/grids", "topology", "topology/input",
             "topology/base"},
 }
+FACE = {
+    "topology/base": "topology/base/base.h",
+    "topology/input": "topology/input/input.h",
+    "topology": "topology/topology.h",
+    "render/scene": "render/scene/scene.h",
+    "render/grids": "render/grids/segment_volume.h",
+    "render": "render/renderer.h",
+    "render/output": "render/output/output.h",
+    "ui": "ui/viewer.h",
+}
+OTHER_FACES = {"render/grids/segment_volume_grids.h"}  # the grids' OpenVDB face, for the export
 HEAVY = re.compile(r"#include <(openvdb|nanovdb|embree3|CLI|nlohmann|OpenImageIO|GLFW|imgui|backends)/?")
 HEAVY_HEADERS_ALLOWED = {"render/grids/segment_volume_grids.h"}
 
@@ -51,6 +63,8 @@ def main():
                         problems.append(f"{path}:{number}: includes {m.group(1)}, which is in no room")
                     elif target != room and target not in BELOW[room]:
                         problems.append(f"{path}:{number}: {room} includes {m.group(1)} from {target}, above it")
+                    elif target != room and m.group(1) != FACE[target] and m.group(1) not in OTHER_FACES:
+                        problems.append(f"{path}:{number}: includes {m.group(1)}, inside {target}: use {FACE[target]}")
                 if name.endswith(".h") and HEAVY.match(line) and path not in HEAVY_HEADERS_ALLOWED:
                     problems.append(f"{path}:{number}: a header includes a heavy library: {line.strip()}")
     for p in problems:

@@ -5,7 +5,7 @@
 
 using namespace topovol;
 
-TEST_CASE("persistence curve steps at each distinct persistence", "[topology][persistence]") {
+TEST_CASE("persistence curve steps at each distinct persistence", "[topology]") {
   std::vector<PersistencePair> pairs;
   for (double d : {1.0, 3.0, 3.0, 7.0}) pairs.push_back({0, 1, 0.0, d, PairType::MinSaddle});
   const auto curve = persistenceCurve(pairs);

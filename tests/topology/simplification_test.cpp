@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "tests/topology/test_volumes.h"
-#include "tests/topology/tree_checks.h"
+#include "tests/support/test_volumes.h"
+#include "tests/support/tree_checks.h"
 #include "topology/input/generate.h"
 #include "topology/input/raw_io.h"
 
@@ -42,7 +42,7 @@ Volume testVolumes(int which) {
 
 }  // namespace
 
-TEST_CASE("threshold 0 changes nothing; above the range one segment is left", "[topology][simplify]") {
+TEST_CASE("threshold 0 changes nothing; above the range one segment is left", "[topology]") {
   for (int which = 0; which < 3; ++which) {
     const Volume v = testVolumes(which);
     for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {
@@ -62,7 +62,7 @@ TEST_CASE("threshold 0 changes nothing; above the range one segment is left", "[
   }
 }
 
-TEST_CASE("merge trees keep one leaf per pair at least as persistent as the threshold", "[topology][simplify]") {
+TEST_CASE("merge trees keep one leaf per pair at least as persistent as the threshold", "[topology]") {
   for (int which = 0; which < 3; ++which) {
     const Volume v = testVolumes(which);
     const Topology join = computeTopology(v, TreeType::Join);
@@ -78,7 +78,7 @@ TEST_CASE("merge trees keep one leaf per pair at least as persistent as the thre
   }
 }
 
-TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree segments nest", "[topology][simplify]") {
+TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree segments nest", "[topology]") {
   for (int which = 0; which < 3; ++which) {
     const Volume v = testVolumes(which);
     for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {
@@ -101,7 +101,7 @@ TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree seg
   }
 }
 
-TEST_CASE("segment histograms count each voxel once", "[topology][simplify]") {
+TEST_CASE("segment histograms count each voxel once", "[topology]") {
   const Volume v = testVolumes(0);
   const Topology t = computeTopology(v, TreeType::Contour);
   const Segmentation s = segmentAtThreshold(t.tree, t.pruning, 20);

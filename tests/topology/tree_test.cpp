@@ -4,8 +4,8 @@
 
 #include <map>
 
-#include "tests/topology/test_volumes.h"
-#include "tests/topology/tree_checks.h"
+#include "tests/support/test_volumes.h"
+#include "tests/support/tree_checks.h"
 #include "topology/input/generate.h"
 #include "topology/input/raw_io.h"
 #include "topology/topology.h"
@@ -29,7 +29,7 @@ Topology checked(const Volume& v, TreeType type) {
 
 }  // namespace
 
-TEST_CASE("one Gaussian: the split tree is one arc from the centre down", "[topology][tree]") {
+TEST_CASE("one Gaussian: the split tree is one arc from the centre down", "[topology]") {
   const Volume v = floatVolume({9, 9, 9}, [](int x, int y, int z) { return gaussian(x, y, z, 4, 4, 4, 2.5); });
   const Topology split = checked(v, TreeType::Split);
   REQUIRE(split.tree.nodes.size() == 2);
@@ -45,7 +45,7 @@ TEST_CASE("one Gaussian: the split tree is one arc from the centre down", "[topo
   CHECK(join.tree.nodes[0].vertex == 4 + 9 * (4 + 9 * 4));
 }
 
-TEST_CASE("two Gaussians: two maxima meet at one split saddle", "[topology][tree]") {
+TEST_CASE("two Gaussians: two maxima meet at one split saddle", "[topology]") {
   const Volume v = floatVolume({20, 9, 9}, [](int x, int y, int z) {
     return gaussian(x, y, z, 5, 4, 4, 2.5) + 0.8 * gaussian(x, y, z, 14, 4, 4, 2.5);
   });
@@ -67,7 +67,7 @@ TEST_CASE("two Gaussians: two maxima meet at one split saddle", "[topology][tree
   CHECK(counts[NodeType::Saddle2] == 1);
 }
 
-TEST_CASE("a saddle: two minima joined at the centre", "[topology][tree]") {
+TEST_CASE("a saddle: two minima joined at the centre", "[topology]") {
   const Volume v = floatVolume({9, 9, 1}, [](int x, int y, int) {
     return (x - 4.0) * (x - 4.0) - (y - 4.0) * (y - 4.0) + 0.01 * x + 0.013 * y;
   });
@@ -83,7 +83,7 @@ TEST_CASE("a saddle: two minima joined at the centre", "[topology][tree]") {
   checked(v, TreeType::Contour);
 }
 
-TEST_CASE("monotone ramps and constant volumes have one arc", "[topology][tree]") {
+TEST_CASE("monotone ramps and constant volumes have one arc", "[topology]") {
   const Volume ramp = floatVolume({6, 5, 4}, [](int x, int y, int z) { return x + 2.5 * y + 7.0 * z; });
   Volume constant = makeVolume({5, 4, 3}, ScalarType::UInt8, "constant");
   for (auto& b : constant.bytes) b = std::byte{7};
@@ -98,7 +98,7 @@ TEST_CASE("monotone ramps and constant volumes have one arc", "[topology][tree]"
   }
 }
 
-TEST_CASE("the smallest volumes: 1x1x1, 2x1x1 and 1xNxM slabs", "[topology][tree]") {
+TEST_CASE("the smallest volumes: 1x1x1, 2x1x1 and 1xNxM slabs", "[topology]") {
   const Volume one = floatVolume({1, 1, 1}, [](int, int, int) { return 3.0; });
   for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {
     const Topology t = checked(one, type);
@@ -120,7 +120,7 @@ TEST_CASE("the smallest volumes: 1x1x1, 2x1x1 and 1xNxM slabs", "[topology][tree
   checked(slab, TreeType::Contour);
 }
 
-TEST_CASE("random volumes with many ties keep every invariant", "[topology][tree]") {
+TEST_CASE("random volumes with many ties keep every invariant", "[topology]") {
   for (uint64_t seed : {1, 2, 3}) {
     GenerateRecipe r;
     r.name = "noise";
@@ -141,7 +141,7 @@ TEST_CASE("random volumes with many ties keep every invariant", "[topology][tree
   }
 }
 
-TEST_CASE("the same tree for every value type of the same field", "[topology][tree]") {
+TEST_CASE("the same tree for every value type of the same field", "[topology]") {
   GenerateRecipe r;
   r.name = "gaussians";
   r.dims = {17, 13, 11};
@@ -162,7 +162,7 @@ TEST_CASE("the same tree for every value type of the same field", "[topology][tr
   CHECK(c.tree.nodes.size() > 2);
 }
 
-TEST_CASE("nucleon from the shared data keeps every invariant", "[topology][tree][data]") {
+TEST_CASE("nucleon from the shared data keeps every invariant", "[topology]") {
   const std::string path = sharedData("nucleon_41x41x41_uint8.raw");
   const Volume v = readRawVolume(path);
   for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) checked(v, type);

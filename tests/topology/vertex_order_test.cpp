@@ -40,7 +40,7 @@ template <class T> std::vector<T> randomValues(int n, T lo, T hi, unsigned seed)
 
 }  // namespace
 
-TEST_CASE("integer types sort by value then id", "[topology][order]") {
+TEST_CASE("integer types sort by value then id", "[topology]") {
   checkAgainstStdSort(randomValues<uint8_t>(5000, 0, 255, 1));
   checkAgainstStdSort(randomValues<int8_t>(5000, -128, 127, 2));
   checkAgainstStdSort(randomValues<uint16_t>(5000, 0, 65535, 3));
@@ -51,7 +51,7 @@ TEST_CASE("integer types sort by value then id", "[topology][order]") {
   checkAgainstStdSort(randomValues<int32_t>(5000, -3, 3, 7));  // many ties
 }
 
-TEST_CASE("floats sort with negatives, signed zeros and extremes", "[topology][order]") {
+TEST_CASE("floats sort with negatives, signed zeros and extremes", "[topology]") {
   auto f = randomValues<float>(3000, -1e3f, 1e3f, 8);
   const float big = std::numeric_limits<float>::max(), tiny = std::numeric_limits<float>::denorm_min();
   f.insert(f.end(), {-0.0f, 0.0f, -0.0f, big, -big, tiny, -tiny, 0.0f, big, -big});
@@ -61,7 +61,7 @@ TEST_CASE("floats sort with negatives, signed zeros and extremes", "[topology][o
   checkAgainstStdSort(d);
 }
 
-TEST_CASE("a constant volume keeps id order", "[topology][order]") {
+TEST_CASE("a constant volume keeps id order", "[topology]") {
   checkAgainstStdSort(std::vector<uint16_t>(777, 42));
   checkAgainstStdSort(std::vector<float>(1, 1.5f));
 }

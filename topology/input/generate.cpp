@@ -7,7 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "topology/base/hash.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <regex>
 
-#include "topology/base/atomic_file.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

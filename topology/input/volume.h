@@ -10,8 +10,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "topology/base/error.h"
-#include "topology/base/large_vector.h"
+#include "topology/base/base.h"
 
 namespace topovol {
 

@@ -10,9 +10,8 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
-#include "../topology/test_volumes.h"
 #include "render/renderer.h"
-#include "topology/segment_hierarchy.h"
+#include "tests/support/test_volumes.h"
 #include "topology/topology.h"
 
 using namespace topovol;
@@ -88,37 +87,7 @@ int64_t lit(const Image& a) {
 
 }  // namespace
 
-TEST_CASE("the segment hierarchy is a tree rooted at the lowest node", "[boundary]") {
-  const Setup s;
-  const SegmentHierarchy h = segmentHierarchy(s.segmentation);
-  const auto& segments = s.segmentation.segments;
-  REQUIRE(h.parent.size() == segments.size());
-  int roots = 0;
-  for (uint32_t id = 0; id < segments.size(); ++id) {
-    CHECK(h.range[id][0] <= h.range[id][1]);
-    if (h.parent[id] == kNoParent) {
-      ++roots;
-      CHECK(h.depth[id] == 0);
-      continue;
-    }
-    const Segment &a = segments[id], &p = segments[h.parent[id]];
-    CHECK(h.depth[id] == h.depth[h.parent[id]] + 1);
-    const bool shareNode = a.lowerNode == p.lowerNode || a.lowerNode == p.upperNode || a.upperNode == p.lowerNode ||
-                           a.upperNode == p.upperNode;
-    CHECK(shareNode);
-  }
-  CHECK(roots >= 1);
-  // The walk between a peak and any segment stops at the segment holding the value.
-  for (uint32_t peak : s.peaks)
-    for (uint32_t other = 0; other < segments.size(); ++other) {
-      const float above = float(s.saddle + 1e-3), below = float(s.saddle - 1e-3);
-      CHECK(segmentOnPath(h, other, peak, above, kNoParent) != kNoParent);
-      if (h.range[other][0] <= below && below <= h.range[other][1])
-        CHECK(segmentOnPath(h, other, peak, below, 99) == other);
-    }
-}
-
-TEST_CASE("exact boundaries follow the saddle isosurface; voxel boundaries do not", "[boundary]") {
+TEST_CASE("exact boundaries follow the saddle isosurface; voxel boundaries do not", "[render]") {
   const Setup s;
   REQUIRE(s.peaks.size() == 2);
   // The reference: no segments, opaque at and above the saddle value.
@@ -142,7 +111,7 @@ TEST_CASE("exact boundaries follow the saddle isosurface; voxel boundaries do no
   }
 }
 
-TEST_CASE("exact boundaries keep the same bits for any thread count", "[boundary]") {
+TEST_CASE("exact boundaries keep the same bits for any thread count", "[render]") {
   const Setup s;
   const Scene scene = s.scene(RenderSettings::Boundary::Exact, true);
   const Image one = render(s.volume, s.segmentation, scene, 1), two = render(s.volume, s.segmentation, scene, 2);
@@ -153,7 +122,8 @@ TEST_CASE("exact boundaries keep the same bits for any thread count", "[boundary
 // field) gives each part its own segment's transfer function: at a coarse step the image is nearer
 // the fine-step one than without the split, which is what one transfer function stepping at the
 // saddle value over the unsegmented volume gives (its samples change opacity only at samples).
-TEST_CASE("steps split at boundaries approach the fine-step image", "[boundary]") {
+
+TEST_CASE("steps split at boundaries approach the fine-step image", "[render]") {
   const Setup s;
   const auto& r = s.topology.valueRange;
   auto semi = [&](double step) {

@@ -1,41 +1,14 @@
-// Progress reports and cancellation: what a reporter reads, and long work stopping when cancelled.
+// The sweeps' progress and cancellation: each element counted once, long work stopping when cancelled.
 #include <catch2/catch.hpp>
 
 #include <thread>
 
-#include "tests/topology/test_volumes.h"
+#include "tests/support/test_volumes.h"
 #include "topology/merge_tree.h"
 #include "topology/topology.h"
 
 using namespace topovol;
 using namespace topovol::test;
-
-TEST_CASE("a snapshot and its line say the stage and how much of it is done", "[topology]") {
-  Progress p;
-  p.begin("join and split sweeps", 200);
-  p.advance(90);
-  const Progress::Snapshot s = p.snapshot();
-  CHECK(s.stage == "join and split sweeps");
-  CHECK(s.done == 90);
-  CHECK(s.total == 200);
-  CHECK(progressText(s).find("join and split sweeps   45 %") == 0);
-  p.begin("rendering", 16, "passes");
-  p.advance(7);
-  CHECK(progressText(p.snapshot()).find("rendering  7/16 passes") == 0);
-  p.begin("sorting the values");
-  CHECK(progressText(p.snapshot()).find("sorting the values  ") == 0);
-  CHECK(progressText(p.snapshot()).find('%') == std::string::npos);
-}
-
-TEST_CASE("pause clears the stage and calls the listener before returning", "[topology]") {
-  Progress p;
-  int calls = 0;
-  p.setPauseListener([&] { ++calls; });
-  p.begin("segmenting");
-  p.pause();
-  CHECK(calls == 1);
-  CHECK(p.snapshot().stage.empty());
-}
 
 TEST_CASE("a sweep counts every element once", "[topology]") {
   const Volume v =

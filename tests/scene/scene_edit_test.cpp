@@ -20,7 +20,7 @@ TransferFunction threePoints() {
 
 }  // namespace
 
-TEST_CASE("opacity points stay sorted and in range whatever the edit", "[edit]") {
+TEST_CASE("opacity points stay sorted and in range whatever the edit", "[scene]") {
   TransferFunction tf = threePoints();
   CHECK(addOpacityPoint(tf, 50, 2.0) == 2);  // between 10 and 100, clamped to 1
   CHECK(tf.opacity[2].opacity == 1.0);
@@ -43,7 +43,7 @@ TEST_CASE("opacity points stay sorted and in range whatever the edit", "[edit]")
   CHECK(validateTransferFunction(tf).empty());
 }
 
-TEST_CASE("colour maps are replaced by name over the range", "[edit]") {
+TEST_CASE("colour maps are replaced by name over the range", "[scene]") {
   TransferFunction tf = threePoints();
   REQUIRE(setColorMap(tf, "cool-warm", -1, 1));
   CHECK(tf.colorMapName == "cool-warm");
@@ -53,7 +53,7 @@ TEST_CASE("colour maps are replaced by name over the range", "[edit]") {
   CHECK(tf.colorMapName == "cool-warm");  // unchanged
 }
 
-TEST_CASE("a ramp fits any value range, a constant one included", "[edit]") {
+TEST_CASE("a ramp fits any value range, a constant one included", "[scene]") {
   for (auto [lo, hi] : {std::pair{0.0, 255.0}, std::pair{-3.4e38, 3.4e38}, std::pair{7.0, 7.0}}) {
     const TransferFunction tf = rampTransferFunction(lo, hi);
     CHECK(validateTransferFunction(tf).empty());
@@ -61,7 +61,7 @@ TEST_CASE("a ramp fits any value range, a constant one included", "[edit]") {
   }
 }
 
-TEST_CASE("assigning segments moves them between groups, never into two", "[edit]") {
+TEST_CASE("assigning segments moves them between groups, never into two", "[scene]") {
   Scene s;
   s.file = "edited.json";
   s.defaultTransferFunction = threePoints();
@@ -95,7 +95,7 @@ TEST_CASE("assigning segments moves them between groups, never into two", "[edit
   CHECK(back.render.boundary == RenderSettings::Boundary::Exact);
 }
 
-TEST_CASE("the boundary rule is voxel or exact, nothing else", "[edit]") {
+TEST_CASE("the boundary rule is voxel or exact, nothing else", "[scene]") {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("topovol_rule_" + std::to_string(::getpid()) + ".json")).string();
   {
@@ -110,7 +110,7 @@ TEST_CASE("the boundary rule is voxel or exact, nothing else", "[edit]") {
   std::filesystem::remove(path);
 }
 
-TEST_CASE("a volume file alone makes a scene; a missing one is named", "[edit]") {
+TEST_CASE("a volume file alone makes a scene; a missing one is named", "[scene]") {
   CHECK_THROWS_WITH(volumeScene("/no/such/volume_8x8x8_uint8.raw"), Catch::Contains("/no/such/volume_8x8x8_uint8.raw"));
   const std::string path =
       (std::filesystem::temp_directory_path() / ("topovol_vol_" + std::to_string(::getpid()) + "_2x2x2_uint8.raw"))

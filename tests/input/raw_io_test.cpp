@@ -7,7 +7,7 @@
 #include <fstream>
 #include <limits>
 
-#include "topology/base/atomic_file.h"
+#include "tests/support/temp_folder.h"
 #include "topology/input/raw_io.h"
 
 using namespace topovol;
@@ -15,11 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("topovol_io_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+struct TempDir : topovol::test::TempFolder {
+  TempDir() : TempFolder("raw_io") {}
 };
 
 void writeBytes(const std::string& path, std::size_t count, char value = 1) {
@@ -39,7 +36,7 @@ std::string errorOf(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST_CASE("Open SciVis names state the layout", "[topology][io]") {
+TEST_CASE("Open SciVis names state the layout", "[input]") {
   const auto layout = parseOpenSciVisName("/data/bonsai_256x128x64_uint16.raw");
   REQUIRE(layout);
   CHECK(layout->dims == Dims{256, 128, 64});
@@ -49,7 +46,7 @@ TEST_CASE("Open SciVis names state the layout", "[topology][io]") {
   CHECK(openSciVisName("a", {{3, 4, 5}, ScalarType::Float64}) == "a_3x4x5_float64.raw");
 }
 
-TEST_CASE("every value type reads back in its own type", "[topology][io]") {
+TEST_CASE("every value type reads back in its own type", "[input]") {
   TempDir dir;
   for (ScalarType type : {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16,
                           ScalarType::UInt32, ScalarType::Int32, ScalarType::Float32, ScalarType::Float64}) {
@@ -64,7 +61,7 @@ TEST_CASE("every value type reads back in its own type", "[topology][io]") {
   }
 }
 
-TEST_CASE("bad raw files are named with what is wrong", "[topology][io]") {
+TEST_CASE("bad raw files are named with what is wrong", "[input]") {
   TempDir dir;
   CHECK_THAT(errorOf([&] { readRawVolume(dir.file("missing_2x2x2_uint8.raw")); }),
              Catch::Contains("missing_2x2x2_uint8.raw") && Catch::Contains("no such file"));
@@ -96,7 +93,7 @@ TEST_CASE("bad raw files are named with what is wrong", "[topology][io]") {
   CHECK_THAT(errorOf([&] { readRawVolume(dir.path.string()); }), Catch::Contains("folder"));
 }
 
-TEST_CASE("NaN and infinity are refused with their count and first position", "[topology][io]") {
+TEST_CASE("NaN and infinity are refused with their count and first position", "[input]") {
   TempDir dir;
   for (ScalarType type : {ScalarType::Float32, ScalarType::Float64}) {
     Volume v = makeVolume({4, 3, 2}, type, "t");
@@ -112,17 +109,4 @@ TEST_CASE("NaN and infinity are refused with their count and first position", "[
     CHECK_THAT(errorOf([&] { readRawVolume(path); }),
                Catch::Contains("2 voxel(s)") && Catch::Contains("(1,2,1)") && Catch::Contains("nan_4x3x2"));
   }
-}
-
-TEST_CASE("a failed write leaves the old file and no temporary", "[topology][io]") {
-  TempDir dir;
-  const std::string path = dir.file("keep.raw");
-  writeBytes(path, 5, 'k');
-  CHECK_THROWS(writeFileAtomically(path, [](std::ostream& out) {
-    out << "partial";
-    throw InputError("interrupted");
-  }));
-  CHECK(fs::file_size(path) == 5);
-  CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);
-  CHECK_THROWS_AS(writeFileAtomically(dir.file("no/such/folder.raw"), [](std::ostream&) {}), InputError);
 }

@@ -4,8 +4,8 @@
 
 #include <tbb/global_control.h>
 
-#include "tests/topology/test_volumes.h"
-#include "tests/topology/tree_checks.h"
+#include "tests/support/test_volumes.h"
+#include "tests/support/tree_checks.h"
 #include "topology/input/generate.h"
 #include "topology/input/raw_io.h"
 #include "topology/topology.h"
@@ -42,7 +42,7 @@ double cellValue(const Volume& v, double x, double y, double z) {
 
 }  // namespace
 
-TEST_CASE("an ambiguous face: the two low corners meet at the bilinear saddle", "[topology][trilinear]") {
+TEST_CASE("an ambiguous face: the two low corners meet at the bilinear saddle", "[topology]") {
   // Corners (0,0) = 0, (1,0) = 1, (0,1) = 0.9, (1,1) = 0.2: the diagonals do not mix.
   const Volume face = floatVolume({2, 2, 1}, [](int x, int y, int) {
     return std::array{0.0, 1.0, 0.9, 0.2}[x + 2 * y];
@@ -66,7 +66,7 @@ TEST_CASE("an ambiguous face: the two low corners meet at the bilinear saddle", 
   CHECK(c.tree.nodes[2].type == NodeType::Degenerate);
 }
 
-TEST_CASE("a cell whose two low corners meet inside it, through a body saddle", "[topology][trilinear]") {
+TEST_CASE("a cell whose two low corners meet inside it, through a body saddle", "[topology]") {
   // Low corners (0,0,0) and (1,1,1); no face is ambiguous, so only the cell's interior joins them.
   const std::array<double, 8> corners{0.0, 1.0, 0.9, 0.7, 0.8, 0.75, 0.95, 0.1};
   const Volume cell = floatVolume({2, 2, 2}, [&](int x, int y, int z) { return corners[x + 2 * y + 4 * z]; });
@@ -90,7 +90,7 @@ TEST_CASE("a cell whose two low corners meet inside it, through a body saddle", 
   trilinear(cell, TreeType::Contour);
 }
 
-TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and small volumes", "[topology][trilinear]") {
+TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and small volumes", "[topology]") {
   std::vector<Volume> volumes;
   for (uint64_t seed : {1, 2, 3}) {
     GenerateRecipe r;
@@ -124,8 +124,7 @@ TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and sma
   }
 }
 
-TEST_CASE("a mirrored volume has the same trilinear pairs; TTK's triangulation has a direction",
-          "[topology][trilinear]") {
+TEST_CASE("a mirrored volume has the same trilinear pairs; TTK's triangulation has a direction", "[topology]") {
   uint64_t state = 11;
   std::vector<double> values(9 * 8 * 7);
   for (double& v : values)
@@ -150,7 +149,7 @@ TEST_CASE("a mirrored volume has the same trilinear pairs; TTK's triangulation h
   CHECK(pairValues(v, MeshConvention::Freudenthal) != pairValues(mirrored, MeshConvention::Freudenthal));
 }
 
-TEST_CASE("the trilinear tree does not depend on the thread count", "[topology][trilinear]") {
+TEST_CASE("the trilinear tree does not depend on the thread count", "[topology]") {
   GenerateRecipe r;
   r.name = "noise";
   r.dims = {40, 33, 29};
@@ -171,8 +170,7 @@ TEST_CASE("the trilinear tree does not depend on the thread count", "[topology][
 
 // (The merge trees' brute-force subtree checks run on the random volumes above; here the contour
 // tree, whose merge would throw on join and split trees that disagree.)
-TEST_CASE("nucleon and tooth from the shared data: trilinear trees keep every invariant",
-          "[topology][trilinear][data]") {
+TEST_CASE("nucleon and tooth from the shared data: trilinear trees keep every invariant", "[topology]") {
   for (const char* file : {"nucleon_41x41x41_uint8.raw", "tooth_103x94x161_uint8.raw"}) {
     const Volume v = readRawVolume(sharedData(file));
     const Topology t = trilinear(v, TreeType::Contour);

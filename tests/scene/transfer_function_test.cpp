@@ -9,7 +9,7 @@
 
 using namespace topovol;
 
-TEST_CASE("opacity and colour interpolate linearly and clamp outside", "[render][tf]") {
+TEST_CASE("opacity and colour interpolate linearly and clamp outside", "[scene]") {
   TransferFunction tf;
   tf.opacity = {{10, 0.0}, {20, 1.0}, {30, 0.5}};
   tf.color = {{0, {0, 0, 0}}, {100, {1, 1, 1}}};
@@ -27,7 +27,7 @@ TEST_CASE("opacity and colour interpolate linearly and clamp outside", "[render]
   CHECK(evaluate(tf, 5.001).alpha == 1.0f);
 }
 
-TEST_CASE("named colour maps span the given range", "[render][tf]") {
+TEST_CASE("named colour maps span the given range", "[scene]") {
   for (const std::string& name : colorMapNames()) {
     std::vector<ColorPoint> points;
     REQUIRE(namedColorMap(name, -2, 6, points));
@@ -44,7 +44,7 @@ TEST_CASE("named colour maps span the given range", "[render][tf]") {
   CHECK_FALSE(namedColorMap("jet", 0, 1, unused));
 }
 
-TEST_CASE("invalid transfer functions say what is wrong", "[render][tf]") {
+TEST_CASE("invalid transfer functions say what is wrong", "[scene]") {
   TransferFunction tf{{{0, 0.5}}, {{0, {0, 0, 0}}}, ""};
   CHECK(validateTransferFunction(tf).empty());
   tf.opacity = {};
@@ -60,7 +60,7 @@ TEST_CASE("invalid transfer functions say what is wrong", "[render][tf]") {
   CHECK_THAT(validateTransferFunction(tf), Catch::Contains("color point 0"));
 }
 
-TEST_CASE("opacity correction is exact at the extremes", "[render][tf]") {
+TEST_CASE("opacity correction is exact at the extremes", "[scene]") {
   CHECK(correctOpacity(0.3f, 1.0f) == Approx(0.3f));
   CHECK(correctOpacity(0.3f, 2.0f) == Approx(1 - 0.7 * 0.7));
   // Composing two half steps equals one whole step.
@@ -85,7 +85,7 @@ TEST_CASE("opacity correction is exact at the extremes", "[render][tf]") {
     }
 }
 
-TEST_CASE("sRGB curves invert each other", "[render][tf]") {
+TEST_CASE("sRGB curves invert each other", "[scene]") {
   for (float c : {0.0f, 0.001f, 0.04f, 0.2f, 0.5f, 0.9f, 1.0f})
     CHECK(linearToSrgb(srgbToLinear(c)) == Approx(c).margin(1e-6));
 }

@@ -46,7 +46,7 @@ std::string withTopLevel(const std::string& key, const std::string& value) {
 
 }  // namespace
 
-TEST_CASE("a minimal scene takes the documented defaults", "[render][scene]") {
+TEST_CASE("a minimal scene takes the documented defaults", "[scene]") {
   SceneDir dir;
   const Scene s = loadScene(dir.write("s.json", kMinimal));
   REQUIRE(s.volume.recipe);
@@ -61,7 +61,7 @@ TEST_CASE("a minimal scene takes the documented defaults", "[render][scene]") {
   CHECK(loadSceneVolume(s).voxelCount() == 512);
 }
 
-TEST_CASE("volume paths resolve against the scene's folder, then the data path", "[render][scene]") {
+TEST_CASE("volume paths resolve against the scene's folder, then the data path", "[scene]") {
   SceneDir dir;
   const std::string volume = (dir.path / "data" / "v_2x2x2_uint8.raw").string();
   std::ofstream(volume) << "abcdefgh";
@@ -80,7 +80,7 @@ TEST_CASE("volume paths resolve against the scene's folder, then the data path",
   ::unsetenv("TOPOVOL_DATA");
 }
 
-TEST_CASE("mistakes name the file and the key", "[render][scene]") {
+TEST_CASE("mistakes name the file and the key", "[scene]") {
   SceneDir dir;
   auto check = [&](const std::string& text, const std::string& says) {
     const std::string path = dir.write("bad.json", text);
@@ -132,7 +132,7 @@ TEST_CASE("mistakes name the file and the key", "[render][scene]") {
   CHECK_THAT(errorOf((dir.path / "missing.json").string()), Catch::Contains("missing.json"));
 }
 
-TEST_CASE("a saved scene loads back the same", "[render][scene]") {
+TEST_CASE("a saved scene loads back the same", "[scene]") {
   SceneDir dir;
   const std::string text = withTopLevel("groups", R"([{"name": "pocket", "segments": [3, 4],
       "transfer_function": {"opacity": [[10, 0], [80, 0.7]], "color": [[10, 1, 0, 0], [80, 0, 0, 1]]}}],
@@ -166,7 +166,7 @@ TEST_CASE("a saved scene loads back the same", "[render][scene]") {
   CHECK(b.volume.recipe->dims == a.volume.recipe->dims);
 }
 
-TEST_CASE("every bundled scene loads", "[render][scene]") {
+TEST_CASE("every bundled scene loads", "[scene]") {
   int count = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(TOPOVOL_SOURCE_DIR) / "scenes")) {
     if (entry.path().extension() != ".json") continue;
@@ -178,7 +178,7 @@ TEST_CASE("every bundled scene loads", "[render][scene]") {
   CHECK(count >= 1);
 }
 
-TEST_CASE("the default scene's groups are the phantom's cavity and shell", "[render][scene]") {
+TEST_CASE("the default scene's groups are the phantom's cavity and shell", "[scene]") {
   const Scene s = loadScene(std::string(TOPOVOL_SOURCE_DIR) + "/scenes/default.json");
   const Volume v = loadSceneVolume(s);
   const Topology t = computeTopology(v, s.tree);

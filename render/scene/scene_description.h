@@ -1,0 +1,115 @@
+// The scene: the one description of what is shown, read by `topovol render`, the window and the
+// export alike. Plain structs; the JSON format is documented beside its parser (scene_file.cpp)
+// and in the README.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/scene/transfer_function.h"
+#include "topology/input/input.h"
+#include "topology/topology.h"
+
+namespace topovol {
+
+struct VolumeSource {
+  std::string path;                              // resolved file, or empty with a recipe
+  VolumeFileOptions file;                        // layout of an unnamed raw file, grid of a .vdb file
+  std::optional<GenerateRecipe> recipe;          // a generated volume instead of a file
+  std::optional<std::array<double, 3>> spacing;  // overrides the file's voxel size
+};
+
+// Which transfer function a segment takes: the scene's default, or that of scene.groups[index()].
+// The one numbering of groups everywhere (code() is 0 for the default and g + 1 for groups[g], so
+// that a zeroed array of them means "every segment takes the default").
+class GroupId {
+ public:
+  constexpr GroupId() = default;  // the default transfer function
+  static constexpr GroupId group(size_t index) { return GroupId(uint32_t(index + 1)); }
+  constexpr bool isDefault() const { return code_ == 0; }
+  constexpr size_t index() const { return code_ - 1; }  // of a group, not the default
+  constexpr uint32_t code() const { return code_; }
+  friend constexpr bool operator==(GroupId, GroupId) = default;
+
+ private:
+  explicit constexpr GroupId(uint32_t code) : code_(code) {}
+  uint32_t code_ = 0;
+};
+
+struct SegmentGroup {
+  std::string name;
+  std::vector<uint32_t> segments;  // segment ids at the scene's threshold
+  TransferFunction transferFunction;
+};
+
+// Camera positions are refused beyond this distance from the origin (world units), where rays'
+// positions and sample numbers would no longer be exact.
+inline constexpr double kMaxCameraCoordinate = 1e9;
+
+struct Camera {
+  std::array<double, 3> eye{0, 0, 0}, target{0, 0, 0}, up{0, 0, 1};  // world units
+  double fovDegrees = 30;                                            // vertical
+};
+
+struct Light {
+  std::array<double, 3> direction{-1, -1, -1};  // towards which the light travels
+  double ambient = 0.3, diffuse = 0.7, specular = 0.2, shininess = 32;
+};
+
+struct RenderSettings {
+  int width = 512, height = 512;
+  double step = 1.0;  // voxels
+  int passes = 16;
+  bool shading = false;
+  double termination = 0.99;  // a ray stops once its opacity reaches this
+  bool skipping = true;       // march only inside bricks (false: everywhere; the same image, slower)
+  // Which segment a sample takes: voxel (the nearest voxel's, as the original TopoVol) or exact
+  // (by its value and the segment hierarchy: boundaries on the saddle-value isosurfaces).
+  enum class Boundary { Voxel, Exact } boundary = Boundary::Exact;
+  Light light;
+  std::array<double, 3> background{0, 0, 0};  // sRGB
+};
+
+struct Scene {
+  std::string file;  // the scene file, for messages
+  VolumeSource volume;
+  TreeType tree = TreeType::Contour;
+  MeshConvention mesh = MeshConvention::Freudenthal;  // whose topology: TTK's triangulation or the interpolant's
+  double persistence = 0;
+  bool relative = false;                     // persistence is a fraction of the value range
+  TransferFunction defaultTransferFunction;  // for segments in no group
+  std::vector<SegmentGroup> groups;
+  std::vector<uint32_t> hidden;
+  std::optional<Camera> camera;  // absent: framed on the volume
+  RenderSettings render;
+};
+
+// Folders to look in for a scene's relative paths after the scene's own folder: `option` (the
+// --data argument, may be empty), then the folders of $TOPOVOL_DATA (separated by ':').
+std::vector<std::string> dataSearchPath(const std::string& option);
+
+// Reads a scene file. Relative volume paths are resolved against the scene's folder, then
+// `dataDirs`. Throws InputError naming the file and the key for malformed JSON, an unknown key, a
+// wrong type or an out-of-range value, and a volume file found nowhere (saying where it looked).
+Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs = {});
+
+// A scene for a volume file alone (`topovol view VOLUME`): its contour tree at 2 % of the value
+// range, everything shown, framed, and no transfer function yet (the caller fits one to the values,
+// e.g. rampTransferFunction). Throws InputError if the file does not exist.
+Scene volumeScene(const std::string& path);
+
+// Writes a scene that loadScene reads back to the same Scene (atomically).
+void saveScene(const Scene& scene, const std::string& path);
+
+// JSON text with each shown segment's group name and transfer function (`groups` and `shown` as
+// segmentGroups and shownSegments give them), for the metadata of exported files:
+// {"segments": [{"id": 1, "group": "cavity", "transfer_function": {...}}, ...]}.
+std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<GroupId>& groups,
+                                         const std::vector<char>& shown);
+
+// The scene's volume: read from its file or generated.
+Volume loadSceneVolume(const Scene& scene);
+
+}  // namespace topovol
