@@ -323,6 +323,8 @@ void Renderer::State::setImageSize(int w, int h) {
   width = w;
   height = h;
   if (sum.width != w || sum.height != h) {  // a camera move reuses the buffers
+    // The frame's buffers and what writing the image adds: about 40 bytes a pixel (measured).
+    checkMemory(40.0 * w * h, sceneFile, "a " + std::to_string(w) + "x" + std::to_string(h) + " image");
     sum = Image(w, h);
     pass = Image(w, h);
     preview = Image((w + previewFactor - 1) / previewFactor, (h + previewFactor - 1) / previewFactor);

@@ -71,7 +71,7 @@ int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
   std::cout << std::fixed << std::setprecision(3) << "time (s)  load " << data.loadSeconds << ", sort " << t.sort;
   if (o.mesh == MeshConvention::Trilinear) std::cout << ", saddles " << t.saddles;
   std::cout << ", join " << t.join << ", split " << t.split << ", merge " << t.merge << ", arcs " << t.build
-            << ", hierarchy " << t.pruning << ", segmentation " << data.segmentSeconds << "\n";
+            << ", pruning " << t.pruning << ", segmentation " << data.segmentSeconds << "\n";
   std::cout.unsetf(std::ios::floatfield);
 
   // All outputs or none: each to a temporary file, renamed only when every one is written.

@@ -79,6 +79,12 @@ CLI::Validator nonNegativeWhole() {
       "INTEGER >= 0");
 }
 
+// A file name: not empty (an empty value would read as "not given").
+CLI::Validator fileName() {
+  return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "needs a file name" : ""; },
+                        "FILE");
+}
+
 // A scene argument and where to look for its volume (render, export).
 void addSceneOptions(CLI::App& cmd, std::string& scenePath, std::string& dataDir) {
   cmd.add_option("scene", scenePath, "scene file (see README, \"Scene files\"), or a bundled scene's name")->required();
@@ -115,12 +121,17 @@ struct AnalyzeCommand {
         ->capture_default_str();
     cmd->add_flag("--relative", options.relative, "--persistence is a fraction of the value range");
     common.add(*cmd, "worker threads (default: all cores)");
-    cmd->add_option("--pairs", options.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)");
-    cmd->add_option("--curve", options.curveCsv, "write the persistence curve: pairs with persistence >= t (CSV)");
-    cmd->add_option("--tree-json", options.treeJson, "write the simplified tree (JSON)");
-    cmd->add_option("--segments", options.segmentsRaw, "write the segment id of every voxel (uint32 raw)");
-    cmd->add_option("--nodes", options.nodesCsv, "write the unsimplified tree's nodes (CSV, TTK's columns)");
-    cmd->add_option("--arcs", options.arcsCsv, "write the unsimplified tree's arcs (CSV, TTK's columns)");
+    cmd->add_option("--pairs", options.pairsCsv, "write the persistence pairs of the unsimplified tree (CSV)")
+        ->check(fileName());
+    cmd->add_option("--curve", options.curveCsv, "write the persistence curve: pairs with persistence >= t (CSV)")
+        ->check(fileName());
+    cmd->add_option("--tree-json", options.treeJson, "write the simplified tree (JSON)")->check(fileName());
+    cmd->add_option("--segments", options.segmentsRaw, "write the segment id of every voxel (uint32 raw)")
+        ->check(fileName());
+    cmd->add_option("--nodes", options.nodesCsv, "write the unsimplified tree's nodes (CSV, TTK's columns)")
+        ->check(fileName());
+    cmd->add_option("--arcs", options.arcsCsv, "write the unsimplified tree's arcs (CSV, TTK's columns)")
+        ->check(fileName());
     cmd->add_option("--histogram-bins", options.histogramBins, "bins of each segment's histogram in the JSON")
         ->check(CLI::Range(1, 65536))
         ->capture_default_str();

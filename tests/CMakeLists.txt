@@ -21,7 +21,8 @@ function(room_tests name library)
 endfunction()
 
 room_tests(base topovol_base base/atomic_file_test.cpp base/progress_test.cpp)
-room_tests(input topovol_input input/raw_io_test.cpp)
+room_tests(input topovol_input input/raw_io_test.cpp input/vdb_volume_test.cpp)
+target_link_libraries(input_tests PRIVATE OpenVDB::openvdb)  # to write the files it reads
 room_tests(topology topovol_topology
   topology/interpolant_mesh_test.cpp
   topology/merge_tree_test.cpp
@@ -49,6 +50,12 @@ set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 add_test(NAME cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:topovol>)
 add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:topovol>
                                  ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
+
+add_test(NAME input_limits COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_input_limits.py $<TARGET_FILE:topovol>
+                                   ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
+
+add_test(NAME disk_faults COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_disk_faults.py $<TARGET_FILE:topovol>
+                                  ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
 
 add_test(NAME progress_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_progress_cli.py $<TARGET_FILE:topovol>
                                    ${PROJECT_SOURCE_DIR}/scenes)

@@ -243,10 +243,12 @@ Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& h, doub
 
 std::vector<int64_t> segmentHistograms(const Volume& volume, const Segmentation& s, int bins, double lo, double hi) {
   std::vector<int64_t> counts(s.segments.size() * bins, 0);
-  const double scale = hi > lo ? bins / (hi - lo) : 0.0;
+  // In halves, so that a range of ±DBL_MAX does not overflow (the same bins otherwise).
+  const double scale = hi > lo ? bins / (hi / 2 - lo / 2) : 0.0;
   visitValues(volume, [&](const auto* values) {
     for (int64_t v = 0, n = volume.voxelCount(); v < n; ++v) {
-      const int bin = std::clamp(static_cast<int>((static_cast<double>(values[v]) - lo) * scale), 0, bins - 1);
+      const double at = (static_cast<double>(values[v]) / 2 - lo / 2) * scale;
+      const int bin = at >= bins ? bins - 1 : std::max(0, static_cast<int>(at));
       ++counts[static_cast<std::size_t>(s.voxelSegment[v]) * bins + bin];
     }
   });

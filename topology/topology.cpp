@@ -1,7 +1,9 @@
 // The topology pipeline: sort, sweeps, merge, node-level tree, pruning sequence.
 #include "topology/topology.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include <tbb/parallel_invoke.h>
 
@@ -69,6 +71,9 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
 
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {
   using Clock = std::chrono::steady_clock;
+  // The peak working memory per voxel, measured (README, "Topology"), with a little slack.
+  const double perVoxel = mesh == MeshConvention::Freudenthal ? 28 : 44;
+  checkMemory(perVoxel * double(volume.voxelCount()), volume.source, "the tree");
   Topology t;
   t.type = type;
   t.mesh = mesh;
@@ -124,7 +129,9 @@ std::array<double, 3> elementPosition(const Topology& topology, const Volume& vo
 }
 
 double absoluteThreshold(const Topology& topology, double fraction) {
-  return fraction * (topology.valueRange[1] - topology.valueRange[0]);
+  // In halves, so that a range of ±DBL_MAX does not overflow (the same bits otherwise).
+  const double half = topology.valueRange[1] / 2 - topology.valueRange[0] / 2;
+  return std::min(fraction * half * 2, std::numeric_limits<double>::max());
 }
 
 }  // namespace topovol

@@ -160,6 +160,13 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
   if (segmentation.voxelSegment.size() != static_cast<size_t>(volume.voxelCount()))
     throw std::logic_error("SegmentVolume: the segmentation has no per-voxel ids for this volume");
   if (shown.size() != segmentation.segments.size()) throw std::logic_error("SegmentVolume: one flag per segment");
+  if (isFloatingPoint(volume.type)) {
+    constexpr double kMax = std::numeric_limits<float>::max();
+    const auto [lo, hi] = valueRange(volume);
+    if (lo < -kMax || hi > kMax)
+      throw InputError(volume.source + ": values reach " + shortNumber(lo < -kMax ? lo : hi) +
+                       ", beyond float's range (3.4e38), which the renderer and the export store; rescale the volume");
+  }
   impl_->border = border;
   impl_->dims = volume.dims;
   const Dims& d = volume.dims;

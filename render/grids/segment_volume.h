@@ -28,10 +28,10 @@ struct GridInfo {
 class SegmentVolume {
  public:
   // The voxels of segments s with shown[s] (one flag per segment), from the per-voxel ids of
-  // `segmentation`. `border`: see BrickPool::border. Values are stored as float (float64 volumes
-  // are clamped to float's range). Runs in parallel; the result does not depend on the thread count.
-  // `reach`: also a (segment-less) leaf of the segment grid, and so of the pool, wherever a shown voxel is within the
-  // border of it: the exact boundary rule lets a shown segment reach a voxel beyond its own voxels.
+  // `segmentation`. `border`: see BrickPool::border. Values are stored as float; a float64 volume
+  // with values beyond float's range is refused (InputError). Runs in parallel; the result does not depend on the
+  // thread count. `reach`: also a (segment-less) leaf of the segment grid, and so of the pool, wherever a shown voxel
+  // is within the border of it: the exact boundary rule lets a shown segment reach a voxel beyond its own voxels.
   SegmentVolume(const Volume& volume, const Segmentation& segmentation, const std::vector<char>& shown, int border,
                 bool reach = false);
   SegmentVolume(SegmentVolume&&) noexcept;

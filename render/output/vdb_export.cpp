@@ -1,12 +1,15 @@
 // The export: value, density and colour grids over the shown voxels, written with OpenVDB.
 #include "render/output/vdb_export.h"
 
+#include <filesystem>
+
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tree/LeafManager.h>
 
 #include "render/grids/segment_volume_grids.h"
 #include "render/scene/scene.h"
 #include "topology/base/base.h"
+#include "topology/input/input.h"
 
 namespace topovol {
 
@@ -63,6 +66,16 @@ void writeAtomically(const openvdb::GridPtrVec& grids, const openvdb::MetaMap& m
     throw InputError(path + ": cannot write the OpenVDB file (" + e.what() + ")");
   }
   temp.sync();
+  // OpenVDB does not report a failed write (a full disk): read back what reached the file.
+  std::vector<VdbGridEntry> written;
+  try {
+    written = checkVdbFile(temp.path());
+  } catch (const InputError&) {
+  }
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(temp.path(), ec);
+  if (written.size() != grids.size() || ec || int64_t(size) != written.back().end)
+    throw InputError(path + ": cannot write the OpenVDB file: what reached the disk is incomplete (is it full?)");
   temp.rename();
 }
 

@@ -26,7 +26,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -37,13 +36,6 @@
 namespace topovol {
 
 namespace {
-
-// A number in a message: six significant digits, never hundreds of them.
-std::string shortNumber(double x) {
-  std::ostringstream out;
-  out << std::setprecision(6) << x;
-  return out.str();
-}
 
 using nlohmann::json;
 namespace fs = std::filesystem;

@@ -33,7 +33,7 @@ class Cli(CliCase):
         self.assertEqual(run("analyze", "x.raw", "--no-such-option").returncode, 2)
 
     def test_bad_volumes_are_named_with_the_problem(self):
-        self.assert_bad_input("analyze", self.path("gone_4x4x4_uint8.raw"), says=("gone_4x4x4_uint8.raw", "no such file"))
+        self.assert_bad_input("analyze", self.path("gone_4x4x4_uint8.raw"), says=("gone_4x4x4_uint8.raw", "no such volume file"))
         short = self.write("short_4x4x4_uint16.raw", np.zeros(10, np.uint16))
         self.assert_bad_input("analyze", short, says=("short_4x4x4_uint16.raw", "20 bytes", "128 bytes"))
         zero = self.write("zero_0x4x4_uint8.raw", np.zeros(0, np.uint8))
@@ -56,6 +56,8 @@ class Cli(CliCase):
         ok = self.write("ok_2x2x2_uint8.raw", np.arange(8, dtype=np.uint8))
         self.assert_bad_input("analyze", ok, "--persistence", "-1", says=("--persistence",))
         self.assert_bad_input("analyze", ok, "--persistence", "2", "--relative", says=("--persistence",))
+        for output in ("--pairs", "--curve", "--tree-json", "--segments", "--nodes", "--arcs"):
+            self.assert_bad_input("analyze", ok, output, "", says=(output, "needs a file name"))  # was ignored
 
     def test_outputs_are_atomic(self):
         vol = self.write("v_5x4x3_float32.raw", np.random.default_rng(1).random(60, dtype=np.float32))
@@ -221,6 +223,26 @@ class Cli(CliCase):
                 seg = self.path(name + ".seg")
                 run("analyze", vol, "--tree", tree, "--persistence", "0.5", "--relative", "--segments", seg, check=0)
                 self.assertEqual(os.path.getsize(seg), 4 * values.size)
+
+    def test_values_at_double_limits(self):
+        dmax = np.finfo(np.float64).max
+        values = np.array([-dmax, dmax, 0.0, 1e300, -1e300, 5.0] * 4)
+        vol = self.write("huge_4x3x2_float64.raw", values)
+        tree = self.path("huge.json")
+        p = run("analyze", vol, "--persistence", "0.25", "--relative", "--tree-json", tree, check=0)
+        self.assertNotIn("inf", p.stdout)
+        doc = json.loads(read(tree))
+        self.assertTrue(np.isfinite(doc["threshold"]), doc["threshold"])
+        # The maxima fall in the last histogram bin, not the first (the range once overflowed).
+        bins = [a["histogram"] for a in doc["arcs"]]
+        self.assertEqual(sum(b[-1] for b in bins), 4)
+        self.assertEqual(sum(b[0] for b in bins), 4)
+        # The renderer stores float: such values are refused with a message, not rendered black.
+        scene = self.path("huge_scene.json")
+        with open(scene, "w") as f:
+            json.dump({"volume": {"path": vol}, "transfer_function": {"opacity": [[-1, 0], [1, 1]], "color": "viridis"}}, f)
+        self.assert_bad_input("render", scene, "-o", self.path("huge.png"), says=(vol, "beyond float's range"))
+        self.assert_bad_input("export", scene, "-o", self.path("huge.vdb"), says=(vol, "beyond float's range"))
 
     def test_vdb_input_matches_raw(self):
         try:

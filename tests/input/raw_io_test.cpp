@@ -64,7 +64,7 @@ TEST_CASE("every value type reads back in its own type", "[input]") {
 TEST_CASE("bad raw files are named with what is wrong", "[input]") {
   TempDir dir;
   CHECK_THAT(errorOf([&] { readRawVolume(dir.file("missing_2x2x2_uint8.raw")); }),
-             Catch::Contains("missing_2x2x2_uint8.raw") && Catch::Contains("no such file"));
+             Catch::Contains("missing_2x2x2_uint8.raw") && Catch::Contains("no such volume file"));
 
   const std::string truncated = dir.file("t_4x4x4_uint16.raw");
   writeBytes(truncated, 100);

@@ -3,7 +3,9 @@
 # cancellation, the 3-vector.
 add_library(topovol_base STATIC
   atomic_file.cpp
+  error.cpp
   large_vector.cpp
+  memory.cpp
   progress.cpp
 )
 target_include_directories(topovol_base PUBLIC ${PROJECT_SOURCE_DIR})

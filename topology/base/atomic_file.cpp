@@ -43,6 +43,9 @@ void checkOutputPath(const std::string& path) {
     throw InputError(path + ": is not a regular file (a device or a FIFO): it would be replaced");
   const fs::path folder = folderOf(path);
   if (!fs::is_directory(folder)) throw InputError(path + ": folder " + folder.string() + " does not exist");
+  // Asked now, not after the work: a read-only disk or folder (access() sees EROFS even for root).
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw InputError(path + ": cannot write in folder " + folder.string() + ": " + std::strerror(errno));
 }
 
 void checkOutputsApart(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
@@ -82,13 +85,12 @@ void removeStaleTemporaries(const fs::path& target) {
 }
 }  // namespace
 
-TemporaryFile::TemporaryFile(const std::string& target, bool keepExtension) : target_(target) {
+TemporaryFile::TemporaryFile(const std::string& target) : target_(target) {
   checkOutputPath(target);
   const fs::path t(target);
   removeStaleTemporaries(t);
-  temp_ = (folderOf(t) / ("." + t.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())) +
-                          (keepExtension ? t.extension().string() : std::string())))
-              .string();
+  temp_ =
+      (folderOf(t) / ("." + t.filename().string() + ".tmp" + std::to_string(static_cast<long>(::getpid())))).string();
 }
 
 TemporaryFile::~TemporaryFile() {

@@ -19,12 +19,11 @@ void checkOutputPath(const std::string& path);
 // the same file. Empty names are skipped.
 void checkOutputsApart(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
-// A temporary file ".NAME.tmpPID" beside `target` (ending in NAME's extension again when
-// `keepExtension`, for writers that choose the format by it), removed unless committed. Making one
+// A temporary file ".NAME.tmpPID" beside `target`, removed unless committed. Making one
 // first removes the target's temporary files that a killed run left (their process is gone).
 class TemporaryFile {
  public:
-  TemporaryFile(const std::string& target, bool keepExtension = false);
+  explicit TemporaryFile(const std::string& target);
   ~TemporaryFile();
   TemporaryFile(const TemporaryFile&) = delete;
   TemporaryFile& operator=(const TemporaryFile&) = delete;

@@ -6,5 +6,6 @@
 #include "topology/base/error.h"
 #include "topology/base/hash.h"
 #include "topology/base/large_vector.h"
+#include "topology/base/memory.h"
 #include "topology/base/progress.h"
 #include "topology/base/vec3.h"

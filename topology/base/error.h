@@ -3,11 +3,15 @@
 #pragma once
 
 #include <stdexcept>
+#include <string>
 
 namespace topovol {
 
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// A number in a message: six significant digits, never hundreds of them.
+std::string shortNumber(double x);
 
 }  // namespace topovol

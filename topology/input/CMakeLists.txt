@@ -3,6 +3,7 @@
 add_library(topovol_input STATIC
   generate.cpp
   raw_io.cpp
+  vdb_header.cpp
   vdb_volume.cpp
   volume.cpp
   volume_file.cpp

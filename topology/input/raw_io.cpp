@@ -36,8 +36,7 @@ std::string openSciVisName(const std::string& stem, const RawLayout& layout) {
 Volume readRawVolume(const std::string& path, const std::optional<RawLayout>& given) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
-  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a volume file");
+  checkRegularFile(path, "volume file");
   const std::optional<RawLayout> layout = given ? given : parseOpenSciVisName(path);
   if (!layout)
     throw InputError(path +

@@ -1,38 +1,56 @@
 // OpenVDB grid to dense volume.
 #include "topology/input/vdb_volume.h"
 
-#include <filesystem>
-
 #include <openvdb/openvdb.h>
 
+#include "topology/base/base.h"
 #include "topology/input/raw_io.h"
+#include "topology/input/vdb_header.h"
 
 namespace topovol {
 
 namespace {
 
-template <class GridT> Volume denseCopy(const GridT& grid, const std::string& path) {
+// Past this many dense voxels per active one a grid is mostly background, which TopoVol would
+// store densely (a smoke cloud fills its box; a level set's narrow band fills about 1/100 of it).
+constexpr int64_t kMostDensePerActive = 4096, kAlwaysDense = int64_t{1} << 24;
+
+// The active voxels' box as a dense volume of `type` (float32 or float64, as the grid's values).
+template <class GridT> Volume denseCopy(const GridT& grid, ScalarType type, const std::string& path) {
   const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
-  if (box.empty()) throw InputError(path + ": grid '" + grid.getName() + "' has no active voxels");
-  const openvdb::Coord extent = box.dim();
-  Volume v = makeVolume({extent.x(), extent.y(), extent.z()}, ScalarType::Float32, path);
+  const int64_t active = int64_t(grid.activeVoxelCount());
+  if (box.empty() || active == 0) throw InputError(path + ": grid '" + grid.getName() + "' has no active voxels");
+  Dims dims;
+  for (int a = 0; a < 3; ++a) dims[a] = int64_t(box.max()[a]) - int64_t(box.min()[a]) + 1;  // int32 would overflow
+  checkDims(dims, path + ": grid '" + grid.getName() + "'");
+  const int64_t dense = dims[0] * dims[1] * dims[2];
+  if (dense > kAlwaysDense && dense / kMostDensePerActive > active)
+    throw InputError(path + ": grid '" + grid.getName() + "' has " + std::to_string(active) +
+                     " active voxels in a box of " + std::to_string(dense) + " (" + std::to_string(dims[0]) + "x" +
+                     std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
+                     "), which TopoVol would store densely; at most " + std::to_string(kMostDensePerActive) +
+                     " voxels per active one past 2^24");
+  checkMemory(double(dense) * double(scalarTypeSize(type)), path, "the grid as a dense volume");
+  Volume v = makeVolume(dims, type, path);
   const openvdb::Vec3d voxel = grid.voxelSize();
   const openvdb::Vec3d origin = grid.indexToWorld(box.min());
   v.spacing = {voxel.x(), voxel.y(), voxel.z()};
   v.origin = {origin.x(), origin.y(), origin.z()};
   auto accessor = grid.getConstAccessor();
-  float* out = v.data<float>();
+  using Value = typename GridT::ValueType;
+  Value* out = reinterpret_cast<Value*>(v.bytes.data());
   int64_t i = 0;
   for (int z = box.min().z(); z <= box.max().z(); ++z)
     for (int y = box.min().y(); y <= box.max().y(); ++y)
-      for (int x = box.min().x(); x <= box.max().x(); ++x) out[i++] = static_cast<float>(accessor.getValue({x, y, z}));
+      for (int x = box.min().x(); x <= box.max().x(); ++x) out[i++] = accessor.getValue({x, y, z});
   return v;
 }
 
 }  // namespace
 
 Volume readVdbVolume(const std::string& path, const std::string& gridName) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
+  checkRegularFile(path, "volume file");
+  checkVdbFile(path);  // before OpenVDB reads a length or position from it
   openvdb::initialize();
   try {
     openvdb::io::File file(path);
@@ -57,9 +75,9 @@ Volume readVdbVolume(const std::string& path, const std::string& gridName) {
     file.close();
     Volume v;
     if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(base))
-      v = denseCopy(*f, path);
+      v = denseCopy(*f, ScalarType::Float32, path);
     else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base))
-      v = denseCopy(*d, path);
+      v = denseCopy(*d, ScalarType::Float64, path);
     else
       throw InputError(path + ": grid '" + chosen + "' is of type " + base->type() + ", not float or double");
     checkFiniteValues(v, path);

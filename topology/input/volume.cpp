@@ -2,10 +2,13 @@
 #include "topology/input/volume.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <limits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
+
+#include "topology/base/base.h"
 
 namespace topovol {
 
@@ -55,8 +58,18 @@ void checkDims(const Dims& dims, const std::string& what) {
   }
 }
 
+void checkRegularFile(const std::string& path, const std::string& kind) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw InputError(path + ": no such " + kind);
+  if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not a " + kind);
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path + ": is not a regular file (a FIFO or a device?), not a " + kind);
+}
+
 Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what) {
   checkDims(dims, what);
+  checkMemory(double(dims[0]) * double(dims[1]) * double(dims[2]) * double(scalarTypeSize(type)), what, "the volume");
   Volume v;
   v.dims = dims;
   v.type = type;

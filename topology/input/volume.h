@@ -42,11 +42,16 @@ struct Volume {
   template <class T> T* data() { return reinterpret_cast<T*>(bytes.data()); }
 };
 
-// Allocates a zero-filled volume after checking the dimensions (throws InputError naming `what`).
+// Allocates a zero-filled volume after checking the dimensions and that the memory is available
+// (throws InputError naming `what`).
 Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what);
 
 // Checks that each dimension is >= 1 and their product fits vertex ids; throws InputError.
 void checkDims(const Dims& dims, const std::string& what);
+
+// Checks that `path` is a regular file, without opening it (a FIFO or device could block); throws
+// InputError ("PATH: no such KIND", "is a folder", "is not a regular file").
+void checkRegularFile(const std::string& path, const std::string& kind);
 
 // The ScalarType of a C++ value type.
 template <class T> constexpr ScalarType scalarTypeOf() {

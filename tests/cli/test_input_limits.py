@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""Input bounded before allocation: OpenVDB files checked (header, lengths, grid positions, the
+dense box against the active voxels) before OpenVDB or TopoVol allocates for them; FIFOs refused
+without being opened; volumes, trees and images refused when they need more memory than there is.
+
+usage: test_input_limits.py TOPOVOL SCENES_DIR DATA_DIR
+"""
+import os, resource, struct, subprocess, sys, time, unittest
+
+import numpy as np
+import pyopenvdb as vdb
+
+import cli_case
+from cli_case import CliCase, run
+
+SCENES = DATA = None
+GIB = 1 << 30
+
+
+def limited(*args, memory=2 * GIB, timeout=60, env=None):
+    """topovol under an address-space limit: a huge allocation fails instead of swapping."""
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+    return subprocess.run([cli_case.TOPOVOL, *map(str, args)], capture_output=True, text=True, timeout=timeout,
+                          preexec_fn=limit, env=env)
+
+
+def grid_of(values, name="density", cls=vdb.FloatGrid):
+    grid = cls(background=0.0)
+    grid.copyFromArray(values)
+    grid.name = name
+    return grid
+
+
+class InputLimits(CliCase):
+    def vdb_file(self, name, *grids):
+        path = self.path(name)
+        vdb.write(path, grids=list(grids))
+        return path
+
+    def assert_refused(self, path_or_args, says, **kw):
+        args = path_or_args if isinstance(path_or_args, list) else ["analyze", path_or_args]
+        start = time.monotonic()
+        p = limited(*args, **kw)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertNotIn("internal error", p.stderr)
+        for text in says:
+            self.assertIn(text, p.stderr)
+        self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+        self.assertLess(time.monotonic() - start, 30)
+        return p
+
+    def test_a_good_file_reads_under_the_same_limit(self):
+        good = self.vdb_file("good.vdb", grid_of(np.random.default_rng(1).random((9, 8, 7)).astype(np.float32)))
+        p = limited("analyze", good, "--pairs", good + ".csv")
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+    def test_truncated_files_are_refused(self):
+        good = self.vdb_file("t.vdb", grid_of(np.arange(10 * 9 * 8, dtype=np.float32).reshape(10, 9, 8)),
+                             grid_of(np.ones((4, 4, 4), np.float32), "second"))
+        data = open(good, "rb").read()
+        for cut in (1, 100, len(data) // 2, len(data) - 40):
+            short = self.path(f"cut{cut}.vdb")
+            open(short, "wb").write(data[: len(data) - cut])
+            self.assert_refused(short, says=(short, "truncated"))
+        prefix = self.path("prefix.vdb")
+        open(prefix, "wb").write(data[:100])
+        self.assert_refused(prefix, says=(prefix, "truncated"))
+
+    def test_corrupt_headers_are_refused_without_allocating(self):
+        data = bytearray(open(self.vdb_file("c.vdb", grid_of(np.ones((5, 5, 5), np.float32))), "rb").read())
+        def corrupt(name, change):
+            bad = bytearray(data)
+            change(bad)
+            path = self.path(name)
+            open(path, "wb").write(bytes(bad))
+            return path
+        def invert(start):
+            def change(b):
+                for i in range(start, start + 64):
+                    b[i] ^= 0xFF
+            return change
+        self.assert_refused(corrupt("magic.vdb", invert(0)), says=("no VDB magic number",))
+        self.assert_refused(corrupt("version.vdb", invert(8)), says=("format version",))
+        name_at = data.index(b"density") - 4  # the grid name's length
+        self.assert_refused(corrupt("name.vdb", lambda b: b.__setitem__(slice(name_at, name_at + 4),
+                                                                        struct.pack("<I", 0x7FFFFFFF))),
+                            says=("grid name of 2147483647 bytes",))
+        count_at = name_at - 4  # the grid count
+        self.assert_refused(corrupt("count.vdb", lambda b: b.__setitem__(slice(count_at, count_at + 4),
+                                                                         struct.pack("<i", 1 << 30))),
+                            says=("1073741824 grids",))
+        positions = name_at + 4 + 7 + 4 + len("Tree_float_5_4_3") + 4
+        self.assert_refused(corrupt("position.vdb", lambda b: b.__setitem__(slice(positions + 16, positions + 24),
+                                                                            struct.pack("<q", 1 << 40))),
+                            says=("truncated", "ends at byte 1099511627776"))
+
+    def test_a_sparse_grid_is_not_densified_beyond_the_cap(self):
+        grid = vdb.FloatGrid(background=0.0)
+        acc = grid.getAccessor()
+        acc.setValueOn((0, 0, 0), 1.0)
+        acc.setValueOn((799, 799, 799), 2.0)
+        far = vdb.FloatGrid(background=0.0)
+        acc = far.getAccessor()
+        acc.setValueOn((-(1 << 30), 0, 0), 1.0)
+        acc.setValueOn(((1 << 30), 5, 5), 2.0)
+        self.assert_refused(self.vdb_file("sparse.vdb", grid), says=("2 active voxels in a box of 512000000",))
+        self.assert_refused(self.vdb_file("far.vdb", far), says=("2^31-1 voxels",))
+
+    def test_fifos_are_refused_without_opening(self):
+        for name, args in (("v.vdb", ["analyze"]), ("v_4x4x4_uint8.raw", ["analyze"])):
+            fifo = self.path(name)
+            os.mkfifo(fifo)
+            self.assert_refused(args + [fifo], says=(fifo, "not a regular file"), timeout=20)
+
+    def test_work_needing_more_memory_than_there_is_is_refused_first(self):
+        env = dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(16 << 20))
+        tooth = os.path.join(DATA, "tooth_103x94x161_uint8.raw")
+        self.assert_refused(["analyze", tooth], says=(tooth, "needs about", "for the tree", "16 MiB are available"),
+                            env=env)
+        self.assert_refused(["generate", "phantom", "--size", "1000", "-o", self.path("big_1000x1000x1000_float32.raw"),
+                             "--type", "float32"], says=("needs about 3.7 GiB for the volume",), env=env)
+        self.assertFalse(os.path.exists(self.path("big_1000x1000x1000_float32.raw")))
+        env = dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(4 << 30))
+        self.assert_refused(["render", os.path.join(SCENES, "default.json"), "-o", self.path("huge.png"), "--width",
+                             "16384", "--height", "16384"], says=("default.json", "a 16384x16384 image"), env=env,
+                            memory=8 * GIB)
+        self.assertFalse(os.path.exists(self.path("huge.png")))
+
+
+if __name__ == "__main__":
+    cli_case.TOPOVOL = os.path.abspath(sys.argv.pop(1))
+    SCENES, DATA = sys.argv.pop(1), sys.argv.pop(1)
+    unittest.main(verbosity=2)

@@ -1,0 +1,107 @@
+// Reading an OpenVDB file's header and grid descriptors with every length and offset bounded by the
+// file's size (format: openvdb/io/Archive.cc, File.cc, GridDescriptor.cc).
+#include "topology/input/vdb_header.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "topology/base/base.h"
+
+namespace topovol {
+
+namespace {
+
+constexpr int64_t kVdbMagic = 0x56444220;  // "VDB " little endian
+// 219 (no grid map, boost UUIDs) to 224 (multipass I/O, OpenVDB 6 to 11) share the layout read here.
+constexpr uint32_t kOldestVersion = 219, kNewestVersion = 224;
+constexpr uint32_t kMostEntries = 1 << 20;    // metadata entries or grids
+constexpr uint32_t kLongestString = 1 << 16;  // a grid, type or metadata name
+
+class Reader {
+ public:
+  Reader(const std::string& path, int64_t size) : path_(path), size_(size), in_(path, std::ios::binary) {
+    if (!in_) throw InputError(path + ": cannot open the file");
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path_ + ": not a readable OpenVDB file (" + what + " at byte " + std::to_string(at_) + ")");
+  }
+  template <class T> T number(const char* what) {
+    T x{};
+    need(sizeof x, what);
+    in_.read(reinterpret_cast<char*>(&x), sizeof x);
+    at_ += int64_t(sizeof x);
+    return x;
+  }
+  std::string text(const char* what) {
+    const uint32_t length = number<uint32_t>(what);
+    if (length > kLongestString) fail(std::string(what) + " of " + std::to_string(length) + " bytes");
+    std::string s(length, '\0');
+    need(length, what);
+    in_.read(s.data(), length);
+    at_ += length;
+    return s;
+  }
+  void skip(int64_t bytes, const char* what) {
+    need(bytes, what);
+    seek(at_ + bytes);
+  }
+  void seek(int64_t to) {
+    at_ = to;
+    in_.seekg(to);
+  }
+  int64_t at() const { return at_; }
+
+ private:
+  void need(int64_t bytes, const char* what) {
+    if (bytes < 0 || bytes > size_ - at_) fail(std::string("truncated: ") + what + " runs past the end");
+  }
+  std::string path_;
+  int64_t size_, at_ = 0;
+  std::ifstream in_;
+};
+
+}  // namespace
+
+std::vector<VdbGridEntry> checkVdbFile(const std::string& path) {
+  std::error_code ec;
+  const int64_t size = int64_t(std::filesystem::file_size(path, ec));
+  if (ec) throw InputError(path + ": cannot read the file size: " + ec.message());
+  Reader r(path, size);
+  if (r.number<int64_t>("the magic number") != kVdbMagic) r.fail("no VDB magic number");
+  const uint32_t version = r.number<uint32_t>("the format version");
+  if (version < kOldestVersion || version > kNewestVersion)
+    r.fail("format version " + std::to_string(version) + "; TopoVol reads " + std::to_string(kOldestVersion) + " to " +
+           std::to_string(kNewestVersion));
+  r.skip(8, "the library version");
+  if (r.number<char>("the grid offsets flag") != 1) r.fail("written without grid offsets, as a stream");
+  r.skip(36, "the file's UUID");
+  const uint32_t entries = r.number<uint32_t>("the metadata count");
+  if (entries > kMostEntries) r.fail(std::to_string(entries) + " metadata entries");
+  for (uint32_t i = 0; i < entries; ++i) {
+    r.text("a metadata name");
+    r.text("a metadata type");
+    r.skip(r.number<uint32_t>("a metadata size"), "a metadata value");
+  }
+  const int32_t grids = r.number<int32_t>("the grid count");
+  if (grids < 0 || uint32_t(grids) > kMostEntries) r.fail(std::to_string(grids) + " grids");
+  std::vector<VdbGridEntry> out;
+  for (int32_t g = 0; g < grids; ++g) {
+    VdbGridEntry e;
+    e.name = r.text("a grid name");
+    e.type = r.text("a grid type");
+    r.text("a grid's instance parent");
+    const int64_t header = r.number<int64_t>("a grid position"), blocks = r.number<int64_t>("a grid position");
+    e.end = r.number<int64_t>("a grid position");
+    e.begin = r.at();
+    if (header != e.begin || blocks < header || e.end < blocks)
+      r.fail("grid '" + e.name + "' has positions out of order");
+    if (e.end > size)
+      throw InputError(path + ": truncated: grid '" + e.name + "' ends at byte " + std::to_string(e.end) +
+                       ", the file has " + std::to_string(size));
+    r.seek(e.end);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace topovol
