@@ -2,6 +2,7 @@
 // cleanly on SIGINT/SIGTERM, and maps errors to exit statuses (0 ok, 2 bad usage or input,
 // 1 internal error, 128 + N after signal N). CLI11 is compiled here only.
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 
@@ -16,9 +17,25 @@
 namespace topovol {
 namespace {
 
+// A whole number from 1 to 2^31-1 (a dimension), read from the text: CLI11 would saturate a larger
+// one to INT64_MAX and the message would show that instead.
+CLI::Validator dimension() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 10 && text.find_first_not_of("0123456789") == text.npos;
+        if (!digits || std::stoll(text) < 1 || std::stoll(text) > kMaxVoxels)
+          return "must be a whole number from 1 to 2147483647 (got " + shortText(text) + ")";
+        return {};
+      },
+      "1..2^31-1");
+}
+
 // --dims X,Y,Z --type T for raw files named otherwise.
 void addVolumeOptions(CLI::App& cmd, std::vector<int64_t>& dims, std::string& type, std::string& grid) {
-  cmd.add_option("--dims", dims, "X,Y,Z of a raw file whose name does not state them")->delimiter(',')->expected(3);
+  cmd.add_option("--dims", dims, "X,Y,Z of a raw file whose name does not state them")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(dimension());
   cmd.add_option("--type", type, "value type of such a raw file: uint8 int8 uint16 int16 uint32 int32 float32 float64");
   cmd.add_option("--grid", grid, "grid of a .vdb file to read (default: the first float grid)");
 }
@@ -157,8 +174,8 @@ struct GenerateCommand {
     cmd = app.add_subcommand("generate", "write a synthetic volume (gaussians, phantom or noise)");
     cmd->add_option("name", options.recipe.name, "gaussians, phantom or noise")->required();
     cmd->add_option("-o,--output", options.output, "raw file to write")->required();
-    cmd->add_option("--dims", dims, "X,Y,Z (default 64,64,64)")->delimiter(',')->expected(3);
-    cmd->add_option("--size", size, "N for an N^3 volume");
+    cmd->add_option("--dims", dims, "X,Y,Z (default 64,64,64)")->delimiter(',')->expected(3)->check(dimension());
+    cmd->add_option("--size", size, "N for an N^3 volume")->check(dimension());
     cmd->add_option("--type", type, "value type")->capture_default_str();
     cmd->add_option("--seed", options.recipe.seed, "random seed (a whole number >= 0)")
         ->check(nonNegativeWhole())
@@ -261,11 +278,22 @@ int run(int argc, char** argv) {
   render.add(app, common);
   exportCommand.add(app, common);
   view.add(app, common);
+  if (argc > 1 && argv[1][0] != '-') {  // CLI11 would say only "A subcommand is required"
+    std::string known;
+    bool found = false;
+    for (const CLI::App* cmd : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + cmd->get_name();
+      found = found || cmd->get_name() == argv[1];
+    }
+    if (!found) throw InputError("unknown command '" + std::string(argv[1]) + "' (" + known + ")");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? kExitOk : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    throw InputError(std::string(e.what()) + " (see topovol " +
+                     (app.get_subcommands().empty() ? "" : app.get_subcommands().front()->get_name() + " ") +
+                     "--help)");
   }
   std::unique_ptr<tbb::global_control> limit;
   if (common.threads > 0)
@@ -297,13 +325,16 @@ int main(int argc, char** argv) {
               << ": no output written\n";
     return signal ? 128 + signal : topovol::kExitInternal;
   } catch (const topovol::InputError& e) {
-    std::cerr << "topovol: error: " << e.what() << "\n";
+    std::cerr << "topovol: error: " << topovol::shortMessage(e.what()) << "\n";
+    return topovol::kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {  // a path the user gave that the system refuses
+    std::cerr << "topovol: error: " << topovol::shortMessage(e.path1().string() + ": " + e.code().message()) << "\n";
     return topovol::kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "topovol: error: out of memory\n";
     return topovol::kExitInternal;
   } catch (const std::exception& e) {
-    std::cerr << "topovol: internal error: " << e.what() << "\n";
+    std::cerr << "topovol: internal error: " << topovol::shortMessage(e.what()) << "\n";
     return topovol::kExitInternal;
   }
 }

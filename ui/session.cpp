@@ -24,7 +24,7 @@ Scene Session::shownScene() const {
 }
 
 void Session::fail(const std::string& what) {
-  std::cerr << "topovol: error: " << what << "\n";
+  std::cerr << "topovol: error: " << shortMessage(what) << "\n";
   failed = true;
 }
 

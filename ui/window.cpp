@@ -160,7 +160,7 @@ bool frame(GLFWwindow* window, Session& s, Panels& panels, ScriptRunner& script,
   try {
     screenshot = script.run(s, &panels);
   } catch (const std::exception& e) {
-    std::cerr << "topovol: error: " << e.what() << "\n";
+    std::cerr << "topovol: error: " << shortMessage(e.what()) << "\n";
     s.failed = true;
     glfwSetWindowShouldClose(window, GLFW_TRUE);
   }

@@ -140,13 +140,6 @@ std::vector<Brick> bricksOfLeaf(const SegmentLeaf& leaf, uint32_t index, const B
   return bricks;
 }
 
-openvdb::math::Transform::Ptr worldTransform(const Volume& volume) {
-  auto transform = openvdb::math::Transform::createLinearTransform(1.0);
-  transform->preScale(openvdb::Vec3d(volume.spacing[0], volume.spacing[1], volume.spacing[2]));
-  transform->postTranslate(openvdb::Vec3d(volume.origin[0], volume.origin[1], volume.origin[2]));
-  return transform;
-}
-
 template <class GridT> GridInfo infoOf(const GridT& grid) {
   return {int64_t(grid.tree().activeVoxelCount()), int64_t(grid.tree().leafCount()), int64_t(grid.memUsage())};
 }
@@ -181,12 +174,24 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
   impl_->values->setName("value");
   impl_->segments = openvdb::Int32Grid::create(-1);
   impl_->segments->setName("segment");
-  for (auto* grid :
-       {static_cast<openvdb::GridBase*>(impl_->values.get()), static_cast<openvdb::GridBase*>(impl_->segments.get())})
-    grid->setTransform(worldTransform(volume));
   for (LeafPair& c : byOrigin) {
     if (c.values) impl_->values->tree().addLeaf(c.values.release());
     if (c.segments) impl_->segments->tree().addLeaf(c.segments.release());
+  }
+}
+
+openvdb::math::Transform::Ptr worldTransform(const Volume& volume) {
+  const auto& sp = volume.spacing;
+  try {
+    auto transform = openvdb::math::Transform::createLinearTransform(1.0);
+    transform->preScale(openvdb::Vec3d(sp[0], sp[1], sp[2]));
+    transform->postTranslate(openvdb::Vec3d(volume.origin[0], volume.origin[1], volume.origin[2]));
+    return transform;
+  } catch (const openvdb::ArithmeticError&) {
+    throw InputError(volume.source + ": spacing " + shortNumber(sp[0]) + ", " + shortNumber(sp[1]) + ", " +
+                     shortNumber(sp[2]) +
+                     " is too fine for OpenVDB's transforms (their product must be above 1e-15): give it in larger "
+                     "units");
   }
 }
 

@@ -21,7 +21,6 @@ template <class GridT, class MakeF>
 typename GridT::Ptr gridOverShownVoxels(const openvdb::Int32Grid& topology, const std::string& name, MakeF&& makeF) {
   auto grid = GridT::create(typename GridT::ValueType(0));
   grid->setName(name);
-  grid->setTransform(topology.transform().copy());
   grid->tree().topologyUnion(topology.tree());
   openvdb::tree::LeafManager<typename GridT::TreeType> leaves(grid->tree());
   leaves.foreach ([&](typename GridT::TreeType::LeafNodeType& leaf, size_t) {
@@ -41,7 +40,6 @@ openvdb::GridPtrVec segmentMasks(const openvdb::Int32Grid& segments, const std::
     if (accessorOf[s] < 0) {
       masks[s] = openvdb::FloatGrid::create(0.0f);
       masks[s]->setName("segment_" + std::to_string(s));
-      masks[s]->setTransform(segments.transform().copy());
       accessorOf[s] = int32_t(accessors.size());
       accessors.push_back(masks[s]->getAccessor());
     }
@@ -84,6 +82,7 @@ void writeAtomically(const openvdb::GridPtrVec& grids, const openvdb::MetaMap& m
 std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, const std::string& path,
                                     const ExportOptions& options) {
   checkOutputPath(path);
+  const openvdb::math::Transform::Ptr transform = worldTransform(data.volume);  // refused before the work
   const size_t segmentCount = data.segmentation.segments.size();
   const std::vector<GroupId> groups = segmentGroups(scene, segmentCount);
   const std::vector<char> shown = shownSegments(scene, segmentCount);
@@ -121,6 +120,7 @@ std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, c
   openvdb::GridPtrVec grids{value, density, color};
   if (options.perSegment)
     for (auto& mask : segmentMasks(segments, shown)) grids.push_back(mask);
+  for (auto& grid : grids) grid->setTransform(transform->copy());
 
   openvdb::MetaMap meta;
   meta.insertMeta("topovol:tree", openvdb::StringMetadata(std::string(treeTypeName(scene.tree))));

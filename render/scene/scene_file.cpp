@@ -72,11 +72,12 @@ class ObjectReader {
     if (!has(key)) return fallback;
     const json& v = raw(key);
     if (!v.is_number_integer()) fail(keyPath(key) + " must be a whole number");
-    const int64_t x = v.get<int64_t>();
+    // Compared as a double: an unsigned 2^63 must not read as a negative int64 (the message shows the text).
+    const double x = v.get<double>();
     if (x < lo || x > hi)
       fail(keyPath(key) + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
-           std::to_string(x) + ")");
-    return static_cast<int>(x);
+           v.dump() + ")");
+    return static_cast<int>(v.get<int64_t>());
   }
   bool boolean(const std::string& key, bool fallback) {
     if (!has(key)) return fallback;
@@ -143,8 +144,9 @@ std::string resolvePath(const std::string& path, const std::string& sceneFile, c
   if (fs::path(path).is_absolute()) return path;
   std::vector<fs::path> tried{fs::path(sceneFile).parent_path() / path};
   for (const std::string& d : dirs) tried.push_back(fs::path(d) / path);
+  std::error_code ec;
   for (const fs::path& p : tried)
-    if (fs::exists(p)) return p.string();
+    if (fs::exists(p, ec)) return p.string();
   std::string where;
   for (const fs::path& p : tried) where += (where.empty() ? "" : ", ") + p.string();
   throw InputError(sceneFile + ": volume.path " + path + " is in none of: " + where);
@@ -164,7 +166,7 @@ Dims dimsFrom(ObjectReader& r, const std::string& key) {
 ScalarType typeFrom(ObjectReader& r, const std::string& key, const std::string& fallback) {
   ScalarType t;
   const std::string name = r.text(key, fallback);
-  if (!parseScalarType(name, t)) r.fail(r.keyPath(key) + ": unknown value type '" + name + "'");
+  if (!parseScalarType(name, t)) r.fail(r.keyPath(key) + ": unknown value type '" + shortText(name) + "'");
   return t;
 }
 
@@ -180,6 +182,12 @@ VolumeSource readVolume(ObjectReader r, const std::vector<std::string>& dirs) {
     ObjectReader g = r.object("generate");
     GenerateRecipe recipe;
     recipe.name = g.text("name", recipe.name);
+    const std::vector<std::string>& names = recipeNames();
+    if (std::find(names.begin(), names.end(), recipe.name) == names.end()) {
+      std::string known;
+      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+      g.fail(g.keyPath("name") + ": unknown volume '" + shortText(recipe.name) + "' (" + known + ")");
+    }
     if (g.has("dims")) recipe.dims = dimsFrom(g, "dims");
     recipe.type = typeFrom(g, "type", "uint8");
     recipe.seed = static_cast<uint64_t>(g.number("seed", 1, 0, 9.007e15));
@@ -189,9 +197,17 @@ VolumeSource readVolume(ObjectReader r, const std::vector<std::string>& dirs) {
     g.finish();
     v.recipe = recipe;
   } else {
-    v.path = resolvePath(r.text("path", ""), r.file(), dirs);
-    if (r.has("dims") || r.has("type")) v.file.layout = RawLayout{dimsFrom(r, "dims"), typeFrom(r, "type", "")};
+    // The layout first: a mistake there is named even when the file is missing too.
+    if (r.has("dims") || r.has("type")) {
+      const ScalarType type = typeFrom(r, "type", "");
+      if (!r.has("dims"))
+        r.fail(r.keyPath("type") + " needs " + r.keyPath("dims") + " beside it (a raw file's layout)");
+      v.file.layout = RawLayout{dimsFrom(r, "dims"), type};
+    }
     v.file.gridName = r.text("grid", "");
+    const std::string path = r.text("path", "");
+    if (path.empty()) r.fail(r.keyPath("path") + " is empty");
+    v.path = resolvePath(path, r.file(), dirs);
   }
   r.finish();
   return v;

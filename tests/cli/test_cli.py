@@ -151,7 +151,7 @@ class Cli(CliCase):
         p = run("generate", "phantom", "--size", "8", "-o", self.path("unnamed.raw"), check=0)
         self.assertIn("--dims 8,8,8", p.stdout)
         self.assert_bad_input("generate", "unicorn", "-o", self.path("u.raw"), says=("unicorn",))
-        self.assert_bad_input("generate", "noise", "--size", "0", "-o", self.path("u.raw"), says=("below 1",))
+        self.assert_bad_input("generate", "noise", "--size", "0", "-o", self.path("u.raw"), says=("--size", "from 1 to"))
 
     def test_outputs_never_replace_inputs_links_or_devices(self):
         vol = self.path("phantom_8x8x8_uint8.raw")
@@ -194,7 +194,7 @@ class Cli(CliCase):
 
     def test_numbers_are_parsed_strictly(self):
         u = self.path("u.raw")
-        self.assert_bad_input("generate", "phantom", "--size", "-5", "-o", u, says=("below 1",))  # was 64^3
+        self.assert_bad_input("generate", "phantom", "--size", "-5", "-o", u, says=("--size", "from 1 to"))  # was 64^3
         self.assert_bad_input("generate", "gaussians", "--count", "2000000000", "-o", u,
                               says=("--count must be between 1 and 100000",))  # was 5.2 GB, then exit 1
         self.assert_bad_input("generate", "phantom", "--seed", "-1", "-o", u, says=("--seed: must be a whole number",))
@@ -206,6 +206,44 @@ class Cli(CliCase):
         run("generate", "phantom", "--size", "8", "-o", vol, check=0)
         self.assert_bad_input("analyze", vol, "--persistence", "nan", says=("--persistence",))  # was exit 0
         self.assert_bad_input("analyze", vol, "--persistence", "inf", says=("--persistence",))
+
+    def test_messages_name_the_input_as_given(self):
+        """One line, exit 2, the value as written (cut past 200 characters), never an internal error."""
+        def says(args, *texts):
+            p = self.assert_bad_input(*args, says=texts)
+            self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+            self.assertLess(len(p.stderr), 600, p.stderr[:300])
+        says(("frobnicate",), "unknown command 'frobnicate'", "analyze, generate, render, export, view")
+        says(("analyze", "--frob"), "see topovol analyze --help")
+        big = self.write("x_9999999999999999999x2x2_uint8.raw", np.zeros(8, np.uint8))
+        says(("analyze", big), "x_9999999999999999999x2x2_uint8.raw", "dimension of 9999999999999999999")
+        plain = self.write("p.raw", np.zeros(8, np.uint8))
+        says(("analyze", plain, "--dims", "9999999999999999999,2,2", "--type", "uint8"), "--dims",
+             "(got 9999999999999999999)")
+        says(("generate", "phantom", "--size", "-5", "-o", self.path("g.raw")), "--size", "(got -5)")
+        os.symlink(self.path("loop2"), self.path("loop1"))
+        os.symlink(self.path("loop1"), self.path("loop2"))
+        says(("analyze", self.path("loop1")), "loop1", "Too many levels of symbolic links")
+        says(("analyze", self.path("a/" * 3000 + "v_2x2x2_uint8.raw")), "characters)...")
+        says(("render", "default", "-o", self.path("c" * 300 + ".png")), "the file name is too long")
+        tf = '"transfer_function": {"opacity": [[0, 0], [1, 1]], "color": "viridis"}'
+        for text, message in (
+                ('{"volume": {"generate": {"name": "phantom", "dims": [8, 8, 8]}}, %s, "image": {"width": 9223372036854775808}}',
+                 "image.width must be between 1 and 16384 (got 9223372036854775808)"),
+                ('{"volume": {"path": "a.raw", "type": 8}, %s}', "volume.type must be a string"),
+                ('{"volume": {"path": ""}, %s}', "volume.path is empty"),
+                ('{"volume": {"generate": {"name": "frob"}}, %s}', "volume.generate.name: unknown volume 'frob'"),
+                ('{"volume": {"path": "%s"}, %%s}' % ("v" * 5000), "characters)...")):
+            scene = self.path("s.json")
+            with open(scene, "w") as f:
+                f.write(text % tf)
+            says(("render", scene, "-o", self.path("s.png")), "s.json", message)
+        spaced = self.write("sp_2x2x2_uint8.raw", np.arange(8, dtype=np.uint8))
+        scene = self.path("fine.json")
+        with open(scene, "w") as f:
+            f.write('{"volume": {"path": "%s", "spacing": [1e-6, 1e-6, 1e-6]}, %s}' % (spaced, tf))
+        run("render", scene, "-o", self.path("fine.png"), "--width", "8", "--height", "8", check=0)  # index space
+        says(("export", scene, "-o", self.path("fine.vdb")), "sp_2x2x2_uint8.raw", "too fine for OpenVDB")
 
     def test_extreme_volumes(self):
         cases = {

@@ -43,7 +43,13 @@ void checkOutputPath(const std::string& path) {
     throw InputError(path + ": is not a regular file (a device or a FIFO): it would be replaced");
   const fs::path folder = folderOf(path);
   if (!fs::is_directory(folder)) throw InputError(path + ": folder " + folder.string() + " does not exist");
-  // Asked now, not after the work: a read-only disk or folder (access() sees EROFS even for root).
+  // Asked now, not after the work: a name the file system cannot hold (with our temporary's
+  // ".NAME.tmpPID" around it), a read-only disk or folder (access() sees EROFS even for root).
+  const long most = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+  const size_t name = fs::path(path).filename().string().size(), temporary = name + 1 + 4 + 10;
+  if (most > 0 && temporary > size_t(most))
+    throw InputError(path + ": the file name is too long (" + std::to_string(name) + " characters; at most " +
+                     std::to_string(size_t(most) - 15) + " here)");
   if (::access(folder.c_str(), W_OK) != 0)
     throw InputError(path + ": cannot write in folder " + folder.string() + ": " + std::strerror(errno));
 }

@@ -14,4 +14,11 @@ struct InputError : std::runtime_error {
 // A number in a message: six significant digits, never hundreds of them.
 std::string shortNumber(double x);
 
+// A value in a message: up to 200 characters as it is, a longer one cut in the middle.
+std::string shortText(const std::string& text);
+
+// A message with every word (run of non-blanks) longer than 200 characters cut as shortText does:
+// a 50 MB path or value is not echoed whole.
+std::string shortMessage(const std::string& message);
+
 }  // namespace topovol

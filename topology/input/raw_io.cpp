@@ -21,8 +21,10 @@ std::optional<RawLayout> parseOpenSciVisName(std::string_view path) {
   RawLayout layout;
   for (int i = 0; i < 3; ++i) {
     const std::string digits = m[i + 1].str();
-    // More than 18 digits cannot be a real dimension; keep it absurd but representable.
-    layout.dims[i] = digits.size() > 18 ? INT64_MAX : std::stoll(digits);
+    if (digits.size() > 10 || std::stoll(digits) > kMaxVoxels)
+      throw InputError(std::string(path) + ": the name states a dimension of " + shortText(digits) +
+                       ", more than the 2^31-1 voxels TopoVol supports");
+    layout.dims[i] = std::stoll(digits);
   }
   if (!parseScalarType(m[4].str(), layout.type)) return std::nullopt;
   return layout;

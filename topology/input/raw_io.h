@@ -15,7 +15,8 @@ struct RawLayout {
   ScalarType type = ScalarType::UInt8;
 };
 
-// The layout a file name states, or nullopt when the name does not follow the convention.
+// The layout a file name states, or nullopt when the name does not follow the convention; throws
+// InputError for a dimension above 2^31-1.
 std::optional<RawLayout> parseOpenSciVisName(std::string_view path);
 
 // The Open SciVis file name for a volume of this layout: "<stem>_<X>x<Y>x<Z>_<type>.raw".

@@ -61,6 +61,7 @@ void checkDims(const Dims& dims, const std::string& what) {
 void checkRegularFile(const std::string& path, const std::string& kind) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) throw InputError(path + ": " + ec.message());
   if (!std::filesystem::exists(status)) throw InputError(path + ": no such " + kind);
   if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not a " + kind);
   if (!std::filesystem::is_regular_file(status))
