@@ -22,6 +22,15 @@ set(CMAKE_FIND_PACKAGE_TARGETS_GLOBAL ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
+# -DTOPOVOL_FUZZ=ON with clang++-14: every library instrumented for libFuzzer and the sanitizers of
+# TOPOVOL_FUZZ_SANITIZERS, and the harnesses in tests/fuzz/ (.ci/fuzz.sh runs them).
+option(TOPOVOL_FUZZ "build the libFuzzer harnesses (clang)" OFF)
+set(TOPOVOL_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers of the fuzz build")
+if(TOPOVOL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,${TOPOVOL_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=${TOPOVOL_FUZZ_SANITIZERS})
+endif()
+
 find_package(TBB CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
@@ -38,7 +47,9 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 add_subdirectory(topology)
 add_subdirectory(render)
 add_subdirectory(ui)
-add_subdirectory(src)
+if(NOT TOPOVOL_FUZZ)
+  add_subdirectory(src)
+endif()
 
 # `cpack -G DEB` in build/: a Debian package of the installed tree (src/CMakeLists.txt) whose
 # dependencies are the runtime libraries the binary links, as dpkg-shlibdeps finds them.
@@ -55,7 +66,9 @@ set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender")
 include(CPack)
 
 include(CTest)
-if(BUILD_TESTING)
+if(TOPOVOL_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 

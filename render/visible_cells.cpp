@@ -92,8 +92,8 @@ Box3 visibleBox(const BrickPool& pool, const Brick& brick, const VoxelCellRows& 
 VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
                           const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables) {
   VisibleSpace out;
-  const bool bits = !tableOfLeaf.empty(), boxes = !tableOfBrick.empty();
-  if (bits) out.voxelCellBits.assign(pool.leaves.size() * kUniformWords, 0);
+  const bool withBits = !tableOfLeaf.empty(), boxes = !tableOfBrick.empty();
+  if (withBits) out.voxelCellBits.assign(pool.leaves.size() * kUniformWords, 0);
   if (boxes) out.brickBoxes.resize(pool.bricks.size());
   // The bricks of each leaf (pool.bricks is grouped by segment).
   std::vector<uint32_t> firstOfLeaf(pool.leaves.size() + 1, 0), byLeaf(boxes ? pool.bricks.size() : 0);
@@ -104,7 +104,7 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ta
     for (uint32_t b = 0; b < pool.bricks.size(); ++b) byLeaf[next[pool.bricks[b].leaf]++] = b;
   }
   tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
-    const uint32_t table = bits ? tableOfLeaf[c] : kNoTable;  // the leaf's own (kNoTable: no bits to set)
+    const uint32_t table = withBits ? tableOfLeaf[c] : kNoTable;  // the leaf's own (kNoTable: no bits to set)
     if (table == kMixedLeaf) std::fill_n(out.voxelCellBits.data() + c * kUniformWords, kUniformWords, ~uint64_t{0});
     const bool leafNeedsRows = table < kMixedLeaf;
     if (!leafNeedsRows && firstOfLeaf[c] == firstOfLeaf[c + 1]) return;

@@ -107,6 +107,13 @@ class InputLimits(CliCase):
         self.assert_refused(self.vdb_file("sparse.vdb", grid), says=("2 active voxels in a box of 512000000",))
         self.assert_refused(self.vdb_file("far.vdb", far), says=("2^31-1 voxels",))
 
+    def test_what_fuzzing_found_is_refused(self):
+        """Files libFuzzer made (tests/fuzz/regressions/): OpenVDB once hung on them for hours,
+        allocated gigabytes for a string, or asked for exabytes."""
+        folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
+        for name in sorted(os.listdir(folder)):
+            self.assert_refused(os.path.join(folder, name), says=("not a readable OpenVDB file",))
+
     def test_fifos_are_refused_without_opening(self):
         for name, args in (("v.vdb", ["analyze"]), ("v_4x4x4_uint8.raw", ["analyze"])):
             fifo = self.path(name)

@@ -50,6 +50,7 @@ class Reader {
     in_.seekg(to);
   }
   int64_t at() const { return at_; }
+  void setEnd(int64_t end) { size_ = end; }  // reads past `end` fail as truncated
 
  private:
   void need(int64_t bytes, const char* what) {
@@ -59,6 +60,25 @@ class Reader {
   int64_t size_, at_ = 0;
   std::ifstream in_;
 };
+
+void checkMetadata(Reader& r) {
+  const uint32_t entries = r.number<uint32_t>("the metadata count");
+  if (entries > kMostEntries) r.fail(std::to_string(entries) + " metadata entries");
+  for (uint32_t i = 0; i < entries; ++i) {
+    r.text("a metadata name");
+    r.text("a metadata type");
+    r.skip(r.number<uint32_t>("a metadata size"), "a metadata value");
+  }
+}
+
+// The start of a grid's data, whose lengths OpenVDB would allocate for: its compression flags, its
+// metadata and its transform's type name, each within the grid's bytes.
+void checkGridStart(Reader& r, uint32_t version, int64_t end) {
+  r.setEnd(end);
+  if (version >= 222) r.number<uint32_t>("a grid's compression flags");
+  checkMetadata(r);
+  if (version >= 216) r.text("a grid's transform type");
+}
 
 }  // namespace
 
@@ -75,19 +95,14 @@ std::vector<VdbGridEntry> checkVdbFile(const std::string& path) {
   r.skip(8, "the library version");
   if (r.number<char>("the grid offsets flag") != 1) r.fail("written without grid offsets, as a stream");
   r.skip(36, "the file's UUID");
-  const uint32_t entries = r.number<uint32_t>("the metadata count");
-  if (entries > kMostEntries) r.fail(std::to_string(entries) + " metadata entries");
-  for (uint32_t i = 0; i < entries; ++i) {
-    r.text("a metadata name");
-    r.text("a metadata type");
-    r.skip(r.number<uint32_t>("a metadata size"), "a metadata value");
-  }
+  checkMetadata(r);
   const int32_t grids = r.number<int32_t>("the grid count");
   if (grids < 0 || uint32_t(grids) > kMostEntries) r.fail(std::to_string(grids) + " grids");
   std::vector<VdbGridEntry> out;
   for (int32_t g = 0; g < grids; ++g) {
     VdbGridEntry e;
     e.name = r.text("a grid name");
+    e.name = e.name.substr(0, e.name.find('\x1e'));  // OpenVDB's suffix that makes names unique
     e.type = r.text("a grid type");
     r.text("a grid's instance parent");
     const int64_t header = r.number<int64_t>("a grid position"), blocks = r.number<int64_t>("a grid position");
@@ -98,6 +113,8 @@ std::vector<VdbGridEntry> checkVdbFile(const std::string& path) {
     if (e.end > size)
       throw InputError(path + ": truncated: grid '" + e.name + "' ends at byte " + std::to_string(e.end) +
                        ", the file has " + std::to_string(size));
+    checkGridStart(r, version, e.end);
+    r.setEnd(size);
     r.seek(e.end);
     out.push_back(std::move(e));
   }

@@ -10,7 +10,7 @@
 namespace topovol {
 
 struct VdbGridEntry {
-  std::string name, type;
+  std::string name, type;      // the name without OpenVDB's suffix that makes names unique
   int64_t begin = 0, end = 0;  // the grid's bytes in the file
 };
 

@@ -1,6 +1,12 @@
 // OpenVDB grid to dense volume.
 #include "topology/input/vdb_volume.h"
 
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
 
 #include "topology/base/base.h"
@@ -46,42 +52,63 @@ template <class GridT> Volume denseCopy(const GridT& grid, ScalarType type, cons
   return v;
 }
 
+// Runs f with std::cerr silenced: OpenVDB prints its warnings about a corrupt file there ("WARNING:
+// multi-buffer trees are no longer supported"); the error TopoVol reports says it in one line.
+template <class F> auto withoutCerr(F&& f) {
+  std::ostringstream sink;
+  struct Restore {
+    std::streambuf* saved;
+    ~Restore() { std::cerr.rdbuf(saved); }
+  } restore{std::cerr.rdbuf(sink.rdbuf())};
+  return f();
+}
+
 }  // namespace
 
 Volume readVdbVolume(const std::string& path, const std::string& gridName) {
   checkRegularFile(path, "volume file");
-  checkVdbFile(path);  // before OpenVDB reads a length or position from it
+  const std::vector<VdbGridEntry> entries = checkVdbFile(path);  // before OpenVDB reads a length from it
+  auto scalar = [](const VdbGridEntry& e) {
+    return e.type.rfind("Tree_float_5_4_3", 0) == 0 || e.type.rfind("Tree_double_5_4_3", 0) == 0;
+  };
+  auto named = [&](const std::string& name) {
+    return std::find_if(entries.begin(), entries.end(), [&](const VdbGridEntry& e) { return e.name == name; });
+  };
+  std::string chosen = gridName;
+  if (!chosen.empty() && named(chosen) == entries.end())
+    throw InputError(path + ": has no grid named '" + shortText(chosen) + "'");
+  // TopoVol's own exports keep the raw scalar in `value`, beside density and colour grids.
+  if (chosen.empty() && named("value") != entries.end() && scalar(*named("value"))) chosen = "value";
+  if (chosen.empty()) {
+    const auto first = std::find_if(entries.begin(), entries.end(), scalar);
+    if (first == entries.end()) throw InputError(path + ": holds no float or double grid");
+    chosen = first->name;
+  }
   openvdb::initialize();
   try {
-    openvdb::io::File file(path);
-    file.open(false);
-    std::string chosen = gridName;
-    // TopoVol's own exports keep the raw scalar in `value`, beside density and colour grids.
-    if (chosen.empty() && file.hasGrid("value") && file.readGridMetadata("value")->isType<openvdb::FloatGrid>())
-      chosen = "value";
-    if (chosen.empty()) {
-      for (auto it = file.beginName(); it != file.endName(); ++it) {
-        const auto meta = file.readGridMetadata(it.gridName());
-        if (meta->isType<openvdb::FloatGrid>() || meta->isType<openvdb::DoubleGrid>()) {
-          chosen = it.gridName();
-          break;
-        }
-      }
-      if (chosen.empty()) throw InputError(path + ": holds no float or double grid");
-    } else if (!file.hasGrid(chosen)) {
-      throw InputError(path + ": has no grid named '" + chosen + "'");
-    }
-    const openvdb::GridBase::Ptr base = file.readGrid(chosen);
-    file.close();
+    // Read from our own stream, which throws at the first read past the end: OpenVDB goes on
+    // reading zeros from a failed stream, so a corrupt node count would loop for hours.
+    std::ifstream in(path, std::ios::binary);
+    in.exceptions(std::ios::failbit | std::ios::badbit);
+    const openvdb::GridPtrVecPtr grids = withoutCerr([&] { return openvdb::io::Stream(in, false).getGrids(); });
+    openvdb::GridBase::Ptr base;
+    for (const auto& g : *grids)
+      if (g->getName() == chosen) base = g;
+    if (!base) throw InputError(path + ": has no grid named '" + shortText(chosen) + "'");
     Volume v;
     if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(base))
       v = denseCopy(*f, ScalarType::Float32, path);
     else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base))
       v = denseCopy(*d, ScalarType::Float64, path);
     else
-      throw InputError(path + ": grid '" + chosen + "' is of type " + base->type() + ", not float or double");
+      throw InputError(path + ": grid '" + shortText(chosen) + "' is of type " + base->type() +
+                       ", not float or double");
     checkFiniteValues(v, path);
     return v;
+  } catch (const std::bad_alloc&) {  // a corrupt length inside a grid's compressed data
+    throw InputError(path + ": not a readable OpenVDB file (its grid data asks for an absurd allocation)");
+  } catch (const std::ios_base::failure&) {
+    throw InputError(path + ": not a readable OpenVDB file (its grid data ends early or is corrupt)");
   } catch (const openvdb::Exception& e) {
     throw InputError(path + ": not a readable OpenVDB file (" + std::string(e.what()) + ")");
   }

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Fuzzes the readers of user input (tests/fuzz/): builds the libFuzzer harnesses with clang++-14
+# under AddressSanitizer and UndefinedBehaviorSanitizer in build-fuzz/, seeds each from the bundled
+# scenes, the shared volumes' names and small files made here, and runs each for SECONDS (default
+# 60) or, with RUNS, for that many executions. A finding is written to build-fuzz/findings/ and
+# makes the script fail. Installs clang-14 and its runtime if missing.
+#
+# Usage: bash .ci/fuzz.sh [SECONDS] [RUNS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+runs=${2:-}
+missing=()
+for p in clang-14 libclang-rt-14-dev; do dpkg -s "$p" > /dev/null 2>&1 || missing+=("$p"); done
+if ((${#missing[@]})); then
+  ${SUDO:-$( ((EUID)) && echo sudo)} apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+# The VDB harness also runs without AddressSanitizer (build-fuzz-ub): a corrupt chunk length inside a
+# grid's compressed data makes OpenVDB ask `new` for exabytes, which AddressSanitizer aborts on; a
+# release build gets bad_alloc and reports the file (tests/fuzz/regressions/, checked by
+# tests/cli/test_input_limits.py).
+for variant in "build-fuzz address,undefined" "build-fuzz-ub undefined"; do
+  read -r dir sanitizers <<< "$variant"
+  CXX=clang++-14 cmake -S . -B "$dir" -G Ninja -DTOPOVOL_FUZZ=ON -DTOPOVOL_FUZZ_SANITIZERS="$sanitizers" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+done
+cmake --build build-fuzz -j2
+cmake --build build-fuzz-ub -j2 --target fuzz_vdb
+
+seeds=build-fuzz/seeds
+rm -rf "$seeds" && mkdir -p "$seeds"/{raw_name,raw_reader,vdb,scene,script} build-fuzz/findings
+for f in ../shared/data/*.raw; do basename "$f" > "$seeds/raw_name/$(basename "$f")"; done
+printf '\x02\x02\x02\x00abcdefgh' > "$seeds/raw_reader/bytes"
+printf '\x01\x02\x00\x06\x00\x00\x80\x3f\x00\x00\x00\x40' > "$seeds/raw_reader/floats"
+cp scenes/*.json "$seeds/scene/"
+cp tests/bench/viewer_orbit.txt "$seeds/script/"
+/usr/bin/python3 - "$seeds/vdb" <<'PY'
+import sys, numpy as np, pyopenvdb as vdb
+values = np.arange(5 * 4 * 3, dtype=np.float32).reshape(5, 4, 3)
+one = vdb.FloatGrid(); one.copyFromArray(values); one.name = "density"
+two = vdb.FloatGrid(); two.copyFromArray(values * 2); two.name = "value"
+vdb.write(sys.argv[1] + "/two.vdb", grids=[one, two])
+vdb.write(sys.argv[1] + "/one.vdb", grids=[one])
+PY
+cp tests/fuzz/regressions/*.vdb "$seeds/vdb/"
+
+# OpenVDB leaks the nodes it had read when a grid's data turns out corrupt (not ours to fix): leaks
+# are not findings. Every other sanitizer report, a crash, a 20 s input or 2 GB is.
+limit=(-max_total_time="$seconds")
+[[ -n "$runs" ]] && limit=(-runs="$runs")
+status=0
+for h in raw_name raw_reader vdb scene script; do
+  bin=build-fuzz/tests/fuzz/fuzz_$h
+  [[ $h == vdb ]] && bin=build-fuzz-ub/tests/fuzz/fuzz_$h
+  mkdir -p "build-fuzz/corpus/$h"
+  echo "fuzz_$h: ${runs:-$seconds s}"
+  if ! "$bin" "${limit[@]}" -detect_leaks=0 -rss_limit_mb=2048 -timeout=20 \
+      -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$h-" "build-fuzz/corpus/$h" "$seeds/$h" \
+      > "build-fuzz/fuzz_$h.log" 2>&1; then
+    echo "fuzz_$h: a finding (build-fuzz/fuzz_$h.log, build-fuzz/findings/)"
+    grep -m1 "ERROR:" "build-fuzz/fuzz_$h.log" | sed "s/^/  /" || true
+    status=1
+  fi
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz_$h.log" | sed "s/^/  /"
+done
+exit $status

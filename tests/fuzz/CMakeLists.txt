@@ -1,0 +1,11 @@
+# libFuzzer harnesses, one per reader of user input (see .ci/fuzz.sh for their corpora and runs).
+foreach(harness raw_name raw_reader vdb scene script)
+  add_executable(fuzz_${harness} fuzz_${harness}.cpp)
+  target_include_directories(fuzz_${harness} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_raw_name PRIVATE topovol_input)
+target_link_libraries(fuzz_raw_reader PRIVATE topovol_input)
+target_link_libraries(fuzz_vdb PRIVATE topovol_input)
+target_link_libraries(fuzz_scene PRIVATE topovol_scene)
+target_link_libraries(fuzz_script PRIVATE topovol_ui)
