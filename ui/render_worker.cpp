@@ -57,24 +57,25 @@ RenderWorker::~RenderWorker() {
   thread_.join();
 }
 
-uint64_t RenderWorker::update(const Scene& scene) {
+uint64_t RenderWorker::update(const Scene& scene) { return hand(nullptr, scene); }
+
+uint64_t RenderWorker::rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene) {
+  return hand(std::move(segmentation), scene);
+}
+
+// The segmentation and the scene go to the render thread together, under one lock: taken apart, a
+// thread finishing a pass between the two took a segmentation without a scene (seen under load).
+uint64_t RenderWorker::hand(std::shared_ptr<const Segmentation> segmentation, const Scene& scene) {
   uint64_t number;
   {
     std::lock_guard lock(mutex_);
+    if (segmentation) pendingSegmentation_ = std::move(segmentation);
     pending_ = scene;
     number = ++pendingNumber_;
     cancel_ = true;
   }
   wake_.notify_all();
   return number;
-}
-
-uint64_t RenderWorker::rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene) {
-  {
-    std::lock_guard lock(mutex_);
-    pendingSegmentation_ = std::move(segmentation);
-  }
-  return update(scene);
 }
 
 std::shared_ptr<const Frame> RenderWorker::latest(uint64_t version) const {

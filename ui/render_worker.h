@@ -46,6 +46,7 @@ class RenderWorker {
 
  private:
   void loop();
+  uint64_t hand(std::shared_ptr<const Segmentation> segmentation, const Scene& scene);
 
   const Volume& volume_;
   const std::function<void()> published_;
