@@ -6,7 +6,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -14,6 +13,7 @@
 #include "render/output/output.h"
 #include "render/scene/scene.h"
 #include "topology/base/base.h"
+#include "topology/input/input.h"
 #include "topology/topology.h"
 #include "ui/panels.h"
 #include "ui/session.h"
@@ -270,11 +270,7 @@ std::string checkArgument(ScriptStep& step) {
 }  // namespace
 
 std::vector<ScriptStep> readScript(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not a script");
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-    throw InputError(path + ": is not a regular file (a FIFO or a device?)");
+  checkRegularFile(path, "script");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the script");
   std::vector<ScriptStep> steps;

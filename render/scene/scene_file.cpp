@@ -365,11 +365,8 @@ std::vector<std::string> dataSearchPath(const std::string& option) {
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs) {
   // Only a regular file is opened: a folder cannot be read, and a FIFO or device could block.
+  checkRegularFile(path, "scene file");
   std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw InputError(path + ": no such scene file");
-  if (fs::is_directory(status)) throw InputError(path + ": is a folder, not a scene file");
-  if (!fs::is_regular_file(status)) throw InputError(path + ": is not a regular file (a FIFO or a device?)");
   constexpr std::uintmax_t kMaxSceneBytes = 64 << 20;
   if (fs::file_size(path, ec) > kMaxSceneBytes) throw InputError(path + ": larger than a scene file can be (64 MiB)");
   std::ifstream in(path);

@@ -36,7 +36,6 @@ template <class GridT> Volume denseCopy(const GridT& grid, ScalarType type, cons
                      std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
                      "), which TopoVol would store densely; at most " + std::to_string(kMostDensePerActive) +
                      " voxels per active one past 2^24");
-  checkMemory(double(dense) * double(scalarTypeSize(type)), path, "the grid as a dense volume");
   Volume v = makeVolume(dims, type, path);
   const openvdb::Vec3d voxel = grid.voxelSize();
   const openvdb::Vec3d origin = grid.indexToWorld(box.min());
