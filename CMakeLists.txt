@@ -31,6 +31,16 @@ if(TOPOVOL_FUZZ)
   add_link_options(-fsanitize=${TOPOVOL_FUZZ_SANITIZERS})
 endif()
 
+# -DTOPOVOL_SANITIZERS=address,undefined: the whole tree and its tests under those sanitizers (GCC;
+# .ci/sanitize.sh builds it in build-asan/ and runs the suite there).
+set(TOPOVOL_SANITIZERS "" CACHE STRING "sanitizers of the whole build (e.g. address,undefined)")
+if(TOPOVOL_SANITIZERS AND NOT TOPOVOL_FUZZ)
+  # (the prefix map keeps the source path out of the binary, as tests/tools/check_install.py wants)
+  add_compile_options(-fsanitize=${TOPOVOL_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -ffile-prefix-map=${PROJECT_SOURCE_DIR}=.)
+  add_link_options(-fsanitize=${TOPOVOL_SANITIZERS})
+endif()
+
 find_package(TBB CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)

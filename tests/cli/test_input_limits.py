@@ -18,11 +18,13 @@ GIB = 1 << 30
 
 
 def limited(*args, memory=2 * GIB, timeout=60, env=None):
-    """topovol under an address-space limit: a huge allocation fails instead of swapping."""
+    """topovol under an address-space limit: a huge allocation fails instead of swapping. Not under
+    AddressSanitizer (.ci/sanitize.sh), whose shadow memory alone is terabytes of address space."""
     def limit():
         resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+    sanitized = os.environ.get("TOPOVOL_SANITIZED")
     return subprocess.run([cli_case.TOPOVOL, *map(str, args)], capture_output=True, text=True, timeout=timeout,
-                          preexec_fn=limit, env=env)
+                          preexec_fn=None if sanitized else limit, env=env)
 
 
 def grid_of(values, name="density", cls=vdb.FloatGrid):
@@ -107,12 +109,21 @@ class InputLimits(CliCase):
         self.assert_refused(self.vdb_file("sparse.vdb", grid), says=("2 active voxels in a box of 512000000",))
         self.assert_refused(self.vdb_file("far.vdb", far), says=("2^31-1 voxels",))
 
-    def test_what_fuzzing_found_is_refused(self):
+    def test_what_fuzzing_found_is_refused_or_read(self):
         """Files libFuzzer made (tests/fuzz/regressions/): OpenVDB once hung on them for hours,
-        allocated gigabytes for a string, or asked for exabytes."""
+        allocated gigabytes for a string, or asked for exabytes; a `readable` one once ended in an
+        invalid free in the fuzz build and must read (as it does under the sanitizer build too)."""
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
         for name in sorted(os.listdir(folder)):
-            self.assert_refused(os.path.join(folder, name), says=("not a readable OpenVDB file",))
+            path = os.path.join(folder, name)
+            if "crash" in name and os.environ.get("TOPOVOL_SANITIZED"):
+                continue  # exabytes asked of AddressSanitizer's `new` abort; checked by the release suite
+            if "readable" in name:
+                p = limited("analyze", path)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                self.assertIn("5x4x3 float32", p.stdout)
+            else:
+                self.assert_refused(path, says=("not a readable OpenVDB file",))
 
     def test_fifos_are_refused_without_opening(self):
         for name, args in (("v.vdb", ["analyze"]), ("v_4x4x4_uint8.raw", ["analyze"])):
