@@ -42,7 +42,7 @@ room_tests(render topovol_render
   render/visible_cells_test.cpp
 )
 target_link_libraries(render_tests PRIVATE TBB::tbb)
-room_tests(ui topovol_ui ui/script_test.cpp ui/session_test.cpp)
+room_tests(ui topovol_ui ui/classification_test.cpp ui/script_test.cpp ui/session_test.cpp)
 
 set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (see shared/notes/STACK.md)
 set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
@@ -73,7 +73,7 @@ add_test(NAME export_vdb COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/che
 
 # The window under Xvfb, driven by a script.
 add_test(NAME viewer COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_viewer.py $<TARGET_FILE:topovol>
-                             ${PROJECT_SOURCE_DIR})
+                             ${PROJECT_SOURCE_DIR} ${TOPOVOL_SHARED_DIR}/data)
 
 # Golden images of the bundled scenes: compared by the tests, rewritten only by `update_golden`.
 set(golden_scenes default nucleon neghip tooth)

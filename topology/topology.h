@@ -6,6 +6,7 @@
 
 #include "topology/base/base.h"
 #include "topology/input/input.h"
+#include "topology/overlap.h"
 #include "topology/persistence.h"
 #include "topology/segment_hierarchy.h"
 #include "topology/simplification.h"

@@ -6,6 +6,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
 
 add_library(topovol_ui STATIC
+  classification.cpp
+  edit_history.cpp
   panels.cpp
   persistence_panel.cpp
   render_worker.cpp

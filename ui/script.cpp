@@ -21,7 +21,7 @@
 namespace topovol {
 
 // What a verb's argument must be; checked when the script is read.
-enum class Takes { Nothing, Text, Choice, ColorMap, Numbers, SegmentId, Fraction, Degrees, Passes };
+enum class Takes { Nothing, Text, Choice, ColorMap, Numbers, SegmentId, Fraction, Degrees, Passes, Factor };
 
 struct ScriptContext {
   Session& session;
@@ -83,7 +83,7 @@ void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
 }
 
 // The verbs, in the order the reference lists them.
-const std::array<ScriptVerb, 27> kVerbs{{
+const std::array<ScriptVerb, 31> kVerbs{{
     {"open", "PATH", "open a scene (.json) or volume file (in the background)", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.open(s.argument), true; }},
     {"tree", "join|split|contour", "compute that tree (in the background)", Takes::Choice, true,
@@ -105,6 +105,11 @@ const std::array<ScriptVerb, 27> kVerbs{{
        orbit(*c.session.scene.camera, s.numbers[0], 0);
        return c.session.moved(), true;
      }},
+    {"zoom", "FACTOR", "move the camera towards the target (below 1) or away (above 1)", Takes::Factor, true,
+     [](ScriptContext& c, const ScriptStep& s) {
+       zoom(*c.session.scene.camera, s.numbers[0]);
+       return c.session.moved(), true;
+     }},
     {"hide", "ID", "hide a segment", Takes::SegmentId, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.setHidden(segmentId(c, s), true), true; }},
     {"show", "ID", "show a hidden segment", Takes::SegmentId, true,
@@ -119,6 +124,13 @@ const std::array<ScriptVerb, 27> kVerbs{{
      true,
      [](ScriptContext& c, const ScriptStep& s) {
        editGroupNamed(c.session, s.argument);
+       return edited(c);
+     }},
+    {"name", "NAME", "rename the edited group (not the default)", Takes::Text, true,
+     [](ScriptContext& c, const ScriptStep& s) {
+       if (!renameGroup(c.session.scene, c.session.editing, s.argument))
+         throw InputError(c.session.editing.isDefault() ? "the default function has no group to rename"
+                                                        : "another group is named '" + shortText(s.argument) + "'");
        return edited(c);
      }},
     {"assign", "ID", "give a segment the edited transfer function", Takes::SegmentId, true,
@@ -137,6 +149,10 @@ const std::array<ScriptVerb, 27> kVerbs{{
        addOpacityPoint(c.session.editedTransferFunction(), s.numbers[0], s.numbers[1]);
        return edited(c);
      }},
+    {"undo", "", "undo the last edit of groups, hidden segments, selection or transfer functions", Takes::Nothing, true,
+     [](ScriptContext& c, const ScriptStep&) { return c.session.undo(), true; }},
+    {"redo", "", "redo what undo undid", Takes::Nothing, true,
+     [](ScriptContext& c, const ScriptStep&) { return c.session.redo(), true; }},
     {"boundary", "voxel|exact", "the segment boundary rule", Takes::Choice, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.setBoundary(s.argument == "exact"), true; }},
     {"opacity-axis", "TOP", "the opacity at the top of the transfer-function editor (zoom)", Takes::Numbers, true,
@@ -197,6 +213,7 @@ int numberCount(const ScriptVerb& v) {
     case Takes::Fraction:
     case Takes::Degrees:
     case Takes::Passes:
+    case Takes::Factor:
       return 1;
     default:
       return 0;
@@ -260,6 +277,8 @@ std::string checkArgument(ScriptStep& step) {
       return first >= 0 && first <= 1 ? "" : name + " needs a fraction of the value range, from 0 to 1";
     case Takes::Degrees:
       return std::abs(first) <= 1e6 ? "" : name + " needs degrees from -1e6 to 1e6";
+    case Takes::Factor:
+      return first >= 1e-3 && first <= 1e3 ? "" : name + " needs a factor from 0.001 to 1000";
     case Takes::Passes:
       return wholeNumber(step.argument, 1 << 16) && first >= 1 ? "" : name + " needs a whole number from 1 to 65536";
     default:

@@ -33,7 +33,52 @@ void Session::noteChange(uint64_t number, bool cameraMove) {
   changedAt_[number] = {Clock::now(), cameraMove};
 }
 
-void Session::changed() { noteChange(worker_->update(shownScene()), false); }
+void Session::changed() {
+  Classification now = classification();
+  if (now != carried_) {
+    history_.record(now, gesture && lastWasGesture_);
+    carried_ = std::move(now);
+  }
+  lastWasGesture_ = gesture;
+  noteChange(worker_->update(shownScene()), false);
+}
+
+Classification Session::classification() const {
+  Classification c{segmentation, scene.defaultTransferFunction, scene.groups, scene.hidden, selection, editing};
+  std::sort(c.hidden.begin(), c.hidden.end());
+  std::sort(c.selection.begin(), c.selection.end());
+  return c;
+}
+
+void Session::apply(const Classification& c) {
+  scene.defaultTransferFunction = c.defaultTransferFunction;
+  scene.groups = c.groups;
+  scene.hidden = c.hidden;
+  selection = c.selection;
+  editing = c.editing;
+  histogramSegments_ = {UINT32_MAX};
+}
+
+void Session::restore() {
+  CarryReport report;
+  carried_ = carry(history_.current(), segmentation, &report);
+  apply(carried_);
+  if (!report.text().empty()) message = report.text();
+}
+
+bool Session::undo() {
+  if (!worker_ || !history_.undo()) return false;
+  restore();
+  noteChange(worker_->update(shownScene()), false);
+  return true;
+}
+
+bool Session::redo() {
+  if (!worker_ || !history_.redo()) return false;
+  restore();
+  noteChange(worker_->update(shownScene()), false);
+  return true;
+}
 void Session::moved() { noteChange(worker_->update(shownScene()), true); }
 
 void Session::setHidden(uint32_t id, bool hidden) {
@@ -108,6 +153,12 @@ void Session::pollLoad() {
   scene.render.height = imageSize[1];
   data = std::move(l->data);
   editing = GroupId();
+  selection.clear();
+  segmentation = l->segmented.segmentation;
+  auto gone = [count = uint32_t(segmentCount())](uint32_t id) { return id >= count; };  // named by the file
+  std::erase_if(scene.hidden, gone);
+  for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, gone);
+  history_.reset(classification());
   takeSegmentation(std::move(l->segmented), false);
   shownFrame_.reset();
   changedAt_.clear();
@@ -145,17 +196,13 @@ void Session::pollSegmentation() {
   }
 }
 
-// Ids in the scene that no longer exist are dropped and the selection cleared; with `rebuild` the
-// render thread rebuilds the segment volume.
+// The classification is carried to the new segments by voxel overlap (what could not be is said in
+// `message`); with `rebuild` the render thread rebuilds the segment volume.
 void Session::takeSegmentation(Segmented s, bool rebuild) {
+  message.clear();
   segmentation = std::move(s.segmentation);
   histograms = std::move(s.histograms);
-  const uint32_t count = uint32_t(segmentCount());
-  auto gone = [&](uint32_t id) { return id >= count; };
-  std::erase_if(scene.hidden, gone);
-  for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, gone);
-  selection.clear();
-  histogramSegments_ = {UINT32_MAX};
+  restore();
   ++segmentationVersion;
   if (rebuild) noteChange(worker_->rebuild(segmentation, shownScene()), false);
 }

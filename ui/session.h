@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "ui/background_job.h"
+#include "ui/classification.h"
+#include "ui/edit_history.h"
 #include "ui/render_worker.h"
 #include "ui/viewer_loading.h"
 
@@ -42,6 +44,7 @@ struct Session {
   std::array<int, 2> imageSize{1280, 720};  // of the window's framebuffer
   std::string sessionPath, imagePath;       // where the buttons save
   std::string message, loadError;           // what the last save or job said; why the last open failed
+  bool gesture = false;                     // a drag is going on: its edits are one undo step
   std::string loadingPath;                  // of the last open()
   bool failed = false;                      // something failed (the script's exit status)
   // Count the scenes opened, the trees and the segmentations taken (panels redo their layouts).
@@ -64,7 +67,8 @@ struct Session {
   // Takes what the background jobs finished; call once a frame.
   void poll();
 
-  // Edits: each hands the changed scene to the render thread.
+  // Edits: each hands the changed scene to the render thread, and each change of the
+  // classification or a transfer function is one undo step.
   void changed();  // after an edit made on `scene` directly
   void moved();    // after a camera move
   void setHidden(uint32_t id, bool hidden);
@@ -79,6 +83,12 @@ struct Session {
   // Refines to exactly `passes` passes; true once the image shown has them.
   bool waitPasses(int passes);
   TransferFunction& editedTransferFunction();
+  // Undoes (redoes) the last classification or transfer-function edit; false if there is none.
+  bool undo();
+  bool redo();
+  const EditHistory& history() const { return history_; }
+  // The groups, hidden segments, selection and transfer functions as they are now.
+  Classification classification() const;
 
   // The latest frame from the render thread, if newer than the one shown; with it, the change
   // whose first image it is, if it is one.
@@ -97,6 +107,8 @@ struct Session {
   void fail(const std::string& what);
   void noteChange(uint64_t number, bool cameraMove);
   void takeSegmentation(Segmented s, bool rebuild);
+  void apply(const Classification& c);  // into scene, selection and editing
+  void restore();                       // the history's current state, carried to today's segments
   void pollLoad(), pollTree(), pollSegmentation();
 
   std::vector<std::string> dataDirs_;
@@ -111,6 +123,9 @@ struct Session {
   std::optional<double> pendingThreshold_;               // asked for while segmentJob_ ran
   std::vector<uint32_t> histogramSegments_{UINT32_MAX};  // whose values histogram_ counts
   std::vector<float> histogram_;
+  EditHistory history_;
+  Classification carried_;  // history_.current() on today's segmentation: what edits are told from
+  bool lastWasGesture_ = false;
 };
 
 }  // namespace topovol

@@ -69,6 +69,15 @@ bool TransferFunctionPanel::groupList(Scene& scene, GroupId& editing, const View
     changed = true;
   }
   if (!editing.isDefault()) {
+    // The name, taken when the field is left or Enter is pressed (refused if another group has it).
+    SegmentGroup& group = scene.groups[editing.index()];
+    if (!nameActive_ || nameOf_ != editing) nameBuffer_ = group.name;
+    nameBuffer_.resize(64, '\0');
+    ImGui::SetNextItemWidth(160);
+    ImGui::InputText("name", nameBuffer_.data(), nameBuffer_.size());
+    nameActive_ = ImGui::IsItemActive();
+    nameOf_ = editing;
+    if (ImGui::IsItemDeactivatedAfterEdit()) changed |= renameGroup(scene, editing, nameBuffer_.c_str());
     ImGui::SameLine();
     if (ImGui::Button("delete")) {  // its segments go back to the default
       scene.groups.erase(scene.groups.begin() + std::ptrdiff_t(editing.index()));

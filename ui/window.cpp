@@ -93,8 +93,13 @@ struct Stats {
   }
 };
 
-// Left drag orbits, the wheel zooms, unless ImGui's panels take the mouse.
-void mouse(Session& s, const ImGuiIO& io) {
+// Ctrl-Z undoes, Ctrl-Shift-Z redoes (unless a text field has the keys); left drag orbits, the
+// wheel zooms, unless ImGui's panels take the mouse.
+void input(Session& s, const ImGuiIO& io) {
+  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
+    io.KeyShift ? s.redo() : s.undo();
+  // A panel's edits while the button is held (a drag) are one undo step.
+  s.gesture = ImGui::IsMouseDown(ImGuiMouseButton_Left);
   if (io.WantCaptureMouse || !s.loaded() || !s.scene.camera) return;
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
     orbit(*s.scene.camera, -0.3 * io.MouseDelta.x, 0.3 * io.MouseDelta.y);
@@ -153,7 +158,7 @@ bool frame(GLFWwindow* window, Session& s, Panels& panels, ScriptRunner& script,
   panels.pointer.feed(ImGui::GetIO());
   ImGui::NewFrame();
   const ImGuiIO& io = ImGui::GetIO();
-  mouse(s, io);
+  input(s, io);
   const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 || io.WantTextInput ||
                      ImGui::IsAnyMouseDown() || !io.InputQueueCharacters.empty();
   std::string screenshot;

@@ -42,6 +42,7 @@ struct SegmentGroup {
   std::string name;
   std::vector<uint32_t> segments;  // segment ids at the scene's threshold
   TransferFunction transferFunction;
+  bool operator==(const SegmentGroup&) const = default;
 };
 
 // Camera positions are refused beyond this distance from the origin (world units), where rays'

@@ -49,6 +49,14 @@ GroupId addGroup(Scene& scene, const std::string& name) {
   return GroupId::group(scene.groups.size() - 1);
 }
 
+bool renameGroup(Scene& scene, GroupId group, const std::string& name) {
+  if (group.isDefault() || group.index() >= scene.groups.size() || name.empty() || name == "default") return false;
+  for (const SegmentGroup& g : scene.groups)
+    if (g.name == name) return false;
+  scene.groups[group.index()].name = name;
+  return true;
+}
+
 void assignSegments(Scene& scene, GroupId group, const std::vector<uint32_t>& segments) {
   auto listed = [&](uint32_t id) { return std::find(segments.begin(), segments.end(), id) != segments.end(); };
   for (SegmentGroup& g : scene.groups) std::erase_if(g.segments, listed);

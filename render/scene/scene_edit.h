@@ -31,6 +31,9 @@ TransferFunction rampTransferFunction(double lo, double hi);
 // Adds a group with a copy of the default transfer function and no segments.
 GroupId addGroup(Scene& scene, const std::string& name);
 
+// Renames a group: false for the default, an empty name or one another group has.
+bool renameGroup(Scene& scene, GroupId group, const std::string& name);
+
 // Gives `segments` the transfer function of `group`, taking them out of whichever group had them.
 void assignSegments(Scene& scene, GroupId group, const std::vector<uint32_t>& segments);
 

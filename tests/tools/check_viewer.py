@@ -7,7 +7,10 @@ twice. The panels through synthetic mouse events: a click, a drag and a right-cl
 transfer-function editor, clicks in the tree widget, a drag over the image. Then opening: a volume file alone, a window opened empty, and a bad file (the error is
 shown, the exit status says so, and the window opens the next file).
 
-usage: check_viewer.py TOPOVOL SOURCE_DIR
+Groups carried across trees (nucleon: contour -> split -> contour gives back the image bit for bit)
+and undo/redo as script steps.
+
+usage: check_viewer.py TOPOVOL SOURCE_DIR DATA_DIR
 """
 import json, os, shutil, subprocess, sys, tempfile
 
@@ -15,8 +18,15 @@ import numpy as np
 
 from png_pixels import png_pixels
 
-TOPOVOL, SOURCE = (os.path.abspath(a) for a in sys.argv[1:3])
+TOPOVOL, SOURCE, DATA = (os.path.abspath(a) for a in sys.argv[1:4])
 SCENE = os.path.join(SOURCE, "scenes", "default.json")
+
+
+# Under the sanitizers (.ci/sanitize.sh) leaks are not looked for in the window: Mesa's driver,
+# unloaded at exit, leaves allocations LeakSanitizer can name no module for.
+WINDOW_ENV = dict(os.environ)
+if WINDOW_ENV.get("TOPOVOL_SANITIZED"):
+    WINDOW_ENV["ASAN_OPTIONS"] = WINDOW_ENV.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
 
 
 def run(*args):
@@ -84,7 +94,7 @@ def view_script(work, name, arguments, steps, status=0):
             f.write(steps)
     p = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", *map(str, arguments),
                         "--script", script, "--width", "640", "--height", "400"],
-                       capture_output=True, text=True, timeout=300)
+                       capture_output=True, text=True, timeout=300, env=WINDOW_ENV)
     if p.returncode != status:
         sys.exit(f"view {arguments} {name}: exit {p.returncode}, expected {status}\n{p.stdout}\n{p.stderr}")
     return p
@@ -148,6 +158,55 @@ def check_opening(work):
 
     p = view_script(work, "unknown", [SCENE], "frobnicate 3\n", status=2)
     assert "frobnicate" in p.stderr and ":1:" in p.stderr, p.stderr
+
+
+def same_file(a, b):
+    with open(a, "rb") as f, open(b, "rb") as g:
+        return f.read() == g.read()
+
+
+def check_carried(work):
+    """Nucleon's groups survive a look at the split tree (they were all lost, the image black), and
+    undo/redo step back and forth through edits."""
+    nucleon = os.path.join(SOURCE, "scenes", "nucleon.json")
+    steps = f"""wait-passes 2
+save-image {work}/n_contour.png
+tree split
+wait-passes 2
+save-image {work}/n_split.png
+tree contour
+wait-passes 2
+save-image {work}/n_back.png
+save-scene {work}/n_back.json
+function inner shell
+name mantle
+hide 4
+wait-passes 2
+save-image {work}/n_hidden.png
+undo
+undo
+wait-passes 2
+save-image {work}/n_undone.png
+save-scene {work}/n_undone.json
+redo
+redo
+wait-passes 2
+save-image {work}/n_redone.png
+save-scene {work}/n_redone.json
+quit
+"""
+    view_script(work, "carried", [nucleon, "--data", DATA], steps)
+    assert same_file(f"{work}/n_contour.png", f"{work}/n_back.png"), "contour -> split -> contour changed the image"
+    with open(nucleon) as f, open(f"{work}/n_back.json") as g:
+        original, back = json.load(f), json.load(g)
+    assert [x["segments"] for x in back["groups"]] == [x["segments"] for x in original["groups"]], back["groups"]
+    assert not same_file(f"{work}/n_hidden.png", f"{work}/n_contour.png"), "hiding the outer shell changed nothing"
+    assert same_file(f"{work}/n_undone.png", f"{work}/n_contour.png"), "two undos do not give back the image"
+    with open(f"{work}/n_undone.json") as f, open(f"{work}/n_redone.json") as g:
+        undone, redone = json.load(f), json.load(g)
+    assert [x["name"] for x in undone["groups"]] == [x["name"] for x in original["groups"]], undone["groups"]
+    assert "mantle" in [x["name"] for x in redone["groups"]] and 4 in redone["hidden"], redone
+    assert same_file(f"{work}/n_redone.png", f"{work}/n_hidden.png"), "redo does not give back the edit"
 
 
 def main():
@@ -220,6 +279,7 @@ def main():
                 assert f.read() == g.read(), f"the same script gave another {name} image"
         check_opening(work)
         check_mouse(work)
+        check_carried(work)
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
     finally:
         shutil.rmtree(work)

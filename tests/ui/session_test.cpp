@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "render/scene/scene_edit.h"
+#include "tests/support/session_loop.h"
 
 using namespace topovol;
 
@@ -17,24 +18,7 @@ namespace {
 
 const std::string kDefaultScene = std::string(TOPOVOL_SOURCE_DIR) + "/scenes/default.json";
 
-// Polls as the window's loop does until `done`; fails after two minutes.
-template <class Done> void waitFor(Session& s, Done done) {
-  const auto until = Session::Clock::now() + std::chrono::minutes(2);
-  for (;;) {
-    s.poll();
-    s.takeFrame();
-    if (done()) return;
-    REQUIRE(Session::Clock::now() < until);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-}
-
-void openDefault(Session& s) {
-  s.imageSize = {48, 40};
-  s.open(kDefaultScene);
-  waitFor(s, [&] { return !s.busy(); });
-  REQUIRE(s.loaded());
-}
+void openDefault(Session& s) { test::openAndWait(s, kDefaultScene); }
 
 std::set<uint32_t> hiddenIn(const Scene& scene) { return {scene.hidden.begin(), scene.hidden.end()}; }
 
@@ -83,22 +67,21 @@ TEST_CASE("hiding and showing edit the scene's hidden list once per segment", "[
   CHECK(std::count(s.scene.hidden.begin(), s.scene.hidden.end(), 2u) == 0);
 }
 
-TEST_CASE("a new threshold re-segments in the background and drops ids that are gone", "[ui]") {
+TEST_CASE("a new threshold re-segments in the background; the latest asked for wins", "[ui]") {
   Session s({});
   openDefault(s);
-  const size_t before = s.segmentCount();
-  const uint32_t last = uint32_t(before - 1);
-  s.setHidden(last, true);
+  s.setHidden(uint32_t(s.segmentCount() - 1), true);
   s.select(0, false);
   s.setThreshold(0.9);
   s.setThreshold(1.0);  // while the first runs: the latest wins
-  waitFor(s, [&] { return !s.busy(); });
+  test::waitFor(s, [&] { return !s.busy(); });
   CHECK(s.scene.persistence == 1.0);
   CHECK(s.segmentCount() == 1);  // above the range one segment is left
   CHECK(s.segmentationVersion >= 2);
-  CHECK(s.selection.empty());
-  CHECK(std::none_of(s.scene.hidden.begin(), s.scene.hidden.end(), [&](uint32_t id) { return id >= 1; }));
-  for (const SegmentGroup& g : s.scene.groups) CHECK(g.segments.empty());
+  auto gone = [&](uint32_t id) { return id >= 1; };  // what is carried names today's segments only
+  CHECK(std::none_of(s.selection.begin(), s.selection.end(), gone));
+  CHECK(std::none_of(s.scene.hidden.begin(), s.scene.hidden.end(), gone));
+  for (const SegmentGroup& g : s.scene.groups) CHECK(std::none_of(g.segments.begin(), g.segments.end(), gone));
 }
 
 TEST_CASE("another tree is computed in the background and replaces the shown one", "[ui]") {
@@ -107,7 +90,7 @@ TEST_CASE("another tree is computed in the background and replaces the shown one
   const uint64_t topologies = s.topologyVersion;
   s.setTree(TreeType::Join, s.scene.mesh);
   CHECK(s.treeSeconds() >= 0);
-  waitFor(s, [&] { return !s.busy(); });
+  test::waitFor(s, [&] { return !s.busy(); });
   CHECK(s.data.topology.type == TreeType::Join);
   CHECK(s.topologyVersion == topologies + 1);
   CHECK(s.segmentCount() == s.segmentation->segments.size());
@@ -116,12 +99,12 @@ TEST_CASE("another tree is computed in the background and replaces the shown one
 TEST_CASE("waiting for N passes ends with an image of exactly N passes", "[ui]") {
   Session s({});
   openDefault(s);
-  waitFor(s, [&] { return s.waitPasses(2); });
+  test::waitFor(s, [&] { return s.waitPasses(2); });
   CHECK(s.frame().passes == 2);
   CHECK(s.frame().image.width == 48);
   s.setHidden(1, true);
   CHECK_FALSE(s.waitPasses(2));  // the image shown is of the scene before
-  waitFor(s, [&] { return s.waitPasses(2); });
+  test::waitFor(s, [&] { return s.waitPasses(2); });
 }
 
 TEST_CASE("a file that fails to open is reported and the open session stays", "[ui]") {
@@ -129,7 +112,7 @@ TEST_CASE("a file that fails to open is reported and the open session stays", "[
   openDefault(s);
   const size_t segments = s.segmentCount();
   s.open("/no/such/scene.json");
-  waitFor(s, [&] { return !s.busy(); });
+  test::waitFor(s, [&] { return !s.busy(); });
   CHECK(s.failed);
   CHECK_THAT(s.loadError, Catch::Contains("/no/such/scene.json"));
   CHECK(s.loaded());
