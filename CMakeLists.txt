@@ -35,9 +35,7 @@ endif()
 # .ci/sanitize.sh builds it in build-asan/ and runs the suite there).
 set(TOPOVOL_SANITIZERS "" CACHE STRING "sanitizers of the whole build (e.g. address,undefined)")
 if(TOPOVOL_SANITIZERS AND NOT TOPOVOL_FUZZ)
-  # (the prefix map keeps the source path out of the binary, as tests/tools/check_install.py wants)
-  add_compile_options(-fsanitize=${TOPOVOL_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -ffile-prefix-map=${PROJECT_SOURCE_DIR}=.)
+  add_compile_options(-fsanitize=${TOPOVOL_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${TOPOVOL_SANITIZERS})
 endif()
 

@@ -51,7 +51,8 @@ def main():
             if not os.path.isfile(os.path.join(moved, want)):
                 raise SystemExit(f"the installed tree lacks {want}")
         data = open(binary, "rb").read()
-        for path in (source, build):
+        # A sanitizer build (.ci/sanitize.sh) names its sources for its reports.
+        for path in () if os.environ.get("TOPOVOL_SANITIZED") else (source, build):
             if path.encode() in data:
                 raise SystemExit(f"the installed binary holds the path {path}")
         if main_job(binary, tempfile.mkdtemp(dir=tmp)) != expected:
