@@ -67,6 +67,11 @@ int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
   printPairs(topology.pairs);
   std::cout << "simplified at persistence " << formatNumber(threshold) << ": " << topology.tree.arcs.size()
             << " arcs -> " << segmentation.segments.size() << " segments\n";
+  const double suggested = suggestedThreshold(topology);
+  const double range = absoluteThreshold(topology, 1);
+  std::cout << std::setprecision(3) << "suggested persistence " << suggested << " ("
+            << (range > 0 ? suggested / range : 0) << " of the range): " << segmentCountAt(topology, suggested)
+            << " segments\n";
   const StageTimes& t = topology.times;
   std::cout << std::fixed << std::setprecision(3) << "time (s)  load " << data.loadSeconds << ", sort " << t.sort;
   if (o.mesh == MeshConvention::Trilinear) std::cout << ", saddles " << t.saddles;

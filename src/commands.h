@@ -34,14 +34,16 @@ struct GenerateOptions {
 int runGenerate(const GenerateOptions& options, Progress& progress);
 
 struct RenderOptions {
-  std::string scenePath, output, dataDir;
+  std::string scenePath, output, dataDir;  // scenePath: a scene file, or a volume file alone
+  VolumeFileOptions volumeFile;
   std::optional<int> passes, width, height;  // override the scene's
   std::optional<double> step;
 };
 int runRender(const RenderOptions& options, Progress& progress);
 
 struct ExportCommandOptions {
-  std::string scenePath, output, dataDir;
+  std::string scenePath, output, dataDir;  // scenePath: a scene file, or a volume file alone
+  VolumeFileOptions volumeFile;
   bool perSegment = false;
 };
 int runExport(const ExportCommandOptions& options, Progress& progress);

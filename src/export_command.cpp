@@ -13,9 +13,10 @@ int runExport(const ExportCommandOptions& o, Progress& progress) {
   checkOutputPath(o.output);
   if (std::filesystem::path(o.output).extension() != ".vdb")
     throw InputError(o.output + ": the export is an OpenVDB file: name it .vdb");
-  const Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
+  Scene scene = loadSceneOrVolume(o.scenePath, dataSearchPath(o.dataDir), o.volumeFile);
   checkOutputsApart({o.output}, {o.scenePath, scene.volume.path});
   const SceneData data = prepareScene(scene, progress);
+  completeScene(scene, data);
   progress.begin("building and writing the grids");
   ExportOptions options;
   options.perSegment = o.perSegment;

@@ -103,10 +103,24 @@ CLI::Validator fileName() {
 }
 
 // A scene argument and where to look for its volume (render, export).
-void addSceneOptions(CLI::App& cmd, std::string& scenePath, std::string& dataDir) {
-  cmd.add_option("scene", scenePath, "scene file (see README, \"Scene files\"), or a bundled scene's name")->required();
-  cmd.add_option("--data", dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
-}
+// A scene, or a volume file alone (taking the window's defaults), with what an unnamed raw file needs.
+struct SceneArguments {
+  std::vector<int64_t> dims;
+  std::string type, grid;
+  void add(CLI::App& cmd, std::string& scenePath, std::string& dataDir, bool required) {
+    auto* path = cmd.add_option("scene", scenePath,
+                                "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
+    if (required) path->required();
+    cmd.add_option("--data", dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
+    addVolumeOptions(cmd, dims, type, grid);
+  }
+  VolumeFileOptions volumeFile() const {
+    VolumeFileOptions file;
+    file.layout = layoutFrom(dims, type);
+    file.gridName = grid;
+    return file;
+  }
+};
 
 // The options every command takes.
 struct CommonOptions {
@@ -198,13 +212,14 @@ struct GenerateCommand {
 
 struct RenderCommand {
   RenderOptions options;
+  SceneArguments scene;
   int passes = 0, width = 0, height = 0;
   double step = 0;
   CLI::App* cmd = nullptr;
 
   void add(CLI::App& app, CommonOptions& common) {
     cmd = app.add_subcommand("render", "render a scene (JSON) to a PNG (8-bit sRGB) or EXR (float) image");
-    addSceneOptions(*cmd, options.scenePath, options.dataDir);
+    scene.add(*cmd, options.scenePath, options.dataDir, true);
     cmd->add_option("-o,--output", options.output, "image to write: .png or .exr")->required();
     cmd->add_option("--passes", passes, "jittered passes averaged (default: the scene's)")
         ->check(CLI::Range(1, 1 << 16));
@@ -215,6 +230,7 @@ struct RenderCommand {
   }
   int run(Progress& progress) {
     options.scenePath = sceneArgument(options.scenePath);
+    options.volumeFile = scene.volumeFile();
     if (passes > 0) options.passes = passes;
     if (width > 0) options.width = width;
     if (height > 0) options.height = height;
@@ -225,31 +241,32 @@ struct RenderCommand {
 
 struct ExportCommand {
   ExportCommandOptions options;
+  SceneArguments scene;
   CLI::App* cmd = nullptr;
 
   void add(CLI::App& app, CommonOptions& common) {
     cmd = app.add_subcommand("export", "write what a scene shows as an OpenVDB file (for Blender)");
-    addSceneOptions(*cmd, options.scenePath, options.dataDir);
+    scene.add(*cmd, options.scenePath, options.dataDir, true);
     cmd->add_option("-o,--output", options.output, ".vdb file to write")->required();
     cmd->add_flag("--per-segment", options.perSegment, "also a float mask grid segment_<id> per shown segment");
     common.add(*cmd, "worker threads (default: all cores)");
   }
   int run(Progress& progress) {
     options.scenePath = sceneArgument(options.scenePath);
+    options.volumeFile = scene.volumeFile();
     return runExport(options, progress);
   }
 };
 
 struct ViewCommand {
   ViewerOptions options;
+  SceneArguments scene;
   CLI::App* cmd = nullptr;
 
   void add(CLI::App& app, CommonOptions& common) {
     cmd = app.add_subcommand("view", "open the interactive window on a scene or a volume");
-    cmd->add_option("path", options.path,
-                    "scene file (see README, \"Scene files\"), a bundled scene's name, or a volume file");
+    scene.add(*cmd, options.path, options.dataDir, false);
     cmd->add_option("--script", options.scriptPath, "run these steps, one a line, then quit (listed below)");
-    cmd->add_option("--data", options.dataDir, "folder to look for the scene's volume in (also $TOPOVOL_DATA)");
     cmd->add_option("--width", options.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--height", options.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--threads", common.threads, "worker threads (default: all cores)")->check(nonNegativeWhole());
@@ -259,6 +276,7 @@ struct ViewCommand {
   }
   int run() {
     options.path = sceneArgument(options.path);
+    options.volumeFile = scene.volumeFile();
     return runViewer(options);
   }
 };

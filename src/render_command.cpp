@@ -32,11 +32,12 @@ double mebibytes(int64_t bytes) { return double(bytes) / (1 << 20); }
 
 int runRender(const RenderOptions& o, Progress& progress) {
   checkImagePath(o.output);
-  Scene scene = loadScene(o.scenePath, dataSearchPath(o.dataDir));
+  Scene scene = loadSceneOrVolume(o.scenePath, dataSearchPath(o.dataDir), o.volumeFile);
   checkOutputsApart({o.output}, {o.scenePath, scene.volume.path});
   applyOverrides(o, scene);
   const auto start = std::chrono::steady_clock::now();
   const SceneData data = prepareScene(scene, progress);
+  completeScene(scene, data);
   const double topologySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.begin("building the segment grids and bricks");
   Renderer renderer(data.volume, data.segmentation, scene);

@@ -51,6 +51,9 @@ add_test(NAME cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py 
 add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:topovol>
                                  ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
 
+add_test(NAME own_data COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_own_data.py $<TARGET_FILE:topovol>
+                               ${TOPOVOL_SHARED_DIR}/data)
+
 add_test(NAME input_limits COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_input_limits.py $<TARGET_FILE:topovol>
                                    ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
 

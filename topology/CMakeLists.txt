@@ -10,6 +10,7 @@ add_library(topovol_topology STATIC
   overlap.cpp
   persistence.cpp
   segment_hierarchy.cpp
+  threshold_choice.cpp
   simplification.cpp
   topology.cpp
   tree.cpp

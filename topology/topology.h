@@ -10,6 +10,7 @@
 #include "topology/persistence.h"
 #include "topology/segment_hierarchy.h"
 #include "topology/simplification.h"
+#include "topology/threshold_choice.h"
 #include "topology/tree.h"
 #include "topology/tree_types.h"
 

@@ -2,6 +2,7 @@
 #include "ui/panels.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <imgui.h>
@@ -14,6 +15,32 @@ namespace topovol {
 namespace {
 
 // Writes a file from a button: a failure is shown in the panel, the session goes on.
+// Where the panels first go: two columns filling the window's height (then moved and sized freely).
+struct Layout {
+  float renderTop = 10, renderHeight = 215, segmentsTop, segmentsHeight, persistenceTop, persistenceHeight;
+  float treeHeight, functionsHeight;
+};
+
+Layout layout(const Session& s) {
+  const float h = std::max(float(s.imageSize[1]), 400.0f);
+  Layout l;
+  l.segmentsTop = l.renderTop + l.renderHeight + 10;
+  l.segmentsHeight = std::max(90.0f, 0.25f * (h - l.segmentsTop - 20));
+  l.persistenceTop = l.segmentsTop + l.segmentsHeight + 10;
+  l.persistenceHeight = h - l.persistenceTop - 10;
+  l.treeHeight = std::round(0.42f * (h - 30));
+  l.functionsHeight = h - l.treeHeight - 30;
+  return l;
+}
+
+// A text field editing `path` (where a save button writes), as wide as the panel leaves.
+void pathField(const char* id, std::string& path) {
+  std::array<char, 1024> text{};
+  path.copy(text.data(), text.size() - 1);
+  ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - 100, 80.0f));
+  if (ImGui::InputText(id, text.data(), text.size())) path = text.data();
+}
+
 template <class F> void saveTo(Session& s, const std::string& path, F&& write) {
   try {
     write();
@@ -51,8 +78,9 @@ void Panels::draw(Session& s) {
 
 // Render settings, saving, and opening another scene or volume.
 void Panels::scenePanel(Session& s) {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 170), ImGuiCond_FirstUseEver);
+  const Layout l = layout(s);
+  ImGui::SetNextWindowPos(ImVec2(10, l.renderTop), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, l.renderHeight), ImGuiCond_FirstUseEver);
   ImGui::Begin("Render");
   ImGui::SetNextItemWidth(240);
   ImGui::InputText("##open", openField_.data(), openField_.size());
@@ -77,6 +105,10 @@ void Panels::scenePanel(Session& s) {
     return;
   }
   RenderSettings& r = s.scene.render;
+  if (const double building = s.renderBuildSeconds(); building >= 0) {
+    const std::string text = "building the segment grids and bricks: " + std::to_string(int(building)) + " s";
+    ImGui::ProgressBar(0, ImVec2(-1, 0), text.c_str());
+  }
   ImGui::Text("passes %d / %d, %.1f ms per pass", s.frame().passes, r.passes, s.frame().msPerPass);
   float stepSize = float(r.step);
   if (ImGui::SliderFloat("step (voxels)", &stepSize, 0.1f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) {
@@ -93,30 +125,42 @@ void Panels::scenePanel(Session& s) {
     s.changed();
   }
   if (!s.frame().error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.frame().error.c_str());
-  if (ImGui::Button("save scene")) saveTo(s, s.sessionPath, [&] { saveScene(s.shownScene(), s.sessionPath); });
+  pathField("##scene path", s.sessionPath);
+  ImGui::SameLine();
+  if (ImGui::Button("save scene")) saveTo(s, s.sessionPath, [&] { s.saveSceneTo(s.sessionPath); });
+  pathField("##image path", s.imagePath);
   ImGui::SameLine();
   if (ImGui::Button("save image")) saveTo(s, s.imagePath, [&] { writeImage(s.frame().image, s.imagePath); });
-  if (!s.message.empty()) ImGui::TextUnformatted(s.message.c_str());
+  if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
   ImGui::End();
 }
 
 void Panels::segmentsPanel(Session& s) {
-  ImGui::SetNextWindowPos(ImVec2(10, 190), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 160), ImGuiCond_FirstUseEver);
+  const Layout l = layout(s);
+  ImGui::SetNextWindowPos(ImVec2(10, l.segmentsTop), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, l.segmentsHeight), ImGuiCond_FirstUseEver);
   ImGui::Begin("Segments");
+  // Each segment: shown or not, its size, value range and group; a selected one is marked.
   const auto& segments = s.segmentation->segments;
+  const std::vector<GroupId> groups = segmentGroups(s.scene, segments.size());
   for (uint32_t id = 0; id < segments.size() && id < 256; ++id) {
     bool shown = std::find(s.scene.hidden.begin(), s.scene.hidden.end(), id) == s.scene.hidden.end();
-    const std::string label =
-        "segment " + std::to_string(id) + " (" + std::to_string(segments[id].stats.voxelCount) + " voxels)";
-    if (ImGui::Checkbox(label.c_str(), &shown)) s.setHidden(id, !shown);
+    const bool selected = std::find(s.selection.begin(), s.selection.end(), id) != s.selection.end();
+    const RegionStats& st = segments[id].stats;
+    char label[160];
+    std::snprintf(label, sizeof label, "%s%u: %lld voxels, %.4g..%.4g, %s", selected ? "> " : "", id,
+                  static_cast<long long>(st.voxelCount), st.valueMin, st.valueMax,
+                  groups[id].isDefault() ? "default" : groupName(s.scene, groups[id]).c_str());
+    if (ImGui::Checkbox(label, &shown)) s.setHidden(id, !shown);
   }
+  if (segments.size() > 256) ImGui::Text("... %zu more (raise the threshold)", segments.size() - 256);
   ImGui::End();
 }
 
 void Panels::persistencePanel(Session& s) {
-  ImGui::SetNextWindowPos(ImVec2(10, 360), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 350), ImGuiCond_FirstUseEver);
+  const Layout l = layout(s);
+  ImGui::SetNextWindowPos(ImVec2(10, l.persistenceTop), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, l.persistenceHeight), ImGuiCond_FirstUseEver);
   ImGui::Begin("Persistence");
   char busyText[96] = "";
   if (s.treeSeconds() >= 0)
@@ -131,8 +175,9 @@ void Panels::persistencePanel(Session& s) {
 }
 
 void Panels::treePanel(Session& s) {
+  const Layout l = layout(s);
   ImGui::SetNextWindowPos(ImVec2(float(s.imageSize[0]) - 370, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 290), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, l.treeHeight), ImGuiCond_FirstUseEver);
   ImGui::Begin("Tree");
   if (const std::optional<TreeClick> click = tree.draw(s.data.topology.tree, *s.segmentation, s.selection))
     s.select(click->segment, click->add);
@@ -145,8 +190,9 @@ void Panels::treePanel(Session& s) {
 // The histogram under the editor counts the selected segments, or without a selection those of
 // the transfer function edited.
 void Panels::transferFunctionPanel(Session& s) {
-  ImGui::SetNextWindowPos(ImVec2(float(s.imageSize[0]) - 370, 310), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 400), ImGuiCond_FirstUseEver);
+  const Layout l = layout(s);
+  ImGui::SetNextWindowPos(ImVec2(float(s.imageSize[0]) - 370, l.treeHeight + 20), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, l.functionsHeight), ImGuiCond_FirstUseEver);
   ImGui::Begin("Transfer functions");
   TransferFunctionPanel::View view;
   view.valueRange = s.data.topology.valueRange;

@@ -43,6 +43,8 @@ class RenderWorker {
   uint64_t rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene);
   // The latest frame if it is newer than `version`, else null.
   std::shared_ptr<const Frame> latest(uint64_t version) const;
+  // How long the renderer has been building (segment grids, bricks, Embree scene), or -1.
+  double buildingSeconds() const;
 
  private:
   void loop();
@@ -60,8 +62,9 @@ class RenderWorker {
   uint64_t pendingNumber_ = 0, renderingNumber_ = 0;
   int targetPasses_ = 0;
   bool stop_ = false;
-  std::atomic<bool> cancel_{false};     // set by update(): the pass in progress is for an old view
-  std::shared_ptr<const Frame> frame_;  // shared with the UI, never changed once published
+  std::atomic<bool> cancel_{false};         // set by update(): the pass in progress is for an old view
+  std::atomic<int64_t> buildingSince_{-1};  // steady-clock nanoseconds, -1 when not building
+  std::shared_ptr<const Frame> frame_;      // shared with the UI, never changed once published
   std::thread thread_;
 };
 

@@ -194,7 +194,7 @@ const std::array<ScriptVerb, 31> kVerbs{{
     {"save-image", "FILE", "the rendered image alone, .png or .exr", Takes::Text, true,
      [](ScriptContext& c, const ScriptStep& s) { return writeImage(c.session.frame().image, s.argument), true; }},
     {"save-scene", "FILE", "the session as a scene file that `topovol render` reads", Takes::Text, true,
-     [](ScriptContext& c, const ScriptStep& s) { return saveScene(c.session.shownScene(), s.argument), true; }},
+     [](ScriptContext& c, const ScriptStep& s) { return c.session.saveSceneTo(s.argument), true; }},
     {"quit", "", "close the window (added after the last step if missing)", Takes::Nothing, false,
      [](ScriptContext& c, const ScriptStep&) { return c.quit = true; }},
 }};

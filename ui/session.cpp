@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "render/scene/scene.h"
@@ -21,6 +22,14 @@ Scene Session::shownScene() const {
   for (uint32_t id = 0; id < shown.size(); ++id)
     if (!shown[id]) s.hidden.push_back(id);
   return s;
+}
+
+void Session::saveSceneTo(const std::string& path) const {
+  Scene s = shownScene();
+  s.render.width = opened_.width;
+  s.render.height = opened_.height;
+  s.render.passes = opened_.passes;
+  saveScene(s, path, dataDirs_);
 }
 
 void Session::fail(const std::string& what) {
@@ -95,6 +104,8 @@ void Session::select(uint32_t id, bool add) {
     selection.push_back(id);
   else if (add)
     selection.erase(at);
+  // The editor follows: it edits the function of the segment picked (or of the last one left).
+  if (!selection.empty()) editing = segmentGroups(scene, segmentCount())[selection.back()];
   changed();
 }
 
@@ -123,12 +134,13 @@ TransferFunction& Session::editedTransferFunction() {
   return groupTransferFunction(scene, editing);
 }
 
-void Session::open(const std::string& path) {
+void Session::open(const std::string& path, const VolumeFileOptions& file) {
   if (opening()) return;
   loadingPath = path;
   loadError.clear();
   jobProgress = std::make_shared<Progress>();
-  loadJob_.start([path, dirs = dataDirs_, progress = jobProgress] { return loadForViewing(path, dirs, *progress); });
+  loadJob_.start(
+      [path, file, dirs = dataDirs_, progress = jobProgress] { return loadForViewing(path, dirs, file, *progress); });
 }
 
 void Session::poll() {
@@ -149,6 +161,7 @@ void Session::pollLoad() {
   if (!l) return;
   worker_.reset();  // it renders the old volume
   scene = std::move(l->scene);
+  opened_ = scene.render;
   scene.render.width = imageSize[0];
   scene.render.height = imageSize[1];
   data = std::move(l->data);
@@ -163,7 +176,8 @@ void Session::pollLoad() {
   shownFrame_.reset();
   changedAt_.clear();
   worker_ = std::make_unique<RenderWorker>(data.volume, segmentation, scene, published_);
-  const std::string stem = loadingPath.substr(0, loadingPath.rfind('.'));
+  // Saves go to the working folder, not beside the volume (a data folder may be shared or read-only).
+  const std::string stem = std::filesystem::path(loadingPath).stem().string();
   sessionPath = stem + ".session.json";
   imagePath = stem + ".view.png";
   ++sceneVersion;

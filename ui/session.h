@@ -56,14 +56,18 @@ struct Session {
   bool opening() const { return loadJob_.running() || treeJob_.running(); }            // the open button waits
   double treeSeconds() const { return treeJob_.running() ? treeJob_.seconds() : -1; }  // -1: no tree computing
   bool simplifying() const { return segmentJob_.running(); }
+  double renderBuildSeconds() const { return worker_ ? worker_->buildingSeconds() : -1; }  // -1: not building
   size_t segmentCount() const { return segmentation ? segmentation->segments.size() : 0; }
 
   // What is shown: the scene, and with a selection only the selected segments.
   Scene shownScene() const;
+  // Saves the shown scene with the image size and passes it was opened with (the window's size and
+  // a script's wait-passes are not the scene's); the volume's path relative where it can be.
+  void saveSceneTo(const std::string& path) const;
 
   // Opens a scene file or a volume file in the background; the current session stays until the
   // new one is ready, and stays if it fails.
-  void open(const std::string& path);
+  void open(const std::string& path, const VolumeFileOptions& file = {});
   // Takes what the background jobs finished; call once a frame.
   void poll();
 
@@ -72,7 +76,8 @@ struct Session {
   void changed();  // after an edit made on `scene` directly
   void moved();    // after a camera move
   void setHidden(uint32_t id, bool hidden);
-  void select(uint32_t id, bool add);  // add: ctrl-click, adds to or takes from the selection
+  // add: ctrl-click, adds to or takes from the selection. The editor turns to the picked segment's group.
+  void select(uint32_t id, bool add);
   void clearSelection();
   void setBoundary(bool exact);  // the render thread rebuilds the first time exact ones are asked for
   // A new threshold (a fraction of the value range): re-simplified in the background from the
@@ -112,6 +117,7 @@ struct Session {
   void pollLoad(), pollTree(), pollSegmentation();
 
   std::vector<std::string> dataDirs_;
+  RenderSettings opened_;  // the scene's render settings as it was opened
   std::function<void()> published_;
   std::unique_ptr<RenderWorker> worker_;     // exists once a scene is loaded
   std::shared_ptr<const Frame> shownFrame_;  // the latest from the worker

@@ -4,10 +4,13 @@
 
 #include <string>
 
+#include "topology/input/input.h"
+
 namespace topovol {
 
 struct ViewerOptions {
-  std::string path;  // a scene file (.json) or a volume file; empty: open one from the window
+  std::string path;              // a scene file (.json) or a volume file; empty: open one from the window
+  VolumeFileOptions volumeFile;  // of an unnamed raw file or a .vdb grid
   std::string dataDir;
   std::string scriptPath;  // steps to run, then quit (scriptReference); empty: interactive
   int width = 1280, height = 720;

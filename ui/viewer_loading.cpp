@@ -14,15 +14,13 @@ Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Se
   return s;
 }
 
-Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs, Progress& progress) {
+Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs, const VolumeFileOptions& file,
+                      Progress& progress) {
   Loaded l;
-  const bool sceneFile = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-  l.scene = sceneFile ? loadScene(path, dataDirs) : volumeScene(path);
+  l.scene = loadSceneOrVolume(path, dataDirs, file);
   l.data = prepareScene(l.scene, progress);
+  completeScene(l.scene, l.data);
   const auto& range = l.data.topology.valueRange;
-  if (l.scene.defaultTransferFunction.opacity.empty())
-    l.scene.defaultTransferFunction = rampTransferFunction(range[0], range[1]);
-  if (!l.scene.camera) l.scene.camera = frameVolume(l.data.volume, 30);
   if (!l.scene.relative) {  // the window's slider works in fractions of the value range
     l.scene.persistence = range[1] > range[0] ? l.data.threshold / (range[1] - range[0]) : 0;
     l.scene.relative = true;

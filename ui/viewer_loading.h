@@ -31,8 +31,9 @@ struct Loaded {
   Segmented segmented;
 };
 
-// Opens a scene file (.json) or a volume file (volumeScene, with a ramp transfer function),
+// Opens a scene file (.json) or a volume file (loadSceneOrVolume), filled in by completeScene,
 // reporting its stages to `progress`. Throws InputError naming the file, Cancelled if cancelled.
-Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs, Progress& progress);
+Loaded loadForViewing(const std::string& path, const std::vector<std::string>& dataDirs, const VolumeFileOptions& file,
+                      Progress& progress);
 
 }  // namespace topovol

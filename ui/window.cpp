@@ -199,7 +199,7 @@ int runViewer(const ViewerOptions& o) {
     Panels panels;
     Session session(dataSearchPath(o.dataDir), [] { glfwPostEmptyEvent(); });
     glfwGetFramebufferSize(window, &session.imageSize[0], &session.imageSize[1]);
-    if (!o.path.empty()) session.open(o.path);  // in the background: the window is up at once
+    if (!o.path.empty()) session.open(o.path, o.volumeFile);  // in the background: the window is up at once
 
     auto last = Clock::now();
     int liveFrames = 0;  // frames still to draw at full rate after the last input

@@ -4,6 +4,7 @@
 add_library(topovol_scene STATIC
   camera.cpp
   scene_data.cpp
+  scene_defaults.cpp
   scene_edit.cpp
   scene_file.cpp
   scene_segments.cpp

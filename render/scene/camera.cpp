@@ -48,8 +48,10 @@ std::array<Vec3, 2> worldBounds(const Volume& v) {
   return box;
 }
 
-Camera frameVolume(const Volume& volume, double fovDegrees) {
-  const auto [lo, hi] = worldBounds(volume);
+Camera frameVolume(const Volume& volume, double fovDegrees) { return frameBox(worldBounds(volume), fovDegrees); }
+
+Camera frameBox(const std::array<Vec3, 2>& box, double fovDegrees) {
+  const auto [lo, hi] = box;
   const Vec3 centre{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
   const Vec3 half = sub(hi, centre);
   const double radius = length(half);

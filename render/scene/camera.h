@@ -22,7 +22,9 @@ void orbit(Camera& camera, double azimuthDegrees, double elevationDegrees);
 // or leave the coordinates scene files allow (kMaxCameraCoordinate) is not made.
 void zoom(Camera& camera, double factor);
 
-// A three-quarter view from above that fits the volume's bounding sphere into the field of view.
+// A three-quarter view from above that fits a world-space box's bounding sphere (the volume's) into
+// the field of view.
+Camera frameBox(const std::array<Vec3, 2>& box, double fovDegrees = 30);
 Camera frameVolume(const Volume& volume, double fovDegrees = 30);
 
 class PinholeCamera {

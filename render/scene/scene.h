@@ -4,6 +4,7 @@
 
 #include "render/scene/camera.h"
 #include "render/scene/scene_data.h"
+#include "render/scene/scene_defaults.h"
 #include "render/scene/scene_description.h"
 #include "render/scene/scene_edit.h"
 #include "render/scene/scene_segments.h"

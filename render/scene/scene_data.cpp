@@ -26,7 +26,12 @@ SceneData prepareScene(const Scene& scene, Progress& progress) {
   d.topology = computeTopology(d.volume, scene.tree, scene.mesh, progress);
   progress.begin("segmenting");
   start = std::chrono::steady_clock::now();
-  d.segmentation = segmentTopology(d.topology, scene.persistence, scene.relative, &d.threshold);
+  if (scene.suggestedPersistence) {
+    d.threshold = suggestedThreshold(d.topology);
+    d.segmentation = segmentAtThreshold(d.topology.tree, d.topology.pruning, d.threshold, true);
+  } else {
+    d.segmentation = segmentTopology(d.topology, scene.persistence, scene.relative, &d.threshold);
+  }
   d.segmentSeconds = secondsSince(start);
   return d;
 }

@@ -21,7 +21,7 @@ struct SceneData {
 Segmentation segmentTopology(const Topology& topology, double persistence, bool relative, double* threshold = nullptr);
 
 // Loads or generates the volume, computes the scene's tree and segments it at the scene's
-// persistence threshold, reporting each stage to `progress`. Throws InputError for a bad volume,
+// persistence threshold (or the suggested one), reporting each stage to `progress`. Throws InputError for a bad volume,
 // Cancelled when `progress` is cancelled.
 SceneData prepareScene(const Scene& scene, Progress& progress = noProgress());
 

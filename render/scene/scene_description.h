@@ -80,6 +80,7 @@ struct Scene {
   MeshConvention mesh = MeshConvention::Freudenthal;  // whose topology: TTK's triangulation or the interpolant's
   double persistence = 0;
   bool relative = false;                     // persistence is a fraction of the value range
+  bool suggestedPersistence = false;         // none was given: prepareScene takes suggestedThreshold's
   TransferFunction defaultTransferFunction;  // for segments in no group
   std::vector<SegmentGroup> groups;
   std::vector<uint32_t> hidden;
@@ -96,13 +97,19 @@ std::vector<std::string> dataSearchPath(const std::string& option);
 // wrong type or an out-of-range value, and a volume file found nowhere (saying where it looked).
 Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs = {});
 
-// A scene for a volume file alone (`topovol view VOLUME`): its contour tree at 2 % of the value
-// range, everything shown, framed, and no transfer function yet (the caller fits one to the values,
-// e.g. rampTransferFunction). Throws InputError if the file does not exist.
-Scene volumeScene(const std::string& path);
+// A scene for a volume file alone (`topovol view VOLUME`, `topovol render VOLUME`): its contour
+// tree at the suggested threshold, everything shown, and no transfer function or camera yet
+// (completeScene fills them in). Throws InputError if the file does not exist.
+Scene volumeScene(const std::string& path, const VolumeFileOptions& file = {});
 
-// Writes a scene that loadScene reads back to the same Scene (atomically).
-void saveScene(const Scene& scene, const std::string& path);
+// A scene file (.json) as loadScene reads it, or a volume file alone as volumeScene makes it (with
+// `file` for an unnamed raw file or a grid; refused for a scene file).
+Scene loadSceneOrVolume(const std::string& path, const std::vector<std::string>& dataDirs,
+                        const VolumeFileOptions& file = {});
+
+// Writes a scene that loadScene reads back to the same Scene (atomically), given the same
+// `dataDirs`: the volume's path relative to the scene's folder or a data folder when under one.
+void saveScene(const Scene& scene, const std::string& path, const std::vector<std::string>& dataDirs = {});
 
 // JSON text with each shown segment's group name and transfer function (`groups` and `shown` as
 // segmentGroups and shownSegments give them), for the metadata of exported files:

@@ -3,8 +3,9 @@
 //   volume      {"path": FILE, "dims": [X,Y,Z], "type": T, "grid": NAME, "spacing": [sx,sy,sz]}
 //               or {"generate": {"name": gaussians|phantom|noise, "dims": [X,Y,Z], "type": "uint8",
 //               "seed": 1, "count": 8, "noise": 0, "levels": 4}, "spacing": ...}     (required)
-//   topology    {"tree": "contour", "mesh": "freudenthal"|"trilinear", "persistence": 0, "relative": false}
-//   transfer_function  TF for every segment in no group                             (required)
+//   topology    {"tree": "contour", "mesh": "freudenthal"|"trilinear", "persistence": P, "relative": false}
+//               (no persistence: the suggested one, see topology/threshold_choice.h)
+//   transfer_function  TF for every segment in no group (default: fitted to the histogram)
 //   groups      [{"name": "", "segments": [ids], "transfer_function": TF}]
 //   hidden      [segment ids]
 //   camera      {"eye": [x,y,z], "target": [x,y,z], "up": [0,0,1], "fov": 30}  (default: framed)
@@ -26,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -259,10 +261,12 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     if (!parseMeshConvention(mesh, s.mesh))
       t.fail(t.keyPath("mesh") + ": unknown mesh '" + mesh + "' (freudenthal, trilinear)");
     s.relative = t.boolean("relative", false);
+    s.suggestedPersistence = !t.has("persistence");
     s.persistence = t.number("persistence", 0, 0, s.relative ? 1 : 1e308);
     t.finish();
-  }
-  s.defaultTransferFunction = readTransferFunction(r.object("transfer_function"));
+  } else
+    s.suggestedPersistence = true;
+  if (r.has("transfer_function")) s.defaultTransferFunction = readTransferFunction(r.object("transfer_function"));
   if (r.has("groups")) {
     const json& groups = r.raw("groups");
     if (!groups.is_array()) r.fail("groups must be an array");
@@ -380,7 +384,27 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& dataDir
   return readScene(doc, path, dataDirs);
 }
 
-void saveScene(const Scene& s, const std::string& path) {
+namespace {
+
+// The volume's path as a saved scene names it: relative to the scene's folder if it lies there, else
+// to the first of `dataDirs` it lies under (loadScene looks in both), else absolute.
+std::string savedVolumePath(const std::string& volume, const std::string& scenePath,
+                            const std::vector<std::string>& dataDirs) {
+  const fs::path file = fs::weakly_canonical(fs::absolute(volume));
+  auto under = [&](const fs::path& dir) -> std::optional<std::string> {
+    const fs::path relative = file.lexically_relative(fs::weakly_canonical(fs::absolute(dir)));
+    if (relative.empty() || *relative.begin() == "..") return std::nullopt;
+    return relative.string();
+  };
+  if (auto r = under(fs::absolute(scenePath).parent_path())) return *r;
+  for (const std::string& dir : dataDirs)
+    if (auto r = under(dir)) return *r;
+  return file.string();
+}
+
+}  // namespace
+
+void saveScene(const Scene& s, const std::string& path, const std::vector<std::string>& dataDirs) {
   json volume;
   if (s.volume.recipe) {
     const GenerateRecipe& r = *s.volume.recipe;
@@ -388,7 +412,7 @@ void saveScene(const Scene& s, const std::string& path) {
                           {"seed", r.seed},    {"count", r.count}, {"noise", r.noise},
                           {"levels", r.levels}};
   } else {
-    volume["path"] = fs::absolute(s.volume.path).string();
+    volume["path"] = savedVolumePath(s.volume.path, path, dataDirs);
     if (s.volume.file.layout) {
       volume["dims"] = s.volume.file.layout->dims;
       volume["type"] = scalarTypeName(s.volume.file.layout->type);
@@ -441,14 +465,22 @@ std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<G
   return json{{"segments", segments}}.dump();
 }
 
-Scene volumeScene(const std::string& path) {
+Scene volumeScene(const std::string& path, const VolumeFileOptions& file) {
   if (!fs::is_regular_file(path)) throw InputError(path + ": no such volume file");
   Scene s;
   s.file = path;
   s.volume.path = fs::absolute(path).string();  // a saved session finds it from anywhere
-  s.relative = true;
-  s.persistence = 0.02;
+  s.volume.file = file;
+  s.suggestedPersistence = true;
   return s;
+}
+
+Scene loadSceneOrVolume(const std::string& path, const std::vector<std::string>& dataDirs,
+                        const VolumeFileOptions& file) {
+  if (fs::path(path).extension() != ".json") return volumeScene(path, file);
+  if (file.layout || !file.gridName.empty())
+    throw InputError(path + ": --dims, --type and --grid are for a volume file; a scene gives them in \"volume\"");
+  return loadScene(path, dataDirs);
 }
 
 Volume loadSceneVolume(const Scene& s) {

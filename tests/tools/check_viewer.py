@@ -30,7 +30,7 @@ if WINDOW_ENV.get("TOPOVOL_SANITIZED"):
 
 
 def run(*args):
-    p = subprocess.run([*map(str, args)], capture_output=True, text=True, timeout=300)
+    p = subprocess.run([*map(str, args)], capture_output=True, text=True, timeout=300, env=WINDOW_ENV)
     if p.returncode != 0:
         sys.exit(f"{' '.join(map(str, args))}: exit {p.returncode}\n{p.stdout}\n{p.stderr}")
     return p
@@ -104,7 +104,9 @@ def check_mouse(work):
     """The panels driven through ImGui by synthetic mouse events, at the full window size."""
     steps = "function fresh\n"
     for i, step in enumerate(["tf-click 100 0.5", "tf-drag 100 0.5 120 0.8", "tf-right-click 120 0.8",
-                              "tree-click 1", "tree-ctrl-click 2", "drag 80 0", "opacity-axis 0.1\ntf-click 90 0.05"]):
+                              "tree-click 1", "tree-ctrl-click 2", "drag 80 0",
+                              # (a selection turns the editor to its segments' group: back to fresh)
+                              "clear-selection\nfunction fresh\nopacity-axis 0.1\ntf-click 90 0.05"]):
         steps += f"{step}\nsave-scene {work}/mouse{i}.json\n"
     with open(f"{work}/mouse.txt", "w") as f:
         f.write(steps + "quit\n")
@@ -258,7 +260,12 @@ def main():
             assert f.read() == g.read(), "back at exact boundaries the image differs"
         # The saved session renders on the command line as in the window (the same scene, the same
         # passes; within the golden images' tolerance, as the window keeps gradients for shading).
-        run(TOPOVOL, "render", f"{work}/a_session.json", "-o", f"{work}/cli.png")
+        # (A saved scene keeps the scene's image size and passes: the window's are given here.)
+        with open(f"{work}/a_session.json") as f:
+            saved = json.load(f)
+        assert saved["image"] == {"width": 512, "height": 512} and saved["render"]["passes"] == 16, saved
+        window_size = ["--width", 640, "--height", 400, "--passes", 2]
+        run(TOPOVOL, "render", f"{work}/a_session.json", "-o", f"{work}/cli.png", *window_size)
         p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
                             f"{work}/a_recoloured.png", f"{work}/cli.png"], capture_output=True, text=True)
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
@@ -269,7 +276,7 @@ def main():
         with open(f"{work}/a_trilinear.json") as f:
             topology = json.load(f)["topology"]
         assert topology["mesh"] == "trilinear" and topology["tree"] == "join", topology
-        run(TOPOVOL, "render", f"{work}/a_trilinear.json", "-o", f"{work}/cli_trilinear.png")
+        run(TOPOVOL, "render", f"{work}/a_trilinear.json", "-o", f"{work}/cli_trilinear.png", *window_size)
         p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
                             f"{work}/a_trilinear.png", f"{work}/cli_trilinear.png"], capture_output=True, text=True)
         assert p.returncode in (0, 1), f"the trilinear session renders otherwise on the command line:\n{p.stdout}"

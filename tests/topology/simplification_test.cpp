@@ -114,3 +114,43 @@ TEST_CASE("segment histograms count each voxel once", "[topology]") {
     CHECK(sum == s.segments[k].stats.voxelCount);
   }
 }
+
+TEST_CASE("the suggested threshold keeps the bumps of a noisy field and drops its noise", "[topology]") {
+  // Five bumps of heights 1 to 0.6 over noise of amplitude 0.01: the split tree's maxima above the
+  // suggested threshold are the five bumps.
+  const double centres[5][3] = {{8, 8, 8}, {24, 8, 10}, {8, 24, 20}, {24, 24, 26}, {16, 16, 16}};
+  uint32_t state = 12345;
+  auto noise = [&] {
+    state = state * 1664525u + 1013904223u;
+    return 0.01 * double(state >> 8) / double(1 << 24);
+  };
+  const Volume v = floatVolume({32, 32, 32}, [&](int x, int y, int z) {
+    double f = noise();
+    for (int b = 0; b < 5; ++b)
+      f = std::max(f, (1 - 0.1 * b) * gaussian(x, y, z, centres[b][0], centres[b][1], centres[b][2], 3));
+    return f;
+  });
+  const Topology t = computeTopology(v, TreeType::Split);
+  REQUIRE(t.pairs.size() > 50);  // the noise's maxima
+  const double suggested = suggestedThreshold(t);
+  const Segmentation s = segmentAtThreshold(t.tree, t.pruning, suggested, false);
+  CHECK(endsOfType(s, NodeType::Maximum) == 5);
+  CHECK(segmentCountAt(t, suggested) == s.segments.size());
+}
+
+TEST_CASE("a threshold for about N segments leaves the count nearest N", "[topology]") {
+  const Topology t = computeTopology(testVolumes(1), TreeType::Contour);
+  // Every count a threshold can give, from the distinct pruning keys (and beyond the largest).
+  std::vector<double> keys{0};
+  for (const PruningEvent& e : t.pruning.events) keys.push_back(std::nextafter(e.key, 1e300));
+  std::vector<size_t> possible;
+  for (double k : keys) possible.push_back(segmentCountAt(t, k));
+  for (size_t n = 1; n <= 60; ++n) {
+    const size_t got = segmentCountAt(t, thresholdForSegmentCount(t, n));
+    size_t best = possible[0];
+    for (size_t c : possible)
+      if (std::abs(double(c) - double(n)) < std::abs(double(best) - double(n))) best = c;
+    INFO("asked for " << n);
+    CHECK(std::abs(double(got) - double(n)) == std::abs(double(best) - double(n)));
+  }
+}

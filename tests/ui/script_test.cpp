@@ -5,6 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 
@@ -126,6 +129,31 @@ TEST_CASE("a script edits the session as the window would, and saves it", "[ui]"
   CHECK(std::find(back.hidden.begin(), back.hidden.end(), 2u) != back.hidden.end());
   CHECK(back.render.boundary == RenderSettings::Boundary::Voxel);
   CHECK(back.camera->eye != loadScene(kDefaultScene).camera->eye);
+  // The script's wait-passes and the window's size are not the scene's.
+  CHECK(back.render.passes == 16);
+  CHECK(back.render.width == 512);
+  CHECK(back.render.height == 512);
+}
+
+TEST_CASE("a saved scene names its volume relative to its folder or the data folder", "[ui]") {
+  TempFolder dir("script_paths");
+  const std::string data = std::string(TOPOVOL_SHARED_DIR) + "/data";
+  Session s({data});
+  s.imageSize = {40, 32};
+  const std::string inData = dir.file("in_data.json"), beside = dir.file("beside.json");
+  const std::string volume = dir.file("v_8x8x8_uint8.raw");
+  {
+    std::ofstream out(volume, std::ios::binary);
+    for (int i = 0; i < 512; ++i) out.put(char(i % 7 * 30));
+  }
+  const std::string nucleon = std::string(TOPOVOL_SOURCE_DIR) + "/scenes/nucleon.json";
+  REQUIRE(runWithoutWindow(dir.write("a.txt", "open " + nucleon + "\nsave-scene " + inData + "\n"), s).empty());
+  REQUIRE(runWithoutWindow(dir.write("b.txt", "open " + volume + "\nsave-scene " + beside + "\n"), s).empty());
+  std::ifstream a(inData), b(beside);
+  const std::string first((std::istreambuf_iterator<char>(a)), {}), second((std::istreambuf_iterator<char>(b)), {});
+  CHECK_THAT(first, Catch::Contains("\"path\": \"nucleon_41x41x41_uint8.raw\""));
+  CHECK_THAT(second, Catch::Contains("\"path\": \"v_8x8x8_uint8.raw\""));
+  CHECK(std::filesystem::equivalent(loadScene(inData, {data}).volume.path, data + "/nucleon_41x41x41_uint8.raw"));
 }
 
 TEST_CASE("a step that cannot run names the line; mouse steps need the window", "[ui]") {

@@ -33,7 +33,8 @@ TEST_CASE("a scene opens in the background with its segments, histograms and ima
   CHECK(s.histograms.size() == s.segmentCount() * kHistogramBins);
   CHECK(s.scene.render.width == 48);
   CHECK(s.scene.camera.has_value());
-  CHECK(s.sessionPath == kDefaultScene.substr(0, kDefaultScene.size() - 5) + ".session.json");
+  CHECK(s.sessionPath == "default.session.json");  // in the working folder, not beside the scene
+  CHECK(s.imagePath == "default.view.png");
   CHECK_FALSE(s.failed);
 }
 
@@ -135,4 +136,18 @@ TEST_CASE("the histogram counts the selection, or the edited function's segments
   s.clearSelection();
   s.histogram();
   CHECK(s.histogramSegmentCount() == s.scene.groups[0].segments.size());
+}
+
+TEST_CASE("the editor follows the selection to its group's transfer function", "[ui]") {
+  Session s({});
+  openDefault(s);
+  REQUIRE(!s.scene.groups.empty());
+  const uint32_t grouped = s.scene.groups[0].segments.at(0);
+  s.select(grouped, false);
+  CHECK(s.editing == GroupId::group(0));
+  CHECK(&s.editedTransferFunction() == &s.scene.groups[0].transferFunction);
+  const std::vector<uint32_t> free = segmentsOfGroup(s.scene, GroupId(), s.segmentCount());
+  REQUIRE(!free.empty());
+  s.select(free[0], false);
+  CHECK(s.editing.isDefault());
 }
