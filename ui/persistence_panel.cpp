@@ -41,7 +41,14 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
   float slider = float(fraction);
   if (ImGui::SliderFloat("threshold", &slider, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic))
     choice.threshold = slider;
-  ImGui::Text("%zu segments", segmentCount);
+  // "About N segments": the threshold leaving the count nearest N; "suggested": the volume's.
+  int wanted = int(std::min<size_t>(segmentCount, 1 << 30));
+  ImGui::SetNextItemWidth(110);
+  const double width = absoluteThreshold(topology, 1);  // of the value range, as fractions count
+  if (ImGui::InputInt("segments (about)", &wanted, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue) && width > 0)
+    choice.threshold = thresholdForSegmentCount(topology, size_t(std::max(wanted, 1))) / width;
+  ImGui::SameLine();
+  if (ImGui::Button("suggested") && width > 0) choice.threshold = suggestedThreshold(topology) / width;
 
   // The diagram: each pair at (birth, death), the pairs that survive the threshold above the line
   // death = birth + threshold. The most persistent kDiagramPairs are drawn (a noisy field has

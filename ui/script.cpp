@@ -21,7 +21,7 @@
 namespace topovol {
 
 // What a verb's argument must be; checked when the script is read.
-enum class Takes { Nothing, Text, Choice, ColorMap, Numbers, SegmentId, Fraction, Degrees, Passes, Factor };
+enum class Takes { Nothing, Text, Choice, ColorMap, Numbers, SegmentId, Fraction, Degrees, Count, Factor };
 
 struct ScriptContext {
   Session& session;
@@ -83,7 +83,7 @@ void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
 }
 
 // The verbs, in the order the reference lists them.
-const std::array<ScriptVerb, 31> kVerbs{{
+const std::array<ScriptVerb, 32> kVerbs{{
     {"open", "PATH", "open a scene (.json) or volume file (in the background)", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.open(s.argument), true; }},
     {"tree", "join|split|contour", "compute that tree (in the background)", Takes::Choice, true,
@@ -100,6 +100,8 @@ const std::array<ScriptVerb, 31> kVerbs{{
      }},
     {"threshold", "FRACTION", "re-simplify at this fraction of the value range", Takes::Fraction, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.setThreshold(s.numbers[0]), true; }},
+    {"segments", "N", "re-simplify at the threshold leaving about N segments", Takes::Count, true,
+     [](ScriptContext& c, const ScriptStep& s) { return c.session.setSegmentCount(size_t(s.numbers[0])), true; }},
     {"orbit", "DEGREES", "turn the camera about the up axis through the target", Takes::Degrees, true,
      [](ScriptContext& c, const ScriptStep& s) {
        orbit(*c.session.scene.camera, s.numbers[0], 0);
@@ -183,7 +185,7 @@ const std::array<ScriptVerb, 31> kVerbs{{
      [](ScriptContext& c, const ScriptStep& s) { return clickTreeArc(c, s, false), true; }},
     {"tree-ctrl-click", "ID", "ctrl-click a segment's line in the tree widget", Takes::SegmentId, true,
      [](ScriptContext& c, const ScriptStep& s) { return clickTreeArc(c, s, true), true; }},
-    {"wait-passes", "N", "refine to N passes (the scene's pass count) and wait for them", Takes::Passes, true,
+    {"wait-passes", "N", "refine to N passes (the scene's pass count) and wait for them", Takes::Count, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.waitPasses(int(s.numbers[0])); }},
     {"screenshot", "FILE", "the whole window (panels and image), .png", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) {
@@ -212,7 +214,7 @@ int numberCount(const ScriptVerb& v) {
     case Takes::SegmentId:
     case Takes::Fraction:
     case Takes::Degrees:
-    case Takes::Passes:
+    case Takes::Count:
     case Takes::Factor:
       return 1;
     default:
@@ -279,7 +281,7 @@ std::string checkArgument(ScriptStep& step) {
       return std::abs(first) <= 1e6 ? "" : name + " needs degrees from -1e6 to 1e6";
     case Takes::Factor:
       return first >= 1e-3 && first <= 1e3 ? "" : name + " needs a factor from 0.001 to 1000";
-    case Takes::Passes:
+    case Takes::Count:
       return wholeNumber(step.argument, 1 << 16) && first >= 1 ? "" : name + " needs a whole number from 1 to 65536";
     default:
       return "";

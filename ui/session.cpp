@@ -194,6 +194,11 @@ void Session::setThreshold(double fraction) {
   segmentJob_.start([this, f = scene.persistence] { return segmentAt(data.volume, data.topology, f); });
 }
 
+void Session::setSegmentCount(size_t count) {
+  const double range = absoluteThreshold(data.topology, 1);
+  setThreshold(range > 0 ? thresholdForSegmentCount(data.topology, count) / range : 0);
+}
+
 void Session::pollSegmentation() {
   std::optional<Segmented> s;
   try {

@@ -83,6 +83,8 @@ struct Session {
   // A new threshold (a fraction of the value range): re-simplified in the background from the
   // hierarchy computed once; asked for again while it runs, the latest wins.
   void setThreshold(double fraction);
+  // The threshold leaving about `count` segments (thresholdForSegmentCount), as setThreshold.
+  void setSegmentCount(size_t count);
   // Another tree: computed in the background while the current one stays shown.
   void setTree(TreeType type, MeshConvention mesh);
   // Refines to exactly `passes` passes; true once the image shown has them.

@@ -81,7 +81,7 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
     CHECK(steps.size() == (verb == "quit" ? 1u : 2u));  // a quit is added after the last step
     ++verbs;
   }
-  CHECK(verbs == 31);
+  CHECK(verbs == 32);
 }
 
 TEST_CASE("script mistakes name the file, the line and what is wrong", "[ui]") {

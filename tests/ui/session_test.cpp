@@ -151,3 +151,17 @@ TEST_CASE("the editor follows the selection to its group's transfer function", "
   s.select(free[0], false);
   CHECK(s.editing.isDefault());
 }
+
+TEST_CASE("asking for about N segments re-simplifies to the nearest count there is", "[ui]") {
+  Session s({std::string(TOPOVOL_SHARED_DIR) + "/data"});
+  test::openAndWait(s, std::string(TOPOVOL_SOURCE_DIR) + "/scenes/nucleon.json");
+  std::vector<size_t> counts;
+  for (size_t n : {1, 3, 8}) {
+    s.setSegmentCount(n);
+    test::waitFor(s, [&] { return !s.busy(); });
+    CHECK(s.segmentCount() == segmentCountAt(s.data.topology, thresholdForSegmentCount(s.data.topology, n)));
+    counts.push_back(s.segmentCount());
+  }
+  CHECK(counts[0] < counts[1]);
+  CHECK(counts[1] < counts[2]);
+}
