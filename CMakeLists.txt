@@ -35,7 +35,10 @@ endif()
 # .ci/sanitize.sh builds it in build-asan/ and runs the suite there).
 set(TOPOVOL_SANITIZERS "" CACHE STRING "sanitizers of the whole build (e.g. address,undefined)")
 if(TOPOVOL_SANITIZERS AND NOT TOPOVOL_FUZZ)
-  add_compile_options(-fsanitize=${TOPOVOL_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Invalid bool loads stay recoverable so that tests/tools/ubsan.supp can name OpenVDB's (reading
+  # a corrupt file's flag bytes); halt_on_error still stops at any other (.ci/sanitize.sh).
+  add_compile_options(-fsanitize=${TOPOVOL_SANITIZERS} -fno-sanitize-recover=all -fsanitize-recover=bool
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${TOPOVOL_SANITIZERS})
 endif()
 

@@ -11,6 +11,6 @@ cmake --build build-asan
 # AddressSanitizer aborting. The suppressions name leaks that are not ours (tests/tools/lsan.supp).
 export ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/tools/lsan.supp:print_suppressions=0
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/tools/ubsan.supp
 export TOPOVOL_SANITIZED=1  # tests that limit the address space skip that limit
 ctest --test-dir build-asan --output-on-failure -j2 "$@"
