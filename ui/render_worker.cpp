@@ -101,7 +101,9 @@ double RenderWorker::buildingSeconds() const {
 
 void RenderWorker::loop() {
   yieldToForeground();
-  static BackgroundWorkers workers;  // TBB's threads, shared by every worker
+  // TBB's threads, while this worker runs (a static observer would outlive TBB's teardown at exit,
+  // leaking its registration).
+  BackgroundWorkers workers;
   while (true) {
     std::optional<Scene> scene;
     std::shared_ptr<const Segmentation> segmentation;
