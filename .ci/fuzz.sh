@@ -5,11 +5,13 @@
 # 60) or, with RUNS, for that many executions. A finding is written to build-fuzz/findings/ and
 # makes the script fail. Installs clang-14 and its runtime if missing.
 #
-# Usage: bash .ci/fuzz.sh [SECONDS] [RUNS]
+# Usage: bash .ci/fuzz.sh [SECONDS] [RUNS] [HARNESS ...]   (default: all five)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 runs=${2:-}
+harnesses=("${@:3}")
+((${#harnesses[@]})) || harnesses=(raw_name raw_reader vdb scene script)
 missing=()
 for p in clang-14 libclang-rt-14-dev; do dpkg -s "$p" > /dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
@@ -49,7 +51,7 @@ cp tests/fuzz/regressions/*.vdb "$seeds/vdb/"
 limit=(-max_total_time="$seconds")
 [[ -n "$runs" ]] && limit=(-runs="$runs")
 status=0
-for h in raw_name raw_reader vdb scene script; do
+for h in "${harnesses[@]}"; do
   bin=build-fuzz/tests/fuzz/fuzz_$h
   [[ $h == vdb ]] && bin=build-fuzz-ub/tests/fuzz/fuzz_$h
   mkdir -p "build-fuzz/corpus/$h"
