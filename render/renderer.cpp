@@ -12,6 +12,7 @@
 
 #include "render/brick_bvh.h"
 #include "render/grids/segment_volume.h"
+#include "render/pixel_ray.h"
 #include "render/ray_marcher.h"
 #include "render/scene/scene.h"
 #include "render/segment_rule.h"
@@ -73,11 +74,6 @@ BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tabl
     out.leafSpan[c] = out.leafSpan[c].widened(2 * kReach);
   }
   return out;
-}
-
-// Jitter of pixel `pixel` in pass `pass` along dimension `dim` (0, 1: sub-pixel; 2: ray start).
-double jitter(uint64_t pixel, int pass, int dim) {
-  return unitInterval(mixBits((uint64_t(pass) << 40) ^ (pixel << 2) ^ uint64_t(dim)));
 }
 
 using Pixels = std::array<std::array<int, 2>, kPacketSize>;  // x, y
@@ -369,10 +365,9 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
     std::array<double, kPacketSize> offsets;
     std::array<std::array<float, 3>, kPacketSize> colors;
     for (int i = 0; i < n; ++i) {
-      const auto [x, y] = pixels[i];
-      const uint64_t pixel = uint64_t(y) * uint64_t(st.width) + uint64_t(x);
-      dirs[i] = camera.direction(x + jitter(pixel, pass, 0), y + jitter(pixel, pass, 1));
-      offsets[i] = jitter(pixel, pass, 2);
+      const PixelRay ray = pixelRay(camera, st.width, pixels[i][0], pixels[i][1], pass);
+      dirs[i] = ray.direction;
+      offsets[i] = ray.offset;
     }
     marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
     for (int i = 0; i < n; ++i)
