@@ -78,6 +78,9 @@ constexpr double kChunkVoxels = 64;
 
 // One ray's progress through the volume, a chunk of kChunkVoxels at a time: most rays stop
 // (opaque) long before they leave the volume, so the rest of them is never collected.
+// A sample's segment the marcher has not needed yet (its leaf's voxels all take one table).
+constexpr uint32_t kSegmentNotRead = kNoSegment - 1;
+
 struct RayState {
   Vec3 org{}, d{};    // index space; t stays the world distance from the eye
   Vec3 halfway{};     // Blinn-Phong's half vector (shading only)
@@ -95,6 +98,7 @@ struct RayState {
     float value = 0;
     std::array<float, 3> q{};  // in its leaf's block
     int32_t leaf = -1;
+    uint32_t segment = kSegmentNotRead;  // the exact rule's, once read
   } last;
 };
 
@@ -154,20 +158,44 @@ template <class T> float crossing(const MarchScene& scene, const RayState& r, in
   return float(lo + (hi - lo) * std::clamp((s - fLo) / (fHi - fLo), 0.0f, 1.0f));
 }
 
+// Where between samples k - 1 and k (as a fraction of the step) the exact rule stops giving
+// segment `before`, and the field's value there: bisection on the rule itself, for a step whose
+// two segments no single node value separates (two branches above one saddle, or a step across
+// more than one boundary).
+template <class T> std::pair<float, float> segmentChange(const MarchScene& scene, const RayState& r, int64_t k,
+                                                         uint32_t before, float valueBefore, const T* blocks) {
+  constexpr int kHalvings = 5;  // to 1/32 of the step
+  const double step = scene.settings.step, t0 = (double(k - 1) + r.offset) * step;
+  double lo = 0, hi = 1;
+  float fLo = valueBefore;
+  for (int i = 0; i < kHalvings; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const auto [leaf, q, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
+    if (leaf >= 0 && exactSegmentAt(scene, leaf, blocks, q, f) == before)
+      lo = mid, fLo = f;
+    else
+      hi = mid;
+  }
+  return {float(0.5 * (lo + hi)), fLo};
+}
+
 // With exact boundaries, the fraction of the step from the previous sample to this one that lies
-// before the boundary between their segments (the isosurface of their shared node's value), and
-// that value; nothing if the step crosses none.
+// before the boundary between their segments, and the value there (the isosurface of their shared
+// node's value where it lies between the samples; else where the rule changes); nothing if the
+// step crosses none.
 template <class T> std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, const RayState& r,
                                                                          const RayState::Sample& last, int64_t k,
                                                                          uint32_t table, int32_t leaf, const T* blocks,
-                                                                         const std::array<float, 3>& q, float value) {
+                                                                         const std::array<float, 3>& q, float value,
+                                                                         uint32_t segment) {
   if (last.k != k - 1 || last.table == table || last.leaf < 0) return std::nullopt;
-  const uint32_t before = exactSegmentAt(scene, last.leaf, blocks, last.q, last.value);
-  const uint32_t after = exactSegmentAt(scene, leaf, blocks, q, value);
-  if (before == kNoSegment || after == kNoSegment) return std::nullopt;
+  const uint32_t before =
+      last.segment != kSegmentNotRead ? last.segment : exactSegmentAt(scene, last.leaf, blocks, last.q, last.value);
+  const uint32_t after = segment != kSegmentNotRead ? segment : exactSegmentAt(scene, leaf, blocks, q, value);
+  if (before == kNoSegment || after == kNoSegment || before == after) return std::nullopt;
   const float s = sharedNodeValue(*scene.hierarchy, before, after);
-  if (!((s - last.value) * (s - value) < 0)) return std::nullopt;  // NaN, or not between them
-  return std::pair{crossing(scene, r, k, last.value, value, s, blocks), s};
+  if ((s - last.value) * (s - value) < 0) return std::pair{crossing(scene, r, k, last.value, value, s, blocks), s};
+  return segmentChange(scene, r, k, before, last.value, blocks);
 }
 
 // The sample k of a ray, read afresh (the marcher keeps what it needs as it goes; this is for a
@@ -179,8 +207,10 @@ template <class T> RayState::Sample probe(const MarchScene& scene, const RayStat
   RayState::Sample out{k, kNoTable, read.value, read.q, read.leaf};
   if (out.leaf < 0) return out;
   out.table = (*scene.tableOfLeaf)[out.leaf];
-  if (out.table == kMixedLeaf)
-    out.table = tableOf(*scene.tableOfSegment, exactSegmentAt(scene, out.leaf, blocks, out.q, out.value));
+  if (out.table == kMixedLeaf) {
+    out.segment = exactSegmentAt(scene, out.leaf, blocks, out.q, out.value);
+    out.table = tableOf(*scene.tableOfSegment, out.segment);
+  }
   return out;
 }
 
@@ -280,13 +310,14 @@ template <class T> Vec3 gradientAt(const T* block, int side, const std::array<fl
 // With exact boundaries, a step crossing one is split there: returns the part before it (the
 // previous segment's transfer function at the mean value of that part) and leaves the rest in
 // `sample`, each with its opacity corrected for its share of the step.
-template <class T> Rgba splitStep(const MarchScene& scene, const RayState& r, uint32_t table, int32_t leaf,
-                                  const T* blocks, const std::array<float, 3>& q, float value, Rgba& sample) {
+template <class T> Rgba splitStep(const MarchScene& scene, const RayState& r, uint32_t table, uint32_t segment,
+                                  int32_t leaf, const T* blocks, const std::array<float, 3>& q, float value,
+                                  Rgba& sample) {
   // Entering after a sample the marcher skipped: read that one afresh.
   const bool skipped = r.last.k != r.k - 1 ? table != kNoTable : std::isnan(r.last.value) && r.last.table != table;
   const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
   Rgba before;
-  if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value)) {
+  if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value, segment)) {
     const auto [fraction, boundary] = *split;
     if (previous.table != kNoTable) before = (*scene.tables)[previous.table].lookup(0.5f * (previous.value + boundary));
     before.alpha = correctOpacity(before.alpha, fraction);
@@ -338,17 +369,17 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
         continue;
       }
       const float value = trilinear(block, side, q[0], q[1], q[2]);
-      uint32_t table = tableOfLeaf;
+      uint32_t table = tableOfLeaf, segment = kSegmentNotRead;
       if (table == kMixedLeaf) {  // (kNoTable passes through: only the split can draw)
-        table =
-            tableOf(*scene.tableOfSegment, exact ? exactSegmentAt(scene, leaf, blocks, q, value)
-                                                 : nearestVoxelSegment(pool, uint32_t(leaf), nearestVoxel(pool, p)));
+        segment = exact ? exactSegmentAt(scene, leaf, blocks, q, value)
+                        : nearestVoxelSegment(pool, uint32_t(leaf), nearestVoxel(pool, p));
+        table = tableOf(*scene.tableOfSegment, segment);
       }
       Rgba sample = table == kNoTable ? Rgba{} : tables[table].lookup(value);
       Rgba before;
       if constexpr (exact) {
-        before = splitStep(scene, r, table, leaf, blocks, q, value, sample);
-        r.last = {r.k, table, value, q, leaf};
+        before = splitStep(scene, r, table, segment, leaf, blocks, q, value, sample);
+        r.last = {r.k, table, value, q, leaf, segment};
       }
       if (table == kNoTable && !(before.alpha > 0)) continue;
       ++samples;

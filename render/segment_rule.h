@@ -1,7 +1,8 @@
 // Which segment a ray sample belongs to: the one place that decides it, by the nearest voxel (the
-// original TopoVol) or by value (exact boundaries).
+// original TopoVol) or exactly (by its value and its component within its voxel cell).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -53,39 +54,80 @@ constexpr int kUniformWords = (kCornerCells * kCornerCells * kCornerCells + 63) 
 // (tableOfSegment: segment id -> table), so that a sample there needs no walk.
 std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment);
 
-// The exact rule (Weber et al. 2007): a sample of value f at index-space point p, whose nearest
-// voxel lies in `leaf`, takes the segment the hierarchy finds between the corners of the voxel cell
-// around p: the corner with the largest value <= f and the one with the smallest value >= f. So
-// inside a voxel cell the boundary between two segments is the isosurface at the value of their shared
-// node. `block` is the leaf's value block (BrickPool::blockSide()^3) and q the sample's position
-// in it (as the marcher computes it for interpolation); `uniform` the leaves' bits from
-// uniformCornerCells, which spare the walk where all corners take one table.
+// Two corners of a voxel cell (bit 0 = +x, 1 = +y, 2 = +z) reached from the point at `u` (in
+// [0, 1]^3) by paths in the cell along which the trilinear interpolant never rises (low) or never
+// falls (high): as it is linear along each axis, along x to the face where it is lower (higher),
+// along y on that face, along z on that edge. So each lies in the point's component of {g <= f}
+// (or {g >= f}) within the cell, which value alone cannot tell next to a face or body saddle. Ties
+// go to the corner earlier (low) or later in the vertex order, as it breaks them.
+struct CellCorners {
+  int low, high;
+};
+inline CellCorners monotoneCorners(const std::array<float, 8>& c, const std::array<float, 3>& u) {
+  const float v = u[1], w = u[2];
+  // Every difference first (straight-line code), then the choices.
+  std::array<float, 4> alongZ;  // on the edges at (x, y) = corner k & 3
+  for (int k = 0; k < 4; ++k) alongZ[k] = c[k + 4] - c[k];
+  const std::array<float, 2> alongY{(1 - w) * (c[2] - c[0]) + w * (c[6] - c[4]),   // on the face x = 0
+                                    (1 - w) * (c[3] - c[1]) + w * (c[7] - c[5])};  // x = 1
+  const float alongX =
+      (1 - w) * ((1 - v) * (c[1] - c[0]) + v * (c[3] - c[2])) + w * ((1 - v) * (c[5] - c[4]) + v * (c[7] - c[6]));
+  const int xh = alongX >= 0, xl = 1 - xh;  // a tie sends high to +x and low to -x as well
+  const int yh = int(alongY[xh] >= 0) << 1, yl = int(alongY[xl] < 0) << 1;
+  const int zh = int(alongZ[xh | yh] >= 0) << 2, zl = int(alongZ[xl | yl] < 0) << 2;
+  return {xl | yl | zl, xh | yh | zh};
+}
+
+// The exact rule: a sample of value f at index-space point p, whose nearest voxel lies in `leaf`,
+// takes the segment at f on the tree path between the segments of two corners of its voxel cell:
+// one it reaches in the cell without rising above f and one without falling below
+// (monotoneCorners; segmentOnPath). So where a cell's corners belong to segments joined at a node,
+// the boundary between them is the isosurface of that node's value, and where two branches above
+// one saddle meet in a cell (a face or body saddle) it is the separatrix between them. `block` is
+// the leaf's value block (BrickPool::blockSide()^3) and q the sample's position in it (as the
+// marcher computes it for interpolation); `uniform` the leaves' bits from uniformCornerCells,
+// which spare the rest where all corners take one table.
 template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
                                          uint32_t leaf, const T* block, const std::array<float, 3>& q, float f) {
   const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
   std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
+  std::array<float, 3> u;         // the sample within its cell
   for (int a = 0; a < 3; ++a) {
     // Truncation instead of floor(): they differ only below 0, which the clamp maps to 0 either way.
     corner[a] = std::clamp(int(q[a]) - first, 0, kCornerCells - 1);
     at[a] = corner[a] + first;
+    u[a] = std::clamp(q[a] - float(at[a]), 0.0f, 1.0f);
   }
   const uint32_t* labels = pool.cornerLabels.data() + size_t(leaf) * kCornerBlockSize;
   const int i = corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]);
-  if ((uniform[size_t(leaf) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1)  // any corner will do
-    return labels[corner[0] + kCornerBlockSide * (corner[1] + kCornerBlockSide * corner[2])];
-  float below = -INFINITY, above = INFINITY;
-  uint32_t low = kNoSegment, high = kNoSegment;
-  for (int k = 0; k < 8; ++k) {
-    const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
-    const float v = float(block[(at[0] + dx) + side * ((at[1] + dy) + side * (at[2] + dz))]);
-    const uint32_t label =
-        labels[(corner[0] + dx) + kCornerBlockSide * ((corner[1] + dy) + kCornerBlockSide * (corner[2] + dz))];
-    if (v <= f && v >= below) below = v, low = label;
-    if (v >= f && v <= above) above = v, high = label;
+  auto label = [&](int k) {
+    return labels[(corner[0] + (k & 1)) + kCornerBlockSide * ((corner[1] + ((k >> 1) & 1)) +
+                                                             kCornerBlockSide * (corner[2] + (k >> 2)))];
+  };
+  if ((uniform[size_t(leaf) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1) return label(0);  // any will do
+  // Corners of two segments, one the other's parent (most other cells): the node they share decides.
+  std::array<uint32_t, 8> l;
+  for (int k = 0; k < 8; ++k) l[k] = label(k);
+  uint32_t a = l[0], b = kNoSegment;
+  bool two = true;
+  for (int k = 1; k < 8; ++k) {
+    if (l[k] == a || l[k] == b) continue;
+    two &= b == kNoSegment;
+    b = l[k];
   }
-  if (low == kNoSegment) return high;  // f outside the corners' values (rounding): the nearer end
-  if (high == kNoSegment) return low;
-  return segmentOnPath(h, low, high, f, f - below <= above - f ? low : high);
+  if (two && b != kNoSegment && a != kNoSegment && (h.parent[a] == b || h.parent[b] == a)) {
+    const uint32_t child = h.parent[a] == b ? a : b;
+    const float node = h.saddle[child];
+    return (f > node) == (h.range[child][0] >= node) ? child : (child == a ? b : a);
+  }
+  std::array<float, 8> c;
+  for (int k = 0; k < 8; ++k)
+    c[k] = float(block[(at[0] + (k & 1)) + side * ((at[1] + ((k >> 1) & 1)) + side * (at[2] + (k >> 2)))]);
+  const CellCorners reached = monotoneCorners(c, u);
+  const uint32_t low = label(reached.low), high = label(reached.high);
+  if (low == high || high == kNoSegment) return low;
+  if (low == kNoSegment) return high;
+  return segmentOnPath(h, low, high, f, f - c[reached.low] <= c[reached.high] - f ? low : high);
 }
 
 // Fills pool.cornerLabels from every voxel's segment id.

@@ -37,6 +37,7 @@ room_tests(grids topovol_grids grids/segment_volume_test.cpp)
 room_tests(render topovol_render
   render/brick_bvh_test.cpp
   render/renderer_test.cpp
+  render/saddle_boundary_test.cpp
   render/segment_rule_test.cpp
   render/transfer_table_test.cpp
   render/visible_cells_test.cpp

@@ -1,11 +1,11 @@
 // The simplified tree's segments as a rooted hierarchy, for assigning a point to its segment by
 // value (Weber et al. 2007): root the tree at its lowest node; each segment's parent is the
 // segment on the root side of its root-side node, and its range is the values of its two nodes.
-// Inside a voxel cell whose corners belong to segments a and b, a value f belongs to the first
-// segment on the tree path a -> b whose range holds f: the boundary between two segments is the
-// isosurface at the value of the node they share, not a voxel face.
+// A sample's segment is found on the tree path between the segments of two corners of its voxel
+// cell (segmentOnPath; render/segment_rule.h picks the corners).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -39,20 +39,42 @@ inline float sharedNodeValue(const SegmentHierarchy& h, uint32_t a, uint32_t b) 
 // keeps a pathological cell from costing more than a few dozen reads.
 constexpr int kMostWalkSteps = 64;
 
-// The segment a value f takes between corner segments a (a corner with value <= f) and b (one with
-// value >= f): the first on the tree path from a to b whose range holds f, searching from both
-// ends towards their common ancestor; `fallback` if none does within kMostWalkSteps.
+// The segment holding a point of value f, given the segments a and b of two points joined to it
+// within its cell by paths that stay at or below f (a) and at or above f (b). The tree path from a
+// to b then passes the point where it goes from below f to above: of the path's segments, the one
+// after every node below f (in a generic tree those come first). Not simply the first whose range
+// holds f: beside a saddle two sibling branches both hold f. `fallback` if the path is longer than
+// kMostWalkSteps.
 inline uint32_t segmentOnPath(const SegmentHierarchy& h, uint32_t a, uint32_t b, float f, uint32_t fallback) {
-  auto holds = [&](uint32_t s) { return h.range[s][0] <= f && f <= h.range[s][1]; };
-  for (int step = 0; step < kMostWalkSteps; ++step) {
-    if (holds(a)) return a;
-    if (holds(b)) return b;
-    if (a == b) return fallback;
-    uint32_t& deeper = h.depth[a] >= h.depth[b] ? a : b;
-    if (h.parent[deeper] == kNoParent) return fallback;
-    deeper = h.parent[deeper];
+  if (a == b) return a;
+  // Neighbours (most cells): the path crosses their one shared node.
+  if (h.parent[a] == b) return h.saddle[a] < f ? b : a;
+  if (h.parent[b] == a || (h.parent[a] == h.parent[b] && h.saddle[a] == h.saddle[b])) return h.saddle[b] < f ? b : a;
+  // The path: fromA (each segment then its parent), the common ancestor, fromB reversed; two
+  // children meeting at one node (siblings, or two segments at the root node) skip the ancestor.
+  std::array<uint32_t, kMostWalkSteps> fromA, fromB;
+  int na = 0, nb = 0;
+  bool ancestor = true;
+  while (a != b) {
+    if (na + nb + 2 > kMostWalkSteps) return fallback;
+    const bool climbA = h.depth[a] >= h.depth[b];
+    const uint32_t s = climbA ? a : b;
+    if (h.parent[s] == kNoParent) {  // both at the root node: they meet there
+      fromA[na++] = a, fromB[nb++] = b, ancestor = false;
+      break;
+    }
+    (climbA ? fromA[na++] : fromB[nb++]) = s;
+    (climbA ? a : b) = h.parent[s];
   }
-  return fallback;
+  if (na > 0 && nb > 0 && h.saddle[fromA[na - 1]] == h.saddle[fromB[nb - 1]]) ancestor = false;
+  int below = 0;  // the path's nodes below f
+  for (int i = 0; i < na; ++i) below += h.saddle[fromA[i]] < f;
+  for (int i = 0; i < nb; ++i) below += h.saddle[fromB[i]] < f;
+  if (!ancestor && na > 0 && nb > 0 && h.saddle[fromA[na - 1]] < f) --below;  // one node, counted twice
+  if (below < na) return fromA[below];
+  below -= na;
+  if (ancestor && below-- == 0) return a;
+  return fromB[std::max(nb - 1 - below, 0)];
 }
 
 }  // namespace topovol

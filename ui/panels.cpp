@@ -124,6 +124,16 @@ void Panels::scenePanel(Session& s) {
     for (int c = 0; c < 3; ++c) r.background[c] = background[c];
     s.changed();
   }
+  if (const char* caveat = exactBoundaryCaveat(s.scene.mesh); exact && *caveat) {
+    ImGui::TextDisabled("exact boundaries assume the trilinear mesh (hover)");
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
+      ImGui::TextUnformatted(caveat);
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    }
+  }
   if (!s.frame().error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.frame().error.c_str());
   pathField("##scene path", s.sessionPath);
   ImGui::SameLine();

@@ -67,7 +67,7 @@ struct RenderSettings {
   double termination = 0.99;  // a ray stops once its opacity reaches this
   bool skipping = true;       // march only inside bricks (false: everywhere; the same image, slower)
   // Which segment a sample takes: voxel (the nearest voxel's, as the original TopoVol) or exact
-  // (by its value and the segment hierarchy: boundaries on the saddle-value isosurfaces).
+  // (by its value and its component within its voxel cell: render/segment_rule.h).
   enum class Boundary { Voxel, Exact } boundary = Boundary::Exact;
   Light light;
   std::array<double, 3> background{0, 0, 0};  // sRGB
@@ -87,6 +87,18 @@ struct Scene {
   std::optional<Camera> camera;  // absent: framed on the volume
   RenderSettings render;
 };
+
+// What exact boundaries assume of the tree's mesh, for the window and the README: nothing for the
+// trilinear mesh, whose tree is that of the field the renderer samples; for Freudenthal's, where
+// they can be off.
+inline const char* exactBoundaryCaveat(MeshConvention mesh) {
+  return mesh == MeshConvention::Trilinear
+             ? ""
+             : "exact boundaries follow the trilinear field the renderer samples; the Freudenthal tree is of "
+               "another interpolant, so where the two differ (a voxel face or cell whose corners connect "
+               "differently under them) a boundary can be off by up to a voxel: choose the trilinear mesh "
+               "for exact boundaries everywhere";
+}
 
 // Folders to look in for a scene's relative paths after the scene's own folder: `option` (the
 // --data argument, may be empty), then the folders of $TOPOVOL_DATA (separated by ':').

@@ -78,6 +78,7 @@ save-image {work}/{name}_exact.png
 tree join
 wait-passes 2
 save-image {work}/{name}_join.png
+save-scene {work}/{name}_join.json
 mesh trilinear
 wait-passes 2
 save-image {work}/{name}_trilinear.png
@@ -269,8 +270,12 @@ def main():
         p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
                             f"{work}/a_recoloured.png", f"{work}/cli.png"], capture_output=True, text=True)
         assert p.returncode in (0, 1), f"the saved session renders otherwise on the command line:\n{p.stdout}"
-        # Another tree type, computed in the background: the image follows.
-        assert np.abs(png_pixels(f"{work}/a_join.png", work) - recoloured).max() > 0, "the join tree changed nothing"
+        # Another tree type, computed in the background: the session follows, its groups carried to
+        # the new segments (where they cover the same voxels the image stays the same).
+        with open(f"{work}/a_join.json") as f:
+            joined = json.load(f)
+        assert joined["topology"]["tree"] == "join", joined["topology"]
+        assert {g["name"]: g for g in joined["groups"]}["shell"]["segments"], "the shell group was not carried"
         # The interpolant's tree (the trilinear mesh): computed in the background, saved with the
         # session, and the saved session renders the same on the command line.
         with open(f"{work}/a_trilinear.json") as f:

@@ -1,5 +1,5 @@
 // The segments' hierarchy: a tree rooted at the lowest node whose parents share a node with their
-// children, and the walk between two segments stopping at the one that holds a value.
+// children, and the walk between two segments finding where their tree path crosses a value.
 #include "topology/segment_hierarchy.h"
 
 #include <catch2/catch.hpp>
@@ -53,12 +53,35 @@ TEST_CASE("the segment hierarchy is a tree rooted at the lowest node", "[topolog
     CHECK(shareNode);
   }
   CHECK(roots >= 1);
-  // The walk between a peak and any segment stops at the segment holding the value.
-  for (uint32_t peak : s.peaks)
-    for (uint32_t other = 0; other < segments.size(); ++other) {
-      const float above = float(s.saddle + 1e-3), below = float(s.saddle - 1e-3);
+  // Between a peak and its parent a value above their saddle lies in the peak, one below in the
+  // parent; and the walk from any segment to a peak ends.
+  for (uint32_t peak : s.peaks) {
+    const float above = float(s.saddle + 1e-3), below = float(s.saddle - 1e-3);
+    CHECK(segmentOnPath(h, h.parent[peak], peak, above, kNoParent) == peak);
+    CHECK(segmentOnPath(h, h.parent[peak], peak, below, kNoParent) == h.parent[peak]);
+    for (uint32_t other = 0; other < segments.size(); ++other)
       CHECK(segmentOnPath(h, other, peak, above, kNoParent) != kNoParent);
-      if (h.range[other][0] <= below && below <= h.range[other][1])
-        CHECK(segmentOnPath(h, other, peak, below, 99) == other);
-    }
+  }
+}
+
+TEST_CASE("a value's segment is where the tree path between two corners' segments crosses it", "[topology]") {
+  // P [0, 0.5] at the root; red [0.5, 1] and blue [0.5, 0.8] above it at one saddle (0.5); a
+  // branch [0.3, 0.45] on P at 0.3.
+  SegmentHierarchy h;
+  h.parent = {kNoParent, 0, 0, 0};
+  h.depth = {0, 1, 1, 1};
+  h.range = {{{0, 0.5f}}, {{0.5f, 1}}, {{0.5f, 0.8f}}, {{0.3f, 0.45f}}};
+  h.saddle = {0, 0.5f, 0.5f, 0.3f};
+  const uint32_t P = 0, red = 1, blue = 2, branch = 3;
+  // A point at 0.6 joined to a red corner below it (0.55) and a blue corner above it lies in blue,
+  // though red's range holds 0.6 too: the path red -> blue goes through the saddle, below 0.6.
+  CHECK(segmentOnPath(h, red, blue, 0.6f, kNoParent) == blue);
+  CHECK(segmentOnPath(h, blue, red, 0.6f, kNoParent) == red);
+  CHECK(segmentOnPath(h, P, blue, 0.6f, kNoParent) == blue);
+  CHECK(segmentOnPath(h, P, blue, 0.4f, kNoParent) == P);
+  CHECK(segmentOnPath(h, red, red, 0.7f, kNoParent) == red);
+  // Through the common ancestor: branch -> (0.3) -> P -> (0.5) -> blue.
+  CHECK(segmentOnPath(h, branch, blue, 0.4f, kNoParent) == P);
+  CHECK(segmentOnPath(h, branch, blue, 0.6f, kNoParent) == blue);
+  CHECK(segmentOnPath(h, branch, red, 0.35f, kNoParent) == P);
 }
