@@ -17,17 +17,9 @@ for p in clang-14 libclang-rt-14-dev; do dpkg -s "$p" > /dev/null 2>&1 || missin
 if ((${#missing[@]})); then
   ${SUDO:-$( ((EUID)) && echo sudo)} apt-get install -y --no-install-recommends "${missing[@]}"
 fi
-# The VDB harness also runs without AddressSanitizer (build-fuzz-ub): a corrupt chunk length inside a
-# grid's compressed data makes OpenVDB ask `new` for exabytes, which AddressSanitizer aborts on; a
-# release build gets bad_alloc and reports the file (tests/fuzz/regressions/, checked by
-# tests/cli/test_input_limits.py).
-for variant in "build-fuzz address,undefined" "build-fuzz-ub undefined"; do
-  read -r dir sanitizers <<< "$variant"
-  CXX=clang++-14 cmake -S . -B "$dir" -G Ninja -DTOPOVOL_FUZZ=ON -DTOPOVOL_FUZZ_SANITIZERS="$sanitizers" \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
-done
+CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DTOPOVOL_FUZZ=ON -DTOPOVOL_FUZZ_SANITIZERS=address,undefined \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build build-fuzz -j2
-cmake --build build-fuzz-ub -j2 --target fuzz_vdb
 
 seeds=build-fuzz/seeds
 rm -rf "$seeds" && mkdir -p "$seeds"/{raw_name,raw_reader,vdb,scene,script} build-fuzz/findings
@@ -47,16 +39,16 @@ PY
 cp tests/fuzz/regressions/*.vdb "$seeds/vdb/"
 
 # OpenVDB leaks the nodes it had read when a grid's data turns out corrupt (not ours to fix): leaks
-# are not findings. Every other sanitizer report, a crash, a 20 s input or 2 GB is.
+# are not findings, per input or at exit. Every other sanitizer report, a crash, a 20 s input or
+# 2 GB is.
 limit=(-max_total_time="$seconds")
 [[ -n "$runs" ]] && limit=(-runs="$runs")
 status=0
 for h in "${harnesses[@]}"; do
   bin=build-fuzz/tests/fuzz/fuzz_$h
-  [[ $h == vdb ]] && bin=build-fuzz-ub/tests/fuzz/fuzz_$h
   mkdir -p "build-fuzz/corpus/$h"
   echo "fuzz_$h: ${runs:-$seconds s}"
-  if ! "$bin" "${limit[@]}" -detect_leaks=0 -rss_limit_mb=2048 -timeout=20 \
+  if ! ASAN_OPTIONS=detect_leaks=0 "$bin" "${limit[@]}" -detect_leaks=0 -rss_limit_mb=2048 -timeout=20 \
       -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$h-" "build-fuzz/corpus/$h" "$seeds/$h" \
       > "build-fuzz/fuzz_$h.log" 2>&1; then
     echo "fuzz_$h: a finding (build-fuzz/fuzz_$h.log, build-fuzz/findings/)"

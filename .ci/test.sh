@@ -8,5 +8,4 @@ cd "$(dirname "$0")/.."
 bash .ci/setup.sh --tests
 ctest --test-dir build --output-on-failure -j2
 bash .ci/sanitize.sh
-# The VDB harness is left out until its open finding is explained (README, "Fuzzing").
-bash .ci/fuzz.sh 60 "" raw_name raw_reader scene script
+bash .ci/fuzz.sh 60

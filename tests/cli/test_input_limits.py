@@ -111,19 +111,21 @@ class InputLimits(CliCase):
 
     def test_what_fuzzing_found_is_refused_or_read(self):
         """Files libFuzzer made (tests/fuzz/regressions/): OpenVDB once hung on them for hours,
-        allocated gigabytes for a string, or asked for exabytes; a `readable` one once ended in an
-        invalid free in the fuzz build and must read (as it does under the sanitizer build too)."""
+        allocated gigabytes for a string, asked for exabytes, or (`overflow`) wrote a corrupt
+        chunk past its buffer (OpenVDB 10.0's own bug; the sanitizer suite reads them all under
+        AddressSanitizer); a `readable` one once ended in an invalid free in the fuzz build and
+        must read."""
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
         for name in sorted(os.listdir(folder)):
             path = os.path.join(folder, name)
-            if "crash" in name and os.environ.get("TOPOVOL_SANITIZED"):
-                continue  # exabytes asked of AddressSanitizer's `new` abort; checked by the release suite
             if "readable" in name:
                 p = limited("analyze", path)
                 self.assertEqual(p.returncode, 0, p.stderr)
                 self.assertIn("5x4x3 float32", p.stdout)
             else:
-                self.assert_refused(path, says=("not a readable OpenVDB file",))
+                # an overflow: refused by TopoVol's chunk reader before reading the chunk
+                chunk = ("uncompressed blosc chunk",) if "overflow" in name else ()
+                self.assert_refused(path, says=("not a readable OpenVDB file", *chunk))
 
     def test_fifos_are_refused_without_opening(self):
         for name, args in (("v.vdb", ["analyze"]), ("v_4x4x4_uint8.raw", ["analyze"])):
