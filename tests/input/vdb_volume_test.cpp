@@ -6,6 +6,9 @@
 
 #include <openvdb/openvdb.h>
 
+#include <string>
+#include <vector>
+
 #include "tests/support/temp_folder.h"
 
 using namespace topovol;
@@ -30,4 +33,39 @@ TEST_CASE("a double grid keeps values beyond float's range", "[input]") {
   CHECK(v.valueAt(0) == -1e300);
   CHECK(v.valueAt(2) == 1e300);
   CHECK(v.valueAt(1 + 3 * 1 + 6 * 1) == 0 + 1 + 2);
+}
+
+// TopoVol's chunk readers (openvdb_chunks.cpp) take the place of OpenVDB's: every compression
+// OpenVDB writes reads back the same values, chunks stored compressed (a smooth ramp) and
+// uncompressed (noise, which compresses to no less) alike.
+TEST_CASE("grids read back under every compression OpenVDB writes", "[input]") {
+  openvdb::initialize();
+  const topovol::test::TempFolder dir("vdb_chunks");
+  auto grid = openvdb::FloatGrid::create(0.0f);
+  grid->setName("density");
+  auto acc = grid->getAccessor();
+  uint32_t noise = 12345;
+  for (int z = 0; z < 20; ++z)
+    for (int y = 0; y < 20; ++y)
+      for (int x = 0; x < 40; ++x) {
+        noise = noise * 1664525u + 1013904223u;
+        acc.setValue({x, y, z}, x < 20 ? float(x + y + z) : float(noise >> 8) / 65536.0f);
+      }
+  using openvdb::io::COMPRESS_ACTIVE_MASK, openvdb::io::COMPRESS_BLOSC, openvdb::io::COMPRESS_ZIP;
+  for (const uint32_t compression : std::vector<uint32_t>{0, COMPRESS_ZIP, COMPRESS_BLOSC, COMPRESS_ZIP | COMPRESS_ACTIVE_MASK,
+                                                         COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK}) {
+    INFO("compression " << compression);
+    const std::string path = dir.file("grid_" + std::to_string(compression) + ".vdb");
+    openvdb::io::File file(path);
+    file.setCompression(compression);
+    file.write({grid});
+    file.close();
+    const Volume v = readVdbVolume(path, "");
+    REQUIRE(v.dims == Dims{40, 20, 20});
+    int64_t differing = 0;
+    for (int z = 0; z < 20; ++z)
+      for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 40; ++x) differing += v.valueAt(x + 40 * (y + 20 * z)) != double(acc.getValue({x, y, z}));
+    CHECK(differing == 0);
+  }
 }

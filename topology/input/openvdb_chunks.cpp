@@ -24,58 +24,51 @@ namespace io {
 
 namespace {
 
-// The chunk's length as the file gives it: negative for values stored uncompressed. Such a chunk
-// is read (or skipped) only if it is the expected size; returns true once it is.
-bool readPlainChunk(std::istream& is, char* data, size_t numBytes, int64_t length, const char* what) {
-  if (length > 0) return false;
-  if (uint64_t(-length) != numBytes)
-    OPENVDB_THROW(RuntimeError,
-                  "Expected a " << numBytes << "-byte uncompressed " << what << " chunk, the file gives " << -length);
-  if (data == nullptr)
-    is.seekg(-length, std::ios_base::cur);
-  else
-    is.read(data, -length);
-  return true;
-}
-
-// The chunk's length, refused past what compressing numBytes can give (OpenVDB stores a chunk
-// compressed only when that is smaller; blosc adds a 16-byte header): a corrupt length would
-// otherwise ask for exabytes.
-int64_t chunkLength(std::istream& is, size_t numBytes, const char* what) {
-  int64_t length = 0;
+// Reads one chunk's length (negative: stored uncompressed) and then, if it is stored uncompressed
+// and of the expected size, its values into `data`; if data is null, skips the chunk. Otherwise
+// returns the compressed bytes (their count in `length`), refusing a length past what compressing
+// numBytes can give (OpenVDB stores a chunk compressed only when that is smaller; blosc adds a
+// 16-byte header), which would otherwise ask for exabytes.
+std::unique_ptr<char[]> compressedChunk(std::istream& is, char* data, size_t numBytes, const char* what,
+                                        int64_t& length) {
   is.read(reinterpret_cast<char*>(&length), 8);
   if (!is.good()) OPENVDB_THROW(RuntimeError, "Stream failure reading the size of a " << what << " chunk");
+  if (length <= 0 && uint64_t(-length) != numBytes)
+    OPENVDB_THROW(RuntimeError,
+                  "Expected a " << numBytes << "-byte uncompressed " << what << " chunk, the file gives " << -length);
   if (length > 0 && uint64_t(length) > numBytes + numBytes / 100 + 64)
     OPENVDB_THROW(RuntimeError, "A " << what << " chunk of " << length << " bytes for " << numBytes << " bytes of values");
-  return length;
+  const int64_t stored = length <= 0 ? -length : length;
+  if (data == nullptr) {
+    is.seekg(stored, std::ios_base::cur);
+    return nullptr;
+  }
+  if (length <= 0) {
+    is.read(data, stored);
+    return nullptr;
+  }
+  std::unique_ptr<char[]> compressed(new char[size_t(length)]);
+  is.read(compressed.get(), length);
+  return compressed;
 }
 
 }  // namespace
 
 void unzipFromStream(std::istream& is, char* data, size_t numBytes) {
-  const int64_t length = chunkLength(is, numBytes, "zip");
-  if (readPlainChunk(is, data, numBytes, length, "zip")) return;
-  if (data == nullptr) {
-    is.seekg(length, std::ios_base::cur);
-    return;
-  }
-  std::unique_ptr<Bytef[]> zipped(new Bytef[size_t(length)]);
-  is.read(reinterpret_cast<char*>(zipped.get()), length);
+  int64_t length = 0;
+  const std::unique_ptr<char[]> zipped = compressedChunk(is, data, numBytes, "zip", length);
+  if (!zipped) return;
   uLongf unzipped = numBytes;
-  const int status = uncompress(reinterpret_cast<Bytef*>(data), &unzipped, zipped.get(), uLongf(length));
+  const int status = uncompress(reinterpret_cast<Bytef*>(data), &unzipped,
+                                reinterpret_cast<const Bytef*>(zipped.get()), uLongf(length));
   if (status != Z_OK || unzipped != numBytes)
     OPENVDB_THROW(RuntimeError, "Expected to decompress " << numBytes << " bytes of a zip chunk, got " << unzipped);
 }
 
 void bloscFromStream(std::istream& is, char* data, size_t numBytes) {
-  const int64_t length = chunkLength(is, numBytes, "blosc");
-  if (readPlainChunk(is, data, numBytes, length, "blosc")) return;
-  if (data == nullptr) {
-    is.seekg(length, std::ios_base::cur);
-    return;
-  }
-  std::unique_ptr<char[]> compressed(new char[size_t(length)]);
-  is.read(compressed.get(), length);
+  int64_t length = 0;
+  const std::unique_ptr<char[]> compressed = compressedChunk(is, data, numBytes, "blosc", length);
+  if (!compressed) return;
   size_t decoded = 0;
   if (blosc_cbuffer_validate(compressed.get(), size_t(length), &decoded) != 0 || decoded != numBytes)
     OPENVDB_THROW(RuntimeError, "A blosc chunk of " << length << " bytes that does not decode to " << numBytes);
