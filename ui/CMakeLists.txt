@@ -15,6 +15,7 @@ add_library(topovol_ui STATIC
   scripted_pointer.cpp
   session.cpp
   transfer_function_panel.cpp
+  tree_layout.cpp
   tree_panel.cpp
   viewer_loading.cpp
   window.cpp

@@ -50,6 +50,21 @@ template <class F> void saveTo(Session& s, const std::string& path, F&& write) {
   }
 }
 
+// Each segment's line in the tree: its group's transfer function at the middle of its values,
+// faint where hidden.
+std::vector<std::array<float, 4>> segmentColours(const Scene& scene, const Segmentation& segmentation) {
+  const size_t n = segmentation.segments.size();
+  const std::vector<GroupId> groups = segmentGroups(scene, n);
+  const std::vector<char> shown = shownSegments(scene, n);
+  std::vector<std::array<float, 4>> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const RegionStats& st = segmentation.segments[i].stats;
+    const Rgba c = evaluate(groupTransferFunction(scene, groups[i]), 0.5 * (st.valueMin + st.valueMax));
+    out[i] = {c.rgb[0], c.rgb[1], c.rgb[2], shown[i] ? 1.0f : 0.3f};
+  }
+  return out;
+}
+
 }  // namespace
 
 void Panels::follow(const Session& s) {
@@ -60,7 +75,7 @@ void Panels::follow(const Session& s) {
   if (drawnScene_ != s.sceneVersion) transferFunctions = {};
   if (plottedTopology_ != s.topologyVersion) persistence.reset();
   if (laidOutSegmentation_ != s.segmentationVersion && s.loaded())
-    tree.layout(s.data.topology.tree, *s.segmentation, s.data.topology.valueRange);
+    tree.layout(s.data.topology.valueRange);
   plottedTopology_ = s.topologyVersion;
   laidOutSegmentation_ = s.segmentationVersion;
 }
@@ -189,7 +204,8 @@ void Panels::treePanel(Session& s) {
   ImGui::SetNextWindowPos(ImVec2(float(s.imageSize[0]) - 370, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360, l.treeHeight), ImGuiCond_FirstUseEver);
   ImGui::Begin("Tree");
-  if (const std::optional<TreeClick> click = tree.draw(s.data.topology.tree, *s.segmentation, s.selection))
+  if (const std::optional<TreeClick> click =
+          tree.draw(s.data.topology.tree, *s.segmentation, s.selection, segmentColours(s.scene, *s.segmentation)))
     s.select(click->segment, click->add);
   if (ImGui::Button("clear selection")) s.clearSelection();
   ImGui::SameLine();

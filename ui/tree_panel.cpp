@@ -7,63 +7,32 @@
 
 #include <imgui.h>
 
+#include "render/scene/scene.h"
+
 namespace topovol {
 
-void TreePanel::layout(const Tree& tree, const Segmentation& segmentation, std::array<double, 2> valueRange) {
-  const auto& segments = segmentation.segments;
-  const auto& nodes = tree.nodes;
-  nodeAt_.assign(nodes.size(), {-1, -1});
-  if (segments.empty() || segments.size() > kMostDrawn) return;
-  std::vector<std::vector<uint32_t>> arcsOf(nodes.size());
-  for (uint32_t s = 0; s < segments.size(); ++s) {
-    arcsOf[segments[s].lowerNode].push_back(s);
-    arcsOf[segments[s].upperNode].push_back(s);
-  }
-  int32_t root = segments[0].lowerNode;
-  for (const Segment& s : segments)
-    if (nodes[s.lowerNode].rank < nodes[root].rank) root = s.lowerNode;
-  // Iterative depth-first search from the lowest node: leaves get consecutive x, inner nodes the
-  // mean of their children's.
-  std::vector<char> seen(nodes.size(), 0);
-  std::vector<std::pair<int32_t, size_t>> stack{{root, 0}};
-  std::vector<double> sum(nodes.size(), 0);
-  std::vector<int> children(nodes.size(), 0);
-  int leaves = 0;
-  seen[root] = 1;
-  while (!stack.empty()) {
-    auto& [node, next] = stack.back();
-    if (next < arcsOf[node].size()) {
-      const Segment& s = segments[arcsOf[node][next++]];
-      const int32_t other = s.lowerNode == node ? s.upperNode : s.lowerNode;
-      if (!seen[other]) {
-        seen[other] = 1;
-        stack.push_back({other, 0});
-      }
-      continue;
-    }
-    const int32_t done = node;
-    stack.pop_back();
-    nodeAt_[done][0] = children[done] ? float(sum[done] / children[done]) : float(leaves++);
-    if (!stack.empty()) {
-      sum[stack.back().first] += nodeAt_[done][0];
-      ++children[stack.back().first];
-    }
-  }
-  const double span = std::max(valueRange[1] - valueRange[0], 1e-300);
-  for (size_t n = 0; n < nodes.size(); ++n)
-    if (seen[n])
-      nodeAt_[n] = {leaves > 1 ? nodeAt_[n][0] / float(leaves - 1) : 0.5f,
-                    float((nodes[n].value - valueRange[0]) / span)};
+void TreePanel::layout(std::array<double, 2> valueRange) {
+  valueRange_ = valueRange;
+  stale_ = true;
 }
 
 std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& segmentation,
-                                         const std::vector<uint32_t>& selection) const {
+                                         const std::vector<uint32_t>& selection,
+                                         const std::vector<std::array<float, 4>>& colours) const {
   const auto& segments = segmentation.segments;
-  if (segments.size() > kMostDrawn || nodeAt_.size() != tree.nodes.size()) {
+  if (segments.size() > kMostDrawn) {
     ImGui::TextWrapped("%zu segments: too many to draw; raise the threshold.", segments.size());
     return std::nullopt;
   }
-  const ImVec2 o = ImGui::GetCursorScreenPos(), size(std::max(ImGui::GetContentRegionAvail().x, 100.0f), 220);
+  // The rest of the panel, less two lines for the buttons and the labels' note.
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const ImVec2 o = ImGui::GetCursorScreenPos(), size(std::max(ImGui::GetContentRegionAvail().x, 100.0f),
+                                                     std::max(ImGui::GetContentRegionAvail().y - 2 * line, 120.0f));
+  if (stale_ || size_[0] != size.x || size_[1] != size.y || layout_.nodeAt.size() != tree.nodes.size()) {
+    layout_ = layoutTree(tree, segmentation, valueRange_, {size.x, size.y},
+                         {ImGui::CalcTextSize("0").x, ImGui::GetTextLineHeight()}, kMostDrawn);
+    stale_ = false;
+  }
   corner_ = {o.x, o.y};
   size_ = {size.x, size.y};
   ImGui::InvisibleButton("##tree", size);
@@ -87,22 +56,21 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
   for (uint32_t id : selection)
     if (id < picked.size()) picked[id] = 1;
   for (uint32_t s = 0; s < segments.size(); ++s) {
+    const std::array<float, 4> c = s < colours.size() ? colours[s] : std::array<float, 4>{0.6f, 0.6f, 0.7f, 1};
     const ImU32 colour = picked[s]      ? IM_COL32(255, 200, 60, 255)
                          : s == nearest ? IM_COL32(255, 255, 255, 255)
-                                        : IM_COL32(140, 150, 170, 255);
+                                        : ImGui::ColorConvertFloat4ToU32(ImVec4(linearToSrgb(c[0]), linearToSrgb(c[1]),
+                                                                                linearToSrgb(c[2]), c[3]));
     draw->AddLine(at(segments[s].lowerNode), at(segments[s].upperNode), colour,
-                  picked[s] || s == nearest ? 3.0f : 1.5f);
+                  picked[s] || s == nearest ? 3.0f : 2.0f);
   }
   for (const Segment& s : segments)
-    for (int32_t n : {s.lowerNode, s.upperNode}) {
-      draw->AddCircleFilled(at(n), 3, IM_COL32(200, 210, 230, 255));
-      if (segments.size() <= kMostLabelled) {  // type and value, as in the simplified tree
-        const NodeType type = n == s.lowerNode ? s.lowerType : s.upperType;
-        char label[64];
-        std::snprintf(label, sizeof label, "%s %g", std::string(nodeTypeName(type)).c_str(), tree.nodes[n].value);
-        draw->AddText(ImVec2(at(n).x + 5, at(n).y - 7), IM_COL32(170, 180, 200, 255), label);
-      }
-    }
+    for (int32_t n : {s.lowerNode, s.upperNode}) draw->AddCircleFilled(at(n), 3, IM_COL32(200, 210, 230, 255));
+  for (const LabelBox& label : layout_.labels)
+    draw->AddText(ImVec2(corner_[0] + label.lo[0], corner_[1] + label.lo[1]),
+                  label.ofArc ? IM_COL32(230, 200, 120, 255) : IM_COL32(170, 180, 200, 255), label.text.c_str());
+  if (layout_.labelsLeftOut > 0)
+    ImGui::TextDisabled("%lld labels left out (no room without overlap)", (long long)layout_.labelsLeftOut);
   if (nearest < 0) return std::nullopt;
   const Segment& s = segments[nearest];
   ImGui::SetTooltip("segment %lld: %lld voxels, values %g .. %g", (long long)nearest, (long long)s.stats.voxelCount,
@@ -111,14 +79,13 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
   return TreeClick{uint32_t(nearest), ImGui::GetIO().KeyCtrl};
 }
 
-std::array<float, 2> TreePanel::screenAt(int32_t node) const {  // room on the right for labels
-  return {corner_[0] + 8 + nodeAt_[node][0] * (size_[0] - 80),
-          corner_[1] + 8 + (1 - nodeAt_[node][1]) * (size_[1] - 16)};
+std::array<float, 2> TreePanel::screenAt(int32_t node) const {
+  return {corner_[0] + layout_.nodeAt[node][0], corner_[1] + layout_.nodeAt[node][1]};
 }
 
 std::optional<std::array<float, 2>> TreePanel::arcMiddle(const Segment& segment) const {
-  if (size_[0] == 0 || size_t(std::max(segment.lowerNode, segment.upperNode)) >= nodeAt_.size() ||
-      nodeAt_[segment.lowerNode][0] < 0)
+  if (size_[0] == 0 || size_t(std::max(segment.lowerNode, segment.upperNode)) >= layout_.nodeAt.size() ||
+      layout_.nodeAt[segment.lowerNode][0] < 0)
     return std::nullopt;
   const std::array<float, 2> a = screenAt(segment.lowerNode), b = screenAt(segment.upperNode);
   return std::array<float, 2>{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
