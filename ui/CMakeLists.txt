@@ -10,6 +10,7 @@ add_library(topovol_ui STATIC
   edit_history.cpp
   panels.cpp
   persistence_panel.cpp
+  plot_axes.cpp
   render_worker.cpp
   script.cpp
   scripted_pointer.cpp

@@ -7,6 +7,8 @@
 
 #include <imgui.h>
 
+#include "ui/plot_axes.h"
+
 namespace topovol {
 
 PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType treeShown, MeshConvention meshShown,
@@ -33,11 +35,6 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
       curve_.push_back(p == points.end() ? 0.0f : float(std::log10(1.0 + double(p->pairCount))));
     }
   }
-  ImGui::PlotLines("##curve", curve_.data(), int(curve_.size()), 0, "pairs (log10) above the threshold", 0.0f, FLT_MAX,
-                   ImVec2(340, 100));
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  const float x = lo.x + float(fraction) * (hi.x - lo.x);
-  ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 200, 60, 255), 2.0f);
   float slider = float(fraction);
   if (ImGui::SliderFloat("threshold", &slider, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic))
     choice.threshold = slider;
@@ -50,8 +47,8 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
   ImGui::SameLine();
   if (ImGui::Button("suggested") && width > 0) choice.threshold = suggestedThreshold(topology) / width;
 
-  // The diagram: each pair at (birth, death), the pairs that survive the threshold above the line
-  // death = birth + threshold. The most persistent kDiagramPairs are drawn (a noisy field has
+  // The diagram: each pair at (birth, death), the pairs that survive the threshold beyond the lines
+  // |death - birth| = threshold. The most persistent kDiagramPairs are drawn (a noisy field has
   // hundreds of thousands).
   if (diagram_.empty()) {
     std::vector<PersistencePair> pairs = topology.pairs;
@@ -63,18 +60,45 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
       diagram_.push_back(
           {float((pairs[i].birthValue - range[0]) / span), float((pairs[i].deathValue - range[0]) / span)});
   }
-  const float size = 160;
-  const ImVec2 o = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("##diagram", ImVec2(size, size));
+  // The two plots share the rest of the panel: the curve two fifths, the diagram the rest.
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float curveHeight = std::max(90.0f, 0.4f * avail.y), diagramHeight = std::max(120.0f, avail.y - curveHeight - 8);
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  auto at = [&](float px, float py) { return ImVec2(o.x + px * size, o.y + (1 - py) * size); };
-  draw->AddRect(o, ImVec2(o.x + size, o.y + size), IM_COL32(120, 120, 130, 255));
-  draw->AddLine(at(0, 0), at(1, 1), IM_COL32(120, 120, 130, 255));
-  const float t = float(fraction);
-  draw->AddLine(at(0, t), at(1 - t, 1), IM_COL32(255, 200, 60, 255), 2.0f);
-  for (const auto& [bx, dy] : diagram_)
-    draw->AddRectFilled(at(bx, dy), ImVec2(at(bx, dy).x + 2, at(bx, dy).y + 2),
-                        dy - bx >= t ? IM_COL32(255, 255, 255, 255) : IM_COL32(110, 110, 120, 255));
+  const ImU32 threshold = IM_COL32(255, 200, 60, 255);
+  {
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##curve", ImVec2(avail.x, curveHeight));
+    const float highest = curve_.empty() ? 1 : std::max(*std::max_element(curve_.begin(), curve_.end()), 0.3f);
+    const auto [l, t, r, b] = drawPlotFrame({o.x, o.y}, {avail.x, curveHeight}, {0, span, "persistence"},
+                                            {0, highest, "pairs", true});
+    std::vector<ImVec2> line;
+    for (size_t i = 0; i < curve_.size(); ++i)
+      line.push_back(ImVec2(l + (r - l) * float(i) / float(curve_.size() - 1), b - (b - t) * curve_[i] / highest));
+    draw->AddPolyline(line.data(), int(line.size()), IM_COL32(200, 210, 230, 255), 0, 1.5f);
+    const float x = l + float(fraction) * (r - l);
+    draw->AddLine(ImVec2(x, t), ImVec2(x, b), threshold, 2.0f);
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (ImGui::IsItemHovered() && mouse.x >= l && mouse.x <= r && !curve_.empty()) {
+      const size_t i = size_t(std::lround((mouse.x - l) / (r - l) * float(curve_.size() - 1)));
+      ImGui::SetTooltip("persistence %s: %.0f pairs above", tickLabel(span * double(i) / double(curve_.size() - 1)).c_str(),
+                        std::pow(10.0, double(curve_[std::min(i, curve_.size() - 1)])) - 1);
+    }
+  }
+  {
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    const float side = std::min(avail.x, diagramHeight + 60);  // the data area about square
+    ImGui::InvisibleButton("##diagram", ImVec2(side, diagramHeight));
+    const auto [l, t, r, b] =
+        drawPlotFrame({o.x, o.y}, {side, diagramHeight}, {range[0], range[1], "birth"}, {range[0], range[1], "death"});
+    auto at = [&](float px, float py) { return ImVec2(l + px * (r - l), b - py * (b - t)); };
+    draw->AddLine(at(0, 0), at(1, 1), IM_COL32(120, 120, 130, 255));
+    const float f = float(fraction);
+    draw->AddLine(at(0, f), at(1 - f, 1), threshold, 2.0f);
+    draw->AddLine(at(f, 0), at(1, 1 - f), threshold, 2.0f);
+    for (const auto& [bx, dy] : diagram_)
+      draw->AddRectFilled(at(bx, dy), ImVec2(at(bx, dy).x + 2, at(bx, dy).y + 2),
+                          std::abs(dy - bx) >= f ? IM_COL32(255, 255, 255, 255) : IM_COL32(110, 110, 120, 255));
+  }
   return choice;
 }
 
