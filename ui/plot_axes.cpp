@@ -51,7 +51,12 @@ std::array<float, 4> drawPlotFrame(std::array<float, 2> corner, std::array<float
     return a.hi > a.lo ? (p - a.lo) / (a.hi - a.lo) : 0.5;
   };
   auto ticksOf = [](const Axis& a, int most) {
-    return a.logCounts ? decadeTicks(std::pow(10.0, a.hi) - 1) : niceTicks(a.lo, a.hi, most);
+    if (!a.logCounts) return niceTicks(a.lo, a.hi, most);
+    const std::vector<double> all = decadeTicks(std::pow(10.0, a.hi) - 1);
+    std::vector<double> every;  // every k-th decade, as many as there is room for
+    const size_t k = (all.size() + size_t(most) - 1) / size_t(most);
+    for (size_t i = 0; i < all.size(); i += k) every.push_back(all[i]);
+    return every;
   };
   for (const double v : ticksOf(x, std::max(2, int((right - left) / (digit * 7))))) {
     const float px = left + float(position(x, v)) * (right - left);
