@@ -203,6 +203,13 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   st.segmentCount = segmentation.segments.size();
   segmentGroups(scene, st.segmentCount);  // fail on bad ids before the heavy work
   st.built = options.allSegments ? std::vector<char>(st.segmentCount, 1) : shownSegments(scene, st.segmentCount);
+  // Stage k of kBuildStages: k - 1 done.
+  auto stage = [&](int k, const char* name) {
+    if (!options.progress) return;
+    options.progress->begin(name, kBuildStages, "stages");
+    options.progress->advance(k - 1);
+  };
+  stage(1, "segment grids");
   const int border = (scene.render.shading || options.gradients) ? 2 : 1;
   {
     const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact;
@@ -211,8 +218,10 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
     st.memory.grids = values.bytes + segments.bytes;
     st.memory.gridLeaves = values.leaves + segments.leaves;
     st.memory.activeVoxels = segments.activeVoxels;
+    stage(2, "bricks");
     st.pool = segmentVolume.bricks();  // the grids go; the marcher reads only the bricks
   }
+  stage(3, "corner labels");
   if (scene.render.boundary == RenderSettings::Boundary::Exact) {
     addCornerLabels(st.pool, segmentation.voxelSegment);
     st.hierarchy = segmentHierarchy(segmentation);
@@ -231,6 +240,7 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   st.march.tableOfLeaf = &st.tableOfLeaf;
   st.march.origin = volume.origin;
   st.march.spacing = volume.spacing;
+  stage(4, "Embree bricks");
   setScene(scene);
 }
 

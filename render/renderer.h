@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/image.h"
+#include "topology/base/base.h"
 #include "render/scene/scene.h"
 #include "topology/input/input.h"
 #include "topology/topology.h"
@@ -19,7 +20,11 @@ struct RendererOptions {
   bool allSegments = false;  // grids for hidden segments too, so that showing one needs no rebuild
   bool gradients = false;    // keep what shading needs even when the scene does not shade
   int previewFactor = 4;     // the preview casts one ray per previewFactor^2 pixels
+  Progress* progress = nullptr;  // told each of the build's kBuildStages stages as it starts
 };
+
+// The renderer's build: segment grids, bricks, corner labels (exact boundaries), Embree scene.
+constexpr int kBuildStages = 4;
 
 struct PassStats {
   double seconds = 0;

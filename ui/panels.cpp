@@ -120,9 +120,10 @@ void Panels::scenePanel(Session& s) {
     return;
   }
   RenderSettings& r = s.scene.render;
-  if (const double building = s.renderBuildSeconds(); building >= 0) {
-    const std::string text = "building the segment grids and bricks: " + std::to_string(int(building)) + " s";
-    ImGui::ProgressBar(0, ImVec2(-1, 0), text.c_str());
+  if (const std::optional<Progress::Snapshot> b = s.renderBuild()) {
+    const std::string text = "building " + b->stage + " (" + std::to_string(b->done + 1) + "/" +
+                             std::to_string(b->total) + "), " + std::to_string(int(b->seconds)) + " s";
+    ImGui::ProgressBar(b->total > 0 ? float(b->done) / float(b->total) : 0, ImVec2(-1, 0), text.c_str());
   }
   ImGui::Text("passes %d / %d, %.1f ms per pass", s.frame().passes, r.passes, s.frame().msPerPass);
   float stepSize = float(r.step);

@@ -1,7 +1,6 @@
 // The render thread: takes scenes, renders passes, hands out the latest image.
 #include "ui/render_worker.h"
 
-#include <chrono>
 
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -86,17 +85,9 @@ std::shared_ptr<const Frame> RenderWorker::latest(uint64_t version) const {
   return frame_;
 }
 
-namespace {
-int64_t nowNanoseconds() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-}  // namespace
-
-double RenderWorker::buildingSeconds() const {
-  const int64_t since = buildingSince_;
-  if (since < 0) return -1;
-  return double(nowNanoseconds() - since) * 1e-9;
+std::optional<Progress::Snapshot> RenderWorker::building() const {
+  if (!building_) return std::nullopt;
+  return buildProgress_.snapshot();
 }
 
 void RenderWorker::loop() {
@@ -123,9 +114,11 @@ void RenderWorker::loop() {
       // A new segmentation, or a scene the renderer was not built for (exact boundaries asked of
       // one built for voxel ones): build it again.
       if (newSegmentation || (scene && !renderer_->canApply(*scene))) {
-        buildingSince_ = nowNanoseconds();
-        renderer_ = std::make_unique<Renderer>(volume_, *segmentation_, *scene, everything());
-        buildingSince_ = -1;
+        building_ = true;
+        RendererOptions options = everything();
+        options.progress = &buildProgress_;
+        renderer_ = std::make_unique<Renderer>(volume_, *segmentation_, *scene, options);
+        building_ = false;
       }
       if (scene) {  // a change: apply it, and show a preview at once
         renderer_->setScene(*scene);
@@ -142,7 +135,7 @@ void RenderWorker::loop() {
       }
       error_.clear();
     } catch (const std::exception& e) {  // a scene the renderer refuses: say so, keep the last image
-      buildingSince_ = -1;
+      building_ = false;
       error_ = e.what();
       targetPasses_ = 0;
       if (frame_) *next = *frame_;  // the last image, with the message

@@ -43,8 +43,9 @@ class RenderWorker {
   uint64_t rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene);
   // The latest frame if it is newer than `version`, else null.
   std::shared_ptr<const Frame> latest(uint64_t version) const;
-  // How long the renderer has been building (segment grids, bricks, Embree scene), or -1.
-  double buildingSeconds() const;
+  // While the renderer builds (segment grids, bricks, Embree scene): its stage, the stages done
+  // of kBuildStages and the stage's seconds; nothing otherwise.
+  std::optional<Progress::Snapshot> building() const;
 
  private:
   void loop();
@@ -63,7 +64,8 @@ class RenderWorker {
   int targetPasses_ = 0;
   bool stop_ = false;
   std::atomic<bool> cancel_{false};         // set by update(): the pass in progress is for an old view
-  std::atomic<int64_t> buildingSince_{-1};  // steady-clock nanoseconds, -1 when not building
+  Progress buildProgress_;
+  std::atomic<bool> building_{false};
   std::shared_ptr<const Frame> frame_;      // shared with the UI, never changed once published
   std::thread thread_;
 };

@@ -56,7 +56,9 @@ struct Session {
   bool opening() const { return loadJob_.running() || treeJob_.running(); }            // the open button waits
   double treeSeconds() const { return treeJob_.running() ? treeJob_.seconds() : -1; }  // -1: no tree computing
   bool simplifying() const { return segmentJob_.running(); }
-  double renderBuildSeconds() const { return worker_ ? worker_->buildingSeconds() : -1; }  // -1: not building
+  std::optional<Progress::Snapshot> renderBuild() const {  // nothing when not building
+    return worker_ ? worker_->building() : std::nullopt;
+  }
   size_t segmentCount() const { return segmentation ? segmentation->segments.size() : 0; }
 
   // What is shown: the scene, and with a selection only the selected segments.

@@ -260,3 +260,17 @@ TEST_CASE("a scene naming segments that do not exist is an error naming the scen
   CHECK_THROWS_WITH(Renderer(v, seg.segmentation, bad),
                     Catch::Contains("groups[1]") && Catch::Contains("already in groups[0]"));
 }
+
+TEST_CASE("the renderer's build tells its stages", "[render]") {
+  const Volume v = test::twoBumps();
+  const Scene s = test::segmentedScene(v);
+  const test::Segmented seg = test::segment(v, s);
+  Progress progress;
+  RendererOptions options;
+  options.progress = &progress;
+  const Renderer r(v, seg.segmentation, s, options);
+  const Progress::Snapshot last = progress.snapshot();
+  CHECK(last.stage == "Embree bricks");
+  CHECK(last.total == kBuildStages);
+  CHECK(last.done == kBuildStages - 1);
+}
