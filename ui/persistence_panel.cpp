@@ -2,6 +2,7 @@
 #include "ui/persistence_panel.h"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 
@@ -69,8 +70,9 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
     const ImVec2 o = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("##curve", ImVec2(avail.x, curveHeight));
     const float highest = curve_.empty() ? 1 : std::max(*std::max_element(curve_.begin(), curve_.end()), 0.3f);
-    const auto [l, t, r, b] = drawPlotFrame({o.x, o.y}, {avail.x, curveHeight}, {0, span, "persistence"},
-                                            {0, highest, "pairs", true});
+    const std::array<float, 4> frame =
+        drawPlotFrame({o.x, o.y}, {avail.x, curveHeight}, {0, span, "persistence"}, {0, highest, "pairs", true});
+    const float l = frame[0], t = frame[1], r = frame[2], b = frame[3];
     std::vector<ImVec2> line;
     for (size_t i = 0; i < curve_.size(); ++i)
       line.push_back(ImVec2(l + (r - l) * float(i) / float(curve_.size() - 1), b - (b - t) * curve_[i] / highest));
@@ -88,8 +90,9 @@ PersistenceChoice PersistencePanel::draw(const Topology& topology, TreeType tree
     const ImVec2 o = ImGui::GetCursorScreenPos();
     const float side = std::min(avail.x, diagramHeight + 60);  // the data area about square
     ImGui::InvisibleButton("##diagram", ImVec2(side, diagramHeight));
-    const auto [l, t, r, b] =
+    const std::array<float, 4> frame =
         drawPlotFrame({o.x, o.y}, {side, diagramHeight}, {range[0], range[1], "birth"}, {range[0], range[1], "death"});
+    const float l = frame[0], t = frame[1], r = frame[2], b = frame[3];
     auto at = [&](float px, float py) { return ImVec2(l + px * (r - l), b - py * (b - t)); };
     draw->AddLine(at(0, 0), at(1, 1), IM_COL32(120, 120, 130, 255));
     const float f = float(fraction);
