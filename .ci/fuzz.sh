@@ -48,13 +48,18 @@ for h in "${harnesses[@]}"; do
   bin=build-fuzz/tests/fuzz/fuzz_$h
   mkdir -p "build-fuzz/corpus/$h"
   echo "fuzz_$h: ${runs:-$seconds s}"
-  if ! ASAN_OPTIONS=detect_leaks=0 "$bin" "${limit[@]}" -detect_leaks=0 -rss_limit_mb=2048 -timeout=20 \
+  # OpenVDB's leaks on corrupt grids add up in one process to the 2 GB limit within a minute or
+  # two: the VDB harness runs its inputs in child processes (-fork=1), each starting afresh.
+  extra=()
+  [[ $h == vdb ]] && extra=(-fork=1)
+  if ! ASAN_OPTIONS=detect_leaks=0 "$bin" "${limit[@]}" "${extra[@]}" -detect_leaks=0 -rss_limit_mb=2048 -timeout=20 \
       -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$h-" "build-fuzz/corpus/$h" "$seeds/$h" \
       > "build-fuzz/fuzz_$h.log" 2>&1; then
     echo "fuzz_$h: a finding (build-fuzz/fuzz_$h.log, build-fuzz/findings/)"
     grep -m1 "ERROR:" "build-fuzz/fuzz_$h.log" | sed "s/^/  /" || true
     status=1
   fi
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz_$h.log" | sed "s/^/  /"
+  { grep -aE "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz_$h.log" ||
+    grep -aE "oom/timeout/crash" "build-fuzz/fuzz_$h.log" | tail -1; } | sed "s/^/  /" || true
 done
 exit $status
