@@ -13,18 +13,24 @@ namespace {
 constexpr float kMargin = 8;  // pixels between the diagram and the widget's border
 constexpr float kBin = 32;    // the side of the bins that find what a label could overlap
 
+// Each node's arcs (segment ids).
+std::vector<std::vector<uint32_t>> arcsOfNodes(const Tree& tree, const Segmentation& segmentation) {
+  std::vector<std::vector<uint32_t>> arcsOf(tree.nodes.size());
+  for (uint32_t s = 0; s < segmentation.segments.size(); ++s) {
+    arcsOf[segmentation.segments[s].lowerNode].push_back(s);
+    arcsOf[segmentation.segments[s].upperNode].push_back(s);
+  }
+  return arcsOf;
+}
+
 // Each node's x (depth-first from the lowest node: leaves at consecutive places, inner nodes at
 // the mean of their children's) and y (its value), in [0, 1]; -1 where not reached.
 std::vector<std::array<float, 2>> placeNodes(const Tree& tree, const Segmentation& segmentation,
+                                             const std::vector<std::vector<uint32_t>>& arcsOf,
                                              std::array<double, 2> valueRange) {
   const auto& segments = segmentation.segments;
   const auto& nodes = tree.nodes;
   std::vector<std::array<float, 2>> at(nodes.size(), {-1, -1});
-  std::vector<std::vector<uint32_t>> arcsOf(nodes.size());
-  for (uint32_t s = 0; s < segments.size(); ++s) {
-    arcsOf[segments[s].lowerNode].push_back(s);
-    arcsOf[segments[s].upperNode].push_back(s);
-  }
   int32_t root = segments[0].lowerNode;
   for (const Segment& s : segments)
     if (nodes[s.lowerNode].rank < nodes[root].rank) root = s.lowerNode;
@@ -113,7 +119,8 @@ TreeLayout layoutTree(const Tree& tree, const Segmentation& segmentation, std::a
   const auto& segments = segmentation.segments;
   out.nodeAt.assign(tree.nodes.size(), {-1, -1});
   if (segments.empty() || segments.size() > mostDrawn) return out;
-  const std::vector<std::array<float, 2>> unit = placeNodes(tree, segmentation, valueRange);
+  const std::vector<std::vector<uint32_t>> arcsOf = arcsOfNodes(tree, segmentation);
+  const std::vector<std::array<float, 2>> unit = placeNodes(tree, segmentation, arcsOf, valueRange);
   const float width = std::max(size[0] - 2 * kMargin, 1.0f), height = std::max(size[1] - 2 * kMargin, 1.0f);
   for (size_t n = 0; n < unit.size(); ++n)
     if (unit[n][0] >= 0) out.nodeAt[n] = {kMargin + unit[n][0] * width, kMargin + (1 - unit[n][1]) * height};
@@ -168,11 +175,6 @@ TreeLayout layoutTree(const Tree& tree, const Segmentation& segmentation, std::a
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     return segments[a].stats.voxelCount > segments[b].stats.voxelCount;
   });
-  std::vector<std::vector<uint32_t>> arcsOf(tree.nodes.size());
-  for (uint32_t s = 0; s < segments.size(); ++s) {
-    arcsOf[segments[s].lowerNode].push_back(s);
-    arcsOf[segments[s].upperNode].push_back(s);
-  }
   std::vector<char> labelled(tree.nodes.size(), 0);
   for (uint32_t s : order) {
     const Segment& seg = segments[s];
