@@ -56,7 +56,8 @@ for h in "${harnesses[@]}"; do
       -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$h-" "build-fuzz/corpus/$h" "$seeds/$h" \
       > "build-fuzz/fuzz_$h.log" 2>&1; then
     echo "fuzz_$h: a finding (build-fuzz/fuzz_$h.log, build-fuzz/findings/)"
-    grep -m1 "ERROR:" "build-fuzz/fuzz_$h.log" | sed "s/^/  /" || true
+    # AddressSanitizer's reports say ERROR; UndefinedBehaviorSanitizer's say "runtime error".
+    grep -a -m1 -E "ERROR:|runtime error:" "build-fuzz/fuzz_$h.log" | sed "s/^/  /" || true
     status=1
   fi
   { grep -aE "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz_$h.log" ||

@@ -113,8 +113,9 @@ class InputLimits(CliCase):
         """Files libFuzzer made (tests/fuzz/regressions/): OpenVDB once hung on them for hours,
         allocated gigabytes for a string, asked for exabytes, or (`overflow`) wrote a corrupt
         chunk past its buffer (OpenVDB 10.0's own bug; the sanitizer suite reads them all under
-        AddressSanitizer); a `readable` one once ended in an invalid free in the fuzz build and
-        must read."""
+        AddressSanitizer), or (`negation`) gave a chunk length of -2^63, whose negation our chunk
+        reader overflowed (UndefinedBehaviorSanitizer); a `readable` one once ended in an invalid
+        free in the fuzz build and must read."""
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
         for name in sorted(os.listdir(folder)):
             path = os.path.join(folder, name)

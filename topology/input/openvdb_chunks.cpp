@@ -33,18 +33,19 @@ std::unique_ptr<char[]> compressedChunk(std::istream& is, char* data, size_t num
                                         int64_t& length) {
   is.read(reinterpret_cast<char*>(&length), 8);
   if (!is.good()) OPENVDB_THROW(RuntimeError, "Stream failure reading the size of a " << what << " chunk");
-  if (length <= 0 && uint64_t(-length) != numBytes)
+  // The byte count, in unsigned arithmetic: the length may be INT64_MIN, whose negation overflows.
+  const uint64_t stored = length <= 0 ? 0 - uint64_t(length) : uint64_t(length);
+  if (length <= 0 && stored != numBytes)
     OPENVDB_THROW(RuntimeError,
-                  "Expected a " << numBytes << "-byte uncompressed " << what << " chunk, the file gives " << -length);
-  if (length > 0 && uint64_t(length) > numBytes + numBytes / 100 + 64)
+                  "Expected a " << numBytes << "-byte uncompressed " << what << " chunk, the file gives " << stored);
+  if (length > 0 && stored > numBytes + numBytes / 100 + 64)
     OPENVDB_THROW(RuntimeError, "A " << what << " chunk of " << length << " bytes for " << numBytes << " bytes of values");
-  const int64_t stored = length <= 0 ? -length : length;
   if (data == nullptr) {
-    is.seekg(stored, std::ios_base::cur);
+    is.seekg(std::streamoff(stored), std::ios_base::cur);
     return nullptr;
   }
   if (length <= 0) {
-    is.read(data, stored);
+    is.read(data, std::streamsize(stored));
     return nullptr;
   }
   std::unique_ptr<char[]> compressed(new char[size_t(length)]);
