@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -410,13 +411,9 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
                              : marchSpans<false>(scene, r, spans, pool.bytes8.data());
 }
 
-}  // namespace
-
-void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, const double* offsets, int count,
-                 std::array<float, 3>* colors, MarchScratch& scratch) {
+// Marches `count` (<= kPacketSize) rays as one packet, chunk by chunk through Embree's bricks.
+void marchRays(const MarchScene& scene, RayState* rays, int count, MarchScratch& scratch) {
   const MarchSettings& s = scene.settings;
-  std::array<RayState, kPacketSize> rays;
-  for (int i = 0; i < count; ++i) rays[i] = startRay(scene, eye, dirs[i], offsets[i]);
   while (true) {
     RayPacket packet;
     bool any = false;
@@ -446,8 +443,63 @@ void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, con
       r.ta = tb;
     }
   }
+}
+
+// The segment sample k of a ray takes under the scene's rule, read afresh, and the sample.
+template <class T> std::pair<uint32_t, RayState::Sample> segmentOfSample(const MarchScene& scene, const RayState& r,
+                                                                         int64_t k, const T* blocks) {
+  const double t = (double(k) + r.offset) * scene.settings.step;
+  const Vec3 p = pointAt(r, t);
+  const PointRead read = t < r.t0 ? PointRead{} : readPoint(*scene.pool, p, blocks);
+  if (read.leaf < 0) return {kNoSegment, {k, kNoTable, 0, {}, -1}};
+  const uint32_t segment = scene.hierarchy ? exactSegmentAt(scene, read.leaf, blocks, read.q, read.value)
+                                           : nearestVoxelSegment(*scene.pool, uint32_t(read.leaf), nearestVoxel(*scene.pool, p));
+  return {segment, {k, tableOf(*scene.tableOfSegment, segment), read.value, read.q, read.leaf, segment}};
+}
+
+// Of a ray stopped at sample k by its first opacity: the segment that gave it. With exact
+// boundaries that is the previous sample's where the step from it was split and its part is the
+// visible one.
+template <class T> uint32_t visibleSegment(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
+  const auto [segment, sample] = segmentOfSample(scene, r, k, blocks);
+  if (!scene.hierarchy) return segment;
+  const auto [previousSegment, previous] = segmentOfSample(scene, r, k - 1, blocks);
+  if (previous.table == kNoTable) return segment;
+  if (const auto split = boundaryInStep(scene, r, previous, k, sample.table, sample.leaf, blocks, sample.q,
+                                        sample.value, segment)) {
+    const Rgba before = (*scene.tables)[previous.table].lookup(0.5f * (previous.value + split->second));
+    if (correctOpacity(before.alpha, split->first) > 0) return previousSegment;
+  }
+  return segment;
+}
+
+}  // namespace
+
+void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, const double* offsets, int count,
+                 std::array<float, 3>* colors, MarchScratch& scratch) {
+  const MarchSettings& s = scene.settings;
+  std::array<RayState, kPacketSize> rays;
+  for (int i = 0; i < count; ++i) rays[i] = startRay(scene, eye, dirs[i], offsets[i]);
+  marchRays(scene, rays.data(), count, scratch);
   for (int i = 0; i < count; ++i)
     for (int c = 0; c < 3; ++c) colors[i][c] = rays[i].color[c] + (1 - rays[i].alpha) * s.background[c];
+}
+
+std::optional<uint32_t> firstVisibleSegment(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset) {
+  MarchScene first = scene;
+  first.settings.termination = std::numeric_limits<float>::denorm_min();  // stops at the first opacity
+  // Every corner read: the shortcut for cells whose corners take one table may name another
+  // segment of that table's group.
+  const std::vector<uint64_t> noUniformCells(scene.pool->leaves.size() * kUniformWords, 0);
+  if (scene.hierarchy) first.uniformCorners = &noUniformCells;
+  RayState r = startRay(first, eye, dir, offset);
+  MarchScratch scratch;
+  marchRays(first, &r, 1, scratch);
+  if (!(r.alpha > 0)) return std::nullopt;
+  const BrickPool& pool = *scene.pool;
+  const int64_t k = r.k - 1;  // the marcher stepped on past the sample that stopped it
+  return pool.bytes8.empty() ? visibleSegment(first, r, k, pool.values.data())
+                             : visibleSegment(first, r, k, pool.bytes8.data());
 }
 
 }  // namespace topovol

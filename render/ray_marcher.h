@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "render/brick_bvh.h"
@@ -58,5 +59,10 @@ struct MarchScratch {
 // pixels; each colour is what that ray alone would give.
 void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, const double* offsets, int count,
                  std::array<float, 3>* colors, MarchScratch& scratch);
+
+// The segment whose sample (with exact boundaries: whose part of a step) is the first along the
+// ray to add opacity: what a click on the ray's pixel picks. Nothing if the ray adds none. Marches
+// the ray as marchPacket does, so it agrees with the image.
+std::optional<uint32_t> firstVisibleSegment(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset);
 
 }  // namespace topovol

@@ -391,6 +391,13 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
   return stats;
 }
 
+std::optional<uint32_t> Renderer::pick(double px, double py) const {
+  const State& st = *state_;
+  if (!(px >= 0 && px <= st.width && py >= 0 && py <= st.height)) return std::nullopt;
+  const PinholeCamera camera(st.camera, st.width, st.height);
+  return firstVisibleSegment(st.march, camera.eye(), camera.direction(px, py), 0.5);
+}
+
 int Renderer::passes() const { return state_->passes; }
 
 Image Renderer::image() const {

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "render/image.h"
@@ -64,6 +65,11 @@ class Renderer {
   // One more full pass. If *cancel turns true meanwhile, the pass stops early and counts for
   // nothing (the image stays as it was): a window cancels it when the view changes.
   PassStats renderPass(const std::atomic<bool>* cancel = nullptr);
+
+  // The segment under image position (px, py) (pixels from the top-left corner of the scene's
+  // image): the first to add opacity along the ray through it (firstVisibleSegment), or nothing.
+  // It only reads, so it may run while another thread renders a pass, but not during setScene.
+  std::optional<uint32_t> pick(double px, double py) const;
 
   int passes() const;
   Image image() const;           // the mean of the passes so far (black before the first)

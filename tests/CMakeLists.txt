@@ -36,6 +36,7 @@ room_tests(scene topovol_scene scene/scene_edit_test.cpp scene/scene_file_test.c
 room_tests(grids topovol_grids grids/segment_volume_test.cpp)
 room_tests(render topovol_render
   render/brick_bvh_test.cpp
+  render/pick_test.cpp
   render/renderer_test.cpp
   render/saddle_boundary_test.cpp
   render/segment_rule_test.cpp
