@@ -85,6 +85,12 @@ std::shared_ptr<const Frame> RenderWorker::latest(uint64_t version) const {
   return frame_;
 }
 
+RenderWorker::Pick RenderWorker::pick(double px, double py, const Segmentation* segmentation) const {
+  std::shared_lock lock(rendererMutex_);
+  if (!renderer_ || builtFor_ != segmentation) return {};
+  return {true, renderer_->pick(px, py)};
+}
+
 std::optional<Progress::Snapshot> RenderWorker::building() const {
   if (!building_) return std::nullopt;
   return buildProgress_.snapshot();
@@ -117,11 +123,17 @@ void RenderWorker::loop() {
         building_ = true;
         RendererOptions options = everything();
         options.progress = &buildProgress_;
-        renderer_ = std::make_unique<Renderer>(volume_, *segmentation_, *scene, options);
+        auto built = std::make_unique<Renderer>(volume_, *segmentation_, *scene, options);
+        std::unique_lock swap(rendererMutex_);
+        renderer_ = std::move(built);
+        builtFor_ = segmentation_.get();
         building_ = false;
       }
       if (scene) {  // a change: apply it, and show a preview at once
-        renderer_->setScene(*scene);
+        {
+          std::unique_lock apply(rendererMutex_);
+          renderer_->setScene(*scene);
+        }
         targetPasses_ = scene->render.passes;
         const PassStats s = renderer_->renderPreview();
         next->image = renderer_->preview();  // small: the screen's texture stretches it

@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <shared_mutex>
 #include <string>
 #include <thread>
 
@@ -43,6 +44,14 @@ class RenderWorker {
   uint64_t rebuild(std::shared_ptr<const Segmentation> segmentation, const Scene& scene);
   // The latest frame if it is newer than `version`, else null.
   std::shared_ptr<const Frame> latest(uint64_t version) const;
+  // The segment under image position (px, py) in the scene last applied (Renderer::pick), if the
+  // renderer shows `segmentation` (the caller's: during a rebuild it still shows the last one).
+  // Runs on the caller's thread, beside the pass in progress.
+  struct Pick {
+    bool ready = false;  // false: the renderer is not (yet) built for `segmentation`
+    std::optional<uint32_t> segment;
+  };
+  Pick pick(double px, double py, const Segmentation* segmentation) const;
   // While the renderer builds (segment grids, bricks, Embree scene): its stage, the stages done
   // of kBuildStages and the stage's seconds; nothing otherwise.
   std::optional<Progress::Snapshot> building() const;
@@ -54,6 +63,9 @@ class RenderWorker {
   const Volume& volume_;
   const std::function<void()> published_;
   std::unique_ptr<Renderer> renderer_;  // made on the render thread
+  // Held by the render thread to replace the renderer or give it a scene, shared by pick().
+  mutable std::shared_mutex rendererMutex_;
+  const Segmentation* builtFor_ = nullptr;  // the segmentation renderer_ shows (under rendererMutex_)
   std::shared_ptr<const Segmentation> pendingSegmentation_;
   std::shared_ptr<const Segmentation> segmentation_;  // the renderer's (made on the render thread)
   std::string error_;

@@ -76,6 +76,15 @@ void clickTreeArc(ScriptContext& c, const ScriptStep& s, bool ctrl) {
       false, ctrl);
 }
 
+// Clicks the image at pixel (X, Y) once it shows the latest change (so that the click picks in it).
+bool clickImage(ScriptContext& c, const ScriptStep& s, bool ctrl) {
+  Panels& p = window(c, s);
+  if (!c.session.imageCurrent()) return false;
+  const std::array<float, 2> at{float(s.numbers[0]), float(s.numbers[1])};
+  p.pointer.click([at] { return at; }, false, ctrl);
+  return true;
+}
+
 void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
   Panels& p = window(c, s);
   const double value = s.numbers[0], opacity = s.numbers[1];
@@ -83,7 +92,7 @@ void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
 }
 
 // The verbs, in the order the reference lists them.
-const std::array<ScriptVerb, 32> kVerbs{{
+const std::array<ScriptVerb, 34> kVerbs{{
     {"open", "PATH", "open a scene (.json) or volume file (in the background)", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.open(s.argument), true; }},
     {"tree", "join|split|contour", "compute that tree (in the background)", Takes::Choice, true,
@@ -185,6 +194,10 @@ const std::array<ScriptVerb, 32> kVerbs{{
      [](ScriptContext& c, const ScriptStep& s) { return clickTreeArc(c, s, false), true; }},
     {"tree-ctrl-click", "ID", "ctrl-click a segment's line in the tree widget", Takes::SegmentId, true,
      [](ScriptContext& c, const ScriptStep& s) { return clickTreeArc(c, s, true), true; }},
+    {"image-click", "X Y", "click the image at pixel (X, Y), off the panels: selects the segment seen there",
+     Takes::Numbers, true, [](ScriptContext& c, const ScriptStep& s) { return clickImage(c, s, false); }},
+    {"image-ctrl-click", "X Y", "ctrl-click the image: adds the segment seen there to the selection", Takes::Numbers,
+     true, [](ScriptContext& c, const ScriptStep& s) { return clickImage(c, s, true); }},
     {"wait-passes", "N", "refine to N passes (the scene's pass count) and wait for them", Takes::Count, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.waitPasses(int(s.numbers[0])); }},
     {"screenshot", "FILE", "the whole window (panels and image), .png", Takes::Text, false,

@@ -8,7 +8,8 @@ namespace topovol {
 void ScriptedPointer::click(const Place& at, bool right, bool ctrl) {
   states_.push_back({at, false, false, ctrl});
   states_.push_back({at, !right, right, ctrl});
-  states_.push_back({at, false, false, false});
+  states_.push_back({at, false, false, ctrl});  // ctrl held through the release, as a hand does
+  if (ctrl) states_.push_back({at, false, false, false});
 }
 
 void ScriptedPointer::drag(const Place& from, const Place& to) {

@@ -115,6 +115,23 @@ void Session::clearSelection() {
   changed();
 }
 
+bool Session::pickAt(double px, double py, bool add) {
+  if (!worker_) return false;
+  const RenderWorker::Pick pick = worker_->pick(px, py, segmentation.get());
+  if (!pick.ready) {
+    message = "the renderer is being built: click again once the image shows";
+    return false;
+  }
+  if (pick.segment) {
+    select(*pick.segment, add);
+    message = "picked segment " + std::to_string(*pick.segment);
+  } else if (!add) {
+    clearSelection();
+    message = "nothing visible there: the selection is cleared";
+  }
+  return true;
+}
+
 void Session::setBoundary(bool exact) {
   scene.render.boundary = exact ? RenderSettings::Boundary::Exact : RenderSettings::Boundary::Voxel;
   changed();

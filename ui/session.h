@@ -81,6 +81,10 @@ struct Session {
   // add: ctrl-click, adds to or takes from the selection. The editor turns to the picked segment's group.
   void select(uint32_t id, bool add);
   void clearSelection();
+  // A click on the image at (px, py), in the render's pixels: selects the segment whose sample is
+  // the first visible along that pixel's ray (add: as select()), or, with nothing visible there and
+  // no add, clears the selection. False (nothing changes) until the renderer shows the segmentation.
+  bool pickAt(double px, double py, bool add);
   void setBoundary(bool exact);  // the render thread rebuilds the first time exact ones are asked for
   // A new threshold (a fraction of the value range): re-simplified in the background from the
   // hierarchy computed once; asked for again while it runs, the latest wins.
@@ -89,6 +93,8 @@ struct Session {
   void setSegmentCount(size_t count);
   // Another tree: computed in the background while the current one stays shown.
   void setTree(TreeType type, MeshConvention mesh);
+  // Whether the image shown is of the latest change (what a click on it picks from).
+  bool imageCurrent() const { return worker_ && shownFrame_ && shownFrame_->scene == sceneNumber_; }
   // Refines to exactly `passes` passes; true once the image shown has them.
   bool waitPasses(int passes);
   TransferFunction& editedTransferFunction();

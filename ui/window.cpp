@@ -93,14 +93,19 @@ struct Stats {
   }
 };
 
-// Ctrl-Z undoes, Ctrl-Shift-Z redoes (unless a text field has the keys); left drag orbits, the
-// wheel zooms, unless ImGui's panels take the mouse.
+// Ctrl-Z undoes, Ctrl-Shift-Z redoes (unless a text field has the keys); left drag orbits, a left
+// click picks the segment under it (ctrl: adds it), the wheel zooms, unless ImGui's panels take
+// the mouse.
 void input(Session& s, const ImGuiIO& io) {
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
     io.KeyShift ? s.redo() : s.undo();
   // A panel's edits while the button is held (a drag) are one undo step.
   s.gesture = ImGui::IsMouseDown(ImGuiMouseButton_Left);
   if (io.WantCaptureMouse || !s.loaded() || !s.scene.camera) return;
+  // A release within ImGui's drag threshold of the press is a click.
+  const float threshold = io.MouseDragThreshold;
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < threshold * threshold)
+    s.pickAt(io.MousePos.x * io.DisplayFramebufferScale.x, io.MousePos.y * io.DisplayFramebufferScale.y, io.KeyCtrl);
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
     orbit(*s.scene.camera, -0.3 * io.MouseDelta.x, 0.3 * io.MouseDelta.y);
     s.moved();

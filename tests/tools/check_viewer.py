@@ -8,7 +8,7 @@ transfer-function editor, clicks in the tree widget, a drag over the image. Then
 shown, the exit status says so, and the window opens the next file).
 
 Groups carried across trees (nucleon: contour -> split -> contour gives back the image bit for bit)
-and undo/redo as script steps.
+and undo/redo as script steps. Picking: a click on the image selects the segment seen there.
 
 usage: check_viewer.py TOPOVOL SOURCE_DIR DATA_DIR
 """
@@ -131,6 +131,47 @@ def check_mouse(work):
     assert scenes[5]["camera"]["eye"] != scenes[4]["camera"]["eye"], "dragging over the image did not orbit"
     zoomed = [p for p in fresh(scenes[6]) if abs(p[0] - 90) < 1.5 and abs(p[1] - 0.05) < 0.002]
     assert zoomed, f"a click on the zoomed opacity axis did not add (90, 0.05): {fresh(scenes[6])}"
+
+
+def check_picking(work):
+    """A click on the image selects the segment seen there (the image then shows it alone), a
+    ctrl-click where nothing is seen keeps the selection, a click there clears it. The pixels are
+    chosen from a first run's image and screenshot: one lit, one dark, neither under a panel."""
+    def view_full(name, steps):  # at the window's full default size, as a user sees it
+        with open(f"{work}/{name}.txt", "w") as f:
+            f.write(steps + "quit\n")
+        run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/{name}.txt")
+    view_full("pick0", f"wait-passes 1\nsave-image {work}/pick0.png\nscreenshot {work}/pick0_window.png\n")
+    image, window = png_pixels(f"{work}/pick0.png", work), png_pixels(f"{work}/pick0_window.png", work)
+    same = (image == window).all(axis=2)
+    free = same.copy()  # and 4 pixels clear of any panel
+    for dy in range(-4, 5):
+        for dx in range(-4, 5):
+            free &= np.roll(np.roll(same, dy, axis=0), dx, axis=1)
+    dark = (image == image[-1, -1]).all(axis=2) & free
+    lit = (np.abs(image.astype(int) - image[-1, -1]).sum(axis=2) > 60) & free
+    assert lit.any() and dark[-6, -6], "no free lit pixel, or the bottom-right corner is covered"
+    ys, xs = np.nonzero(lit)
+    centre = np.argmin((ys - ys.mean()) ** 2 + (xs - xs.mean()) ** 2)
+    x, y = xs[centre] + 0.5, ys[centre] + 0.5
+    corner = (image.shape[1] - 5.5, image.shape[0] - 5.5)
+    steps = f"wait-passes 1\nsave-scene {work}/pick_none.json\n"
+    for i, step in enumerate([f"image-click {x} {y}", f"image-ctrl-click {corner[0]} {corner[1]}",
+                              f"image-click {corner[0]} {corner[1]}"]):
+        steps += f"{step}\nwait-passes 1\nsave-scene {work}/pick{i + 1}.json\nsave-image {work}/pick{i + 1}.png\n"
+    view_full("pick", steps)
+    scenes = []
+    for i in range(4):
+        with open(f"{work}/pick{i}.json" if i else f"{work}/pick_none.json") as f:
+            scenes.append(set(json.load(f)["hidden"]))
+    shown = {0, 1, 2} - scenes[1]  # the default scene's three segments
+    assert len(shown) == 1, f"a click at ({x}, {y}) did not select one segment: {shown} shown"
+    picked = png_pixels(f"{work}/pick1.png", work)
+    assert (np.abs(picked[int(y), int(x)].astype(int) - image[-1, -1]).sum() > 30), \
+        "the picked segment alone does not light the clicked pixel"
+    assert scenes[2] == scenes[1], "a ctrl-click on nothing changed the selection"
+    assert scenes[3] == scenes[0], "a click on nothing did not clear the selection"
+    return shown
 
 
 def check_opening(work):
@@ -292,7 +333,9 @@ def main():
         check_opening(work)
         check_mouse(work)
         check_carried(work)
-        print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden")
+        picked = check_picking(work)
+        print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden; "
+              f"a click picked segment {picked}")
     finally:
         shutil.rmtree(work)
 

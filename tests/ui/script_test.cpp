@@ -66,7 +66,7 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
       example = "1";
     else if (arguments == "FRACTION" || arguments == "DEGREES" || arguments == "TOP" || arguments == "FACTOR")
       example = "0.5";
-    else if (arguments == "VALUE ALPHA" || arguments == "DX DY")
+    else if (arguments == "VALUE ALPHA" || arguments == "DX DY" || arguments == "X Y")
       example = "1 0.5";
     else if (arguments == "V0 A0 V1 A1")
       example = "1 0.5 2 0.25";
@@ -81,7 +81,7 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
     CHECK(steps.size() == (verb == "quit" ? 1u : 2u));  // a quit is added after the last step
     ++verbs;
   }
-  CHECK(verbs == 32);
+  CHECK(verbs == 34);
 }
 
 TEST_CASE("script mistakes name the file, the line and what is wrong", "[ui]") {

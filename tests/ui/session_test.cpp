@@ -165,3 +165,38 @@ TEST_CASE("asking for about N segments re-simplifies to the nearest count there 
   CHECK(counts[0] < counts[1]);
   CHECK(counts[1] < counts[2]);
 }
+
+TEST_CASE("a click on the image selects the segment seen there; on the background it clears", "[ui]") {
+  Session s({});
+  openDefault(s);
+  const Image before = test::imageAfter(s, 1);
+  // The brightest pixel: some segment is seen there.
+  size_t brightest = 0;
+  for (size_t p = 0; p < before.rgb.size(); p += 3)
+    if (before.rgb[p] + before.rgb[p + 1] + before.rgb[p + 2] >
+        before.rgb[brightest] + before.rgb[brightest + 1] + before.rgb[brightest + 2])
+      brightest = p;
+  const int x = int(brightest / 3) % before.width, y = int(brightest / 3) / before.width;
+  REQUIRE(s.pickAt(x + 0.5, y + 0.5, false));
+  REQUIRE(s.selection.size() == 1);
+  const uint32_t picked = s.selection.front();
+  CHECK_THAT(s.message, Catch::Contains("picked segment " + std::to_string(picked)));
+  // The pick is what is seen there: shown alone it still lights the pixel, hidden it changes it.
+  const Image alone = test::imageAfter(s, 1);
+  CHECK(alone.pixel(x, y)[0] + alone.pixel(x, y)[1] + alone.pixel(x, y)[2] > 0);
+  s.clearSelection();
+  s.setHidden(picked, true);
+  const Image without = test::imageAfter(s, 1);
+  CHECK(without.pixel(x, y)[0] + without.pixel(x, y)[1] + without.pixel(x, y)[2] !=
+        before.pixel(x, y)[0] + before.pixel(x, y)[1] + before.pixel(x, y)[2]);
+  s.setHidden(picked, false);
+  // Ctrl adds; the corner sees nothing: a click there clears the selection, a ctrl-click keeps it.
+  test::imageAfter(s, 1);
+  REQUIRE(s.pickAt(x + 0.5, y + 0.5, true));
+  CHECK(s.selection == std::vector<uint32_t>{picked});
+  REQUIRE(s.pickAt(0.5, 0.5, true));
+  CHECK(s.selection == std::vector<uint32_t>{picked});
+  REQUIRE(s.pickAt(0.5, 0.5, false));
+  CHECK(s.selection.empty());
+  CHECK_THAT(s.message, Catch::Contains("nothing visible there"));
+}
