@@ -130,6 +130,7 @@ std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, c
   meta.insertMeta("topovol:volume", openvdb::StringMetadata(data.volume.source));
   meta.insertMeta("topovol:transfer_functions",
                   openvdb::StringMetadata(segmentTransferFunctionsJson(scene, groups, shown)));
+  meta.insertMeta("topovol:view", openvdb::StringMetadata(viewJson(scene)));
   writeAtomically(grids, meta, path);
 
   std::vector<ExportedGrid> out;

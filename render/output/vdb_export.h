@@ -24,8 +24,9 @@ struct ExportedGrid {
 // `color` (vec3f, its colour in linear RGB), then the masks. Only shown segments' voxels are
 // active; inactive leaves are pruned, and constant ones of value and density made tiles. The transform is the scene's
 // voxel size and origin. File metadata: topovol:tree, topovol:threshold, topovol:persistence,
-// topovol:relative, topovol:volume and topovol:transfer_functions (JSON, see
-// segmentTransferFunctionsJson). Throws InputError naming the file or the scene.
+// topovol:relative, topovol:volume, topovol:transfer_functions (JSON, see
+// segmentTransferFunctionsJson) and topovol:view (JSON: camera, image size, background; viewJson),
+// which src/blender/render_vdb.py renders with. Throws InputError naming the file or the scene.
 std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, const std::string& path,
                                     const ExportOptions& options = {});
 

@@ -465,6 +465,14 @@ std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<G
   return json{{"segments", segments}}.dump();
 }
 
+std::string viewJson(const Scene& scene) {
+  json view{{"image", {{"width", scene.render.width}, {"height", scene.render.height}}},
+            {"background", scene.render.background}};
+  if (const auto& c = scene.camera)
+    view["camera"] = {{"eye", c->eye}, {"target", c->target}, {"up", c->up}, {"fov", c->fovDegrees}};
+  return view.dump();
+}
+
 Scene volumeScene(const std::string& path, const VolumeFileOptions& file) {
   if (!fs::is_regular_file(path)) throw InputError(path + ": no such volume file");
   Scene s;

@@ -1,24 +1,97 @@
 """Renders a `topovol export` file with Blender's Cycles on the CPU: the density and color grids
-wired into a Principled Volume, a camera framing the volume, a sun and a dim sky.
+wired into a Principled Volume, seen through the scene's camera (its eye, target, up and vertical
+field of view) at the scene's image size over the scene's background, lit by a sun and a dim sky.
+The view comes from the file's `topovol:view` metadata, read with python3-openvdb; without it (an
+older export, or no python3-openvdb) a three-quarter view frames the volume over a dark grey.
 
-usage: blender -b --factory-startup --python render_vdb.py -- OUT.vdb IMAGE.png [SIZE] [SAMPLES]
+usage: blender -b --factory-startup --python render_vdb.py -- OUT.vdb IMAGE.png [SAMPLES [PERCENT]]
 
+SAMPLES: Cycles samples a pixel (default 64); PERCENT: of the scene's image size (default 100).
 Prints the grids Blender sees ("grids: color density value ...") and writes IMAGE.png. Our
 density is an opacity per voxel; Cycles wants an extinction per world unit, so the density is
 scaled by 1 / voxel size (exact for small opacities).
 """
+import json
 import math
 import sys
 
 import bpy
-from mathutils import Vector
+from mathutils import Matrix, Vector
+
+
+def exported_view(vdb):
+    """The file's topovol:view (camera, image size, background), or None."""
+    try:
+        import pyopenvdb
+        return json.loads(pyopenvdb.readMetadata(vdb)["topovol:view"])
+    except (ImportError, KeyError, ValueError) as e:
+        print(f"no topovol:view in {vdb} ({e!r}): a default view")
+        return None
+
+
+def srgb_to_linear(c):
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+def scene_camera(view):
+    """A Blender camera placed as TopoVol's pinhole camera: looking from eye to target, up towards up."""
+    c = view["camera"]
+    eye, target, up = (Vector(c[k]) for k in ("eye", "target", "up"))
+    forward = (target - eye).normalized()
+    right = forward.cross(up).normalized()
+    true_up = right.cross(forward)
+    data = bpy.data.cameras.new("camera")
+    data.sensor_fit = "VERTICAL"  # TopoVol's field of view is the vertical one
+    data.angle_y = math.radians(c["fov"])
+    camera = bpy.data.objects.new("camera", data)
+    camera.location = eye
+    # Blender's camera looks along its -Z with +Y up.
+    camera.rotation_euler = Matrix((right, true_up, -forward)).transposed().to_euler()
+    data.clip_end = 1e3 * max(1.0, (target - eye).length)
+    return camera
+
+
+def framing_camera(obj):
+    """Without a view: the volume's bounding sphere from above, three-quarter view."""
+    corners = [obj.matrix_world @ Vector(c) for c in obj.bound_box]
+    centre = sum(corners, Vector()) / 8
+    radius = max((c - centre).length for c in corners)
+    data = bpy.data.cameras.new("camera")
+    data.angle = math.radians(30)
+    camera = bpy.data.objects.new("camera", data)
+    direction = Vector((1.0, -1.6, 0.9)).normalized()
+    camera.location = centre + direction * (1.05 * radius / math.sin(data.angle / 2))
+    camera.rotation_euler = (centre - camera.location).to_track_quat("-Z", "Y").to_euler()
+    data.clip_end = 10 * radius + (camera.location - centre).length
+    return camera
+
+
+def world(background):
+    """Camera rays see the scene's background; the volume is lit by a dim sky."""
+    w = bpy.data.worlds.new("world")
+    w.use_nodes = True
+    nodes, links = w.node_tree.nodes, w.node_tree.links
+    nodes.clear()
+    seen = nodes.new("ShaderNodeBackground")
+    seen.inputs["Color"].default_value = (*[srgb_to_linear(c) for c in background], 1)
+    sky = nodes.new("ShaderNodeBackground")
+    sky.inputs["Color"].default_value = (0.02, 0.02, 0.03, 1)
+    path = nodes.new("ShaderNodeLightPath")
+    mix = nodes.new("ShaderNodeMixShader")
+    out = nodes.new("ShaderNodeOutputWorld")
+    links.new(path.outputs["Is Camera Ray"], mix.inputs["Fac"])
+    links.new(sky.outputs["Background"], mix.inputs[1])
+    links.new(seen.outputs["Background"], mix.inputs[2])
+    links.new(mix.outputs["Shader"], out.inputs["Surface"])
+    return w
 
 
 def main():
     args = sys.argv[sys.argv.index("--") + 1:]
     vdb, image = args[0], args[1]
-    size = int(args[2]) if len(args) > 2 else 512
-    samples = int(args[3]) if len(args) > 3 else 64
+    samples = int(args[2]) if len(args) > 2 else 64
+    percent = int(args[3]) if len(args) > 3 else 100
+    view = exported_view(vdb)
 
     bpy.ops.wm.read_factory_settings(use_empty=True)
     scene = bpy.context.scene
@@ -48,34 +121,24 @@ def main():
     shader.inputs["Density"].default_value = 1.0 / voxel
     volume.materials.append(material)
 
-    # Frame the volume's bounding sphere from above, three-quarter view (as topovol's default).
-    corners = [obj.matrix_world @ Vector(c) for c in obj.bound_box]
-    centre = sum(corners, Vector()) / 8
-    radius = max((c - centre).length for c in corners)
-    camera_data = bpy.data.cameras.new("camera")
-    camera_data.angle = math.radians(30)
-    camera = bpy.data.objects.new("camera", camera_data)
+    camera = scene_camera(view) if view and "camera" in view else framing_camera(obj)
     scene.collection.objects.link(camera)
-    direction = Vector((1.0, -1.6, 0.9)).normalized()
-    camera.location = centre + direction * (1.05 * radius / math.sin(camera_data.angle / 2))
-    camera.rotation_euler = (centre - camera.location).to_track_quat("-Z", "Y").to_euler()
-    camera_data.clip_end = 10 * radius + (camera.location - centre).length
     scene.camera = camera
 
     sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", type="SUN"))
     sun.data.energy = 6.0
     sun.rotation_euler = (math.radians(40), 0, math.radians(30))
     scene.collection.objects.link(sun)
-    scene.world = bpy.data.worlds.new("world")
-    scene.world.color = (0.02, 0.02, 0.03)
+    scene.world = world(view["background"] if view else (0.15, 0.15, 0.17))
     scene.view_settings.view_transform = "Standard"  # colours as TopoVol shows them, not Filmic's
 
     scene.render.engine = "CYCLES"
     scene.cycles.device = "CPU"
     scene.cycles.samples = samples
     scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
-    scene.render.resolution_x = scene.render.resolution_y = size
-    scene.render.resolution_percentage = 100
+    scene.render.resolution_x = view["image"]["width"] if view else 512
+    scene.render.resolution_y = view["image"]["height"] if view else 512
+    scene.render.resolution_percentage = percent
     scene.render.image_settings.file_format = "PNG"
     scene.render.filepath = image
     bpy.ops.render.render(write_still=True)

@@ -3,7 +3,8 @@
 expected active voxel counts, python3-openvdb reads back values equal to the ones we expect from
 the raw volume, its segments and the scene's transfer functions, Blender 3.4 imports the file
 as a volume object, sees the grids by name and renders it with Cycles on the CPU (not empty; a
-hidden segment's pixels gone), and topovol analyzes its own export again.
+hidden segment's pixels gone; through the scene's camera, at its image size, over its background:
+the volume's box where our camera model puts it), and topovol analyzes its own export again.
 
 usage: check_export.py TOPOVOL SOURCE_DIR [--no-blender]
 """
@@ -90,10 +91,69 @@ def check_values(path, values, segments, scene):
 
 def blender_image(path, png, work):
     out = run("blender", "-b", "--factory-startup", "--python", os.path.join(SOURCE, "src", "blender", "render_vdb.py"),
-              "--", path, png, 96, 16)
+              "--", path, png, 16, 20)  # 20 % of the scene's 512x512
     names = re.search(r"grids: (.*)", out).group(1).split()
     assert {"density", "color", "value"} <= set(names), names
     return png_pixels(png, work)
+
+
+def projected_box(camera, width, height):
+    """The pixel box the volume's box (voxel centres 0..95, each owning a unit cube) projects to
+    through TopoVol's pinhole camera (render/scene/camera.cpp), computed here: (x0, y0, x1, y1)."""
+    eye, target, up = (np.array(camera[k], float) for k in ("eye", "target", "up"))
+    forward = (target - eye) / np.linalg.norm(target - eye)
+    right = np.cross(forward, up)
+    right /= np.linalg.norm(right)
+    true_up = np.cross(right, forward)
+    sy = np.tan(np.radians(camera["fov"]) / 2)
+    sx = sy * width / height
+    xs, ys = [], []
+    for corner in np.array(np.meshgrid(*[[-0.5, d - 0.5] for d in DIMS])).reshape(3, -1).T:
+        d = corner - eye
+        xs.append((d @ right / (d @ forward) / sx + 1) / 2 * width)
+        ys.append((1 - d @ true_up / (d @ forward) / sy) / 2 * height)
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+def lit_box(image, background):
+    """The pixel box of the rows and columns with at least two pixels off the background."""
+    lit = np.abs(image.astype(int) - background).sum(axis=2) > 12
+    rows, cols = np.nonzero(lit.sum(axis=1) >= 2)[0], np.nonzero(lit.sum(axis=0) >= 2)[0]
+    return cols[0], rows[0], cols[-1] + 1, rows[-1] + 1
+
+
+def check_framing(work, scene):
+    """Blender renders the export through the scene's camera, at its image size, over its
+    background: with every voxel a little opaque the volume's box lands on the pixels our camera
+    model projects it to, and on those of our own render, within 3 pixels at 128x96."""
+    scene = dict(scene, groups=[], hidden=[], image={"width": 256, "height": 192},
+                 transfer_function={"opacity": [[0, 0.2], [255, 0.2]], "color": "grayscale"})
+    scene["render"] = dict(scene["render"], background=[0.3, 0.5, 0.2])
+    # Twice as far (the whole box in view), looking past the box's centre so that it lies off the
+    # image's centre (a mirrored or flipped image would show).
+    target = np.array(scene["camera"]["target"], float)
+    eye = target + 2 * (np.array(scene["camera"]["eye"], float) - target)
+    scene["camera"] = dict(scene["camera"], eye=eye.tolist(), target=(target + [30, 0, -20]).tolist())
+    path = os.path.join(work, "box.json")
+    with open(path, "w") as f:
+        json.dump(scene, f)
+    run(TOPOVOL, "export", path, "-o", os.path.join(work, "box.vdb"))
+    run(TOPOVOL, "render", path, "-o", os.path.join(work, "ours_box.png"), "--width", 128, "--height", 96,
+        "--passes", 2)
+    run("blender", "-b", "--factory-startup", "--python", os.path.join(SOURCE, "src", "blender", "render_vdb.py"),
+        "--", os.path.join(work, "box.vdb"), os.path.join(work, "blender_box.png"), 8, 50)
+    blender = png_pixels(os.path.join(work, "blender_box.png"), work)
+    ours = png_pixels(os.path.join(work, "ours_box.png"), work)
+    assert blender.shape == ours.shape == (96, 128, 3), (blender.shape, ours.shape)
+    background = np.round(255 * np.array([0.3, 0.5, 0.2]))
+    for name, image in (("Blender's", blender), ("ours", ours)):
+        assert np.abs(image[0, 0].astype(int) - background).max() <= 2, f"{name} background is {image[0, 0]}"
+    expected = projected_box(scene["camera"], 128, 96)
+    for name, image in (("Blender's", blender), ("ours", ours)):
+        got = lit_box(image, background)
+        assert max(abs(g - e) for g, e in zip(got, expected)) <= 3, f"{name} box {got}, the camera's {expected}"
+    print(f"framing: the box at {tuple(round(e, 1) for e in expected)}; Blender's {lit_box(blender, background)}, "
+          f"ours {lit_box(ours, background)}")
 
 
 def main():
@@ -127,6 +187,7 @@ def main():
             lit_without = (np.abs(without - background).sum(axis=2) > 12)
             assert lit_without.mean() < 0.6 * lit.mean(), f"the hidden shell still shows ({lit_without.mean():.1%} vs {lit.mean():.1%})"
             print(f"Blender: {lit.mean():.1%} of the pixels lit with the shell, {lit_without.mean():.1%} without")
+            check_framing(work, scene)
         print("export checks passed:", counts)
     finally:
         shutil.rmtree(work)
