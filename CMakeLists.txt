@@ -73,7 +73,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender, python3-openvdb")  # the Blender script reads the view with it
 include(CPack)
 
 include(CTest)
