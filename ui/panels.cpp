@@ -204,7 +204,7 @@ void Panels::treePanel(Session& s) {
   const Layout l = layout(s);
   ImGui::SetNextWindowPos(ImVec2(float(s.imageSize[0]) - 370, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360, l.treeHeight), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Tree");
+  ImGui::Begin("Tree", nullptr, ImGuiWindowFlags_NoScrollWithMouse);  // the wheel zooms the tree
   if (const std::optional<TreeClick> click =
           tree.draw(s.data.topology.tree, *s.segmentation, s.selection, segmentColours(s.scene, *s.segmentation)))
     s.select(click->segment, click->add);

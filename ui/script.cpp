@@ -92,7 +92,7 @@ void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
 }
 
 // The verbs, in the order the reference lists them.
-const std::array<ScriptVerb, 34> kVerbs{{
+const std::array<ScriptVerb, 35> kVerbs{{
     {"open", "PATH", "open a scene (.json) or volume file (in the background)", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.open(s.argument), true; }},
     {"tree", "join|split|contour", "compute that tree (in the background)", Takes::Choice, true,
@@ -198,6 +198,12 @@ const std::array<ScriptVerb, 34> kVerbs{{
      Takes::Numbers, true, [](ScriptContext& c, const ScriptStep& s) { return clickImage(c, s, false); }},
     {"image-ctrl-click", "X Y", "ctrl-click the image: adds the segment seen there to the selection", Takes::Numbers,
      true, [](ScriptContext& c, const ScriptStep& s) { return clickImage(c, s, true); }},
+    {"tree-wheel", "NOTCHES", "turn the mouse wheel over the tree widget (up: zoom in)", Takes::Numbers, true,
+     [](ScriptContext& c, const ScriptStep& s) {
+       Panels& p = window(c, s);
+       p.pointer.wheel([&p] { return p.tree.middle(); }, float(s.numbers[0]));
+       return true;
+     }},
     {"wait-passes", "N", "refine to N passes (the scene's pass count) and wait for them", Takes::Count, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.waitPasses(int(s.numbers[0])); }},
     {"screenshot", "FILE", "the whole window (panels and image), .png", Takes::Text, false,

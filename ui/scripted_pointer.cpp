@@ -26,6 +26,11 @@ void ScriptedPointer::drag(const Place& from, const Place& to) {
   states_.push_back({to, false, false, false});
 }
 
+void ScriptedPointer::wheel(const Place& at, float notches) {
+  states_.push_back({at});
+  states_.push_back({at, false, false, false, notches});
+}
+
 void ScriptedPointer::feed(ImGuiIO& io) {
   fedThisFrame_ = !states_.empty();
   if (states_.empty()) return;
@@ -36,6 +41,7 @@ void ScriptedPointer::feed(ImGuiIO& io) {
   io.MouseDown[0] = s.left;
   io.MouseDown[1] = s.right;
   io.KeyCtrl = s.ctrl;
+  io.MouseWheel += s.wheel;
 }
 
 }  // namespace topovol

@@ -20,6 +20,8 @@ class ScriptedPointer {
   void click(const Place& at, bool right, bool ctrl);
   // Hover, press, move in steps, release.
   void drag(const Place& from, const Place& to);
+  // Hover, then turn the wheel `notches` (up: positive).
+  void wheel(const Place& at, float notches);
 
   // Feeds the next state to `io`: call between the backend's NewFrame and ImGui::NewFrame.
   void feed(ImGuiIO& io);
@@ -30,6 +32,7 @@ class ScriptedPointer {
   struct State {
     Place at;
     bool left = false, right = false, ctrl = false;
+    float wheel = 0;
   };
   std::deque<State> states_;
   bool fedThisFrame_ = false;

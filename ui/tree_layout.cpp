@@ -23,47 +23,116 @@ std::vector<std::vector<uint32_t>> arcsOfNodes(const Tree& tree, const Segmentat
   return arcsOf;
 }
 
-// Each node's x (depth-first from the lowest node: leaves at consecutive places, inner nodes at
-// the mean of their children's) and y (its value), in [0, 1]; -1 where not reached.
-std::vector<std::array<float, 2>> placeNodes(const Tree& tree, const Segmentation& segmentation,
-                                             const std::vector<std::vector<uint32_t>>& arcsOf,
-                                             std::array<double, 2> valueRange) {
+// Where each node goes, in [0, 1] (x: depth-first from the lowest node, leaves at consecutive
+// places and inner nodes at the mean of their children's; y: its value; -1 where not reached),
+// and the subtrees bundled at one place because their leaves would not fit `places` apart.
+struct Placement {
+  std::vector<std::array<float, 2>> at;
+  std::vector<LeafBundle> bundles;
+  std::vector<int32_t> bundleOf;  // by node: the bundle it lies in below the bundle's root, or -1
+};
+
+Placement placeNodes(const Tree& tree, const Segmentation& segmentation,
+                     const std::vector<std::vector<uint32_t>>& arcsOf, std::array<double, 2> valueRange,
+                     int64_t places) {
   const auto& segments = segmentation.segments;
-  const auto& nodes = tree.nodes;
-  std::vector<std::array<float, 2>> at(nodes.size(), {-1, -1});
+  const size_t n = tree.nodes.size();
   int32_t root = segments[0].lowerNode;
   for (const Segment& s : segments)
-    if (nodes[s.lowerNode].rank < nodes[root].rank) root = s.lowerNode;
-  std::vector<char> seen(nodes.size(), 0);
+    if (tree.nodes[s.lowerNode].rank < tree.nodes[root].rank) root = s.lowerNode;
+  // Depth-first pre-order from the root, each node's parent and the arc to it.
+  std::vector<int32_t> order, parent(n, -1);
+  std::vector<int64_t> parentArc(n, -1);
+  std::vector<char> seen(n, 0);
   std::vector<std::pair<int32_t, size_t>> stack{{root, 0}};
-  std::vector<double> sum(nodes.size(), 0);
-  std::vector<int> children(nodes.size(), 0);
-  int leaves = 0;
   seen[root] = 1;
+  order.push_back(root);
   while (!stack.empty()) {
     auto& [node, next] = stack.back();
-    if (next < arcsOf[node].size()) {
-      const Segment& s = segments[arcsOf[node][next++]];
-      const int32_t other = s.lowerNode == node ? s.upperNode : s.lowerNode;
-      if (!seen[other]) {
-        seen[other] = 1;
-        stack.push_back({other, 0});
-      }
+    if (next == arcsOf[node].size()) {
+      stack.pop_back();
       continue;
     }
-    const int32_t done = node;
-    stack.pop_back();
-    at[done][0] = children[done] ? float(sum[done] / children[done]) : float(leaves++);
-    if (!stack.empty()) {
-      sum[stack.back().first] += at[done][0];
-      ++children[stack.back().first];
+    const uint32_t arc = arcsOf[node][next++];
+    const int32_t other = segments[arc].lowerNode == node ? segments[arc].upperNode : segments[arc].lowerNode;
+    if (seen[other]) continue;
+    seen[other] = 1;
+    parent[other] = node;
+    parentArc[other] = arc;
+    order.push_back(other);
+    stack.push_back({other, 0});
+  }
+  // Per node, its subtree's leaves and voxels (with the arc to its parent).
+  std::vector<int64_t> leaves(n, 0), voxels(n, 0);
+  for (size_t i = order.size(); i-- > 0;) {
+    const int32_t v = order[i];
+    if (leaves[v] == 0) leaves[v] = 1;
+    if (parentArc[v] >= 0) voxels[v] += segments[size_t(parentArc[v])].stats.voxelCount;
+    if (parent[v] >= 0) leaves[parent[v]] += leaves[v], voxels[parent[v]] += voxels[v];
+  }
+  // Bundling every subtree of fewer than `tau` voxels (with two leaves or more) under one that has
+  // as many: the places left. The smallest tau that leaves no more than `places` bundles the least.
+  auto bundled = [&](int32_t v, int64_t tau) {
+    return v != root && leaves[v] >= 2 && voxels[v] < tau && (parent[v] == root || voxels[parent[v]] >= tau);
+  };
+  auto placesLeft = [&](int64_t tau) {
+    int64_t left = leaves[root];
+    for (int32_t v : order)
+      if (bundled(v, tau)) left -= leaves[v] - 1;
+    return left;
+  };
+  std::vector<int64_t> taus{0};
+  for (int32_t v : order)
+    if (v != root && leaves[v] >= 2) taus.push_back(voxels[v] + 1);
+  std::sort(taus.begin(), taus.end());
+  taus.erase(std::unique(taus.begin(), taus.end()), taus.end());
+  size_t lo = 0, hi = taus.size() - 1;  // placesLeft falls as tau grows
+  while (lo < hi) {
+    const size_t mid = (lo + hi) / 2;
+    if (placesLeft(taus[mid]) <= places)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  const int64_t tau = taus[lo];
+
+  Placement out;
+  out.at.assign(n, {-1, -1});
+  out.bundleOf.assign(n, -1);
+  std::vector<int32_t> placeOf(n, -1);  // a bundle's root: its bundle
+  int place = 0;
+  for (int32_t v : order) {
+    const int32_t up =
+        parent[v] >= 0 ? (out.bundleOf[parent[v]] >= 0 ? out.bundleOf[parent[v]] : placeOf[parent[v]]) : -1;
+    if (up >= 0) {  // below a bundle's root
+      out.bundleOf[v] = up;
+      out.bundles[size_t(up)].segments.push_back(uint32_t(parentArc[v]));
+      out.at[v][0] = out.at[out.bundles[size_t(up)].root][0];
+    } else if (bundled(v, tau)) {
+      placeOf[v] = int32_t(out.bundles.size());
+      out.bundles.push_back({v, leaves[v], {}});
+      out.at[v][0] = float(place++);
+    } else if (leaves[v] == 1 && v != root) {
+      out.at[v][0] = float(place++);
     }
   }
+  for (size_t i = order.size(); i-- > 0;) {  // inner nodes at the mean of their children
+    const int32_t v = order[i];
+    if (out.at[v][0] >= 0) continue;
+    double sum = 0;
+    int children = 0;
+    for (uint32_t arc : arcsOf[v]) {
+      const int32_t c = segments[arc].lowerNode == v ? segments[arc].upperNode : segments[arc].lowerNode;
+      if (parent[c] == v) sum += out.at[c][0], ++children;
+    }
+    out.at[v][0] = children ? float(sum / children) : 0;
+  }
   const double span = std::max(valueRange[1] - valueRange[0], 1e-300);
-  for (size_t n = 0; n < nodes.size(); ++n)
-    if (seen[n])
-      at[n] = {leaves > 1 ? at[n][0] / float(leaves - 1) : 0.5f, float((nodes[n].value - valueRange[0]) / span)};
-  return at;
+  for (size_t v = 0; v < n; ++v)
+    if (seen[v])
+      out.at[v] = {place > 1 ? out.at[v][0] / float(place - 1) : 0.5f,
+                   float((tree.nodes[v].value - valueRange[0]) / span)};
+  return out;
 }
 
 // Whether the line from a to b crosses the box (Liang-Barsky clipping).
@@ -120,10 +189,13 @@ TreeLayout layoutTree(const Tree& tree, const Segmentation& segmentation, std::a
   out.nodeAt.assign(tree.nodes.size(), {-1, -1});
   if (segments.empty() || segments.size() > mostDrawn) return out;
   const std::vector<std::vector<uint32_t>> arcsOf = arcsOfNodes(tree, segmentation);
-  const std::vector<std::array<float, 2>> unit = placeNodes(tree, segmentation, arcsOf, valueRange);
   const float width = std::max(size[0] - 2 * kMargin, 1.0f), height = std::max(size[1] - 2 * kMargin, 1.0f);
+  Placement placed =
+      placeNodes(tree, segmentation, arcsOf, valueRange, std::max<int64_t>(2, int64_t(width / kLeafSpacing) + 1));
+  const std::vector<std::array<float, 2>>& unit = placed.at;
   for (size_t n = 0; n < unit.size(); ++n)
     if (unit[n][0] >= 0) out.nodeAt[n] = {kMargin + unit[n][0] * width, kMargin + (1 - unit[n][1]) * height};
+  out.bundles = std::move(placed.bundles);
 
   Occupancy occupied(size);
   for (uint32_t s = 0; s < segments.size(); ++s) {
@@ -151,12 +223,12 @@ TreeLayout layoutTree(const Tree& tree, const Segmentation& segmentation, std::a
   };
   // Places `label` at the first offset from `at` that fits (each offset the box's top-left corner
   // relative to `at`, in units of its width and height plus pixels).
-  auto place = [&](std::string label, const std::array<float, 2>& at, bool ofArc, int32_t owner,
+  auto place = [&](std::string label, const std::array<float, 2>& at, LabelBox::Of of, int32_t owner,
                    const std::vector<uint32_t>& own,
                    const std::vector<std::array<float, 4>>& offsets) {
     const float w = text.charWidth * float(label.size()), h = text.lineHeight;
     for (const auto& [fw, px, fh, py] : offsets) {
-      LabelBox box{{at[0] + fw * w + px, at[1] + fh * h + py}, {}, label, ofArc, owner};
+      LabelBox box{{at[0] + fw * w + px, at[1] + fh * h + py}, {}, label, of, owner};
       box.hi = {box.lo[0] + w, box.lo[1] + h};
       if (!fits(box, own)) continue;
       occupied.add(box.lo, box.hi, int64_t(out.labels.size()));
@@ -170,22 +242,40 @@ TreeLayout layoutTree(const Tree& tree, const Segmentation& segmentation, std::a
                                                      {-0.5f, 0, 0, 4}};
   const std::vector<std::array<float, 4>> besideArc{{0, 4, -0.5f, 0}, {-1, -4, -0.5f, 0}, {0, 4, -1.5f, 0},
                                                     {-1, -4, -1.5f, 0}, {0, 4, 0.5f, 0}, {-1, -4, 0.5f, 0}};
+  // A bundle's count first, beside the end of its stack farthest from its root.
+  std::vector<char> inBundle(segments.size(), 0);
+  for (size_t b = 0; b < out.bundles.size(); ++b) {
+    const LeafBundle& bundle = out.bundles[b];
+    int32_t end = bundle.root;
+    for (uint32_t arc : bundle.segments) {
+      inBundle[arc] = 1;
+      for (int32_t node : {segments[arc].lowerNode, segments[arc].upperNode})
+        if (std::abs(out.nodeAt[node][1] - out.nodeAt[bundle.root][1]) >
+            std::abs(out.nodeAt[end][1] - out.nodeAt[bundle.root][1]))
+          end = node;
+    }
+    std::vector<uint32_t> own = bundle.segments;
+    own.insert(own.end(), arcsOf[bundle.root].begin(), arcsOf[bundle.root].end());
+    place(std::to_string(bundle.leaves) + " leaves", out.nodeAt[end], LabelBox::Of::Bundle, int32_t(b), own,
+          besideNode);
+  }
   std::vector<uint32_t> order(segments.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    return segments[a].stats.voxelCount > segments[b].stats.voxelCount;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return segments[a].stats.voxelCount > segments[b].stats.voxelCount; });
   std::vector<char> labelled(tree.nodes.size(), 0);
   for (uint32_t s : order) {
+    if (inBundle[s]) continue;  // its bundle's count stands for it
     const Segment& seg = segments[s];
     const auto &a = out.nodeAt[seg.lowerNode], &b = out.nodeAt[seg.upperNode];
-    place(std::to_string(s), {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2}, true, int32_t(s), {s}, besideArc);
-    for (const auto& [node, type] : {std::pair{seg.upperNode, seg.upperType}, std::pair{seg.lowerNode, seg.lowerType}}) {
-      if (labelled[node]) continue;
+    place(std::to_string(s), {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2}, LabelBox::Of::Arc, int32_t(s), {s}, besideArc);
+    for (const auto& [node, type] :
+         {std::pair{seg.upperNode, seg.upperType}, std::pair{seg.lowerNode, seg.lowerType}}) {
+      if (labelled[node] || placed.bundleOf[node] >= 0) continue;
       labelled[node] = 1;
       char label[64];
       std::snprintf(label, sizeof label, "%s %g", std::string(nodeTypeName(type)).c_str(), tree.nodes[node].value);
-      place(label, out.nodeAt[node], false, node, arcsOf[node], besideNode);
+      place(label, out.nodeAt[node], LabelBox::Of::Node, node, arcsOf[node], besideNode);
     }
   }
   return out;

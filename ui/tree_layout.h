@@ -22,18 +22,31 @@ struct TextMetrics {
 struct LabelBox {
   std::array<float, 2> lo, hi;  // pixels from the widget's top-left corner
   std::string text;
-  bool ofArc = false;  // a segment id (else a node's type and value)
-  int32_t owner = -1;  // the segment, or the tree node
+  enum class Of { Arc, Node, Bundle } of = Of::Arc;  // a segment id, a node's type and value, a bundle's count
+  int32_t owner = -1;                                 // the segment, the tree node or the bundle
 };
+
+// A subtree drawn at one place, as a stack of arcs under one count: its leaves would not fit apart.
+struct LeafBundle {
+  int32_t root = -1;               // the node it hangs from (drawn, labelled as any other)
+  int64_t leaves = 0;              // below it
+  std::vector<uint32_t> segments;  // its arcs, from the root's down (not labelled one by one)
+};
+
+// Leaves drawn closer than this (pixels) are bundled.
+constexpr float kLeafSpacing = 6;
 
 struct TreeLayout {
   std::vector<std::array<float, 2>> nodeAt;  // by tree node, pixels; {-1, -1}: not drawn
   std::vector<LabelBox> labels;
   int64_t labelsLeftOut = 0;
+  std::vector<LeafBundle> bundles;
 };
 
-// The layout of the simplified tree's segments in a widget of `size` pixels; nothing is drawn past
-// `mostDrawn` segments.
+// The layout of the simplified tree's segments in a widget of `size` pixels (zoomed, the size of
+// the whole diagram, of which the widget shows a part); nothing is drawn past `mostDrawn` segments.
+// Where leaves would come closer than kLeafSpacing, the subtrees with the fewest voxels are bundled
+// (the least bundling that makes them fit).
 TreeLayout layoutTree(const Tree& tree, const Segmentation& segmentation, std::array<double, 2> valueRange,
                       std::array<float, 2> size, TextMetrics text = {}, size_t mostDrawn = 3000);
 

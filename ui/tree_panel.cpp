@@ -2,6 +2,7 @@
 #include "ui/tree_panel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -16,28 +17,51 @@ void TreePanel::layout(std::array<double, 2> valueRange) {
   stale_ = true;
 }
 
+// Zoom about the mouse with the wheel (the diagram point under it stays put), pan with a drag,
+// back to the whole tree with a double-click; the diagram always covers the widget.
+void TreePanel::moveView(const ImGuiIO& io, bool hovered, bool dragging) {
+  const std::array<float, 2> mouse{io.MousePos.x - widget_[0], io.MousePos.y - widget_[1]};
+  if (hovered && io.MouseWheel != 0) {
+    const float before = zoom_;
+    zoom_ = std::clamp(zoom_ * std::pow(1.25f, io.MouseWheel), 1.0f, kMostZoom);
+    for (int a = 0; a < 2; ++a) pan_[a] = mouse[a] - (mouse[a] - pan_[a]) * zoom_ / before;
+  }
+  if (dragging) pan_[0] += io.MouseDelta.x, pan_[1] += io.MouseDelta.y;
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) zoom_ = 1, pan_ = {0, 0};
+  for (int a = 0; a < 2; ++a) pan_[a] = std::clamp(pan_[a], size_[a] * (1 - zoom_), 0.0f);
+}
+
 std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& segmentation,
                                          const std::vector<uint32_t>& selection,
-                                         const std::vector<std::array<float, 4>>& colours) const {
+                                         const std::vector<std::array<float, 4>>& colours) {
   const auto& segments = segmentation.segments;
   if (segments.size() > kMostDrawn) {
     ImGui::TextWrapped("%zu segments: too many to draw; raise the threshold.", segments.size());
     return std::nullopt;
   }
-  // The rest of the panel, less two lines for the buttons and the labels' note.
-  const float line = ImGui::GetTextLineHeightWithSpacing();
+  // The rest of the panel, less a line for the note and one for the buttons.
+  const float below = ImGui::GetTextLineHeightWithSpacing() + ImGui::GetFrameHeightWithSpacing();
   const ImVec2 o = ImGui::GetCursorScreenPos(), size(std::max(ImGui::GetContentRegionAvail().x, 100.0f),
-                                                     std::max(ImGui::GetContentRegionAvail().y - 2 * line, 120.0f));
-  if (stale_ || size_[0] != size.x || size_[1] != size.y || layout_.nodeAt.size() != tree.nodes.size()) {
-    layout_ = layoutTree(tree, segmentation, valueRange_, {size.x, size.y},
-                         {ImGui::CalcTextSize("0").x, ImGui::GetTextLineHeight()}, kMostDrawn);
-    stale_ = false;
-  }
-  corner_ = {o.x, o.y};
+                                                     std::max(ImGui::GetContentRegionAvail().y - below, 120.0f));
+  if (size_[0] != size.x || size_[1] != size.y) stale_ = true;
+  widget_ = {o.x, o.y};
   size_ = {size.x, size.y};
   ImGui::InvisibleButton("##tree", size);
-  const bool hovered = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool hovered = ImGui::IsItemHovered();
+  moveView(io, hovered, ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left));
+  if (stale_ || laidOutZoom_ != zoom_ || layout_.nodeAt.size() != tree.nodes.size()) {
+    layout_ = layoutTree(tree, segmentation, valueRange_, {size.x * zoom_, size.y * zoom_},
+                         {ImGui::CalcTextSize("0").x, ImGui::GetTextLineHeight()}, kMostDrawn);
+    stale_ = false;
+    laidOutZoom_ = zoom_;
+  }
+  // A click: released where it was pressed (a drag pans).
+  const float threshold = io.MouseDragThreshold;
+  const bool clicked = hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+                       io.MouseDragMaxDistanceSqr[0] < threshold * threshold;
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->PushClipRect(o, ImVec2(o.x + size.x, o.y + size.y), true);
   auto at = [&](int32_t node) {
     const std::array<float, 2> p = screenAt(node);
     return ImVec2(p[0], p[1]);
@@ -66,11 +90,15 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
   }
   for (const Segment& s : segments)
     for (int32_t n : {s.lowerNode, s.upperNode}) draw->AddCircleFilled(at(n), 3, IM_COL32(200, 210, 230, 255));
+  const std::array<float, 2> corner{widget_[0] + pan_[0], widget_[1] + pan_[1]};
   for (const LabelBox& label : layout_.labels)
-    draw->AddText(ImVec2(corner_[0] + label.lo[0], corner_[1] + label.lo[1]),
-                  label.ofArc ? IM_COL32(230, 200, 120, 255) : IM_COL32(170, 180, 200, 255), label.text.c_str());
-  if (layout_.labelsLeftOut > 0)
-    ImGui::TextDisabled("%lld labels left out (no room without overlap)", (long long)layout_.labelsLeftOut);
+    draw->AddText(ImVec2(corner[0] + label.lo[0], corner[1] + label.lo[1]),
+                  label.of == LabelBox::Of::Node ? IM_COL32(170, 180, 200, 255) : IM_COL32(230, 200, 120, 255),
+                  label.text.c_str());
+  draw->PopClipRect();
+  if (layout_.labelsLeftOut > 0 || zoom_ > 1)
+    ImGui::TextDisabled("zoom %.1fx (double-click: 1x); %lld labels left out", zoom_,
+                        (long long)layout_.labelsLeftOut);
   if (nearest < 0) return std::nullopt;
   const Segment& s = segments[nearest];
   ImGui::SetTooltip("segment %lld: %lld voxels, values %g .. %g", (long long)nearest, (long long)s.stats.voxelCount,
@@ -80,7 +108,7 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
 }
 
 std::array<float, 2> TreePanel::screenAt(int32_t node) const {
-  return {corner_[0] + layout_.nodeAt[node][0], corner_[1] + layout_.nodeAt[node][1]};
+  return {widget_[0] + pan_[0] + layout_.nodeAt[node][0], widget_[1] + pan_[1] + layout_.nodeAt[node][1]};
 }
 
 std::optional<std::array<float, 2>> TreePanel::arcMiddle(const Segment& segment) const {
@@ -88,7 +116,10 @@ std::optional<std::array<float, 2>> TreePanel::arcMiddle(const Segment& segment)
       layout_.nodeAt[segment.lowerNode][0] < 0)
     return std::nullopt;
   const std::array<float, 2> a = screenAt(segment.lowerNode), b = screenAt(segment.upperNode);
-  return std::array<float, 2>{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
+  const std::array<float, 2> m{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
+  for (int i = 0; i < 2; ++i)
+    if (!(m[i] >= widget_[i] && m[i] <= widget_[i] + size_[i])) return std::nullopt;
+  return m;
 }
 
 }  // namespace topovol

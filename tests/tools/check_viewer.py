@@ -8,7 +8,7 @@ transfer-function editor, clicks in the tree widget, a drag over the image. Then
 shown, the exit status says so, and the window opens the next file).
 
 Groups carried across trees (nucleon: contour -> split -> contour gives back the image bit for bit)
-and undo/redo as script steps. Picking: a click on the image selects the segment seen there.
+and undo/redo as script steps. Picking: a click on the image selects the segment seen there. The wheel over the tree zooms it.
 
 usage: check_viewer.py TOPOVOL SOURCE_DIR DATA_DIR
 """
@@ -174,6 +174,22 @@ def check_picking(work):
     return shown
 
 
+def check_tree_zoom(work):
+    """The wheel over the tree widget zooms the tree (its panel changes), not the camera (the image
+    between the panels stays the same pixels, the saved camera the same)."""
+    steps = f"wait-passes 1\nsave-scene {work}/zoom0.json\nscreenshot {work}/zoom0.png\n" \
+            f"tree-wheel 3\nwait-passes 1\nsave-scene {work}/zoom1.json\nscreenshot {work}/zoom1.png\nquit\n"
+    with open(f"{work}/zoom.txt", "w") as f:
+        f.write(steps)
+    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/zoom.txt")
+    before, after = png_pixels(f"{work}/zoom0.png", work), png_pixels(f"{work}/zoom1.png", work)
+    with open(f"{work}/zoom0.json") as f, open(f"{work}/zoom1.json") as g:
+        assert json.load(f)["camera"] == json.load(g)["camera"], "the wheel over the tree moved the camera"
+    tree, image = (slice(30, 250), slice(920, 1260)), (slice(100, 600), slice(420, 860))
+    assert np.abs(after[tree].astype(int) - before[tree]).max() > 50, "the wheel over the tree did not zoom it"
+    assert (after[image] == before[image]).all(), "the wheel over the tree changed the image"
+
+
 def check_opening(work):
     """A volume file alone; an empty window that opens a scene; a truncated file, then a good one."""
     volume = f"{work}/phantom_32x32x32_uint8.raw"
@@ -333,6 +349,7 @@ def main():
         check_opening(work)
         check_mouse(work)
         check_carried(work)
+        check_tree_zoom(work)
         picked = check_picking(work)
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden; "
               f"a click picked segment {picked}")

@@ -64,7 +64,8 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
     std::string example;
     if (arguments == "ID" || arguments == "N")
       example = "1";
-    else if (arguments == "FRACTION" || arguments == "DEGREES" || arguments == "TOP" || arguments == "FACTOR")
+    else if (arguments == "FRACTION" || arguments == "DEGREES" || arguments == "TOP" || arguments == "FACTOR" ||
+             arguments == "NOTCHES")
       example = "0.5";
     else if (arguments == "VALUE ALPHA" || arguments == "DX DY" || arguments == "X Y")
       example = "1 0.5";
@@ -81,7 +82,7 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
     CHECK(steps.size() == (verb == "quit" ? 1u : 2u));  // a quit is added after the last step
     ++verbs;
   }
-  CHECK(verbs == 34);
+  CHECK(verbs == 35);
 }
 
 TEST_CASE("script mistakes name the file, the line and what is wrong", "[ui]") {
