@@ -65,6 +65,22 @@ std::vector<std::array<float, 4>> segmentColours(const Scene& scene, const Segme
   return out;
 }
 
+// A small value histogram (values in [0, 1] by bin) as bars in `colour` (linear RGB, alpha) over
+// a dark box, a text line high.
+void drawHistogram(const std::vector<float>& bins, const std::array<float, 4>& colour) {
+  const float h = ImGui::GetTextLineHeight(), w = 64;
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(w, h));
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(o, ImVec2(o.x + w, o.y + h), IM_COL32(30, 32, 40, 255));
+  const ImU32 c = ImGui::ColorConvertFloat4ToU32(
+      ImVec4(linearToSrgb(colour[0]), linearToSrgb(colour[1]), linearToSrgb(colour[2]), colour[3]));
+  const float bar = w / float(bins.size());
+  for (size_t b = 0; b < bins.size(); ++b)
+    if (bins[b] > 0)
+      draw->AddRectFilled(ImVec2(o.x + float(b) * bar, o.y + h * (1 - bins[b])), ImVec2(o.x + float(b + 1) * bar, o.y + h), c);
+}
+
 }  // namespace
 
 void Panels::follow(const Session& s) {
@@ -166,18 +182,26 @@ void Panels::segmentsPanel(Session& s) {
   ImGui::SetNextWindowPos(ImVec2(10, l.segmentsTop), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360, l.segmentsHeight), ImGuiCond_FirstUseEver);
   ImGui::Begin("Segments");
-  // Each segment: shown or not, its size, value range and group; a selected one is marked.
+  // Each segment: shown or not, its value histogram in its group's colour (all on the volume's
+  // value axis, so that they compare, as in the TopoVol report's Figure 3a), its size, value range
+  // and group; a selected one is marked.
   const auto& segments = s.segmentation->segments;
   const std::vector<GroupId> groups = segmentGroups(s.scene, segments.size());
+  const std::vector<std::array<float, 4>> colours = segmentColours(s.scene, *s.segmentation);
+  const auto& range = s.data.topology.valueRange;
+  ImGui::TextDisabled("histograms: values %.4g .. %.4g, log counts", range[0], range[1]);
   for (uint32_t id = 0; id < segments.size() && id < 256; ++id) {
+    ImGui::PushID(int(id));
     bool shown = std::find(s.scene.hidden.begin(), s.scene.hidden.end(), id) == s.scene.hidden.end();
     const bool selected = std::find(s.selection.begin(), s.selection.end(), id) != s.selection.end();
+    if (ImGui::Checkbox("##shown", &shown)) s.setHidden(id, !shown);
+    ImGui::SameLine();
+    drawHistogram(logHistogram(s.histograms, {id}), colours[id]);
     const RegionStats& st = segments[id].stats;
-    char label[160];
-    std::snprintf(label, sizeof label, "%s%u: %lld voxels, %.4g..%.4g, %s", selected ? "> " : "", id,
-                  static_cast<long long>(st.voxelCount), st.valueMin, st.valueMax,
-                  groups[id].isDefault() ? "default" : groupName(s.scene, groups[id]).c_str());
-    if (ImGui::Checkbox(label, &shown)) s.setHidden(id, !shown);
+    ImGui::SameLine();
+    ImGui::Text("%s%u: %lld voxels, %.4g..%.4g, %s", selected ? "> " : "", id, static_cast<long long>(st.voxelCount),
+                st.valueMin, st.valueMax, groups[id].isDefault() ? "default" : groupName(s.scene, groups[id]).c_str());
+    ImGui::PopID();
   }
   if (segments.size() > 256) ImGui::Text("... %zu more (raise the threshold)", segments.size() - 256);
   ImGui::End();

@@ -294,14 +294,7 @@ const std::vector<float>& Session::histogram() {
   if (ids.empty()) ids = segmentsOfGroup(scene, editing, segmentCount());
   if (ids == histogramSegments_) return histogram_;
   histogramSegments_ = ids;
-  std::vector<double> counts(kHistogramBins, 0);
-  for (uint32_t id : ids)
-    for (int b = 0; b < kHistogramBins; ++b)
-      counts[size_t(b)] += double(histograms[size_t(id) * kHistogramBins + size_t(b)]);
-  const double top = std::log1p(*std::max_element(counts.begin(), counts.end()));
-  histogram_.resize(kHistogramBins);
-  for (int b = 0; b < kHistogramBins; ++b)
-    histogram_[size_t(b)] = top > 0 ? float(std::log1p(counts[size_t(b)]) / top) : 0;
+  histogram_ = logHistogram(histograms, ids);
   return histogram_;
 }
 

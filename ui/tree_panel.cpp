@@ -96,9 +96,11 @@ std::optional<TreeClick> TreePanel::draw(const Tree& tree, const Segmentation& s
                   label.of == LabelBox::Of::Node ? IM_COL32(170, 180, 200, 255) : IM_COL32(230, 200, 120, 255),
                   label.text.c_str());
   draw->PopClipRect();
-  if (layout_.labelsLeftOut > 0 || zoom_ > 1)
+  if (zoom_ > 1)
     ImGui::TextDisabled("zoom %.1fx (double-click: 1x); %lld labels left out", zoom_,
                         (long long)layout_.labelsLeftOut);
+  else if (layout_.labelsLeftOut > 0)
+    ImGui::TextDisabled("%lld labels left out: the wheel zooms in", (long long)layout_.labelsLeftOut);
   if (nearest < 0) return std::nullopt;
   const Segment& s = segments[nearest];
   ImGui::SetTooltip("segment %lld: %lld voxels, values %g .. %g", (long long)nearest, (long long)s.stats.voxelCount,

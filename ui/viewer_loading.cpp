@@ -1,9 +1,22 @@
 // Opening a scene or volume for the window, and segmenting with histograms, off the UI thread.
 #include "ui/viewer_loading.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/scene/scene.h"
 
 namespace topovol {
+
+std::vector<float> logHistogram(const std::vector<int64_t>& histograms, const std::vector<uint32_t>& ids) {
+  std::vector<double> counts(kHistogramBins, 0);
+  for (uint32_t id : ids)
+    for (int b = 0; b < kHistogramBins; ++b) counts[size_t(b)] += double(histograms[size_t(id) * kHistogramBins + size_t(b)]);
+  const double top = std::log1p(*std::max_element(counts.begin(), counts.end()));
+  std::vector<float> out(kHistogramBins);
+  for (int b = 0; b < kHistogramBins; ++b) out[size_t(b)] = top > 0 ? float(std::log1p(counts[size_t(b)]) / top) : 0;
+  return out;
+}
 
 Segmented segmentAt(const Volume& volume, const Topology& t, double fraction, Segmentation known) {
   Segmented s{fraction, nullptr, {}};

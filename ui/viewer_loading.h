@@ -20,6 +20,10 @@ struct Segmented {
   std::vector<int64_t> histograms;  // kHistogramBins per segment over the value range
 };
 
+// The sum of the histograms of segments `ids` (kHistogramBins each in `histograms`), log-scaled
+// to [0, 1] by its largest bin (log(1 + count)): how the panels draw value histograms.
+std::vector<float> logHistogram(const std::vector<int64_t>& histograms, const std::vector<uint32_t>& ids);
+
 // The segmentation at `fraction` (or `known`, if it has segments: already computed) and its
 // histograms.
 Segmented segmentAt(const Volume& volume, const Topology& topology, double fraction, Segmentation known = {});

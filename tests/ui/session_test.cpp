@@ -200,3 +200,18 @@ TEST_CASE("a click on the image selects the segment seen there; on the backgroun
   CHECK(s.selection.empty());
   CHECK_THAT(s.message, Catch::Contains("nothing visible there"));
 }
+
+TEST_CASE("value histograms add the segments' counts and scale them by log(1 + count)", "[ui]") {
+  std::vector<int64_t> histograms(2 * kHistogramBins, 0);
+  histograms[3] = 99;                   // segment 0, bin 3
+  histograms[kHistogramBins + 3] = 900;  // segment 1, bin 3
+  histograms[kHistogramBins + 7] = 9;    // segment 1, bin 7
+  const std::vector<float> one = logHistogram(histograms, {1});
+  CHECK(one[3] == 1.0f);
+  CHECK(one[7] == Approx(std::log(10.0) / std::log(901.0)));
+  CHECK(one[0] == 0);
+  const std::vector<float> both = logHistogram(histograms, {0, 1});
+  CHECK(both[3] == 1.0f);
+  CHECK(both[7] == Approx(std::log(10.0) / std::log(1000.0)));
+  CHECK(logHistogram(histograms, {}) == std::vector<float>(kHistogramBins, 0.0f));
+}
