@@ -452,8 +452,9 @@ template <class T> std::pair<uint32_t, RayState::Sample> segmentOfSample(const M
   const Vec3 p = pointAt(r, t);
   const PointRead read = t < r.t0 ? PointRead{} : readPoint(*scene.pool, p, blocks);
   if (read.leaf < 0) return {kNoSegment, {k, kNoTable, 0, {}, -1}};
-  const uint32_t segment = scene.hierarchy ? exactSegmentAt(scene, read.leaf, blocks, read.q, read.value)
-                                           : nearestVoxelSegment(*scene.pool, uint32_t(read.leaf), nearestVoxel(*scene.pool, p));
+  const uint32_t segment = scene.hierarchy
+                               ? exactSegmentAt(scene, read.leaf, blocks, read.q, read.value)
+                               : nearestVoxelSegment(*scene.pool, uint32_t(read.leaf), nearestVoxel(*scene.pool, p));
   return {segment, {k, tableOf(*scene.tableOfSegment, segment), read.value, read.q, read.leaf, segment}};
 }
 
