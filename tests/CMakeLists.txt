@@ -44,7 +44,9 @@ room_tests(render topovol_render
   render/visible_cells_test.cpp
 )
 target_link_libraries(render_tests PRIVATE TBB::tbb)
-room_tests(ui topovol_ui ui/classification_test.cpp ui/script_test.cpp ui/session_test.cpp ui/tree_layout_test.cpp ui/plot_axes_test.cpp)
+room_tests(ui topovol_ui ui/classification_test.cpp ui/panels_test.cpp ui/script_test.cpp ui/session_test.cpp
+           ui/tree_layout_test.cpp ui/plot_axes_test.cpp)
+target_link_libraries(ui_tests PRIVATE PkgConfig::IMGUI)  # the panels test draws without a window
 
 set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (see shared/notes/STACK.md)
 set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")

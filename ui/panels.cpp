@@ -15,7 +15,7 @@ namespace topovol {
 namespace {
 
 // Writes a file from a button: a failure is shown in the panel, the session goes on.
-// Where the panels first go: two columns filling the window's height (then moved and sized freely).
+// Where the docked panels go: two columns filling the window's height.
 struct Layout {
   float renderTop = 10, renderHeight = 215, segmentsTop, segmentsHeight, persistenceTop, persistenceHeight;
   float treeHeight, functionsHeight;
@@ -83,6 +83,30 @@ void drawHistogram(const std::vector<float>& bins, const std::array<float, 4>& c
 
 }  // namespace
 
+void Panels::beginPanel(int panel, const char* name, std::array<float, 2> pos, std::array<float, 2> size, int flags) {
+  Place& p = places_[size_t(panel)];
+  for (float* v : {&pos[0], &pos[1], &size[0], &size[1]}) *v = std::floor(*v);  // as ImGui keeps them
+  // Docked, it goes where the layout says whenever that changes (the first frame, a new window size).
+  const bool move = !p.floating && (pos != p.pos || size != p.size);
+  ImGui::SetNextWindowPos(ImVec2(pos[0], pos[1]), move ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(size[0], size[1]), move ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  ImGui::Begin(name, nullptr, flags);
+  if (p.floating) return;
+  // Moved or resized by the user since: it floats where put (collapsing it is neither).
+  const ImVec2 at = ImGui::GetWindowPos(), extent = ImGui::GetWindowSize();
+  const bool resized = !ImGui::IsWindowCollapsed() && (extent.x != p.size[0] || extent.y != p.size[1]);
+  if (!move && (at.x != p.pos[0] || at.y != p.pos[1] || resized)) {
+    p.floating = true;
+  } else {
+    p.pos = pos;
+    p.size = size;
+  }
+}
+
+void Panels::dock() {
+  for (Place& p : places_) p = Place{};
+}
+
 void Panels::follow(const Session& s) {
   if (fieldPath_ != s.loadingPath) {
     fieldPath_ = s.loadingPath;
@@ -110,9 +134,7 @@ void Panels::draw(Session& s) {
 // Render settings, saving, and opening another scene or volume.
 void Panels::scenePanel(Session& s) {
   const Layout l = layout(s);
-  ImGui::SetNextWindowPos(ImVec2(10, l.renderTop), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, l.renderHeight), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Render");
+  beginPanel(kRender, "Render", {10, l.renderTop}, {360, l.renderHeight});
   ImGui::SetNextItemWidth(240);
   ImGui::InputText("##open", openField_.data(), openField_.size());
   ImGui::SameLine();
@@ -173,15 +195,16 @@ void Panels::scenePanel(Session& s) {
   pathField("##image path", s.imagePath);
   ImGui::SameLine();
   if (ImGui::Button("save image")) saveTo(s, s.imagePath, [&] { writeImage(s.frame().image, s.imagePath); });
+  if (std::any_of(places_.begin(), places_.end(), [](const Place& p) { return p.floating; }) &&
+      ImGui::Button("dock the panels"))
+    dock();
   if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
   ImGui::End();
 }
 
 void Panels::segmentsPanel(Session& s) {
   const Layout l = layout(s);
-  ImGui::SetNextWindowPos(ImVec2(10, l.segmentsTop), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, l.segmentsHeight), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Segments");
+  beginPanel(kSegments, "Segments", {10, l.segmentsTop}, {360, l.segmentsHeight});
   // Each segment: shown or not, its value histogram in its group's colour (all on the volume's
   // value axis, so that they compare, as in the TopoVol report's Figure 3a), its size, value range
   // and group; a selected one is marked.
@@ -209,9 +232,7 @@ void Panels::segmentsPanel(Session& s) {
 
 void Panels::persistencePanel(Session& s) {
   const Layout l = layout(s);
-  ImGui::SetNextWindowPos(ImVec2(10, l.persistenceTop), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, l.persistenceHeight), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Persistence");
+  beginPanel(kPersistence, "Persistence", {10, l.persistenceTop}, {360, l.persistenceHeight});
   char busyText[96] = "";
   if (s.treeSeconds() >= 0)
     std::snprintf(busyText, sizeof busyText, "computing the tree... %.1f s", s.treeSeconds());
@@ -226,9 +247,8 @@ void Panels::persistencePanel(Session& s) {
 
 void Panels::treePanel(Session& s) {
   const Layout l = layout(s);
-  ImGui::SetNextWindowPos(ImVec2(float(s.imageSize[0]) - 370, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, l.treeHeight), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Tree", nullptr, ImGuiWindowFlags_NoScrollWithMouse);  // the wheel zooms the tree
+  // The wheel zooms the tree, it does not scroll the panel.
+  beginPanel(kTree, "Tree", {float(s.imageSize[0]) - 370, 10}, {360, l.treeHeight}, ImGuiWindowFlags_NoScrollWithMouse);
   if (const std::optional<TreeClick> click =
           tree.draw(s.data.topology.tree, *s.segmentation, s.selection, segmentColours(s.scene, *s.segmentation)))
     s.select(click->segment, click->add);
@@ -242,9 +262,7 @@ void Panels::treePanel(Session& s) {
 // the transfer function edited.
 void Panels::transferFunctionPanel(Session& s) {
   const Layout l = layout(s);
-  ImGui::SetNextWindowPos(ImVec2(float(s.imageSize[0]) - 370, l.treeHeight + 20), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, l.functionsHeight), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Transfer functions");
+  beginPanel(kFunctions, "Transfer functions", {float(s.imageSize[0]) - 370, l.treeHeight + 20}, {360, l.functionsHeight});
   TransferFunctionPanel::View view;
   view.valueRange = s.data.topology.valueRange;
   view.histogram = s.histogram();
