@@ -114,8 +114,12 @@ void Panels::follow(const Session& s) {
   }
   if (drawnScene_ != s.sceneVersion) transferFunctions = {};
   if (plottedTopology_ != s.topologyVersion) persistence.reset();
-  if (laidOutSegmentation_ != s.segmentationVersion && s.loaded())
+  if (laidOutSegmentation_ != s.segmentationVersion && s.loaded()) {
     tree.layout(s.data.topology.valueRange);
+    segmentHistograms_.clear();  // each segment's, as the Segments panel draws it
+    for (uint32_t id = 0; id < s.segmentCount() && id < kListedSegments; ++id)
+      segmentHistograms_.push_back(logHistogram(s.histograms, {id}));
+  }
   plottedTopology_ = s.topologyVersion;
   laidOutSegmentation_ = s.segmentationVersion;
 }
@@ -124,6 +128,7 @@ void Panels::draw(Session& s) {
   follow(s);
   scenePanel(s);
   if (!s.loaded()) return;
+  colours_ = segmentColours(s.scene, *s.segmentation);  // this frame's, for the list and the tree
   segmentsPanel(s);
   persistencePanel(s);
   treePanel(s);
@@ -210,23 +215,23 @@ void Panels::segmentsPanel(Session& s) {
   // and group; a selected one is marked.
   const auto& segments = s.segmentation->segments;
   const std::vector<GroupId> groups = segmentGroups(s.scene, segments.size());
-  const std::vector<std::array<float, 4>> colours = segmentColours(s.scene, *s.segmentation);
   const auto& range = s.data.topology.valueRange;
   ImGui::TextDisabled("histograms: values %.4g .. %.4g, log counts", range[0], range[1]);
-  for (uint32_t id = 0; id < segments.size() && id < 256; ++id) {
+  for (uint32_t id = 0; id < segments.size() && id < segmentHistograms_.size(); ++id) {
     ImGui::PushID(int(id));
     bool shown = std::find(s.scene.hidden.begin(), s.scene.hidden.end(), id) == s.scene.hidden.end();
     const bool selected = std::find(s.selection.begin(), s.selection.end(), id) != s.selection.end();
     if (ImGui::Checkbox("##shown", &shown)) s.setHidden(id, !shown);
     ImGui::SameLine();
-    drawHistogram(logHistogram(s.histograms, {id}), colours[id]);
+    drawHistogram(segmentHistograms_[id], colours_[id]);
     const RegionStats& st = segments[id].stats;
     ImGui::SameLine();
     ImGui::Text("%s%u: %lld voxels, %.4g..%.4g, %s", selected ? "> " : "", id, static_cast<long long>(st.voxelCount),
                 st.valueMin, st.valueMax, groups[id].isDefault() ? "default" : groupName(s.scene, groups[id]).c_str());
     ImGui::PopID();
   }
-  if (segments.size() > 256) ImGui::Text("... %zu more (raise the threshold)", segments.size() - 256);
+  if (segments.size() > kListedSegments)
+    ImGui::Text("... %zu more (raise the threshold)", segments.size() - kListedSegments);
   ImGui::End();
 }
 
@@ -250,7 +255,7 @@ void Panels::treePanel(Session& s) {
   // The wheel zooms the tree, it does not scroll the panel.
   beginPanel(kTree, "Tree", {float(s.imageSize[0]) - 370, 10}, {360, l.treeHeight}, ImGuiWindowFlags_NoScrollWithMouse);
   if (const std::optional<TreeClick> click =
-          tree.draw(s.data.topology.tree, *s.segmentation, s.selection, segmentColours(s.scene, *s.segmentation)))
+          tree.draw(s.data.topology.tree, *s.segmentation, s.selection, colours_))
     s.select(click->segment, click->add);
   if (ImGui::Button("clear selection")) s.clearSelection();
   ImGui::SameLine();

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ui/persistence_panel.h"
 #include "ui/scripted_pointer.h"
@@ -49,6 +50,10 @@ struct Panels {
     bool floating = false;
   };
   std::array<Place, kPanels> places_{};
+  static constexpr uint32_t kListedSegments = 256;      // the Segments panel lists the first ones
+  std::vector<std::vector<float>> segmentHistograms_;  // theirs, log-scaled (logHistogram), by segment
+  std::vector<std::array<float, 4>> colours_;          // each segment's line and bars this frame
+
   std::array<char, 1024> openField_{};
   std::string fieldPath_;  // the session's loadingPath last copied into openField_
   uint64_t drawnScene_ = 0, plottedTopology_ = 0, laidOutSegmentation_ = 0;

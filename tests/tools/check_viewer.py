@@ -101,6 +101,13 @@ def view_script(work, name, arguments, steps, status=0):
     return p
 
 
+def view_full(work, name, steps):
+    """The default scene at the window's full default size (1280x720, as a user sees it) through `steps`."""
+    with open(f"{work}/{name}.txt", "w") as f:
+        f.write(steps + "quit\n")
+    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/{name}.txt")
+
+
 def check_mouse(work):
     """The panels driven through ImGui by synthetic mouse events, at the full window size."""
     steps = "function fresh\n"
@@ -109,9 +116,7 @@ def check_mouse(work):
                               # (a selection turns the editor to its segments' group: back to fresh)
                               "clear-selection\nfunction fresh\nopacity-axis 0.1\ntf-click 90 0.05"]):
         steps += f"{step}\nsave-scene {work}/mouse{i}.json\n"
-    with open(f"{work}/mouse.txt", "w") as f:
-        f.write(steps + "quit\n")
-    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/mouse.txt")
+    view_full(work, "mouse", steps)
     scenes = []
     for i in range(7):
         with open(f"{work}/mouse{i}.json") as f:
@@ -137,11 +142,7 @@ def check_picking(work):
     """A click on the image selects the segment seen there (the image then shows it alone), a
     ctrl-click where nothing is seen keeps the selection, a click there clears it. The pixels are
     chosen from a first run's image and screenshot: one lit, one dark, neither under a panel."""
-    def view_full(name, steps):  # at the window's full default size, as a user sees it
-        with open(f"{work}/{name}.txt", "w") as f:
-            f.write(steps + "quit\n")
-        run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/{name}.txt")
-    view_full("pick0", f"wait-passes 1\nsave-image {work}/pick0.png\nscreenshot {work}/pick0_window.png\n")
+    view_full(work, "pick0", f"wait-passes 1\nsave-image {work}/pick0.png\nscreenshot {work}/pick0_window.png\n")
     image, window = png_pixels(f"{work}/pick0.png", work), png_pixels(f"{work}/pick0_window.png", work)
     same = (image == window).all(axis=2)
     free = same.copy()  # and 4 pixels clear of any panel
@@ -159,7 +160,7 @@ def check_picking(work):
     for i, step in enumerate([f"image-click {x} {y}", f"image-ctrl-click {corner[0]} {corner[1]}",
                               f"image-click {corner[0]} {corner[1]}"]):
         steps += f"{step}\nwait-passes 1\nsave-scene {work}/pick{i + 1}.json\nsave-image {work}/pick{i + 1}.png\n"
-    view_full("pick", steps)
+    view_full(work, "pick", steps)
     scenes = []
     for i in range(4):
         with open(f"{work}/pick{i}.json" if i else f"{work}/pick_none.json") as f:
@@ -177,11 +178,8 @@ def check_picking(work):
 def check_tree_zoom(work):
     """The wheel over the tree widget zooms the tree (its panel changes), not the camera (the image
     between the panels stays the same pixels, the saved camera the same)."""
-    steps = f"wait-passes 1\nsave-scene {work}/zoom0.json\nscreenshot {work}/zoom0.png\n" \
-            f"tree-wheel 3\nwait-passes 1\nsave-scene {work}/zoom1.json\nscreenshot {work}/zoom1.png\nquit\n"
-    with open(f"{work}/zoom.txt", "w") as f:
-        f.write(steps)
-    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/zoom.txt")
+    view_full(work, "zoom", f"wait-passes 1\nsave-scene {work}/zoom0.json\nscreenshot {work}/zoom0.png\n"
+                            f"tree-wheel 3\nwait-passes 1\nsave-scene {work}/zoom1.json\nscreenshot {work}/zoom1.png\n")
     before, after = png_pixels(f"{work}/zoom0.png", work), png_pixels(f"{work}/zoom1.png", work)
     with open(f"{work}/zoom0.json") as f, open(f"{work}/zoom1.json") as g:
         assert json.load(f)["camera"] == json.load(g)["camera"], "the wheel over the tree moved the camera"
