@@ -7,26 +7,16 @@
 #include <optional>
 #include <utility>
 
+#include "render/ray_sample.h"
 #include "render/segment_rule.h"
+#include "render/step_split.h"
 #include "render/visible_cells.h"
 
 namespace topovol {
 
 namespace {
 
-// Trilinear interpolation in a brick's block at block coordinates q (all within the block).
-// a * (1 - f) + b * f rather than a + f * (b - a): b - a overflows for values near float's limits.
-template <class T>
-[[gnu::always_inline]] inline float trilinear(const T* block, int side, float qx, float qy, float qz) {
-  const int ix = int(qx), iy = int(qy), iz = int(qz);  // q >= 0
-  const float fx = qx - float(ix), fy = qy - float(iy), fz = qz - float(iz);
-  const T* c = block + ix + side * (iy + side * iz);
-  const int dy = side, dz = side * side;
-  auto lerp = [](float a, float b, float f) { return a * (1 - f) + b * f; };
-  const float x00 = lerp(float(c[0]), float(c[1]), fx), x10 = lerp(float(c[dy]), float(c[dy + 1]), fx);
-  const float x01 = lerp(float(c[dz]), float(c[dz + 1]), fx), x11 = lerp(float(c[dz + dy]), float(c[dz + dy + 1]), fx);
-  return lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz);
-}
+using namespace march;
 
 // Whether trilinear() at q, and `reach` voxels either side of it on each axis (the gradient's),
 // reads only the block's own values.
@@ -62,159 +52,25 @@ bool fitsFloatRay(const Vec3& org, const Vec3& dir, double t1) {
   return t1 < kLimit;
 }
 
-// Blinn-Phong with a two-sided normal: isosurfaces in a volume have no outside.
-std::array<float, 3> shade(const std::array<float, 3>& color, const Vec3& gradient, const Vec3& halfway,
-                           const MarchSettings& s) {
+// Blinn-Phong with a two-sided normal (isosurfaces in a volume have no outside), as the factor
+// and the term a sample's colours take: colour * diffuse + specular.
+struct Lighting {
+  float diffuse = 1, specular = 0;  // unlit
+  std::array<float, 3> apply(const std::array<float, 3>& c) const {
+    return {c[0] * diffuse + specular, c[1] * diffuse + specular, c[2] * diffuse + specular};
+  }
+};
+Lighting lightingAt(const Vec3& gradient, const Vec3& halfway, const MarchSettings& s) {
   const double norm = length(gradient);
-  if (!(norm > 0) || !std::isfinite(norm)) return color;  // flat: no normal to shade with
-  const Vec3& l = s.towardsLight;
-  const double nl = std::abs(dot(gradient, l)) / norm;
+  if (!(norm > 0) || !std::isfinite(norm)) return {};  // flat: no normal to shade with
+  const double nl = std::abs(dot(gradient, s.towardsLight)) / norm;
   const double nh = std::abs(dot(gradient, halfway)) / norm;
-  const float diffuse = s.ambient + s.diffuse * float(nl);
-  const float specular = s.specular > 0 ? s.specular * std::pow(float(nh), s.shininess) : 0.0f;
-  return {color[0] * diffuse + specular, color[1] * diffuse + specular, color[2] * diffuse + specular};
+  return {s.ambient + s.diffuse * float(nl), s.specular > 0 ? s.specular * std::pow(float(nh), s.shininess) : 0.0f};
 }
 
-constexpr double kChunkVoxels = 64;
+constexpr double kChunkVoxels = 64;  // the length of a ray's chunk
 
-// One ray's progress through the volume, a chunk of kChunkVoxels at a time: most rays stop
-// (opaque) long before they leave the volume, so the rest of them is never collected.
-// A sample's segment the marcher has not needed yet (its leaf's voxels all take one table).
-constexpr uint32_t kSegmentNotRead = kNoSegment - 1;
-
-struct RayState {
-  Vec3 org{}, d{};    // index space; t stays the world distance from the eye
-  Vec3 halfway{};     // Blinn-Phong's half vector (shading only)
-  double offset = 0;  // samples at (k + offset) * step
-  double ta = 0, t1 = 0, chunk = 0;
-  double t0 = 0;  // where the ray enters the volume
-  int64_t k = 0;
-  std::array<float, 3> color{0, 0, 0};
-  float alpha = 0;
-  bool active = false;
-  // The previous sample, for splitting a step where it crosses a segment boundary (exact rule).
-  struct Sample {
-    int64_t k = -2;
-    uint32_t table = kNoTable;
-    float value = 0;
-    std::array<float, 3> q{};  // in its leaf's block
-    int32_t leaf = -1;
-    uint32_t segment = kSegmentNotRead;  // the exact rule's, once read
-  } last;
-};
-
-// The point at distance t along the ray.
-Vec3 pointAt(const RayState& r, double t) {
-  return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
-}
-
-// The leaf holding index-space point p (-1: none, also for a point outside the volume, such as a
-// skipped sample past its end), the point in its block and the value there, read afresh (the
-// marcher keeps them as it goes; this is for points between or before its samples).
-struct PointRead {
-  int32_t leaf = -1;
-  std::array<float, 3> q{};
-  float value = 0;
-};
-template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, const T* blocks) {
-  PointRead out;
-  // The volume spans [-0.5, dims - 0.5]; a quarter voxel of slack for rounding keeps the block
-  // reads in range (border >= 1). NaN fails too.
-  for (int a = 0; a < 3; ++a)
-    if (!(p[a] >= -0.75 && p[a] <= double(pool.dims[a]) - 0.25)) return out;
-  out.leaf = leafOf(pool, nearestVoxel(pool, p));
-  if (out.leaf < 0) return out;
-  const std::array<int32_t, 3>& o = pool.leaves[out.leaf].origin;
-  for (int a = 0; a < 3; ++a) out.q[a] = float(p[a] - double(o[a] - pool.border));
-  out.value = trilinear(blocks + int64_t(out.leaf) * pool.blockSize(), pool.blockSide(), out.q[0], out.q[1], out.q[2]);
-  return out;
-}
-
-template <class T> uint32_t exactSegmentAt(const MarchScene& scene, int32_t leaf, const T* blocks,
-                                           const std::array<float, 3>& q, float f) {
-  const BrickPool& pool = *scene.pool;
-  return exactSegment(pool, *scene.hierarchy, scene.uniformCorners->data(), uint32_t(leaf),
-                      blocks + int64_t(leaf) * pool.blockSize(), q, f);
-}
-
-// Where between samples k - 1 and k (as a fraction of the step) the field crosses s: bisection on
-// the field itself, as its values along a ray are curved (near a peak a straight line between the
-// samples would cut the segment short, and always on the same side), then a straight line in the
-// last interval.
-template <class T> float crossing(const MarchScene& scene, const RayState& r, int64_t k, float before, float after,
-                                  float s, const T* blocks) {
-  constexpr int kHalvings = 5;  // to 1/32 of the step
-  const double step = scene.settings.step, t0 = (double(k - 1) + r.offset) * step;
-  double lo = 0, hi = 1;
-  float fLo = before, fHi = after;
-  for (int i = 0; i < kHalvings; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const auto [leaf, q, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
-    if (leaf < 0) break;
-    if ((f - s) * (fLo - s) > 0)
-      lo = mid, fLo = f;
-    else
-      hi = mid, fHi = f;
-  }
-  return float(lo + (hi - lo) * std::clamp((s - fLo) / (fHi - fLo), 0.0f, 1.0f));
-}
-
-// Where between samples k - 1 and k (as a fraction of the step) the exact rule stops giving
-// segment `before`, and the field's value there: bisection on the rule itself, for a step whose
-// two segments no single node value separates (two branches above one saddle, or a step across
-// more than one boundary).
-template <class T> std::pair<float, float> segmentChange(const MarchScene& scene, const RayState& r, int64_t k,
-                                                         uint32_t before, float valueBefore, const T* blocks) {
-  constexpr int kHalvings = 5;  // to 1/32 of the step
-  const double step = scene.settings.step, t0 = (double(k - 1) + r.offset) * step;
-  double lo = 0, hi = 1;
-  float fLo = valueBefore;
-  for (int i = 0; i < kHalvings; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const auto [leaf, q, f] = readPoint(*scene.pool, pointAt(r, t0 + mid * step), blocks);
-    if (leaf >= 0 && exactSegmentAt(scene, leaf, blocks, q, f) == before)
-      lo = mid, fLo = f;
-    else
-      hi = mid;
-  }
-  return {float(0.5 * (lo + hi)), fLo};
-}
-
-// With exact boundaries, the fraction of the step from the previous sample to this one that lies
-// before the boundary between their segments, and the value there (the isosurface of their shared
-// node's value where it lies between the samples; else where the rule changes); nothing if the
-// step crosses none.
-template <class T> std::optional<std::pair<float, float>> boundaryInStep(const MarchScene& scene, const RayState& r,
-                                                                         const RayState::Sample& last, int64_t k,
-                                                                         uint32_t table, int32_t leaf, const T* blocks,
-                                                                         const std::array<float, 3>& q, float value,
-                                                                         uint32_t segment) {
-  if (last.k != k - 1 || last.table == table || last.leaf < 0) return std::nullopt;
-  const uint32_t before =
-      last.segment != kSegmentNotRead ? last.segment : exactSegmentAt(scene, last.leaf, blocks, last.q, last.value);
-  const uint32_t after = segment != kSegmentNotRead ? segment : exactSegmentAt(scene, leaf, blocks, q, value);
-  if (before == kNoSegment || after == kNoSegment || before == after) return std::nullopt;
-  const float s = sharedNodeValue(*scene.hierarchy, before, after);
-  if ((s - last.value) * (s - value) < 0) return std::pair{crossing(scene, r, k, last.value, value, s, blocks), s};
-  return segmentChange(scene, r, k, before, last.value, blocks);
-}
-
-// The sample k of a ray, read afresh (the marcher keeps what it needs as it goes; this is for a
-// sample it skipped): its leaf (-1: none), value and table.
-template <class T> RayState::Sample probe(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
-  const double t = (double(k) + r.offset) * scene.settings.step;
-  if (t < r.t0) return {k, kNoTable, 0, {}, -1};  // outside the volume
-  const PointRead read = readPoint(*scene.pool, pointAt(r, t), blocks);
-  RayState::Sample out{k, kNoTable, read.value, read.q, read.leaf};
-  if (out.leaf < 0) return out;
-  out.table = (*scene.tableOfLeaf)[out.leaf];
-  if (out.table == kMixedLeaf) {
-    out.segment = exactSegmentAt(scene, out.leaf, blocks, out.q, out.value);
-    out.table = tableOf(*scene.tableOfSegment, out.segment);
-  }
-  return out;
-}
-
+// A ray from `eye` along `dir` (world), clipped to the volume, in index space.
 RayState startRay(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset) {
   const MarchSettings& s = scene.settings;
   RayState r;
@@ -308,25 +164,6 @@ template <class T> Vec3 gradientAt(const T* block, int side, const std::array<fl
   return gradient;
 }
 
-// With exact boundaries, a step crossing one is split there: returns the part before it (the
-// previous segment's transfer function at the mean value of that part) and leaves the rest in
-// `sample`, each with its opacity corrected for its share of the step.
-template <class T> Rgba splitStep(const MarchScene& scene, const RayState& r, uint32_t table, uint32_t segment,
-                                  int32_t leaf, const T* blocks, const std::array<float, 3>& q, float value,
-                                  Rgba& sample) {
-  // Entering after a sample the marcher skipped: read that one afresh.
-  const bool skipped = r.last.k != r.k - 1 ? table != kNoTable : std::isnan(r.last.value) && r.last.table != table;
-  const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
-  Rgba before;
-  if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value, segment)) {
-    const auto [fraction, boundary] = *split;
-    if (previous.table != kNoTable) before = (*scene.tables)[previous.table].lookup(0.5f * (previous.value + boundary));
-    before.alpha = correctOpacity(before.alpha, fraction);
-    sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
-  }
-  return before;
-}
-
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
 // image is the same with skipping off. Returns the samples taken inside shown segments.
@@ -339,6 +176,7 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
   const uint32_t* tablesOfLeaves = scene.tableOfLeaf->data();
   int64_t samples = 0;
   LeafCursor<T> at;
+  CellRule cell;  // the exact rule's, of the cell the last sample was in
   // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
   const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
@@ -365,14 +203,14 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
       if (visible && tableOfLeaf < kMixedLeaf &&
           !mayBeVisible(visible + int64_t(leaf) * kUniformWords, pool.border, q[0], q[1], q[2]) &&
           (!exact || (r.last.k == r.k - 1 && r.last.table == tableOfLeaf))) {
-        if constexpr (exact) r.last = {r.k, tableOfLeaf, NAN, q, leaf};
+        if constexpr (exact) r.last.set(r.k, tableOfLeaf, NAN, q, leaf, kSegmentNotRead);
         ++samples;
         continue;
       }
       const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = tableOfLeaf, segment = kSegmentNotRead;
       if (table == kMixedLeaf) {  // (kNoTable passes through: only the split can draw)
-        segment = exact ? exactSegmentAt(scene, leaf, blocks, q, value)
+        segment = exact ? exactSegmentAt(scene, leaf, blocks, q, value, cell)
                         : nearestVoxelSegment(pool, uint32_t(leaf), nearestVoxel(pool, p));
         table = tableOf(*scene.tableOfSegment, segment);
       }
@@ -380,15 +218,15 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
       Rgba before;
       if constexpr (exact) {
         before = splitStep(scene, r, table, segment, leaf, blocks, q, value, sample);
-        r.last = {r.k, table, value, q, leaf, segment};
+        r.last.set(r.k, table, value, q, leaf, segment);
       }
       if (table == kNoTable && !(before.alpha > 0)) continue;
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
-      const Vec3 gradient = s.shading ? gradientAt(block, side, q, scene.spacing) : Vec3{0, 0, 0};
+      const Lighting light = s.shading ? lightingAt(gradientAt(block, side, q, scene.spacing), r.halfway, s) : Lighting{};
       auto composite = [&](const Rgba& part) {
         if (!(part.alpha > 0)) return;
-        const std::array<float, 3> rgb = s.shading ? shade(part.rgb, gradient, r.halfway, s) : part.rgb;
+        const std::array<float, 3> rgb = s.shading ? light.apply(part.rgb) : part.rgb;
         const float weight = (1 - r.alpha) * part.alpha;
         for (int c = 0; c < 3; ++c) r.color[c] += weight * rgb[c];
         r.alpha += weight;

@@ -78,36 +78,58 @@ inline CellCorners monotoneCorners(const std::array<float, 8>& c, const std::arr
   return {xl | yl | zl, xh | yh | zh};
 }
 
-// The exact rule: a sample of value f at index-space point p, whose nearest voxel lies in `leaf`,
-// takes the segment at f on the tree path between the segments of two corners of its voxel cell:
-// one it reaches in the cell without rising above f and one without falling below
-// (monotoneCorners; segmentOnPath). So where a cell's corners belong to segments joined at a node,
-// the boundary between them is the isosurface of that node's value, and where two branches above
-// one saddle meet in a cell (a face or body saddle) it is the separatrix between them. `block` is
-// the leaf's value block (BrickPool::blockSide()^3) and q the sample's position in it (as the
-// marcher computes it for interpolation); `uniform` the leaves' bits from uniformCornerCells,
-// which spare the rest where all corners take one table.
-template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
-                                         uint32_t leaf, const T* block, const std::array<float, 3>& q, float f) {
-  const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
-  std::array<int, 3> at, corner;  // the low corner in the value block and in the corner-label block
-  std::array<float, 3> u;         // the sample within its cell
+// What decides the exact rule within one voxel cell of a leaf, made once for every sample a ray
+// takes there: the one table all its corners take (One: `segment`, any corner's), or two segments,
+// one the other's parent, whose shared node decides (Node), or the corner paths (Paths).
+struct CellRule {
+  enum class Kind : uint8_t { One, Node, Paths };
+  int32_t leaf = -1;
+  int cell = -1;  // in the leaf's kCornerCells^3 cells
+  Kind kind = Kind::One;
+  uint32_t segment = kNoSegment, other = kNoSegment;  // Node: the child and its parent
+  float node = 0;                                     // Node: their shared node's value
+  bool childAbove = false;                            // Node: the child lies above its node
+  std::array<uint32_t, 8> labels;                     // Paths: the corners' segments (bit 0 = +x, ...)
+  std::array<float, 8> values;                        // Paths: the corners' values
+};
+
+// A sample's voxel cell in its leaf: the cell's index, low corner in the corner-label block and in
+// the value block (q, the sample's position in the value block), and the sample within it.
+struct CellPosition {
+  int cell;
+  std::array<int, 3> corner, at;
+  std::array<float, 3> u;
+};
+inline CellPosition cellPosition(const BrickPool& pool, const std::array<float, 3>& q) {
+  const int first = pool.border - 1;  // the block index of voxel cell 0
+  CellPosition out;
   for (int a = 0; a < 3; ++a) {
     // Truncation instead of floor(): they differ only below 0, which the clamp maps to 0 either way.
-    corner[a] = std::clamp(int(q[a]) - first, 0, kCornerCells - 1);
-    at[a] = corner[a] + first;
-    u[a] = std::clamp(q[a] - float(at[a]), 0.0f, 1.0f);
+    out.corner[a] = std::clamp(int(q[a]) - first, 0, kCornerCells - 1);
+    out.at[a] = out.corner[a] + first;
+    out.u[a] = std::clamp(q[a] - float(out.at[a]), 0.0f, 1.0f);
   }
+  out.cell = out.corner[0] + kCornerCells * (out.corner[1] + kCornerCells * out.corner[2]);
+  return out;
+}
+
+// Makes `rule` that of the cell at `at` in `leaf` (`block` its value block; `uniform` the leaves' bits from
+// uniformCornerCells).
+template <class T> void makeCellRule(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
+                                     uint32_t leaf, const T* block, const CellPosition& at, CellRule& rule) {
+  rule.leaf = int32_t(leaf);
+  rule.cell = at.cell;
   const uint32_t* labels = pool.cornerLabels.data() + size_t(leaf) * kCornerBlockSize;
-  const int i = corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]);
+  const std::array<int, 3>& c = at.corner;
   auto label = [&](int k) {
-    return labels[(corner[0] + (k & 1)) + kCornerBlockSide * ((corner[1] + ((k >> 1) & 1)) +
-                                                             kCornerBlockSide * (corner[2] + (k >> 2)))];
+    return labels[(c[0] + (k & 1)) + kCornerBlockSide * ((c[1] + ((k >> 1) & 1)) + kCornerBlockSide * (c[2] + (k >> 2)))];
   };
-  if ((uniform[size_t(leaf) * kUniformWords + size_t(i >> 6)] >> (i & 63)) & 1) return label(0);  // any will do
+  rule.kind = CellRule::Kind::One;
+  rule.segment = label(0);
+  if ((uniform[size_t(leaf) * kUniformWords + size_t(at.cell >> 6)] >> (at.cell & 63)) & 1) return;  // any will do
+  for (int k = 0; k < 8; ++k) rule.labels[k] = label(k);
   // Corners of two segments, one the other's parent (most other cells): the node they share decides.
-  std::array<uint32_t, 8> l;
-  for (int k = 0; k < 8; ++k) l[k] = label(k);
+  const std::array<uint32_t, 8>& l = rule.labels;
   uint32_t a = l[0], b = kNoSegment;
   bool two = true;
   for (int k = 1; k < 8; ++k) {
@@ -116,18 +138,54 @@ template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHie
     b = l[k];
   }
   if (two && b != kNoSegment && a != kNoSegment && (h.parent[a] == b || h.parent[b] == a)) {
-    const uint32_t child = h.parent[a] == b ? a : b;
-    const float node = h.saddle[child];
-    return (f > node) == (h.range[child][0] >= node) ? child : (child == a ? b : a);
+    rule.kind = CellRule::Kind::Node;
+    rule.segment = h.parent[a] == b ? a : b;
+    rule.other = rule.segment == a ? b : a;
+    rule.node = h.saddle[rule.segment];
+    rule.childAbove = h.range[rule.segment][0] >= rule.node;
+    return;
   }
-  std::array<float, 8> c;
+  rule.kind = CellRule::Kind::Paths;
+  const int side = pool.blockSide();
   for (int k = 0; k < 8; ++k)
-    c[k] = float(block[(at[0] + (k & 1)) + side * ((at[1] + ((k >> 1) & 1)) + side * (at[2] + (k >> 2)))]);
-  const CellCorners reached = monotoneCorners(c, u);
-  const uint32_t low = label(reached.low), high = label(reached.high);
+    rule.values[k] =
+        float(block[(at.at[0] + (k & 1)) + side * ((at.at[1] + ((k >> 1) & 1)) + side * (at.at[2] + (k >> 2)))]);
+}
+
+// The exact rule in a cell: a sample of value f at u in it takes the segment at f on the tree path
+// between the segments of two corners of the cell: one it reaches in the cell without rising above
+// f and one without falling below (monotoneCorners; segmentOnPath). So where a cell's corners
+// belong to segments joined at a node, the boundary between them is the isosurface of that node's
+// value, and where two branches above one saddle meet in a cell (a face or body saddle) it is the
+// separatrix between them.
+inline uint32_t segmentInCell(const CellRule& rule, const SegmentHierarchy& h, const std::array<float, 3>& u,
+                              float f) {
+  if (rule.kind == CellRule::Kind::One) return rule.segment;
+  if (rule.kind == CellRule::Kind::Node) return (f > rule.node) == rule.childAbove ? rule.segment : rule.other;
+  const CellCorners reached = monotoneCorners(rule.values, u);
+  const uint32_t low = rule.labels[reached.low], high = rule.labels[reached.high];
   if (low == high || high == kNoSegment) return low;
   if (low == kNoSegment) return high;
-  return segmentOnPath(h, low, high, f, f - c[reached.low] <= c[reached.high] - f ? low : high);
+  return segmentOnPath(h, low, high, f,
+                       f - rule.values[reached.low] <= rule.values[reached.high] - f ? low : high);
+}
+
+// The exact rule for a sample of value f whose nearest voxel lies in `leaf`: `block` is the leaf's
+// value block (BrickPool::blockSide()^3) and q the sample's position in it (as the marcher computes
+// it for interpolation). `cache` holds the rule of the cell the previous sample was in, and is
+// remade when this one lies in another. Inlined: it runs for every sample in a mixed leaf.
+template <class T>
+[[gnu::always_inline]] inline uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h,
+                                                    const uint64_t* uniform, uint32_t leaf, const T* block,
+                                                    const std::array<float, 3>& q, float f, CellRule& cache) {
+  const CellPosition at = cellPosition(pool, q);
+  if (cache.cell != at.cell || cache.leaf != int32_t(leaf)) makeCellRule(pool, h, uniform, leaf, block, at, cache);
+  return segmentInCell(cache, h, at.u, f);
+}
+template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
+                                         uint32_t leaf, const T* block, const std::array<float, 3>& q, float f) {
+  CellRule rule;
+  return exactSegment(pool, h, uniform, leaf, block, q, f, rule);
 }
 
 // Fills pool.cornerLabels from every voxel's segment id.
