@@ -173,17 +173,20 @@ struct RuleData {
     for (uint32_t s = 0; s < identity.size(); ++s) identity[s] = s;
     uniform = uniformCornerCells(pool, identity);
   }
-  uint32_t segment(const Bumps& b, const P3& p, double f) const {
+  // The rule afresh, or with the cache the marcher keeps from sample to sample.
+  uint32_t segment(const Bumps& b, const P3& p, double f, CellRule* cache = nullptr) const {
     const int32_t leaf = leafOf(pool, nearestVoxel(pool, p));
     REQUIRE(leaf >= 0);
     const auto& o = pool.leaves[leaf].origin;
     const std::array<float, 3> q{float(p[0] - (o[0] - pool.border)), float(p[1] - (o[1] - pool.border)),
                                  float(p[2] - (o[2] - pool.border))};
+    CellRule fresh;
+    CellRule& rule = cache ? *cache : fresh;
     if (!pool.bytes8.empty())
       return exactSegment(pool, b.hierarchy, uniform.data(), uint32_t(leaf),
-                          pool.bytes8.data() + leaf * pool.blockSize(), q, float(f));
+                          pool.bytes8.data() + leaf * pool.blockSize(), q, float(f), rule);
     return exactSegment(pool, b.hierarchy, uniform.data(), uint32_t(leaf),
-                        pool.values.data() + leaf * pool.blockSize(), q, float(f));
+                        pool.values.data() + leaf * pool.blockSize(), q, float(f), rule);
   }
 };
 
@@ -223,12 +226,14 @@ TEST_CASE("beside a face or body saddle each sample takes the bump gradient asce
     const RuleData rule(b);
     const Interpolant field{b.volume};
     const P3 s = b.saddlePoint();
-    int64_t above = 0, wrong = 0, undecided = 0, belowWrong = 0;
+    int64_t above = 0, wrong = 0, undecided = 0, belowWrong = 0, cacheDiffers = 0;
+    CellRule cache;  // carried from point to point, as along a ray: eight points a cell along x
     // Points every 1/8 voxel (off the grid's planes) within 2 voxels of the saddle.
     for (int k = 0; k < 32 * 32 * 32; ++k) {
       const P3 p{s[0] - 2 + (k % 32 + 0.43) / 8, s[1] - 2 + ((k / 32) % 32 + 0.29) / 8, s[2] - 2 + (k / 1024 + 0.37) / 8};
       const double f = field.at(p);
       const uint32_t got = rule.segment(b, p, f);
+      cacheDiffers += rule.segment(b, p, f, &cache) != got;
       if (f < b.saddle) {  // below the saddle: neither bump
         belowWrong += got == b.red || got == b.blue;
         continue;
@@ -244,6 +249,7 @@ TEST_CASE("beside a face or body saddle each sample takes the bump gradient asce
     std::printf("saddle: %-13s %lld samples above the saddle, %lld in the wrong bump, %lld undecided; %lld below "
                 "in a bump\n",
                 b.name.c_str(), (long long)above, (long long)wrong, (long long)undecided, (long long)belowWrong);
+    CHECK(cacheDiffers == 0);
     CHECK(above > 1000);
     CHECK(undecided <= above / 1000);
     CHECK(wrong <= above / 2000);
