@@ -41,6 +41,8 @@ cp tests/fuzz/regressions/*.vdb "$seeds/vdb/"
 # OpenVDB leaks the nodes it had read when a grid's data turns out corrupt (not ours to fix): leaks
 # are not findings, per input or at exit. Every other sanitizer report, a crash, a 20 s input or
 # 2 GB is.
+# The harnesses write each input to a file (the readers take paths): on a tmpfs, not the disk.
+[[ -d /dev/shm && -w /dev/shm ]] && export TMPDIR=/dev/shm
 limit=(-max_total_time="$seconds")
 [[ -n "$runs" ]] && limit=(-runs="$runs")
 status=0
