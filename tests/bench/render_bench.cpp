@@ -5,10 +5,12 @@
 // speed/accuracy table: steps x passes against a reference at step 1/16 and 256 passes. With
 // --boundaries instead: for nucleon and tooth, a pass with exact boundaries against one with voxel
 // boundaries (interleaved, medians), and the error of each against exact boundaries at step 1/16.
+// With --shipped instead: tooth, bonsai and aneurism as their scenes ship (shaded, exact
+// boundaries) and in the favourable set-up, against VTK shaded and unshaded, interleaved rounds.
 //
 // usage: render_bench [--data DIR] [--scenes DIR] [--runs N] [--sizes 512,1024] [--only NAME]
 //                     [--vtk SCRIPT] [--accuracy] [--accuracy-size N] [--reference-passes N]
-//                     [--boundaries]
+//                     [--boundaries] [--shipped]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +43,7 @@ struct Options {
   int accuracySize = 256;
   int referencePasses = 256;
   bool boundaries = false;
+  bool shipped = false;
 };
 
 struct PassFigures {
@@ -88,6 +91,7 @@ double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const C
       << ", \"eye\": " << vec(camera.eye) << ", \"target\": " << vec(camera.target) << ", \"up\": " << vec(camera.up)
       << ", \"fov\": " << camera.fovDegrees << ", \"size\": " << size
       << ", \"step\": " << scene.render.step * v.spacing[0] << ", \"runs\": " << runs << ", \"opacity\": [";
+    const Light& l = scene.render.light;
     const TransferFunction& tf = scene.defaultTransferFunction;
     for (size_t i = 0; i < tf.opacity.size(); ++i)
       f << (i ? "," : "") << "[" << tf.opacity[i].value << "," << tf.opacity[i].opacity << "]";
@@ -95,7 +99,9 @@ double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const C
     for (size_t i = 0; i < tf.color.size(); ++i)
       f << (i ? "," : "") << "[" << tf.color[i].value << "," << tf.color[i].srgb[0] << "," << tf.color[i].srgb[1] << ","
         << tf.color[i].srgb[2] << "]";
-    f << "]}\n";
+    f << "], \"shade\": " << (scene.render.shading ? "true" : "false") << ", \"light\": " << vec(l.direction)
+      << ", \"ambient\": " << l.ambient << ", \"diffuse\": " << l.diffuse << ", \"specular\": " << l.specular
+      << ", \"shininess\": " << l.shininess << "}\n";
   }
   const std::string command =
       "xvfb-run -a -s '-screen 0 1280x1280x24' /usr/bin/python3 " + o.vtkScript + " " + job + " 2>/dev/null";
@@ -158,6 +164,64 @@ void speedTable(const Options& o, const std::string& name) {
   }
 }
 
+// The bundled scene as a user gets it (its step, shading, boundary rule, groups and hidden
+// segments, every segment built as in the window) against VTK's shaded frame on the same view
+// and step, beside the favourable set-up (one sample per voxel, unshaded, the voxel rule, every
+// segment shown with the default transfer function) against VTK unshaded. VTK draws the default
+// transfer function in both: it has no segments to hide or group. Rounds interleaved, medians.
+void shippedTable(const Options& o, const std::string& name) {
+  Scene shipped = loadScene(o.scenes + "/" + name + ".json", {o.data});
+  shipped.render.width = shipped.render.height = o.sizes.front();
+  const SceneData data = prepareScene(shipped);
+  Scene favourable = shipped;
+  favourable.render.boundary = RenderSettings::Boundary::Voxel;
+  favourable.render.step = 1;
+  favourable.render.shading = false;
+  favourable.hidden.clear();
+  favourable.groups.clear();
+  RendererOptions all;
+  all.allSegments = true;
+  Renderer r(data.volume, data.segmentation, shipped, all);
+  constexpr int kPassesARound = 3;
+  std::vector<double> oursShipped, vtkShaded, oursFavourable, vtkUnshaded, rateShipped, rateFavourable;
+  for (int round = 0; round < o.runs; ++round) {
+    r.setScene(shipped);
+    const PassFigures a = timePasses(r, kPassesARound);
+    oursShipped.push_back(a.ms), rateShipped.push_back(a.samplesPerSecond);
+    vtkShaded.push_back(1e3 * vtkSeconds(o, shipped, data.volume, r.camera(), o.sizes.front(), kPassesARound));
+    r.setScene(favourable);
+    const PassFigures b = timePasses(r, kPassesARound);
+    oursFavourable.push_back(b.ms), rateFavourable.push_back(b.samplesPerSecond);
+    vtkUnshaded.push_back(1e3 * vtkSeconds(o, favourable, data.volume, r.camera(), o.sizes.front(), kPassesARound));
+  }
+  auto ratios = [](const std::vector<double>& vtk, const std::vector<double>& ours) {  // "median (each round)"
+    std::vector<double> each;
+    for (size_t i = 0; i < vtk.size(); ++i) each.push_back(vtk[i] / ours[i]);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f (", median(each));
+    std::string out = text;
+    for (size_t i = 0; i < each.size(); ++i) {
+      std::snprintf(text, sizeof text, i ? " %.2f" : "%.2f", each[i]);
+      out += text;
+    }
+    return out + ")";
+  };
+  const bool vtk = vtkShaded.front() > 0;
+  std::printf("%-9s %4dpx  as shipped (step %.2g, %s, %s boundaries%s): ours %6.1f ms (%5.1f Ms/s)", name.c_str(),
+              o.sizes.front(), shipped.render.step, shipped.render.shading ? "shaded" : "unshaded",
+              shipped.render.boundary == RenderSettings::Boundary::Exact ? "exact" : "voxel",
+              shipped.groups.empty() && shipped.hidden.empty() ? "" : ", groups/hidden", median(oursShipped),
+              median(rateShipped) / 1e6);
+  if (vtk) std::printf(", VTK shaded %6.1f ms, VTK ÷ ours %s", median(vtkShaded), ratios(vtkShaded, oursShipped).c_str());
+  std::printf("\n%-9s %4dpx  favourable (step 1, unshaded, voxel, all shown):          ours %6.1f ms (%5.1f Ms/s)", "",
+              o.sizes.front(), median(oursFavourable), median(rateFavourable) / 1e6);
+  if (vtk)
+    std::printf(", VTK unshaded %6.1f ms, VTK ÷ ours %s", median(vtkUnshaded),
+                ratios(vtkUnshaded, oursFavourable).c_str());
+  std::printf("  (medians of %d interleaved rounds of %d passes)\n", o.runs, kPassesARound);
+  std::fflush(stdout);
+}
+
 // RMSE of the sRGB-encoded, clamped images (what a viewer shows), and PSNR in dB.
 std::pair<double, double> imageError(const Image& a, const Image& b) {
   double sum = 0;
@@ -206,11 +270,14 @@ void boundaryTable(const Options& o, const std::string& name) {
   exact.render.boundary = RenderSettings::Boundary::Exact;
   Renderer r(data.volume, data.segmentation, exact);  // with what both rules need
   std::vector<double> voxelMs, exactMs;
+  int64_t voxelSamples = 0, exactSamples = 0;  // a pass's, inside shown segments
   for (int i = 0; i < o.runs; ++i) {  // interleaved: both see the same noise
     r.setScene(voxel);
-    voxelMs.push_back(1e3 * r.renderPass().seconds);
+    const PassStats v = r.renderPass();
+    voxelMs.push_back(1e3 * v.seconds), voxelSamples = v.samples;
     r.setScene(exact);
-    exactMs.push_back(1e3 * r.renderPass().seconds);
+    const PassStats e = r.renderPass();
+    exactMs.push_back(1e3 * e.seconds), exactSamples = e.samples;
   }
   Scene reference = exact;
   reference.render.step = 1.0 / 16;
@@ -227,11 +294,12 @@ void boundaryTable(const Options& o, const std::string& name) {
   const auto [voxelRmse, voxelPsnr] = error(voxel);
   const auto [exactRmse, exactPsnr] = error(exact);
   std::printf(
-      "%-8s %dx%d step %.2f: pass voxel %.1f ms, exact %.1f ms (%.2fx, medians of %d); against exact at step "
-      "1/16 (%d passes, %.0f s), 16 passes: voxel RMSE %.5f (%.2f dB), exact RMSE %.5f (%.2f dB)\n",
+      "%-8s %dx%d step %.2f: pass voxel %.1f ms, exact %.1f ms (%.2fx, medians of %d; samples %.2f M, %.2f M); "
+      "against exact at step 1/16 (%d passes, %.0f s), 16 passes: voxel RMSE %.5f (%.2f dB), exact RMSE %.5f "
+      "(%.2f dB)\n",
       name.c_str(), scene.render.width, scene.render.height, scene.render.step, median(voxelMs), median(exactMs),
-      median(exactMs) / median(voxelMs), o.runs, o.referencePasses, referenceSeconds, voxelRmse, voxelPsnr, exactRmse,
-      exactPsnr);
+      median(exactMs) / median(voxelMs), o.runs, double(voxelSamples) / 1e6, double(exactSamples) / 1e6,
+      o.referencePasses, referenceSeconds, voxelRmse, voxelPsnr, exactRmse, exactPsnr);
 }
 
 std::vector<int> parseSizes(const std::string& text) {
@@ -274,12 +342,19 @@ int main(int argc, char** argv) {
       o.referencePasses = std::stoi(value());
     else if (a == "--boundaries")
       o.boundaries = true;
+    else if (a == "--shipped")
+      o.shipped = true;
     else {
       std::fprintf(stderr, "unknown option %s (see the comment at the top of render_bench.cpp)\n", a.c_str());
       return 2;
     }
   }
   try {
+    if (o.shipped) {
+      for (const char* name : {"tooth", "bonsai", "aneurism"})
+        if (o.only.empty() || o.only == name) shippedTable(o, name);
+      return 0;
+    }
     if (o.boundaries) {
       for (const char* name : {"nucleon", "tooth"})
         if (o.only.empty() || o.only == name) boundaryTable(o, name);

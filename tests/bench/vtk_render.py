@@ -4,7 +4,9 @@ render_bench's side-by-side figure. Run under a display (xvfb-run): VTK opens an
 show the CPU image, as our window will.
 
 usage: vtk_render.py JOB.json    (raw, dims, spacing, opacity [[v, a]], color [[v, r, g, b]],
-                                  eye, target, up, fov, size, step, runs)
+                                  eye, target, up, fov, size, step, runs; optional shade with
+                                  light [x, y, z] (the way it travels), ambient, diffuse,
+                                  specular, shininess)
 prints: vtk_seconds MEDIAN_SECONDS_PER_FRAME threads N
 """
 import json, statistics, sys, time
@@ -39,12 +41,26 @@ def main():
     prop.SetScalarOpacityUnitDistance(min(job["spacing"]))  # opacity per voxel, as ours
     prop.SetColor(color)
     prop.SetInterpolationTypeToLinear()
+    if job.get("shade"):  # ours: Blinn-Phong from central differences, one directional light
+        prop.ShadeOn()
+        prop.SetAmbient(job["ambient"])
+        prop.SetDiffuse(job["diffuse"])
+        prop.SetSpecular(job["specular"])
+        prop.SetSpecularPower(job["shininess"])
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
 
     renderer = vtk.vtkRenderer()
     renderer.AddVolume(volume)
+    if job.get("shade"):
+        light = vtk.vtkLight()
+        light.SetLightTypeToSceneLight()
+        light.SetPositional(False)
+        light.SetFocalPoint(*job["target"])
+        light.SetPosition(*[t - d for t, d in zip(job["target"], job["light"])])
+        renderer.RemoveAllLights()
+        renderer.AddLight(light)
     window = vtk.vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.AddRenderer(renderer)
