@@ -249,7 +249,21 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
                              : marchSpans<false>(scene, r, spans, pool.bytes8.data());
 }
 
-// Marches `count` (<= kPacketSize) rays as one packet, chunk by chunk through Embree's bricks.
+// The share of [ta, tb] that the sorted, disjoint spans cover.
+double coverage(const std::vector<std::array<double, 2>>& spans, double ta, double tb) {
+  double covered = 0;
+  for (const auto& [enter, exit] : spans) covered += std::max(0.0, std::min(exit, tb) - std::max(enter, ta));
+  return tb > ta ? covered / (tb - ta) : 1;
+}
+
+// Where the collected bricks covered this much of the last collected chunk's rays, collecting the
+// next chunks costs more than marching them whole (tooth with every segment shown). Skipping
+// changes no pixel, so the choice changes none either, whatever the thread ran before.
+constexpr double kDenseCoverage = 0.85;
+constexpr int kWholeChunksBetweenCollections = 3;
+
+// Marches `count` (<= kPacketSize) rays as one packet, chunk by chunk through Embree's bricks
+// (with skipping; except chunks after a dense one, marched whole).
 void marchRays(const MarchScene& scene, RayState* rays, int count, MarchScratch& scratch) {
   const MarchSettings& s = scene.settings;
   while (true) {
@@ -266,20 +280,27 @@ void marchRays(const MarchScene& scene, RayState* rays, int count, MarchScratch&
       packet.tfar[i] = float(std::min(r.t1, r.ta + r.chunk));
     }
     if (!any) break;
-    if (s.skipping) scene.bvh->collect(packet, scratch.hits.data());
+    const bool collect = s.skipping && (scratch.coverage < kDenseCoverage ||
+                                        scratch.chunksSinceCollected >= kWholeChunksBetweenCollections);
+    if (collect) scene.bvh->collect(packet, scratch.hits.data());
+    scratch.chunksSinceCollected = collect ? 0 : scratch.chunksSinceCollected + 1;
+    double covered = 0;
+    int collected = 0;
     for (int i = 0; i < count; ++i) {
       if (!packet.active[i]) continue;
       RayState& r = rays[i];
       const double tb = std::min(r.t1, r.ta + r.chunk);
-      if (s.skipping) {
+      if (collect) {
         scratch.leaves += int64_t(scratch.hits[i].leaves.size());
         spansOf(scratch.hits[i].leaves, scratch.spans);
+        covered += coverage(scratch.spans, r.ta, tb), ++collected;
       } else {
         scratch.spans.assign(1, {r.ta, tb});
       }
       scratch.samples += marchSpans(scene, r, scratch.spans);
       r.ta = tb;
     }
+    if (collect) scratch.coverage = covered / collected;
   }
 }
 

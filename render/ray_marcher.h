@@ -51,6 +51,10 @@ struct MarchScratch {
   std::vector<std::array<double, 2>> spans;
   int64_t samples = 0;  // samples taken inside a shown segment, summed over rays
   int64_t leaves = 0;   // leaves with visible bricks crossed, summed over rays
+  // Of the last chunk whose bricks were collected, the share of the rays' length inside them, and
+  // the chunks marched whole since (see marchRays).
+  double coverage = 0;
+  int chunksSinceCollected = 0;
 };
 
 // The colours (linear RGB, composited over the background) of `count` (<= kPacketSize) rays from

@@ -108,6 +108,24 @@ TEST_CASE("skipping empty space moves no sample: the image is the same with it o
   }
 }
 
+TEST_CASE("chunks marched whole where the bricks cover them change no pixel either", "[render]") {
+  // Everything shown and faintly visible: the bricks cover the rays, so after a packet's first
+  // chunk the marcher marches chunks whole instead of collecting their bricks.
+  const Volume v = twoBumps();
+  Scene s = segmentedScene(v);
+  s.defaultTransferFunction.opacity = {{0, 0.05}, {1.2, 0.05}};
+  s.render.shading = true;
+  for (auto rule : {RenderSettings::Boundary::Exact, RenderSettings::Boundary::Voxel}) {
+    s.render.boundary = rule;
+    Scene off = s;
+    off.render.skipping = false;
+    const Image a = render(v, s, 2, 2), b = render(v, off, 2, 2), one = render(v, s, 2, 1);
+    CHECK(litPixels(a) > 300);
+    CHECK(a.rgb == b.rgb);
+    CHECK(a.rgb == one.rgb);
+  }
+}
+
 TEST_CASE("byte blocks render as float blocks do", "[render]") {
   const Volume f =
       floatVolume({20, 17, 15}, [](int x, int y, int z) { return std::round(200 * gaussian(x, y, z, 9, 8, 7, 4)); });
