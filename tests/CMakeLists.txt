@@ -35,6 +35,7 @@ room_tests(topology topovol_topology
 room_tests(scene topovol_scene scene/scene_edit_test.cpp scene/scene_file_test.cpp scene/transfer_function_test.cpp)
 room_tests(grids topovol_grids grids/segment_volume_test.cpp)
 room_tests(render topovol_render
+  render/analytic_image_test.cpp
   render/brick_bvh_test.cpp
   render/pick_test.cpp
   render/renderer_test.cpp

@@ -1,0 +1,152 @@
+// Images checked against the emission-absorption integral computed another way: along each pixel's
+// ray (the renderer's own rays, pass by pass), the integral of colour times extinction times
+// transmittance by fine quadrature of the field and the transfer function itself (not the table),
+// and Blinn-Phong lighting in closed form where the field's gradient is constant.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/pixel_ray.h"
+#include "render/scene/camera.h"
+#include "render/scene/transfer_function.h"
+#include "tests/support/render_scenes.h"
+
+using namespace topovol;
+using namespace topovol::test;
+
+namespace {
+
+constexpr int kSide = 24;
+
+// f = x over a kSide^3 cube: trilinear interpolation of the clamped grid gives f(clamp(x)) exactly.
+Volume rampAlongX() {
+  return floatVolume({kSide, kSide, kSide}, [](int x, int, int) { return float(x); });
+}
+
+double fieldAt(const Vec3& p) { return std::clamp(p[0], 0.0, double(kSide - 1)); }
+
+// The ray's extent inside the volume's box [-0.5, kSide - 0.5]^3 (world = index here).
+bool clip(const Vec3& eye, const Vec3& dir, double& t0, double& t1) {
+  t0 = 0, t1 = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    double ta = (-0.5 - eye[a]) / dir[a], tb = (kSide - 0.5 - eye[a]) / dir[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+  }
+  return t0 < t1;
+}
+
+// What the ray gathers: sum over channels of colour * extinction * transmittance, and the opacity.
+struct Integral {
+  std::array<double, 3> rgb{0, 0, 0};
+  double alpha = 0;
+};
+
+// Midpoint quadrature at 1/1000 voxel, extinction per voxel tau = -ln(1 - opacity).
+Integral integrate(const TransferFunction& tf, const Vec3& eye, const Vec3& dir) {
+  Integral out;
+  double t0, t1;
+  if (!clip(eye, dir, t0, t1)) return out;
+  const int n = int(std::ceil((t1 - t0) * 1000));
+  const double dt = (t1 - t0) / n;
+  double depth = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = t0 + (i + 0.5) * dt;
+    const Rgba e = evaluate(tf, fieldAt({eye[0] + t * dir[0], eye[1] + t * dir[1], eye[2] + t * dir[2]}));
+    const double tau = -std::log(1 - double(e.alpha));
+    const double weight = std::exp(-depth) * tau * dt;
+    for (int c = 0; c < 3; ++c) out.rgb[c] += weight * e.rgb[c];
+    depth += tau * dt;
+  }
+  out.alpha = 1 - std::exp(-depth);
+  return out;
+}
+
+Scene rampScene(const Volume& v, double step, bool shading) {
+  Scene s = sceneFor(v);
+  s.defaultTransferFunction = ramp(0, kSide - 1, 0.08);  // viridis; opacity 0 -> 0.08 per voxel
+  s.render.step = step;
+  s.render.shading = shading;
+  s.render.width = s.render.height = 24;
+  s.camera = Camera{{11.5, -40, 30}, {11.5, 11.5, 11.5}, {0, 0, 1}, 40};
+  return s;
+}
+
+// The largest and the mean difference, over pixels and channels, between `passes` passes of the
+// scene and the mean of `expected(ray)` over the same rays.
+template <class F> std::pair<double, double> difference(const Volume& v, const Scene& s, int passes, F&& expected) {
+  const Segmented seg = segment(v, s);
+  Renderer r(v, seg.segmentation, s);
+  for (int p = 0; p < passes; ++p) r.renderPass();
+  const Image image = r.image();
+  const PinholeCamera camera(r.camera(), s.render.width, s.render.height);
+  double largest = 0, sum = 0;
+  int lit = 0;
+  for (int y = 0; y < s.render.height; ++y)
+    for (int x = 0; x < s.render.width; ++x) {
+      std::array<double, 3> mean{0, 0, 0};
+      for (int p = 1; p <= passes; ++p) {
+        const std::array<double, 3> c = expected(pixelRay(camera, s.render.width, x, y, p).direction, camera.eye());
+        for (int k = 0; k < 3; ++k) mean[k] += c[k] / passes;
+      }
+      lit += mean[0] + mean[1] + mean[2] > 0.05;
+      for (int k = 0; k < 3; ++k) {
+        const double d = std::abs(double(image.rgb[3 * (y * s.render.width + x) + k]) - mean[k]);
+        largest = std::max(largest, d), sum += d;
+      }
+    }
+  REQUIRE(lit > s.render.width * s.render.height / 3);  // the cube fills much of the view
+  return {largest, sum / (3.0 * s.render.width * s.render.height)};
+}
+
+// The opacity one step adds at most: the largest error a step's placement along a ray can make.
+double oneStep(double step) { return 1 - std::pow(1 - 0.08, step); }
+
+}  // namespace
+
+TEST_CASE("a pixel is the emission-absorption integral along its ray", "[render]") {
+  const Volume v = rampAlongX();
+  double previousMean = INFINITY;
+  for (double step : {1.0, 0.5, 0.25, 0.125}) {
+    const Scene s = rampScene(v, step, false);
+    const auto [largest, mean] = difference(v, s, 4, [&](const Vec3& dir, const Vec3& eye) {
+      return integrate(s.defaultTransferFunction, eye, dir).rgb;
+    });
+    INFO("step " << step << ": largest " << largest << ", mean " << mean);
+    // Samples at fixed points of a ray stand each for one step: each of the ray's two ends is
+    // off by up to a step's opacity.
+    CHECK(largest <= 2 * oneStep(step));
+    CHECK(mean <= 0.25 * oneStep(step));
+    CHECK(mean < previousMean);  // converging as the step shrinks
+    previousMean = mean;
+  }
+}
+
+TEST_CASE("Blinn-Phong shading of a field with a constant gradient is its closed form", "[render]") {
+  const Volume v = rampAlongX();
+  for (double shininess : {32.0, 7.0, 10.5, 1.0}) {
+    Scene s = rampScene(v, 0.25, true);
+    // Seen and lit from -x, so that the half vector lies near the normal: a strong highlight.
+    s.camera = Camera{{-34, 4, 28}, {11.5, 11.5, 11.5}, {0, 0, 1}, 40};
+    s.render.light = Light{{1, 0.25, -0.35}, 0.25, 0.6, 0.4, shininess};
+    const Light& l = s.render.light;
+    const Vec3 towardsLight = normalized({-l.direction[0], -l.direction[1], -l.direction[2]});
+    double highlight = 0;  // the largest specular term a pixel takes
+    const auto [largest, mean] = difference(v, s, 4, [&](const Vec3& dir, const Vec3& eye) {
+      // The normal is +-x everywhere (two-sided): |n.l| and |n.h| are the x components.
+      const Vec3 h = normalized({towardsLight[0] - dir[0], towardsLight[1] - dir[1], towardsLight[2] - dir[2]});
+      const double diffuse = l.ambient + l.diffuse * std::abs(towardsLight[0]);
+      const double specular = l.specular * std::pow(std::abs(h[0]), l.shininess);
+      const Integral in = integrate(s.defaultTransferFunction, eye, dir);
+      highlight = std::max(highlight, specular * in.alpha);
+      return std::array<double, 3>{in.rgb[0] * diffuse + specular * in.alpha, in.rgb[1] * diffuse + specular * in.alpha,
+                                   in.rgb[2] * diffuse + specular * in.alpha};
+    });
+    INFO("shininess " << shininess << ": largest " << largest << ", mean " << mean << ", highlight " << highlight);
+    CHECK(highlight > 0.05);
+    const double lightest = l.ambient + l.diffuse + l.specular;  // the largest factor a colour takes
+    CHECK(largest <= 2 * lightest * oneStep(0.25));
+    CHECK(mean <= 0.25 * lightest * oneStep(0.25));
+  }
+}
