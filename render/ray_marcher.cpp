@@ -52,20 +52,8 @@ bool fitsFloatRay(const Vec3& org, const Vec3& dir, double t1) {
   return t1 < kLimit;
 }
 
-// Blinn-Phong with a two-sided normal (isosurfaces in a volume have no outside), as the factor
-// and the term a sample's colours take: colour * diffuse + specular.
-struct Lighting {
-  float diffuse = 1, specular = 0;  // unlit
-  std::array<float, 3> apply(const std::array<float, 3>& c) const {
-    return {c[0] * diffuse + specular, c[1] * diffuse + specular, c[2] * diffuse + specular};
-  }
-};
 Lighting lightingAt(const Vec3& gradient, const Vec3& halfway, const MarchSettings& s) {
-  const double norm = length(gradient);
-  if (!(norm > 0) || !std::isfinite(norm)) return {};  // flat: no normal to shade with
-  const double nl = std::abs(dot(gradient, s.towardsLight)) / norm;
-  const double nh = std::abs(dot(gradient, halfway)) / norm;
-  return {s.ambient + s.diffuse * float(nl), s.specular > 0 ? s.specular * std::pow(float(nh), s.shininess) : 0.0f};
+  return blinnPhong(gradient, s.towardsLight, halfway, s.ambient, s.diffuse, s.specular, s.shininess);
 }
 
 constexpr double kChunkVoxels = 64;  // the length of a ray's chunk

@@ -10,6 +10,7 @@
 
 #include "render/brick_bvh.h"
 #include "render/grids/segment_volume.h"
+#include "render/lighting.h"
 #include "render/scene/scene.h"
 #include "render/segment_rule.h"
 #include "render/transfer_table.h"
@@ -24,7 +25,8 @@ struct MarchSettings {
   bool shading = false;        // Blinn-Phong from central-difference gradients
   bool skipping = true;        // only inside the bricks Embree finds; else every leaf on the ray
   Vec3 towardsLight{1, 1, 1};  // unit
-  float ambient = 0.3f, diffuse = 0.7f, specular = 0.2f, shininess = 32;
+  float ambient = 0.3f, diffuse = 0.7f, specular = 0.2f;
+  SpecularPower shininess{32};
   std::array<float, 3> background{0, 0, 0};  // linear
 };
 

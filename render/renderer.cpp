@@ -153,7 +153,7 @@ MarchSettings marchSettings(const RenderSettings& r, double minSpacing) {
   m.ambient = float(r.light.ambient);
   m.diffuse = float(r.light.diffuse);
   m.specular = float(r.light.specular);
-  m.shininess = float(r.light.shininess);
+  m.shininess = SpecularPower(float(r.light.shininess));
   for (int c = 0; c < 3; ++c) m.background[c] = srgbToLinear(float(r.background[c]));
   return m;
 }

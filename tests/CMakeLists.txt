@@ -37,6 +37,7 @@ room_tests(grids topovol_grids grids/segment_volume_test.cpp)
 room_tests(render topovol_render
   render/analytic_image_test.cpp
   render/brick_bvh_test.cpp
+  render/lighting_test.cpp
   render/pick_test.cpp
   render/renderer_test.cpp
   render/saddle_boundary_test.cpp
