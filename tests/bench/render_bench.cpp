@@ -1,15 +1,16 @@
 // Renderer benchmark. Per volume (tooth, bonsai, aneurism from the shared data, with their bundled
 // scenes) and image size: the preview pass, one full pass at one sample per voxel (median of
 // several), samples per second, and the same with Embree's skipping off, with all segments shown
-// and with one small segment shown; VTK's CPU ray caster on the same view in the same run. Then the
-// speed/accuracy table: steps x passes against a reference at step 1/16 and 256 passes. With
+// and with one small segment shown; VTK's CPU ray caster on the same view in the same run. With
+// --accuracy instead: the speed/accuracy table, steps x passes x boundary rules against a reference
+// (exact boundaries at step 1/16, 256 passes), also written as a PNG plot of PSNR against time. With
 // --boundaries instead: for nucleon and tooth, a pass with exact boundaries against one with voxel
 // boundaries (interleaved, medians), and the error of each against exact boundaries at step 1/16.
 // With --shipped instead: tooth, bonsai and aneurism as their scenes ship (shaded, exact
 // boundaries) and in the favourable set-up, against VTK shaded and unshaded, interleaved rounds.
 //
 // usage: render_bench [--data DIR] [--scenes DIR] [--runs N] [--sizes 512,1024] [--only NAME]
-//                     [--vtk SCRIPT] [--accuracy] [--accuracy-size N] [--reference-passes N]
+//                     [--vtk SCRIPT] [--accuracy] [--accuracy-size N] [--reference-passes N] [--plot PNG]
 //                     [--boundaries] [--shipped]
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "bench_util.h"
+#include "plot.h"
 #include "render/renderer.h"
 #include "render/scene/scene_data.h"
 #include "render/scene/transfer_function.h"
@@ -42,6 +44,7 @@ struct Options {
   bool accuracy = false;
   int accuracySize = 256;
   int referencePasses = 256;
+  std::string plot;  // the accuracy table's plot; default <scene>_speed_accuracy.png
   bool boundaries = false;
   bool shipped = false;
 };
@@ -233,32 +236,53 @@ std::pair<double, double> imageError(const Image& a, const Image& b) {
   return {rmse, rmse > 0 ? 20 * std::log10(1 / rmse) : INFINITY};
 }
 
+// Steps x passes x boundary rules against one reference (exact boundaries at step 1/16), as a
+// table and as a plot of PSNR against the time the passes took.
 void accuracyTable(const Options& o, const std::string& name) {
   Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
-  scene.render.boundary = RenderSettings::Boundary::Voxel;  // the rule's own error: --boundaries
   scene.render.width = scene.render.height = o.accuracySize;
+  scene.render.boundary = RenderSettings::Boundary::Exact;
   const SceneData data = prepareScene(scene);
   Scene reference = scene;
   reference.render.step = 1.0 / 16;
-  Renderer r(data.volume, data.segmentation, reference);
+  Renderer r(data.volume, data.segmentation, reference);  // with what both rules need
   auto start = Clock::now();
   for (int p = 0; p < o.referencePasses; ++p) r.renderPass();
   const Image truth = r.image();
-  std::printf("\n%s %dx%d, reference: step 1/16, %d passes (%.0f s)\n", name.c_str(), o.accuracySize, o.accuracySize,
-              o.referencePasses, since(start));
-  std::printf("step  passes   time (ms)    RMSE     PSNR (dB)\n");
-  for (double step : {2.0, 1.0, 0.5, 0.25}) {
-    Scene s = scene;
-    s.render.step = step;
-    r.setScene(s);
-    double seconds = 0;
-    int done = 0;
-    for (int passes : {1, 4, 16, 64}) {
-      for (; done < passes; ++done) seconds += r.renderPass().seconds;
-      const auto [rmse, psnr] = imageError(r.image(), truth);
-      std::printf("%4.2f  %6d  %10.1f  %9.5f  %8.2f\n", step, passes, 1e3 * seconds, rmse, psnr);
+  std::printf("\n%s %dx%d, reference: exact boundaries, step 1/16, %d passes (%.0f s)\n", name.c_str(),
+              o.accuracySize, o.accuracySize, o.referencePasses, since(start));
+  std::printf("rule   step  passes   time (ms)    RMSE     PSNR (dB)\n");
+  Plot plot{name + " " + std::to_string(o.accuracySize) + "x" + std::to_string(o.accuracySize) +
+                ": error against a reference at step 1/16, " + std::to_string(o.referencePasses) + " passes",
+            "time of the passes (ms, 2 threads)", "PSNR (dB)", {}};
+  const std::array<std::array<float, 3>, 4> colors{{{0.84f, 0.15f, 0.16f}, {0.17f, 0.63f, 0.17f},
+                                                    {0.12f, 0.47f, 0.71f}, {0.58f, 0.4f, 0.74f}}};
+  for (auto rule : {RenderSettings::Boundary::Voxel, RenderSettings::Boundary::Exact}) {
+    const bool exact = rule == RenderSettings::Boundary::Exact;
+    int color = 0;
+    for (double step : {2.0, 1.0, 0.5, 0.25}) {
+      Scene s = scene;
+      s.render.step = step;
+      s.render.boundary = rule;
+      r.setScene(s);
+      char label[32];
+      std::snprintf(label, sizeof label, "%s, step %g", exact ? "exact" : "voxel", step);
+      PlotSeries series{label, colors[color++], !exact, {}};
+      double seconds = 0;
+      int done = 0;
+      for (int passes : {1, 4, 16, 64}) {
+        for (; done < passes; ++done) seconds += r.renderPass().seconds;
+        const auto [rmse, psnr] = imageError(r.image(), truth);
+        std::printf("%-5s  %4.2f  %6d  %10.1f  %9.5f  %8.2f\n", exact ? "exact" : "voxel", step, passes,
+                    1e3 * seconds, rmse, psnr);
+        series.points.push_back({1e3 * seconds, psnr});
+      }
+      plot.series.push_back(std::move(series));
     }
   }
+  const std::string path = o.plot.empty() ? name + "_speed_accuracy.png" : o.plot;
+  writePlot(plot, path);
+  std::printf("plot: %s (points at 1, 4, 16 and 64 passes)\n", path.c_str());
 }
 
 // Exact against voxel boundaries on one bundled scene, at its own size and step.
@@ -340,6 +364,8 @@ int main(int argc, char** argv) {
       o.accuracySize = std::stoi(value());
     else if (a == "--reference-passes")
       o.referencePasses = std::stoi(value());
+    else if (a == "--plot")
+      o.plot = value();
     else if (a == "--boundaries")
       o.boundaries = true;
     else if (a == "--shipped")
@@ -360,9 +386,12 @@ int main(int argc, char** argv) {
         if (o.only.empty() || o.only == name) boundaryTable(o, name);
       return 0;
     }
+    if (o.accuracy) {
+      accuracyTable(o, o.only.empty() ? "tooth" : o.only);
+      return 0;
+    }
     for (const char* name : {"tooth", "bonsai", "aneurism"})
       if (o.only.empty() || o.only == name) speedTable(o, name);
-    if (o.accuracy) accuracyTable(o, o.only.empty() ? "tooth" : o.only);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());
     return 1;
