@@ -151,14 +151,18 @@ target_link_libraries(topology_bench PRIVATE topovol_topology)
 target_include_directories(topology_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(topology_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
 
-add_executable(render_bench bench/render_bench.cpp bench/plot.cpp)
-target_link_libraries(render_bench PRIVATE topovol_render topovol_output OpenImageIO::OpenImageIO)
+add_executable(render_bench bench/render_bench.cpp)
+target_link_libraries(render_bench PRIVATE topovol_render topovol_output)
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}"
                                                 TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_plot bench/plot_main.cpp bench/plot.cpp)  # apart: OpenImageIO's libraries weigh
+target_link_libraries(bench_plot PRIVATE topovol_output OpenImageIO::OpenImageIO)
+target_include_directories(bench_plot PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(render_bench bench_plot)
 
 add_test(NAME bench_plot COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_plot.py $<TARGET_FILE:render_bench>
-         ${CMAKE_CURRENT_BINARY_DIR}/bench_plot)
+         ${CMAKE_CURRENT_BINARY_DIR}/bench_plot_work)
 
 # The set-up's package list covers every file configure and the build read (check_packages.py):
 # the files of the imported targets our targets link, and the imported tools (a package's CMake

@@ -20,11 +20,11 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bench_util.h"
-#include "plot.h"
 #include "render/renderer.h"
 #include "render/scene/scene_data.h"
 #include "render/scene/transfer_function.h"
@@ -45,6 +45,7 @@ struct Options {
   int accuracySize = 256;
   int referencePasses = 256;
   std::string plot;  // the accuracy table's plot; default <scene>_speed_accuracy.png
+  std::string self;  // this binary's path (bench_plot lies beside it)
   bool boundaries = false;
   bool shipped = false;
 };
@@ -252,14 +253,12 @@ void accuracyTable(const Options& o, const std::string& name) {
   std::printf("\n%s %dx%d, reference: exact boundaries, step 1/16, %d passes (%.0f s)\n", name.c_str(),
               o.accuracySize, o.accuracySize, o.referencePasses, since(start));
   std::printf("rule   step  passes   time (ms)    RMSE     PSNR (dB)\n");
-  Plot plot{name + " " + std::to_string(o.accuracySize) + "x" + std::to_string(o.accuracySize) +
-                ": error against a reference at step 1/16, " + std::to_string(o.referencePasses) + " passes",
-            "time of the passes (ms, 2 threads)", "PSNR (dB)", {}};
-  const std::array<std::array<float, 3>, 4> colors{{{0.84f, 0.15f, 0.16f}, {0.17f, 0.63f, 0.17f},
-                                                    {0.12f, 0.47f, 0.71f}, {0.58f, 0.4f, 0.74f}}};
+  const std::string plotPath = o.plot.empty() ? name + "_speed_accuracy.png" : o.plot;
+  const std::string tablePath = plotPath + ".csv";
+  std::ofstream table(tablePath);
+  table << "series,dashed,time_ms,psnr_db\n";
   for (auto rule : {RenderSettings::Boundary::Voxel, RenderSettings::Boundary::Exact}) {
     const bool exact = rule == RenderSettings::Boundary::Exact;
-    int color = 0;
     for (double step : {2.0, 1.0, 0.5, 0.25}) {
       Scene s = scene;
       s.render.step = step;
@@ -267,7 +266,6 @@ void accuracyTable(const Options& o, const std::string& name) {
       r.setScene(s);
       char label[32];
       std::snprintf(label, sizeof label, "%s, step %g", exact ? "exact" : "voxel", step);
-      PlotSeries series{label, colors[color++], !exact, {}};
       double seconds = 0;
       int done = 0;
       for (int passes : {1, 4, 16, 64}) {
@@ -275,14 +273,20 @@ void accuracyTable(const Options& o, const std::string& name) {
         const auto [rmse, psnr] = imageError(r.image(), truth);
         std::printf("%-5s  %4.2f  %6d  %10.1f  %9.5f  %8.2f\n", exact ? "exact" : "voxel", step, passes,
                     1e3 * seconds, rmse, psnr);
-        series.points.push_back({1e3 * seconds, psnr});
+        table << label << "," << !exact << "," << 1e3 * seconds << "," << psnr << "\n";
       }
-      plot.series.push_back(std::move(series));
     }
   }
-  const std::string path = o.plot.empty() ? name + "_speed_accuracy.png" : o.plot;
-  writePlot(plot, path);
-  std::printf("plot: %s (points at 1, 4, 16 and 64 passes)\n", path.c_str());
+  table.close();
+  // Drawn by bench_plot beside this binary, so that OpenImageIO is not loaded here.
+  const std::string title = name + " " + std::to_string(o.accuracySize) + "x" + std::to_string(o.accuracySize) +
+                            ": error against a reference at step 1/16, " + std::to_string(o.referencePasses) +
+                            " passes (points at 1, 4, 16, 64 passes)";
+  const std::string command = "'" + (std::filesystem::path(o.self).parent_path() / "bench_plot").string() + "' '" +
+                              tablePath + "' '" + plotPath + "' '" + title +
+                              "' 'time of the passes (ms, 2 threads)' 'PSNR (dB)'";
+  if (!table || std::system(command.c_str()) != 0) throw std::runtime_error("the plot was not written: " + command);
+  std::printf("plot: %s (table: %s)\n", plotPath.c_str(), tablePath.c_str());
 }
 
 // Exact against voxel boundaries on one bundled scene, at its own size and step.
@@ -337,6 +341,7 @@ std::vector<int> parseSizes(const std::string& text) {
 
 int main(int argc, char** argv) {
   Options o;
+  o.self = argv[0];
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
