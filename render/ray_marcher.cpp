@@ -245,10 +245,12 @@ double coverage(const std::vector<std::array<double, 2>>& spans, double ta, doub
 }
 
 // Where the collected bricks covered this much of the last collected chunk's rays, collecting the
-// next chunks costs more than marching them whole (tooth with every segment shown). Skipping
-// changes no pixel, so the choice changes none either, whatever the thread ran before.
+// next chunks costs more than marching them whole (tooth with every segment shown): the chunks
+// marched whole before the next collection double from kFirstWholeChunks to kMostWholeChunks while
+// collections find the rays covered. Skipping changes no pixel, so the choice changes none either,
+// whatever the thread ran before.
 constexpr double kDenseCoverage = 0.85;
-constexpr int kWholeChunksBetweenCollections = 3;
+constexpr int kFirstWholeChunks = 3, kMostWholeChunks = 24;
 
 // Marches `count` (<= kPacketSize) rays as one packet, chunk by chunk through Embree's bricks
 // (with skipping; except chunks after a dense one, marched whole).
@@ -268,8 +270,8 @@ void marchRays(const MarchScene& scene, RayState* rays, int count, MarchScratch&
       packet.tfar[i] = float(std::min(r.t1, r.ta + r.chunk));
     }
     if (!any) break;
-    const bool collect = s.skipping && (scratch.coverage < kDenseCoverage ||
-                                        scratch.chunksSinceCollected >= kWholeChunksBetweenCollections);
+    const bool collect =
+        s.skipping && (scratch.coverage < kDenseCoverage || scratch.chunksSinceCollected >= scratch.wholeChunks);
     if (collect) scene.bvh->collect(packet, scratch.hits.data());
     scratch.chunksSinceCollected = collect ? 0 : scratch.chunksSinceCollected + 1;
     double covered = 0;
@@ -288,7 +290,11 @@ void marchRays(const MarchScene& scene, RayState* rays, int count, MarchScratch&
       scratch.samples += marchSpans(scene, r, scratch.spans);
       r.ta = tb;
     }
-    if (collect) scratch.coverage = covered / collected;
+    if (collect) {
+      scratch.coverage = covered / collected;
+      const bool dense = scratch.coverage >= kDenseCoverage;
+      scratch.wholeChunks = dense ? std::clamp(2 * scratch.wholeChunks, kFirstWholeChunks, kMostWholeChunks) : 0;
+    }
   }
 }
 

@@ -53,10 +53,10 @@ struct MarchScratch {
   std::vector<std::array<double, 2>> spans;
   int64_t samples = 0;  // samples taken inside a shown segment, summed over rays
   int64_t leaves = 0;   // leaves with visible bricks crossed, summed over rays
-  // Of the last chunk whose bricks were collected, the share of the rays' length inside them, and
-  // the chunks marched whole since (see marchRays).
+  // Of the last chunk whose bricks were collected, the share of the rays' length inside them; the
+  // chunks marched whole since, and how many to march whole before collecting again (marchRays).
   double coverage = 0;
-  int chunksSinceCollected = 0;
+  int chunksSinceCollected = 0, wholeChunks = 0;
 };
 
 // The colours (linear RGB, composited over the background) of `count` (<= kPacketSize) rays from
