@@ -138,20 +138,6 @@ template <class T> struct LeafCursor {
   }
 };
 
-// Central differences, world units; in double, as differences of values near float's limits overflow.
-template <class T> Vec3 gradientAt(const T* block, int side, const std::array<float, 3>& q, const Vec3& spacing) {
-  Vec3 gradient;
-  for (int a = 0; a < 3; ++a) {
-    std::array<float, 3> qa = q, qb = q;
-    qa[a] += 1;
-    qb[a] -= 1;
-    gradient[a] =
-        (double(trilinear(block, side, qa[0], qa[1], qa[2])) - double(trilinear(block, side, qb[0], qb[1], qb[2]))) /
-        (2 * spacing[a]);
-  }
-  return gradient;
-}
-
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
 // image is the same with skipping off. Returns the samples taken inside shown segments.

@@ -24,6 +24,56 @@ template <class T>
   return lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz);
 }
 
+// The field's gradient at block coordinates q by central differences over one voxel, in world
+// units (`spacing` per voxel), with six trilinear reads. In double, as differences of values near
+// float's limits overflow. For q > 0 and q < side - 2 (a sample past the volume's faces, whose
+// reads truncation keeps within the block).
+template <class T>
+Vec3 gradientBySixReads(const T* block, int side, const std::array<float, 3>& q, const Vec3& spacing) {
+  Vec3 gradient;
+  for (int a = 0; a < 3; ++a) {
+    std::array<float, 3> up = q, down = q;
+    up[a] += 1, down[a] -= 1;
+    gradient[a] = (double(trilinear(block, side, up[0], up[1], up[2])) -
+                   double(trilinear(block, side, down[0], down[1], down[2]))) /
+                  (2 * spacing[a]);
+  }
+  return gradient;
+}
+
+// The same, where q >= 1 and q < side - 2 on each axis (every sample in the volume), from one read
+// of 32 voxels: the field at q +- 1 along an axis is interpolated, along it, between the bilinear
+// interpolants across it at the four grid planes around q.
+template <class T>
+[[gnu::always_inline]] inline Vec3 gradientAt(const T* block, int side, const std::array<float, 3>& q,
+                                              const Vec3& spacing) {
+  const float last = float(side - 2);
+  if (!(q[0] >= 1 && q[1] >= 1 && q[2] >= 1 && q[0] < last && q[1] < last && q[2] < last))
+    return gradientBySixReads(block, side, q, spacing);
+  const int ix = int(q[0]), iy = int(q[1]), iz = int(q[2]);
+  const float fx = q[0] - float(ix), fy = q[1] - float(iy), fz = q[2] - float(iz);
+  const T* c = block + ix + side * (iy + side * iz);
+  const int sy = side, sz = side * side;
+  auto at = [&](int x, int y, int z) { return float(c[x + sy * y + sz * z]); };
+  auto lerp = [](float a, float b, float f) { return a * (1 - f) + b * f; };
+  auto acrossX = [&](int x) {
+    return lerp(lerp(at(x, 0, 0), at(x, 1, 0), fy), lerp(at(x, 0, 1), at(x, 1, 1), fy), fz);
+  };
+  auto acrossY = [&](int y) {
+    return lerp(lerp(at(0, y, 0), at(1, y, 0), fx), lerp(at(0, y, 1), at(1, y, 1), fx), fz);
+  };
+  auto acrossZ = [&](int z) {
+    return lerp(lerp(at(0, 0, z), at(1, 0, z), fx), lerp(at(0, 1, z), at(1, 1, z), fx), fy);
+  };
+  // (The planes at -1, 0 give the field at q - 1; those at 1, 2 the field at q + 1.)
+  auto difference = [&](float m1, float p0, float p1, float p2, float f) {
+    return double(lerp(p1, p2, f)) - double(lerp(m1, p0, f));
+  };
+  return {difference(acrossX(-1), acrossX(0), acrossX(1), acrossX(2), fx) / (2 * spacing[0]),
+          difference(acrossY(-1), acrossY(0), acrossY(1), acrossY(2), fy) / (2 * spacing[1]),
+          difference(acrossZ(-1), acrossZ(0), acrossZ(1), acrossZ(2), fz) / (2 * spacing[2])};
+}
+
 // A sample's segment the marcher has not needed yet (its leaf's voxels all take one table).
 constexpr uint32_t kSegmentNotRead = kNoSegment - 1;
 

@@ -39,6 +39,7 @@ room_tests(render topovol_render
   render/brick_bvh_test.cpp
   render/lighting_test.cpp
   render/pick_test.cpp
+  render/ray_sample_test.cpp
   render/renderer_test.cpp
   render/saddle_boundary_test.cpp
   render/segment_rule_test.cpp

@@ -188,6 +188,22 @@ TEST_CASE("extreme inputs give finite pixels", "[render]") {
     s.camera = Camera{{-0.5, -40, -0.5}, {-0.5, 0, -0.5}, {0, 0, 1}, 20};
     CHECK(allFinite(render(bumps, s)));
   }
+  SECTION("shaded samples past the volume's corner (the exact rule's sample after a span)") {
+    // Bright at the first leaf's corner: rays leaving through it take a shaded sample up to a
+    // step beyond, where the gradient's reads must stay in the block (ASan watches).
+    const Volume corner = floatVolume({16, 16, 16}, [](int x, int y, int z) {
+      return gaussian(x, y, z, 1, 1, 1, 5) + 0.8 * gaussian(x, y, z, 11, 11, 11, 3);
+    });
+    Scene s = segmentedScene(corner);
+    s.render.shading = true;
+    s.camera = Camera{{40, 40, 40}, {-0.5, -0.5, -0.5}, {0, 0, 1}, 12};
+    for (double step : {0.9, 1.7, 2.5}) {
+      s.render.step = step;
+      const Image image = render(corner, s, 2, 1);
+      CHECK(allFinite(image));
+      CHECK(litPixels(image) > 0.2 * image.width * image.height);
+    }
+  }
   SECTION("tiny and huge steps") {
     const Volume small = floatVolume({6, 5, 4}, [](int x, int y, int z) { return x + y + z; });
     for (double step : {1e-4, 100.0}) {
