@@ -11,9 +11,9 @@ namespace topovol {
 
 // x^n for x in [0, 1] and the scene's shininess n >= 1 (scene files allow up to 1e4): by repeated
 // squaring where n is whole (the usual 32: five multiplications; relative error about n float
-// ulps, 4e-6 at 32), else powf. Below the x where
-// x^n falls under 1e-9 (far beneath a colour's rounding) it is 0, which keeps the squaring out of
-// subnormal numbers (each of those costs a hundred cycles or more).
+// ulps, 4e-6 at 32), else powf. Below the x where x^n falls under 1e-9 (far beneath a colour's
+// rounding) it is 0, which keeps the squaring out of subnormal numbers (each of those costs a
+// hundred cycles or more).
 class SpecularPower {
  public:
   explicit SpecularPower(float n = 32)
@@ -29,7 +29,6 @@ class SpecularPower {
       if (!(n >>= 1)) return out;
     }
   }
-  float exponent() const { return n_; }
 
  private:
   float n_;
