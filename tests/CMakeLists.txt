@@ -158,7 +158,7 @@ target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}"
                                                 TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_plot bench/plot_main.cpp bench/plot.cpp)  # apart: OpenImageIO's libraries weigh
-target_link_libraries(bench_plot PRIVATE topovol_output OpenImageIO::OpenImageIO)
+target_link_libraries(bench_plot PRIVATE topovol_output topovol_ui OpenImageIO::OpenImageIO)
 target_include_directories(bench_plot PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(render_bench bench_plot)
 

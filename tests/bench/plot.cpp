@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "render/output/image_file.h"
+#include "ui/plot_axes.h"
 
 namespace topovol::bench {
 
@@ -27,18 +28,10 @@ struct Frame {
   int py(double y) const { return bottom - int(std::lround((y - y0) / (y1 - y0) * (bottom - top))); }
 };
 
-// A tick spacing of 1, 2 or 5 times a power of ten giving about `count` ticks over `span`.
-double niceStep(double span, int count) {
-  const double raw = span / count, power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (m * power >= raw) return m * power;
-  return 10 * power;
-}
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
+// The 1-2-5 step of the window's plot ticks for about six ticks over [lo, hi] (1 for a flat range).
+double tickStep(double lo, double hi) {
+  const std::vector<double> ticks = niceTicks(lo, hi, 7);
+  return ticks.size() >= 2 ? ticks[1] - ticks[0] : 1;
 }
 
 class Canvas {
@@ -76,12 +69,15 @@ class Canvas {
   OIIO::ImageBuf buf_;
 };
 
+// Points a log-x plot can show: x > 0, both finite (an infinite PSNR, identical images, is left out).
+bool plottable(double x, double y) { return x > 0 && std::isfinite(x) && std::isfinite(y); }
+
 // Data ranges padded to whole decades (x) and tick steps (y).
 Frame frameFor(const Plot& plot, int width, int height) {
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (const PlotSeries& s : plot.series)
     for (const auto& [x, y] : s.points)
-      if (x > 0 && std::isfinite(x) && std::isfinite(y))
+      if (plottable(x, y))
         xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
   if (!(xmin <= xmax)) throw std::runtime_error("plot: no finite points");
   Frame f;
@@ -89,7 +85,7 @@ Frame frameFor(const Plot& plot, int width, int height) {
   f.bottom = height - 60;
   f.x0 = std::floor(std::log10(xmin));
   f.x1 = std::max(f.x0 + 1, std::ceil(std::log10(xmax)));
-  const double step = niceStep(std::max(ymax - ymin, 1.0), 6);
+  const double step = tickStep(ymin, ymax);
   f.y0 = std::floor(ymin / step) * step;
   f.y1 = std::max(f.y0 + step, std::ceil(ymax / step) * step);
   return f;
@@ -103,13 +99,12 @@ void drawAxes(Canvas& c, const Frame& f, const Plot& plot) {
       if (std::log10(x) > f.x1 + 1e-9) break;
       const int px = f.px(x);
       c.line(px, f.top, px, f.bottom, kGrid);
-      c.text(px, f.bottom + 20, number(x), 13, kInk, Align::Center);
+      c.text(px, f.bottom + 20, tickLabel(x), 13, kInk, Align::Center);
     }
-  const double step = niceStep(f.y1 - f.y0, 6);
-  for (double y = f.y0; y <= f.y1 + 1e-9; y += step) {
+  for (double y : niceTicks(f.y0, f.y1, 8)) {
     const int py = f.py(y);
     c.line(f.left, py, f.right, py, kGrid);
-    c.text(f.left - 8, py + 5, number(y), 13, kInk, Align::Right);
+    c.text(f.left - 8, py + 5, tickLabel(y), 13, kInk, Align::Right);
   }
   c.line(f.left, f.bottom, f.right, f.bottom, kInk);
   c.line(f.left, f.top, f.left, f.bottom, kInk);
@@ -128,7 +123,7 @@ void writePlot(const Plot& plot, const std::string& path, int width, int height)
   for (const PlotSeries& s : plot.series) {
     std::vector<std::array<int, 2>> at;
     for (const auto& [x, y] : s.points)
-      if (x > 0 && std::isfinite(x) && std::isfinite(y)) at.push_back({f.px(x), f.py(y)});
+      if (plottable(x, y)) at.push_back({f.px(x), f.py(y)});
     for (size_t i = 1; i < at.size(); ++i) c.line(at[i - 1][0], at[i - 1][1], at[i][0], at[i][1], s.color, 2, s.dashed);
     for (const auto& [x, y] : at) c.box(x, y, 3, s.color);
     const int lx = f.right + 20;
