@@ -17,7 +17,8 @@ function(room_tests name library)
   target_include_directories(${name}_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name}_tests PRIVATE TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
-  catch_discover_tests(${name}_tests)
+  # A case no spec matches fails (-w NoTests) instead of passing with nothing run.
+  catch_discover_tests(${name}_tests EXTRA_ARGS -w NoTests)
 endfunction()
 
 room_tests(base topovol_base base/atomic_file_test.cpp base/progress_test.cpp)
@@ -39,6 +40,7 @@ room_tests(render topovol_render
   render/brick_bvh_test.cpp
   render/lighting_test.cpp
   render/pick_test.cpp
+  render/preintegrated_test.cpp
   render/ray_sample_test.cpp
   render/renderer_test.cpp
   render/saddle_boundary_test.cpp

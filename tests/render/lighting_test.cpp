@@ -25,7 +25,7 @@ TEST_CASE("the specular power is x^n for whole and fractional n, 0 where that is
   CHECK(SpecularPower(32)(NAN) == 0);
 }
 
-TEST_CASE("Blinn-Phong takes the two-sided normal along the gradient; a flat field stays unlit", "[render]") {
+TEST_CASE("Blinn-Phong takes the two-sided normal along the gradient, and a flat field stays unlit", "[render]") {
   const SpecularPower power(2);
   const Vec3 light{0, 0, 1}, halfway{0, 0.6, 0.8};
   for (double sign : {1.0, -1.0}) {

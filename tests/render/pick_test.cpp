@@ -143,7 +143,7 @@ TEST_CASE("a click picks the segment the first opaque point along its pixel's ra
   }
 }
 
-TEST_CASE("a hidden segment is seen through; off the image or past everything, nothing is picked",
+TEST_CASE("a hidden segment is seen through, and off the image or past everything, nothing is picked",
           "[render][pick]") {
   const Volume v = twoBumps();
   for (const auto boundary : {RenderSettings::Boundary::Voxel, RenderSettings::Boundary::Exact}) {

@@ -87,7 +87,7 @@ int64_t lit(const Image& a) {
 
 }  // namespace
 
-TEST_CASE("exact boundaries follow the saddle isosurface; voxel boundaries do not", "[render]") {
+TEST_CASE("exact boundaries follow the saddle isosurface, and voxel boundaries do not", "[render]") {
   const Setup s;
   REQUIRE(s.peaks.size() == 2);
   // The reference: no segments, opaque at and above the saddle value.

@@ -110,7 +110,7 @@ TEST_CASE("the boundary rule is voxel or exact, nothing else", "[scene]") {
   std::filesystem::remove(path);
 }
 
-TEST_CASE("a volume file alone makes a scene; a missing one is named", "[scene]") {
+TEST_CASE("a volume file alone makes a scene, and a missing one is named", "[scene]") {
   CHECK_THROWS_WITH(volumeScene("/no/such/volume_8x8x8_uint8.raw"), Catch::Contains("/no/such/volume_8x8x8_uint8.raw"));
   const std::string path =
       (std::filesystem::temp_directory_path() / ("topovol_vol_" + std::to_string(::getpid()) + "_2x2x2_uint8.raw"))
@@ -123,6 +123,6 @@ TEST_CASE("a volume file alone makes a scene; a missing one is named", "[scene]"
   const Scene s = volumeScene(path);
   std::filesystem::remove(path);
   CHECK(s.volume.path == path);
-  CHECK(s.relative);
+  CHECK(s.suggestedPersistence);  // completeScene takes the suggested threshold, relative
   CHECK(s.defaultTransferFunction.opacity.empty());  // fitted once the values are known
 }

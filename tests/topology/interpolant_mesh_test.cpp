@@ -124,7 +124,7 @@ TEST_CASE("trilinear trees keep every invariant on random, tied, extreme and sma
   }
 }
 
-TEST_CASE("a mirrored volume has the same trilinear pairs; TTK's triangulation has a direction", "[topology]") {
+TEST_CASE("a mirrored volume has the same trilinear pairs, and TTK's triangulation has a direction", "[topology]") {
   uint64_t state = 11;
   std::vector<double> values(9 * 8 * 7);
   for (double& v : values)

@@ -42,7 +42,7 @@ Volume testVolumes(int which) {
 
 }  // namespace
 
-TEST_CASE("threshold 0 changes nothing; above the range one segment is left", "[topology]") {
+TEST_CASE("threshold 0 changes nothing, and above the range one segment is left", "[topology]") {
   for (int which = 0; which < 3; ++which) {
     const Volume v = testVolumes(which);
     for (TreeType type : {TreeType::Join, TreeType::Split, TreeType::Contour}) {

@@ -158,7 +158,7 @@ TEST_CASE("an undo after a change of threshold is carried to today's segments", 
   CHECK(lists(s.classification()) == lists(opened));
 }
 
-TEST_CASE("carrying onto the same segmentation changes nothing; a carry counts what it cannot keep", "[ui]") {
+TEST_CASE("carrying onto the same segmentation changes nothing, and a carry counts what it cannot keep", "[ui]") {
   Session s({kData});
   openAndWait(s, kScenes + "nucleon.json");
   const Classification c = s.classification();

@@ -48,7 +48,7 @@ std::vector<Box> frame(Panels& panels, Session& s, const std::vector<const char*
 
 }  // namespace
 
-TEST_CASE("docked panels fill the window and follow its size; a moved one floats until docked", "[ui]") {
+TEST_CASE("docked panels fill the window and follow its size, and a moved one floats until docked", "[ui]") {
   HeadlessImGui imgui;
   Session s({});
   test::openAndWait(s, std::string(TOPOVOL_SOURCE_DIR) + "/scenes/default.json");

@@ -82,7 +82,7 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
     CHECK(steps.size() == (verb == "quit" ? 1u : 2u));  // a quit is added after the last step
     ++verbs;
   }
-  CHECK(verbs == 35);
+  CHECK(verbs == 36);
 }
 
 TEST_CASE("script mistakes name the file, the line and what is wrong", "[ui]") {
@@ -157,7 +157,7 @@ TEST_CASE("a saved scene names its volume relative to its folder or the data fol
   CHECK(std::filesystem::equivalent(loadScene(inData, {data}).volume.path, data + "/nucleon_41x41x41_uint8.raw"));
 }
 
-TEST_CASE("a step that cannot run names the line; mouse steps need the window", "[ui]") {
+TEST_CASE("a step that cannot run names the line, and mouse steps need the window", "[ui]") {
   TempFolder dir("script_fail");
   Session s({});
   CHECK_THAT(runWithoutWindow(dir.write("a.txt", "hide 1\n"), s), Catch::Contains("a.txt:1: hide: no scene is open"));

@@ -38,7 +38,7 @@ TEST_CASE("a scene opens in the background with its segments, histograms and ima
   CHECK_FALSE(s.failed);
 }
 
-TEST_CASE("a selection shows only the selected segments; ctrl-click adds and takes out", "[ui]") {
+TEST_CASE("a selection shows only the selected segments, and ctrl-click adds and takes out", "[ui]") {
   Session s({});
   openDefault(s);
   const std::set<uint32_t> hiddenBefore = hiddenIn(s.scene);
@@ -68,7 +68,7 @@ TEST_CASE("hiding and showing edit the scene's hidden list once per segment", "[
   CHECK(std::count(s.scene.hidden.begin(), s.scene.hidden.end(), 2u) == 0);
 }
 
-TEST_CASE("a new threshold re-segments in the background; the latest asked for wins", "[ui]") {
+TEST_CASE("a new threshold re-segments in the background, and the latest asked for wins", "[ui]") {
   Session s({});
   openDefault(s);
   s.setHidden(uint32_t(s.segmentCount() - 1), true);
@@ -166,7 +166,7 @@ TEST_CASE("asking for about N segments re-simplifies to the nearest count there 
   CHECK(counts[1] < counts[2]);
 }
 
-TEST_CASE("a click on the image selects the segment seen there; on the background it clears", "[ui]") {
+TEST_CASE("a click on the image selects the segment seen there, and on the background it clears", "[ui]") {
   Session s({});
   openDefault(s);
   const Image before = test::imageAfter(s, 1);

@@ -104,7 +104,7 @@ TEST_CASE("tree labels overlap no label and no other arc on the shared volumes",
   }
 }
 
-TEST_CASE("leaves that would come closer than kLeafSpacing are bundled; zoomed in, fewer are", "[ui]") {
+TEST_CASE("leaves that would come closer than kLeafSpacing are bundled, and zoomed in, fewer are", "[ui]") {
   for (const char* name : {"engine_256x256x128_uint8.raw", "fuel_64x64x64_uint8.raw", "neghip_64x64x64_uint8.raw"}) {
     INFO(name);
     const Volume volume = readRawVolume(test::sharedData(name));
