@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "render/ray_sample.h"
@@ -140,9 +141,11 @@ template <class T> struct LeafCursor {
 
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
-// image is the same with skipping off. Returns the samples taken inside shown segments.
-template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RayState& r,
-                                                  const std::vector<std::array<double, 2>>& spans, const T* blocks) {
+// image is the same with skipping off. Pre-integrated (`integrated`), each sample composites the
+// step that ends at it. Returns the samples taken inside shown segments.
+template <bool exact, bool integrated, class T>
+int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans,
+                   const T* blocks) {
   const BrickPool& pool = *scene.pool;
   const MarchSettings& s = scene.settings;
   const int side = pool.blockSide();
@@ -151,8 +154,9 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
   int64_t samples = 0;
   LeafCursor<T> at;
   CellRule cell;  // the exact rule's, of the cell the last sample was in
-  // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
-  const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
+  // Skipping off marches every sample: the baseline that shows the skipping changes no pixel. A
+  // pre-integrated step runs through values its end's voxel cell need not hold: no cells skipped.
+  const uint64_t* visible = s.skipping && scene.visibleCells && !integrated ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     // With exact boundaries one sample past the span too: the step leaving a segment is split.
@@ -164,7 +168,9 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
       const int32_t leaf = at.leaf;
       const uint32_t tableOfLeaf = at.table;
       const T* block = at.block;
-      const bool leaving = exact && r.last.k == r.k - 1 && r.last.table != kNoTable;
+      // (Pre-integrated with exact boundaries, a hidden leaf's samples are read as probe() would
+      // read them, so that the step after one is split alike whether or not it was skipped.)
+      const bool leaving = exact && (integrated || (r.last.k == r.k - 1 && r.last.table != kNoTable));
       if (leaf < 0 || (tableOfLeaf == kNoTable && !leaving)) continue;
       // Within the block, float holds the position to 1e-6 voxels.
       const std::array<float, 3> q{float(p[0] - at.base[0]), float(p[1] - at.base[1]), float(p[2] - at.base[2])};
@@ -188,12 +194,14 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
                         : nearestVoxelSegment(pool, uint32_t(leaf), nearestVoxel(pool, p));
         table = tableOf(*scene.tableOfSegment, segment);
       }
-      Rgba sample = table == kNoTable ? Rgba{} : tables[table].lookup(value);
-      Rgba before;
-      if constexpr (exact) {
-        before = splitStep(scene, r, table, segment, leaf, blocks, q, value, sample);
-        r.last.set(r.k, table, value, q, leaf, segment);
+      Rgba sample, before;
+      if constexpr (integrated) {
+        std::tie(before, sample) = integratedStep<exact>(scene, r, table, segment, leaf, blocks, q, value);
+      } else {
+        sample = table == kNoTable ? Rgba{} : tables[table].lookup(value);
+        if constexpr (exact) before = splitStep(scene, r, table, segment, leaf, blocks, q, value, sample);
       }
+      if constexpr (exact || integrated) r.last.set(r.k, table, value, q, leaf, segment);
       if (table == kNoTable && !(before.alpha > 0)) continue;
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
@@ -213,14 +221,18 @@ template <bool exact, class T> int64_t marchSpans(const MarchScene& scene, RaySt
   return samples;
 }
 
-// The marcher for the scene's rule and value type, so that neither costs a test per sample.
+// The marcher for the scene's rule, classification and value type, so that none costs a test per
+// sample.
+template <bool exact, bool integrated>
 int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans) {
   const BrickPool& pool = *scene.pool;
-  if (scene.hierarchy)
-    return pool.bytes8.empty() ? marchSpans<true>(scene, r, spans, pool.values.data())
-                               : marchSpans<true>(scene, r, spans, pool.bytes8.data());
-  return pool.bytes8.empty() ? marchSpans<false>(scene, r, spans, pool.values.data())
-                             : marchSpans<false>(scene, r, spans, pool.bytes8.data());
+  return pool.bytes8.empty() ? marchSpans<exact, integrated>(scene, r, spans, pool.values.data())
+                             : marchSpans<exact, integrated>(scene, r, spans, pool.bytes8.data());
+}
+int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::array<double, 2>>& spans) {
+  if (scene.settings.preintegrated)
+    return scene.hierarchy ? marchSpans<true, true>(scene, r, spans) : marchSpans<false, true>(scene, r, spans);
+  return scene.hierarchy ? marchSpans<true, false>(scene, r, spans) : marchSpans<false, false>(scene, r, spans);
 }
 
 // The share of [ta, tb] that the sorted, disjoint spans cover.
@@ -306,10 +318,8 @@ template <class T> uint32_t visibleSegment(const MarchScene& scene, const RaySta
   const auto [previousSegment, previous] = segmentOfSample(scene, r, k - 1, blocks);
   if (previous.table == kNoTable) return segment;
   if (const auto split = boundaryInStep(scene, r, previous, k, sample.table, sample.leaf, blocks, sample.q,
-                                        sample.value, segment)) {
-    const Rgba before = (*scene.tables)[previous.table].lookup(0.5f * (previous.value + split->second));
-    if (correctOpacity(before.alpha, split->first) > 0) return previousSegment;
-  }
+                                        sample.value, segment))
+    if (beforeBoundary(scene, previous, split->first, split->second).alpha > 0) return previousSegment;
   return segment;
 }
 

@@ -24,6 +24,7 @@ struct MarchSettings {
   float termination = 0.99f;   // stop once the ray's opacity reaches it
   bool shading = false;        // Blinn-Phong from central-difference gradients
   bool skipping = true;        // only inside the bricks Embree finds; else every leaf on the ray
+  bool preintegrated = false;  // steps by TransferTable::integrate (tables made with integrals); else point samples
   Vec3 towardsLight{1, 1, 1};  // unit
   float ambient = 0.3f, diffuse = 0.7f, specular = 0.2f;
   SpecularPower shininess{32};

@@ -53,18 +53,33 @@ BrickBounds nearestVoxelBounds(const BrickPool& pool, std::vector<Box3>&& visibl
   return out;
 }
 
+// Pre-integrated with the voxel rule, a step ending in a brick's voxels (its box) adds something
+// only where the brick's table is not transparent over the values steps ending in its leaf run
+// through (stepRanges).
+BrickBounds integratedBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
+                             const std::vector<TransferTable>& tables, const std::vector<std::array<float, 2>>& ranges) {
+  std::vector<Box3> boxes(pool.bricks.size());
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    const Brick& brick = pool.bricks[b];
+    if (!tables[tableOfBrick[b]].transparentOver(ranges[brick.leaf][0], ranges[brick.leaf][1])) boxes[b] = brick.box;
+  }
+  return nearestVoxelBounds(pool, std::move(boxes));
+}
+
 // With exact boundaries a sample can take a brick's segment up to half a voxel beyond its voxels'
 // boxes (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
 // which need not have a brick there: a ray crossing a brick whose values its table can show
-// samples the whole leaf, a voxel wider.
+// samples the whole leaf, a voxel wider. Pre-integrated, the values are those steps ending in the
+// leaf run through (`ranges`, stepRanges; empty: point samples, the brick's own).
 BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
-                        const std::vector<TransferTable>& tables) {
+                        const std::vector<TransferTable>& tables, const std::vector<std::array<float, 2>>& ranges) {
   constexpr float kReach = 0.5f;
   BrickBounds out;
   out.hit.resize(pool.bricks.size());
   for (size_t b = 0; b < out.hit.size(); ++b) {
     const Brick& brick = pool.bricks[b];
-    if (!tables[tableOfBrick[b]].transparentOver(brick.lo, brick.hi)) out.hit[b] = brick.box.widened(kReach);
+    const auto [lo, hi] = ranges.empty() ? std::array<float, 2>{brick.lo, brick.hi} : ranges[brick.leaf];
+    if (!tables[tableOfBrick[b]].transparentOver(lo, hi)) out.hit[b] = brick.box.widened(kReach);
   }
   out.leafSpan.resize(pool.leaves.size());
   for (size_t c = 0; c < pool.leaves.size(); ++c) {
@@ -147,6 +162,7 @@ MarchSettings marchSettings(const RenderSettings& r, double minSpacing) {
   m.termination = float(r.termination);
   m.shading = r.shading;
   m.skipping = r.skipping;
+  m.preintegrated = r.classification == RenderSettings::Classification::Preintegrated;
   const auto& l = r.light.direction;
   const double n = length(l);
   m.towardsLight = {-l[0] / n, -l[1] / n, -l[2] / n};
@@ -189,8 +205,10 @@ struct Renderer::State {
   Image sum, pass, preview;
   int passes = 0;
 
+  int integratedReach = -1;  // the stepReach the Embree scene was built for; -1: point samples
+
   // Tables, leaf tables, visible space and the Embree scene for `t`, each rebuilt only if it changed.
-  void useTables(SceneTables& t, bool exactRule, float stepVoxels);
+  void useTables(SceneTables& t, bool exactRule, bool preintegrated, float stepVoxels);
   void setPreview(const std::vector<const TransferFunction*>& functions, double step);
   void setImageSize(int width, int height);
 };
@@ -265,7 +283,8 @@ void Renderer::setScene(const Scene& scene) {
   State& st = *state_;
   const RenderSettings& r = scene.render;
   SceneTables tables = sceneTables(scene, st.segmentCount, st.pool);
-  st.useTables(tables, r.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty(), float(r.step));
+  st.useTables(tables, r.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty(),
+               r.classification == RenderSettings::Classification::Preintegrated, float(r.step));
   st.bvh->setVisible(shownSegments(scene, st.segmentCount));
   st.march.settings = marchSettings(r, st.minSpacing);
   st.setPreview(tables.functions, r.step);
@@ -273,7 +292,7 @@ void Renderer::setScene(const Scene& scene) {
   st.setImageSize(r.width, r.height);
 }
 
-void Renderer::State::useTables(SceneTables& t, bool exactRule, float stepVoxels) {
+void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrated, float stepVoxels) {
   const bool ruleChanged = exactRule != exact;
   exact = exactRule;
   const bool newLeafTables = t.tableOfSegment != tableOfSegment || tableOfLeaf.empty() || ruleChanged;
@@ -285,17 +304,20 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, float stepVoxels
   march.hierarchy = exact ? &hierarchy : nullptr;
   march.uniformCorners = &uniformCorners;
   tables.clear();
-  for (const TransferFunction* tf : t.functions) tables.emplace_back(*tf, lo, hi, stepVoxels);
+  for (const TransferFunction* tf : t.functions) tables.emplace_back(*tf, lo, hi, stepVoxels, preintegrated);
   const bool sameFunctions = std::equal(t.functions.begin(), t.functions.end(), visibleFor.begin(), visibleFor.end(),
                                         [](const TransferFunction* f, const TransferFunction& g) { return *f == g; });
   // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
   // rebuilt (hidden segments are switched off in it); the voxel cells' bits change with hiding too.
   const bool newVoxelCellBits = newLeafTables || !sameFunctions;  // not on a camera move
-  const bool newBricks = !bvh || t.tableOfBrick != tableOfBrick || !sameFunctions || ruleChanged;
+  const int reach = preintegrated ? stepReach(stepVoxels) : -1;
+  const bool newBricks =
+      !bvh || t.tableOfBrick != tableOfBrick || !sameFunctions || ruleChanged || reach != integratedReach;
   VisibleSpace visible;
-  if (newVoxelCellBits || (newBricks && !exact))
+  const bool voxelBoxes = newBricks && !exact && !preintegrated;
+  if (newVoxelCellBits || voxelBoxes)
     visible = visibleSpace(pool, newVoxelCellBits ? tableOfLeaf : std::vector<uint32_t>{},
-                           newBricks && !exact ? t.tableOfBrick : std::vector<uint32_t>{}, tables);
+                           voxelBoxes ? t.tableOfBrick : std::vector<uint32_t>{}, tables);
   if (newVoxelCellBits) {
     visibleCells = std::move(visible.voxelCellBits);
     visibleFor.clear();
@@ -304,9 +326,13 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, float stepVoxels
   march.visibleCells = &visibleCells;
   if (newBricks) {
     bvh.reset();
-    bvh = std::make_unique<BrickBvh>(pool, exact ? exactBounds(pool, t.tableOfBrick, tables)
-                                                 : nearestVoxelBounds(pool, std::move(visible.brickBoxes)));
+    const std::vector<std::array<float, 2>> ranges =
+        preintegrated ? stepRanges(pool, stepVoxels) : std::vector<std::array<float, 2>>{};
+    bvh = std::make_unique<BrickBvh>(pool, exact           ? exactBounds(pool, t.tableOfBrick, tables, ranges)
+                                           : preintegrated ? integratedBounds(pool, t.tableOfBrick, tables, ranges)
+                                                           : nearestVoxelBounds(pool, std::move(visible.brickBoxes)));
     tableOfBrick = std::move(t.tableOfBrick);
+    integratedReach = reach;
     march.bvh = bvh.get();
   }
 }
@@ -317,6 +343,7 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, float stepVoxels
 void Renderer::State::setPreview(const std::vector<const TransferFunction*>& functions, double step) {
   previewMarch = march;
   previewMarch.hierarchy = nullptr;
+  previewMarch.settings.preintegrated = false;  // point samples lie in the bricks of either classification
   if (step >= 1) return;
   previewTables.clear();
   for (const TransferFunction* tf : functions) previewTables.emplace_back(*tf, lo, hi, 1.0f);

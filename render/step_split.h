@@ -94,19 +94,33 @@ template <class T> std::optional<std::pair<float, float>> boundaryInStep(const M
 }
 
 // The sample k of a ray, read afresh (the marcher keeps what it needs as it goes; this is for a
-// sample it skipped): its leaf (-1: none), value and table.
+// sample it skipped): its leaf (-1: none), value and table, under the scene's rule.
 template <class T> RayState::Sample probe(const MarchScene& scene, const RayState& r, int64_t k, const T* blocks) {
   const double t = (double(k) + r.offset) * scene.settings.step;
   if (t < r.t0) return {k, kNoTable, 0, {}, -1};  // outside the volume
-  const PointRead read = readPoint(*scene.pool, pointAt(r, t), blocks);
+  const Vec3 p = pointAt(r, t);
+  const PointRead read = readPoint(*scene.pool, p, blocks);
   RayState::Sample out{k, kNoTable, read.value, read.q, read.leaf};
   if (out.leaf < 0) return out;
   out.table = (*scene.tableOfLeaf)[out.leaf];
   if (out.table == kMixedLeaf) {
-    out.segment = exactSegmentAt(scene, out.leaf, blocks, out.q, out.value);
+    out.segment = scene.hierarchy ? exactSegmentAt(scene, out.leaf, blocks, out.q, out.value)
+                                  : nearestVoxelSegment(*scene.pool, uint32_t(out.leaf), nearestVoxel(*scene.pool, p));
     out.table = tableOf(*scene.tableOfSegment, out.segment);
   }
   return out;
+}
+
+// The colour of the part of a step before a boundary at `fraction` of it, where the field has
+// value `boundary`, under the table of the sample `previous` that starts the step.
+inline Rgba beforeBoundary(const MarchScene& scene, const RayState::Sample& previous, float fraction, float boundary) {
+  if (previous.table == kNoTable) return {};
+  const TransferTable& table = (*scene.tables)[previous.table];
+  if (scene.settings.preintegrated)
+    return table.integrate(previous.value, boundary, fraction * scene.settings.stepVoxels);
+  Rgba before = table.lookup(0.5f * (previous.value + boundary));
+  before.alpha = correctOpacity(before.alpha, fraction);
+  return before;
 }
 
 // With exact boundaries, a step crossing one is split there: returns the part before it (the
@@ -125,11 +139,36 @@ template <class T>
   const RayState::Sample previous = skipped ? probe(scene, r, r.k - 1, blocks) : r.last;
   if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value, segment)) {
     const auto [fraction, boundary] = *split;
-    if (previous.table != kNoTable) before = (*scene.tables)[previous.table].lookup(0.5f * (previous.value + boundary));
-    before.alpha = correctOpacity(before.alpha, fraction);
+    before = beforeBoundary(scene, previous, fraction, boundary);
     sample.alpha = correctOpacity(sample.alpha, 1 - fraction);
   }
   return before;
+}
+
+// A pre-integrated step ending at this sample (of `table`, `segment`, at `value`), as its parts
+// before a boundary and after it (all of it when it crosses none). With exact boundaries split as
+// splitStep splits it, each part over the values it runs through under its side's table; with
+// the voxel rule not split. A step whose two samples take different tables and is not split takes
+// the sample's table at its own value (as a point sample would): the values between were those of
+// another transfer function. The sample before is read afresh when the marcher skipped it, so
+// skipping changes no part.
+template <bool exact, class T>
+std::pair<Rgba, Rgba> integratedStep(const MarchScene& scene, const RayState& r, uint32_t table, uint32_t segment,
+                                     int32_t leaf, const T* blocks, const std::array<float, 3>& q, float value) {
+  const float length = scene.settings.stepVoxels;
+  const RayState::Sample previous = r.last.k == r.k - 1 ? r.last : probe(scene, r, r.k - 1, blocks);
+  if constexpr (exact) {
+    if (mayCrossBoundary(previous, r.k, table))
+      if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value, segment)) {
+        const auto [fraction, boundary] = *split;
+        const Rgba after = table == kNoTable ? Rgba{}
+                                             : (*scene.tables)[table].integrate(boundary, value, (1 - fraction) * length);
+        return {beforeBoundary(scene, previous, fraction, boundary), after};
+      }
+  }
+  if (table == kNoTable) return {};
+  const float front = previous.leaf >= 0 && previous.table == table ? previous.value : value;
+  return {Rgba{}, (*scene.tables)[table].integrate(front, value, length)};
 }
 
 }  // namespace topovol::march

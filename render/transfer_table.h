@@ -1,6 +1,6 @@
 // A transfer function sampled once per frame setting into a table, so that a ray sample costs one
 // interpolated lookup instead of two binary searches: colours linear, opacities already corrected
-// for the step.
+// for the step. Optionally also its integrals over values, for pre-integrated steps.
 #pragma once
 
 #include <algorithm>
@@ -24,12 +24,12 @@ class TransferTable {
   // the unit step the opacities are given for. Exact at the entries; between them, colours and
   // opacities are interpolated linearly (with 4096 entries over an 8-bit range the largest
   // difference from evaluate() + correctOpacity() is 5e-3, at a ramp from 0 to 0.9 over one value;
-  // tested).
-  TransferTable(const TransferFunction& tf, double lo, double hi, float stepRatio, int size = 4096);
+  // tested). With `integrals`, integrate() can be called too.
+  TransferTable(const TransferFunction& tf, double lo, double hi, float stepRatio, bool integrals = false,
+                int size = 4096);
 
   Rgba lookup(double value) const {
-    double x = (value - lo_) * scale_;
-    x = x > 0 ? (x < last_ ? x : last_) : 0;  // NaN (inf * 0 in a constant volume's table) -> 0
+    const double x = position(value);
     const int i = static_cast<int>(x);
     const float f = static_cast<float>(x - i);
     const Entry& a = entries_[i];
@@ -54,13 +54,48 @@ class TransferTable {
   // false where rounding leaves it in doubt (an entry of slack at each end): a true is always right.
   void transparentOver(const float* lo, const float* hi, int n, bool* out) const;
 
+  // Pre-integrated classification (Engel et al. 2001): a step `lengthVoxels` long along which the
+  // value runs linearly from `front` to `back`, integrated over the values between, from integral
+  // functions of the value (no 2D table, so any length: a step split at a boundary keeps its
+  // parts' shares). Opacity exact: 1 - exp(-length * mean extinction). Colour: the mean of colour
+  // times extinction weighted by the transmittance from the front, the transmittance taken on the
+  // chord from 1 to 1 - opacity (exact for one colour; to second order in the step's optical depth
+  // otherwise). A thin feature between two samples still counts. Zero wherever
+  // transparentOver(front, back) holds. Values beyond the table's range (the volume's values never
+  // are) are taken as its ends. Needs the table made with `integrals`.
+  Rgba integrate(double front, double back, float lengthVoxels) const;
+
  private:
+  // Where a value falls in the entries, clamped to them; NaN (inf * 0 in a constant volume's
+  // table, where all entries are alike) -> 0.
+  double position(double value) const {
+    const double x = (value - lo_) * scale_;
+    return x > 0 ? (x < last_ ? x : last_) : 0;
+  }
+  // Per entry, extinction tau (per voxel) and tau times each colour channel c: linear between
+  // entries. Their integrals over values from entry 0, in entry widths: E = int tau, K = int c tau
+  // (per channel) and G = int c tau E (per channel), in that order.
+  using Rates = std::array<float, 4>;
+  using Sums = std::array<double, 7>;
+  // Over the values from position a to b >= a: the integrals of tau (depth) and of c tau
+  // (emitted), and of c tau times the depth from a (moment). Summed piecewise, relative to a, so
+  // that a short step loses no digits to the sums' size.
+  struct StepIntegrals {
+    double depth = 0;
+    std::array<double, 3> emitted{0, 0, 0}, moment{0, 0, 0};
+  };
+  StepIntegrals withinEntry(int entry, double from, double to) const;
+  StepIntegrals between(double a, double b) const;
+
+
   double lo_ = 0, scale_ = 0, last_ = 0;
   float stepRatio_ = 1;
   std::vector<Entry> entries_;     // size + 1: the last repeated, so lookup never reads past the end
   std::vector<float> rawAlpha_;    // per entry, the opacity as the transfer function gives it
   float exactFrom_ = INFINITY;     // the least corrected opacity of an entry whose raw one exceeds kExactAbove
   std::vector<int> opaqueBefore_;  // entries with opacity > 0 before each index
+  std::vector<Rates> rates_;       // with integrals: size + 1, as entries_
+  std::vector<Sums> sums_;         // with integrals: sums_[i] from entry 0 to entry i
 };
 
 }  // namespace topovol

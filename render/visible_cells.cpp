@@ -87,7 +87,61 @@ Box3 visibleBox(const BrickPool& pool, const Brick& brick, const VoxelCellRows& 
   return box;
 }
 
+// The range of a leaf's whole block, borders included.
+template <class T> std::array<float, 2> blockRange(const T* block, int64_t size) {
+  const auto [lo, hi] = std::minmax_element(block, block + size);
+  return {float(*lo), float(*hi)};
+}
+
+// Each cell of a leafDims grid of ranges widened to the union over the cells within `reach` along
+// `axis`.
+void dilate(std::vector<std::array<float, 2>>& grid, const std::array<int64_t, 3>& dims, int axis, int reach) {
+  const int64_t stride = axis == 0 ? 1 : axis == 1 ? dims[0] : dims[0] * dims[1], n = dims[axis];
+  const int64_t lines = int64_t(grid.size()) / n;
+  std::vector<std::array<float, 2>> in = grid;
+  tbb::parallel_for(int64_t{0}, lines, [&](int64_t line) {
+    // The line's first cell: `line` counts the cells with index 0 along `axis`.
+    const int64_t first = (line / stride) * stride * n + line % stride;
+    for (int64_t i = 0; i < n; ++i) {
+      std::array<float, 2> r{INFINITY, -INFINITY};
+      for (int64_t j = std::max<int64_t>(0, i - reach); j <= std::min(n - 1, i + reach); ++j) {
+        r[0] = std::min(r[0], in[first + j * stride][0]);
+        r[1] = std::max(r[1], in[first + j * stride][1]);
+      }
+      grid[first + i * stride] = r;
+    }
+  });
+}
+
 }  // namespace
+
+int stepReach(double stepVoxels) {
+  // Two samples a step apart have nearest voxels ceil(step) + 1 apart at most on each axis.
+  constexpr double kFar = 1e6;
+  return int((std::ceil(std::min(stepVoxels, kFar)) + 1) / kBrickSide) + 1;
+}
+
+std::vector<std::array<float, 2>> stepRanges(const BrickPool& pool, double stepVoxels) {
+  std::vector<std::array<float, 2>> own(pool.leaves.size());
+  tbb::parallel_for(size_t{0}, own.size(), [&](size_t c) {
+    own[c] = pool.bytes8.empty() ? blockRange(pool.values.data() + int64_t(c) * pool.blockSize(), pool.blockSize())
+                                 : blockRange(pool.bytes8.data() + int64_t(c) * pool.blockSize(), pool.blockSize());
+  });
+  constexpr int kMostReach = 4;  // beyond it, one range for all (a step of 30 voxels or more)
+  const int reach = stepReach(stepVoxels);
+  if (reach > kMostReach) {
+    std::array<float, 2> all{INFINITY, -INFINITY};
+    for (const auto& r : own) all = {std::min(all[0], r[0]), std::max(all[1], r[1])};
+    return std::vector<std::array<float, 2>>(own.size(), all);
+  }
+  std::vector<std::array<float, 2>> grid(pool.leafIndex.size(), {INFINITY, -INFINITY});
+  for (size_t i = 0; i < grid.size(); ++i)
+    if (pool.leafIndex[i] >= 0) grid[i] = own[pool.leafIndex[i]];
+  for (int axis = 0; axis < 3; ++axis) dilate(grid, pool.leafDims, axis, reach);
+  for (size_t i = 0; i < grid.size(); ++i)
+    if (pool.leafIndex[i] >= 0) own[pool.leafIndex[i]] = grid[i];
+  return own;
+}
 
 VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
                           const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables) {

@@ -3,6 +3,7 @@
 // the box of its points that could (Embree's bounds, so rays skip the rest of the brick).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,15 @@ struct VisibleSpace {
 // tables are given empty is left empty.
 VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
                           const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables);
+
+// Per leaf, the range of the values a pre-integrated step of `stepVoxels` (along any axis at most)
+// ending at a sample in it runs through: both its samples read blocks of leaves within reach, so
+// their values and all between lie in those blocks' range. Where the step's table is transparent
+// over it the step adds nothing. Past a few leaves' reach, the range of all the leaves.
+std::vector<std::array<float, 2>> stepRanges(const BrickPool& pool, double stepVoxels);
+
+// The leaves a step of `stepVoxels` can reach beyond its end's leaf, as stepRanges counts them.
+int stepReach(double stepVoxels);
 
 // Whether a sample at block coordinates (qx, qy, qz) of a leaf with bits `voxelCellBits` may be
 // visible; true outside the leaf's voxel cells too (a sample just past the volume's box, which

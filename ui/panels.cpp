@@ -178,6 +178,9 @@ void Panels::scenePanel(Session& s) {
   bool exact = r.boundary == RenderSettings::Boundary::Exact;
   if (ImGui::Checkbox("exact boundaries", &exact)) s.setBoundary(exact);
   ImGui::SameLine();
+  bool preintegrated = r.classification == RenderSettings::Classification::Preintegrated;
+  if (ImGui::Checkbox("pre-integrated", &preintegrated)) s.setClassification(preintegrated);
+  ImGui::SameLine();
   std::array<float, 3> background{float(r.background[0]), float(r.background[1]), float(r.background[2])};
   if (ImGui::ColorEdit3("background", background.data(), ImGuiColorEditFlags_NoInputs)) {
     for (int c = 0; c < 3; ++c) r.background[c] = background[c];

@@ -92,7 +92,7 @@ void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
 }
 
 // The verbs, in the order the reference lists them.
-const std::array<ScriptVerb, 35> kVerbs{{
+const std::array<ScriptVerb, 36> kVerbs{{
     {"open", "PATH", "open a scene (.json) or volume file (in the background)", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.open(s.argument), true; }},
     {"tree", "join|split|contour", "compute that tree (in the background)", Takes::Choice, true,
@@ -166,6 +166,11 @@ const std::array<ScriptVerb, 35> kVerbs{{
      [](ScriptContext& c, const ScriptStep&) { return c.session.redo(), true; }},
     {"boundary", "voxel|exact", "the segment boundary rule", Takes::Choice, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.setBoundary(s.argument == "exact"), true; }},
+    {"classification", "point|preintegrated", "how a step is classified", Takes::Choice, true,
+     [](ScriptContext& c, const ScriptStep& s) {
+       c.session.setClassification(s.argument == "preintegrated");
+       return true;
+     }},
     {"opacity-axis", "TOP", "the opacity at the top of the transfer-function editor (zoom)", Takes::Numbers, true,
      [](ScriptContext& c, const ScriptStep& s) {
        window(c, s).transferFunctions.axisTop = std::clamp(float(s.numbers[0]), 1e-3f, 1.0f);

@@ -137,6 +137,12 @@ void Session::setBoundary(bool exact) {
   changed();
 }
 
+void Session::setClassification(bool preintegrated) {
+  scene.render.classification =
+      preintegrated ? RenderSettings::Classification::Preintegrated : RenderSettings::Classification::Point;
+  changed();
+}
+
 bool Session::waitPasses(int passes) {
   // Refinement stops at the scene's pass count, so the image waited for is exactly `passes`.
   if (scene.render.passes != passes) {

@@ -69,6 +69,9 @@ struct RenderSettings {
   // Which segment a sample takes: voxel (the nearest voxel's, as the original TopoVol) or exact
   // (by its value and its component within its voxel cell: render/segment_rule.h).
   enum class Boundary { Voxel, Exact } boundary = Boundary::Exact;
+  // How a step between two samples is classified: point (the transfer function at the sample, for
+  // the whole step) or pre-integrated (over the values the step runs through: TransferTable::integrate).
+  enum class Classification { Point, Preintegrated } classification = Classification::Point;
   Light light;
   std::array<double, 3> background{0, 0, 0};  // sRGB
 };

@@ -11,7 +11,7 @@
 //   camera      {"eye": [x,y,z], "target": [x,y,z], "up": [0,0,1], "fov": 30}  (default: framed)
 //   image       {"width": 512, "height": 512}
 //   render      {"step": 1, "passes": 16, "shading": false, "termination": 0.99, "skipping": true,
-//                "boundary": "exact" | "voxel",
+//                "boundary": "exact" | "voxel", "classification": "point" | "preintegrated",
 //                "background": [0,0,0],
 //                "light": {"direction": [-1,-1,-1], "ambient": 0.3, "diffuse": 0.7,
 //                          "specular": 0.2, "shininess": 32}}
@@ -320,6 +320,11 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     if (boundary != "voxel" && boundary != "exact")
       o.fail(o.keyPath("boundary") + ": '" + boundary + "' is neither voxel nor exact");
     s.render.boundary = boundary == "exact" ? RenderSettings::Boundary::Exact : RenderSettings::Boundary::Voxel;
+    const std::string classification = o.text("classification", "point");
+    if (classification != "point" && classification != "preintegrated")
+      o.fail(o.keyPath("classification") + ": '" + classification + "' is neither point nor preintegrated");
+    s.render.classification = classification == "preintegrated" ? RenderSettings::Classification::Preintegrated
+                                                                : RenderSettings::Classification::Point;
     s.render.background = o.vec3("background", s.render.background);
     for (double c : s.render.background)
       if (!(c >= 0 && c <= 1)) o.fail(o.keyPath("background") + " components must be in [0, 1]");
@@ -443,6 +448,9 @@ void saveScene(const Scene& s, const std::string& path, const std::vector<std::s
                    {"termination", s.render.termination},
                    {"skipping", s.render.skipping},
                    {"boundary", s.render.boundary == RenderSettings::Boundary::Exact ? "exact" : "voxel"},
+                   {"classification", s.render.classification == RenderSettings::Classification::Preintegrated
+                                          ? "preintegrated"
+                                          : "point"},
                    {"background", s.render.background},
                    {"light",
                     {{"direction", l.direction},

@@ -2,8 +2,9 @@
 // scenes) and image size: the preview pass, one full pass at one sample per voxel (median of
 // several), samples per second, and the same with Embree's skipping off, with all segments shown
 // and with one small segment shown; VTK's CPU ray caster on the same view in the same run. With
-// --accuracy instead: the speed/accuracy table, steps x passes x boundary rules against a reference
-// (exact boundaries at step 1/16, 256 passes), also written as a PNG plot of PSNR against time. With
+// --accuracy instead: the speed/accuracy table, steps x passes x boundary rules x classifications
+// (point, pre-integrated) against a reference (point samples, exact boundaries, step 1/16, 256
+// passes), the time each needs to reach a PSNR, and a PNG plot of each one's best PSNR by time. With
 // --boundaries instead: for nucleon and tooth, a pass with exact boundaries against one with voxel
 // boundaries (interleaved, medians), and the error of each against exact boundaries at step 1/16.
 // With --shipped instead: tooth, bonsai and aneurism as their scenes ship (shaded, exact
@@ -12,6 +13,8 @@
 // usage: render_bench [--data DIR] [--scenes DIR] [--runs N] [--sizes 512,1024] [--only NAME]
 //                     [--vtk SCRIPT] [--accuracy] [--accuracy-size N] [--reference-passes N] [--plot PNG]
 //                     [--boundaries] [--shipped]
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -237,8 +240,36 @@ std::pair<double, double> imageError(const Image& a, const Image& b) {
   return {rmse, rmse > 0 ? 20 * std::log10(1 / rmse) : INFINITY};
 }
 
-// Steps x passes x boundary rules against one reference (exact boundaries at step 1/16), as a
-// table and as a plot of PSNR against the time the passes took.
+// One way of rendering in the accuracy table: its boundary rule and classification, and the
+// (time, PSNR) of each step and pass count it was measured at.
+struct Method {
+  RenderSettings::Boundary rule;
+  RenderSettings::Classification classification;
+  std::vector<std::array<double, 2>> points;  // ms, dB
+
+  std::string name() const {
+    return std::string(classification == RenderSettings::Classification::Point ? "point" : "pre-integrated") +
+           (rule == RenderSettings::Boundary::Exact ? ", exact" : ", voxel");
+  }
+  // The best PSNR reached by each time: the points that beat every faster one, by time.
+  std::vector<std::array<double, 2>> front() const {
+    std::vector<std::array<double, 2>> sorted = points, out;
+    std::sort(sorted.begin(), sorted.end());
+    for (const auto& p : sorted)
+      if (out.empty() || p[1] > out.back()[1]) out.push_back(p);
+    return out;
+  }
+  // The least time at which the front reaches `psnr` dB (infinite if it does not).
+  double timeTo(double psnr) const {
+    for (const auto& p : front())
+      if (p[1] >= psnr) return p[0];
+    return INFINITY;
+  }
+};
+
+// Steps x passes x boundary rules x classifications against one reference (point samples, exact
+// boundaries, step 1/16), as a table, and as a plot of each way's best PSNR against the time its
+// passes took.
 void accuracyTable(const Options& o, const std::string& name) {
   Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
   scene.render.width = scene.render.height = o.accuracySize;
@@ -246,46 +277,70 @@ void accuracyTable(const Options& o, const std::string& name) {
   const SceneData data = prepareScene(scene);
   Scene reference = scene;
   reference.render.step = 1.0 / 16;
+  reference.render.classification = RenderSettings::Classification::Point;
   Renderer r(data.volume, data.segmentation, reference);  // with what both rules need
   auto start = Clock::now();
   for (int p = 0; p < o.referencePasses; ++p) r.renderPass();
   const Image truth = r.image();
-  std::printf("\n%s %dx%d, reference: exact boundaries, step 1/16, %d passes (%.0f s)\n", name.c_str(),
+  std::printf("\n%s %dx%d, reference: point samples, exact boundaries, step 1/16, %d passes (%.0f s)\n", name.c_str(),
               o.accuracySize, o.accuracySize, o.referencePasses, since(start));
-  std::printf("rule   step  passes   time (ms)    RMSE     PSNR (dB)\n");
+  std::printf("classification  rule   step  passes   time (ms)    RMSE     PSNR (dB)\n");
   const std::string plotPath = o.plot.empty() ? name + "_speed_accuracy.png" : o.plot;
-  const std::string tablePath = plotPath + ".csv";
+  const std::string tablePath = plotPath + ".csv", frontPath = plotPath + ".front.csv";
   std::ofstream table(tablePath);
-  table << "series,dashed,time_ms,psnr_db\n";
-  for (auto rule : {RenderSettings::Boundary::Voxel, RenderSettings::Boundary::Exact}) {
-    const bool exact = rule == RenderSettings::Boundary::Exact;
-    for (double step : {2.0, 1.0, 0.5, 0.25}) {
-      Scene s = scene;
-      s.render.step = step;
-      s.render.boundary = rule;
-      r.setScene(s);
-      char label[32];
-      std::snprintf(label, sizeof label, "%s, step %g", exact ? "exact" : "voxel", step);
-      double seconds = 0;
-      int done = 0;
-      for (int passes : {1, 4, 16, 64}) {
-        for (; done < passes; ++done) seconds += r.renderPass().seconds;
-        const auto [rmse, psnr] = imageError(r.image(), truth);
-        std::printf("%-5s  %4.2f  %6d  %10.1f  %9.5f  %8.2f\n", exact ? "exact" : "voxel", step, passes,
-                    1e3 * seconds, rmse, psnr);
-        table << label << "," << !exact << "," << 1e3 * seconds << "," << psnr << "\n";
+  table << "classification,rule,step,passes,time_ms,psnr_db\n";
+  std::vector<Method> methods;
+  for (auto classification : {RenderSettings::Classification::Point, RenderSettings::Classification::Preintegrated})
+    for (auto rule : {RenderSettings::Boundary::Voxel, RenderSettings::Boundary::Exact}) {
+      Method m{rule, classification, {}};
+      const char* ruleName = rule == RenderSettings::Boundary::Exact ? "exact" : "voxel";
+      const char* kind = classification == RenderSettings::Classification::Point ? "point" : "preintegrated";
+      for (double step : {4.0, 2.0, 1.0, 0.5, 0.25}) {
+        Scene s = scene;
+        s.render.step = step;
+        s.render.boundary = rule;
+        s.render.classification = classification;
+        r.setScene(s);
+        double seconds = 0;
+        int done = 0;
+        for (int passes : {1, 4, 16, 64}) {
+          for (; done < passes; ++done) seconds += r.renderPass().seconds;
+          const auto [rmse, psnr] = imageError(r.image(), truth);
+          std::printf("%-14s  %-5s  %4.2f  %6d  %10.1f  %9.5f  %8.2f\n", kind, ruleName, step, passes, 1e3 * seconds,
+                      rmse, psnr);
+          table << kind << "," << ruleName << "," << step << "," << passes << "," << 1e3 * seconds << "," << psnr
+                << "\n";
+          m.points.push_back({1e3 * seconds, psnr});
+        }
       }
+      methods.push_back(std::move(m));
     }
-  }
   table.close();
+  // At equal PSNR: the least time each way needs to reach it.
+  std::printf("time to reach a PSNR (ms; the least over steps and passes):\n%-24s", "");
+  const std::vector<double> levels{35, 40, 45, 50, 55};
+  for (double level : levels) std::printf("  %5.0f dB", level);
+  std::printf("\n");
+  for (const Method& m : methods) {
+    std::printf("%-24s", m.name().c_str());
+    for (double level : levels) std::printf("  %8.1f", m.timeTo(level));
+    std::printf("\n");
+  }
+  std::ofstream front(frontPath);
+  front << "series,dashed,time_ms,psnr_db\n";
+  for (const Method& m : methods)
+    for (const auto& p : m.front())
+      front << m.name() << "," << (m.rule == RenderSettings::Boundary::Voxel) << "," << p[0] << "," << p[1] << "\n";
+  front.close();
   // Drawn by bench_plot beside this binary, so that OpenImageIO is not loaded here.
   const std::string title = name + " " + std::to_string(o.accuracySize) + "x" + std::to_string(o.accuracySize) +
-                            ": error against a reference at step 1/16, " + std::to_string(o.referencePasses) +
-                            " passes (points at 1, 4, 16, 64 passes)";
+                            ": best error by time against a reference at step 1/16, " +
+                            std::to_string(o.referencePasses) + " passes (steps 4 to 1/4, 1 to 64 passes)";
   const std::string command = "'" + (std::filesystem::path(o.self).parent_path() / "bench_plot").string() + "' '" +
-                              tablePath + "' '" + plotPath + "' '" + title +
+                              frontPath + "' '" + plotPath + "' '" + title +
                               "' 'time of the passes (ms, 2 threads)' 'PSNR (dB)'";
-  if (!table || std::system(command.c_str()) != 0) throw std::runtime_error("the plot was not written: " + command);
+  if (!table || !front || std::system(command.c_str()) != 0)
+    throw std::runtime_error("the plot was not written: " + command);
   std::printf("plot: %s (table: %s)\n", plotPath.c_str(), tablePath.c_str());
 }
 

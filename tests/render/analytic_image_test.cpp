@@ -75,7 +75,8 @@ Scene rampScene(const Volume& v, double step, bool shading) {
 
 // The largest and the mean difference, over pixels and channels, between `passes` passes of the
 // scene and the mean of `expected(ray)` over the same rays.
-template <class F> std::pair<double, double> difference(const Volume& v, const Scene& s, int passes, F&& expected) {
+template <class F>
+std::pair<double, double> difference(const Volume& v, const Scene& s, int passes, F&& expected, double litShare = 1.0 / 3) {
   const Segmented seg = segment(v, s);
   Renderer r(v, seg.segmentation, s);
   for (int p = 0; p < passes; ++p) r.renderPass();
@@ -96,7 +97,7 @@ template <class F> std::pair<double, double> difference(const Volume& v, const S
         largest = std::max(largest, d), sum += d;
       }
     }
-  REQUIRE(lit > s.render.width * s.render.height / 3);  // the cube fills much of the view
+  REQUIRE(lit > litShare * s.render.width * s.render.height);  // the cube fills much of the view
   return {largest, sum / (3.0 * s.render.width * s.render.height)};
 }
 
@@ -148,5 +149,90 @@ TEST_CASE("Blinn-Phong shading of a field with a constant gradient is its closed
     const double lightest = l.ambient + l.diffuse + l.specular;  // the largest factor a colour takes
     CHECK(largest <= 2 * lightest * oneStep(0.25));
     CHECK(mean <= 0.25 * lightest * oneStep(0.25));
+  }
+}
+
+namespace {
+
+// A round bump, 1 at the cube's centre and 0 from 10 voxels out (so at every face): its trilinear
+// interpolant, which the renderer samples, is curved along a ray.
+float bumpAt(int x, int y, int z) {
+  const double c = 0.5 * (kSide - 1), r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
+  return float(std::max(0.0, 1 - r / 10));
+}
+
+// The emission-absorption integral of the bump's trilinear interpolant, as integrate() does it.
+Integral integrateBump(const TransferFunction& tf, const Vec3& eye, const Vec3& dir) {
+  Integral out;
+  double t0, t1;
+  if (!clip(eye, dir, t0, t1)) return out;
+  const int n = int(std::ceil((t1 - t0) * 1000));
+  const double dt = (t1 - t0) / n;
+  double depth = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = t0 + (i + 0.5) * dt;
+    std::array<int, 3> lo;
+    std::array<double, 3> f;
+    for (int a = 0; a < 3; ++a) {
+      const double p = std::clamp(eye[a] + t * dir[a], 0.0, double(kSide - 1));
+      lo[a] = std::min(int(p), kSide - 2), f[a] = p - lo[a];
+    }
+    double value = 0;
+    for (int k = 0; k < 8; ++k) {
+      const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
+      value += (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]) *
+               bumpAt(lo[0] + dx, lo[1] + dy, lo[2] + dz);
+    }
+    const Rgba e = evaluate(tf, value);
+    const double tau = -std::log(1 - double(e.alpha));
+    const double weight = std::exp(-depth) * tau * dt;
+    for (int c = 0; c < 3; ++c) out.rgb[c] += weight * e.rgb[c];
+    depth += tau * dt;
+  }
+  out.alpha = 1 - std::exp(-depth);
+  return out;
+}
+
+// Point-sampled and pre-integrated errors (largest, mean) of the bump under `tf`.
+std::array<std::pair<double, double>, 2> bumpErrors(const TransferFunction& tf, double step, double litShare) {
+  const Volume v = floatVolume({kSide, kSide, kSide}, bumpAt);
+  Scene s = rampScene(v, step, false);
+  s.defaultTransferFunction = tf;
+  auto exact = [&](const Vec3& dir, const Vec3& eye) { return integrateBump(tf, eye, dir).rgb; };
+  const auto point = difference(v, s, 4, exact, litShare);
+  s.render.classification = RenderSettings::Classification::Preintegrated;
+  return {point, difference(v, s, 4, exact, litShare)};
+}
+
+}  // namespace
+
+TEST_CASE("pre-integrated steps converge to the integral, and on a smooth field point samples are closer", "[render]") {
+  // A smooth field under a smooth ramp: point samples, equally spaced over an integrand that fades
+  // to 0 at both ends, converge faster than the order of their rule; pre-integration takes the
+  // field as linear between samples, which the bump is not, and converges as the square of the
+  // step.
+  const TransferFunction tf = ramp(0, 1, 0.25);  // viridis; opacity 0 -> 0.25 per voxel
+  double previousMean = INFINITY;
+  for (double step : {0.5, 1.0, 2.0, 4.0}) {
+    const auto [point, integrated] = bumpErrors(tf, step, 0.05);
+    INFO("step " << step << ": largest " << integrated.first << ", mean " << integrated.second << "; point "
+                 << point.first << ", " << point.second);
+    CHECK(integrated.first <= 0.25 * (1 - std::pow(0.75, step)));  // a quarter of one step's opacity
+    if (std::isfinite(previousMean)) CHECK(integrated.second > 3 * previousMean);  // second order
+    CHECK(integrated.second > point.second);
+    previousMean = integrated.second;
+  }
+}
+
+TEST_CASE("pre-integrated steps keep a feature thinner than a step", "[render]") {
+  TransferFunction tf = ramp(0, 1, 0.6);
+  // Only the values 0.5 to 0.52 are visible: a shell about a fifth of a voxel thick.
+  tf.opacity = {{0, 0}, {0.5, 0}, {0.5001, 0.6}, {0.52, 0.6}, {0.5201, 0}};
+  for (double step : {1.0, 2.0, 4.0}) {
+    const auto [point, integrated] = bumpErrors(tf, step, 0.05);
+    INFO("step " << step << ": largest " << integrated.first << ", mean " << integrated.second << "; point "
+                 << point.first << ", " << point.second);
+    CHECK(integrated.first < point.first);
+    CHECK(integrated.second < point.second / 2);
   }
 }

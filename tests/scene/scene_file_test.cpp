@@ -104,6 +104,8 @@ TEST_CASE("mistakes name the file and the key", "[scene]") {
   check(withTopLevel("render", R"({"shading": 1})"), "render.shading must be true or false");
   check(withTopLevel("render", R"({"termination": 1.5})"), "render.termination must be between");
   check(withTopLevel("render", R"({"skipping": "yes"})"), "render.skipping must be true or false");
+  check(withTopLevel("render", R"({"classification": "smooth"})"),
+        "render.classification: 'smooth' is neither point nor preintegrated");
   check(withTopLevel("render", R"({"background": [0, 0, 2]})"), "render.background components");
   check(withTopLevel("render", R"({"light": {"direction": [0, 0, 0]}})"), "render.light.direction must not be zero");
   check(withTopLevel("topology", R"({"tree": "forest"})"), "topology.tree: unknown tree 'forest'");
@@ -139,7 +141,7 @@ TEST_CASE("a saved scene loads back the same", "[scene]") {
       "hidden": [0], "camera": {"eye": [40, -90, 30], "target": [4, 4, 4], "up": [0, 0, 1], "fov": 25},
       "image": {"width": 320, "height": 200}, "topology": {"tree": "join", "mesh": "trilinear", "persistence": 0.05, "relative": true},
       "render": {"step": 0.5, "passes": 8, "shading": true, "termination": 0.9, "skipping": false,
-                 "background": [0.1, 0.2, 0.3], "light": {"direction": [1, 0, -1], "ambient": 0.2, "diffuse": 0.6, "specular": 0.4, "shininess": 16}})");
+                 "classification": "preintegrated", "background": [0.1, 0.2, 0.3], "light": {"direction": [1, 0, -1], "ambient": 0.2, "diffuse": 0.6, "specular": 0.4, "shininess": 16}})");
   const Scene a = loadScene(dir.write("a.json", text));
   saveScene(a, (dir.path / "b.json").string());
   const Scene b = loadScene((dir.path / "b.json").string());
@@ -160,6 +162,7 @@ TEST_CASE("a saved scene loads back the same", "[scene]") {
   CHECK(b.render.light.shininess == 16);
   CHECK(b.render.termination == 0.9);
   CHECK_FALSE(b.render.skipping);
+  CHECK(b.render.classification == RenderSettings::Classification::Preintegrated);
   CHECK(b.render.background == a.render.background);
   CHECK(b.defaultTransferFunction.colorMapName == "viridis");
   CHECK(b.defaultTransferFunction.color.size() == a.defaultTransferFunction.color.size());

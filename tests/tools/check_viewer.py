@@ -75,6 +75,11 @@ save-image {work}/{name}_voxel.png
 boundary exact
 wait-passes 2
 save-image {work}/{name}_exact.png
+classification preintegrated
+wait-passes 2
+save-image {work}/{name}_preintegrated.png
+save-scene {work}/{name}_preintegrated.json
+classification point
 tree join
 wait-passes 2
 save-image {work}/{name}_join.png
@@ -314,6 +319,18 @@ def main():
         assert np.abs(png_pixels(f"{work}/a_voxel.png", work) - recoloured).max() > 10, "voxel boundaries changed nothing"
         with open(f"{work}/a_exact.png", "rb") as f, open(f"{work}/a_recoloured.png", "rb") as g:
             assert f.read() == g.read(), "back at exact boundaries the image differs"
+        # Pre-integrated steps change the image a little (the default scene's steps are half a
+        # voxel), and the session saved with them renders so on the command line too.
+        preintegrated = png_pixels(f"{work}/a_preintegrated.png", work)
+        assert np.abs(preintegrated - recoloured).max() > 1, "pre-integration changed nothing"
+        with open(f"{work}/a_preintegrated.json") as f:
+            assert json.load(f)["render"]["classification"] == "preintegrated"
+        run(TOPOVOL, "render", f"{work}/a_preintegrated.json", "-o", f"{work}/cli_preintegrated.png", "--width", 640,
+            "--height", 400, "--passes", 2)
+        p = subprocess.run(["idiff", "-fail", str(1.5 / 255), "-failpercent", "1", "-hardfail", str(3.5 / 255),
+                            f"{work}/a_preintegrated.png", f"{work}/cli_preintegrated.png"], capture_output=True,
+                           text=True)
+        assert p.returncode in (0, 1), f"the pre-integrated session renders otherwise on the command line:\n{p.stdout}"
         # The saved session renders on the command line as in the window (the same scene, the same
         # passes; within the golden images' tolerance, as the window keeps gradients for shading).
         # (A saved scene keeps the scene's image size and passes: the window's are given here.)

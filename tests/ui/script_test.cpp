@@ -117,7 +117,7 @@ TEST_CASE("a script edits the session as the window would, and saves it", "[ui]"
   const std::string script = dir.write("steps.txt", "open " + kDefaultScene +
                                                         "\n"
                                                         "function bone\nassign 0\ncolormap cool-warm\n"
-                                                        "opacity 200 0.5\nhide 2\nboundary voxel\norbit 90\n"
+                                                        "opacity 200 0.5\nhide 2\nboundary voxel\nclassification preintegrated\norbit 90\n"
                                                         "wait-passes 1\nsave-scene " +
                                                         saved + "\n");
   REQUIRE(runWithoutWindow(script, s).empty());
@@ -129,6 +129,7 @@ TEST_CASE("a script edits the session as the window would, and saves it", "[ui]"
   CHECK(back.groups[2].transferFunction.colorMapName == "cool-warm");
   CHECK(std::find(back.hidden.begin(), back.hidden.end(), 2u) != back.hidden.end());
   CHECK(back.render.boundary == RenderSettings::Boundary::Voxel);
+  CHECK(back.render.classification == RenderSettings::Classification::Preintegrated);
   CHECK(back.camera->eye != loadScene(kDefaultScene).camera->eye);
   // The script's wait-passes and the window's size are not the scene's.
   CHECK(back.render.passes == 16);
