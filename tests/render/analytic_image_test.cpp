@@ -1,7 +1,8 @@
 // Images checked against the emission-absorption integral computed another way: along each pixel's
 // ray (the renderer's own rays, pass by pass), the integral of colour times extinction times
 // transmittance by fine quadrature of the field and the transfer function itself (not the table),
-// and Blinn-Phong lighting in closed form where the field's gradient is constant.
+// and Blinn-Phong lighting in closed form where the field's gradient is constant; point samples
+// against pre-integrated steps on a round bump's trilinear field, smooth and with a thin shell.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -43,8 +44,8 @@ struct Integral {
   double alpha = 0;
 };
 
-// Midpoint quadrature at 1/1000 voxel, extinction per voxel tau = -ln(1 - opacity).
-Integral integrate(const TransferFunction& tf, const Vec3& eye, const Vec3& dir) {
+// Midpoint quadrature at 1/1000 voxel of the field `field(p)`, extinction per voxel tau = -ln(1 - opacity).
+template <class F> Integral integrate(const TransferFunction& tf, const Vec3& eye, const Vec3& dir, F&& field) {
   Integral out;
   double t0, t1;
   if (!clip(eye, dir, t0, t1)) return out;
@@ -53,7 +54,7 @@ Integral integrate(const TransferFunction& tf, const Vec3& eye, const Vec3& dir)
   double depth = 0;
   for (int i = 0; i < n; ++i) {
     const double t = t0 + (i + 0.5) * dt;
-    const Rgba e = evaluate(tf, fieldAt({eye[0] + t * dir[0], eye[1] + t * dir[1], eye[2] + t * dir[2]}));
+    const Rgba e = evaluate(tf, field(Vec3{eye[0] + t * dir[0], eye[1] + t * dir[1], eye[2] + t * dir[2]}));
     const double tau = -std::log(1 - double(e.alpha));
     const double weight = std::exp(-depth) * tau * dt;
     for (int c = 0; c < 3; ++c) out.rgb[c] += weight * e.rgb[c];
@@ -112,7 +113,7 @@ TEST_CASE("a pixel is the emission-absorption integral along its ray", "[render]
   for (double step : {1.0, 0.5, 0.25, 0.125}) {
     const Scene s = rampScene(v, step, false);
     const auto [largest, mean] = difference(v, s, 4, [&](const Vec3& dir, const Vec3& eye) {
-      return integrate(s.defaultTransferFunction, eye, dir).rgb;
+      return integrate(s.defaultTransferFunction, eye, dir, fieldAt).rgb;
     });
     INFO("step " << step << ": largest " << largest << ", mean " << mean);
     // Samples at fixed points of a ray stand each for one step: each of the ray's two ends is
@@ -139,7 +140,7 @@ TEST_CASE("Blinn-Phong shading of a field with a constant gradient is its closed
       const Vec3 h = normalized({towardsLight[0] - dir[0], towardsLight[1] - dir[1], towardsLight[2] - dir[2]});
       const double diffuse = l.ambient + l.diffuse * std::abs(towardsLight[0]);
       const double specular = l.specular * std::pow(std::abs(h[0]), l.shininess);
-      const Integral in = integrate(s.defaultTransferFunction, eye, dir);
+      const Integral in = integrate(s.defaultTransferFunction, eye, dir, fieldAt);
       highlight = std::max(highlight, specular * in.alpha);
       return std::array<double, 3>{in.rgb[0] * diffuse + specular * in.alpha, in.rgb[1] * diffuse + specular * in.alpha,
                                    in.rgb[2] * diffuse + specular * in.alpha};
@@ -161,36 +162,21 @@ float bumpAt(int x, int y, int z) {
   return float(std::max(0.0, 1 - r / 10));
 }
 
-// The emission-absorption integral of the bump's trilinear interpolant, as integrate() does it.
-Integral integrateBump(const TransferFunction& tf, const Vec3& eye, const Vec3& dir) {
-  Integral out;
-  double t0, t1;
-  if (!clip(eye, dir, t0, t1)) return out;
-  const int n = int(std::ceil((t1 - t0) * 1000));
-  const double dt = (t1 - t0) / n;
-  double depth = 0;
-  for (int i = 0; i < n; ++i) {
-    const double t = t0 + (i + 0.5) * dt;
-    std::array<int, 3> lo;
-    std::array<double, 3> f;
-    for (int a = 0; a < 3; ++a) {
-      const double p = std::clamp(eye[a] + t * dir[a], 0.0, double(kSide - 1));
-      lo[a] = std::min(int(p), kSide - 2), f[a] = p - lo[a];
-    }
-    double value = 0;
-    for (int k = 0; k < 8; ++k) {
-      const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
-      value += (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]) *
-               bumpAt(lo[0] + dx, lo[1] + dy, lo[2] + dz);
-    }
-    const Rgba e = evaluate(tf, value);
-    const double tau = -std::log(1 - double(e.alpha));
-    const double weight = std::exp(-depth) * tau * dt;
-    for (int c = 0; c < 3; ++c) out.rgb[c] += weight * e.rgb[c];
-    depth += tau * dt;
+// The bump's trilinear interpolant (of the clamped grid) at index-space point p.
+double bumpFieldAt(const Vec3& p) {
+  std::array<int, 3> lo;
+  std::array<double, 3> f;
+  for (int a = 0; a < 3; ++a) {
+    const double x = std::clamp(p[a], 0.0, double(kSide - 1));
+    lo[a] = std::min(int(x), kSide - 2), f[a] = x - lo[a];
   }
-  out.alpha = 1 - std::exp(-depth);
-  return out;
+  double value = 0;
+  for (int k = 0; k < 8; ++k) {
+    const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
+    value += (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]) *
+             bumpAt(lo[0] + dx, lo[1] + dy, lo[2] + dz);
+  }
+  return value;
 }
 
 // Point-sampled and pre-integrated errors (largest, mean) of the bump under `tf`.
@@ -198,7 +184,7 @@ std::array<std::pair<double, double>, 2> bumpErrors(const TransferFunction& tf, 
   const Volume v = floatVolume({kSide, kSide, kSide}, bumpAt);
   Scene s = rampScene(v, step, false);
   s.defaultTransferFunction = tf;
-  auto exact = [&](const Vec3& dir, const Vec3& eye) { return integrateBump(tf, eye, dir).rgb; };
+  auto exact = [&](const Vec3& dir, const Vec3& eye) { return integrate(tf, eye, dir, bumpFieldAt).rgb; };
   const auto point = difference(v, s, 4, exact, litShare);
   s.render.classification = RenderSettings::Classification::Preintegrated;
   return {point, difference(v, s, 4, exact, litShare)};
