@@ -154,9 +154,8 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   int64_t samples = 0;
   LeafCursor<T> at;
   CellRule cell;  // the exact rule's, of the cell the last sample was in
-  // Skipping off marches every sample: the baseline that shows the skipping changes no pixel. A
-  // pre-integrated step runs through values its end's voxel cell need not hold: no cells skipped.
-  const uint64_t* visible = s.skipping && scene.visibleCells && !integrated ? scene.visibleCells->data() : nullptr;
+  // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
+  const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     // With exact boundaries one sample past the span too: the step leaving a segment is split.
@@ -183,7 +182,7 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       if (visible && tableOfLeaf < kMixedLeaf &&
           !mayBeVisible(visible + int64_t(leaf) * kUniformWords, pool.border, q[0], q[1], q[2]) &&
           (!exact || (r.last.k == r.k - 1 && r.last.table == tableOfLeaf))) {
-        if constexpr (exact) r.last.set(r.k, tableOfLeaf, NAN, q, leaf, kSegmentNotRead);
+        if constexpr (exact || integrated) r.last.set(r.k, tableOfLeaf, NAN, q, leaf, kSegmentNotRead);
         ++samples;
         continue;
       }

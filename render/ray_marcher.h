@@ -43,7 +43,8 @@ struct MarchScene {
   // Exact boundaries (pool->cornerLabels filled); null: the nearest voxel's segment.
   const SegmentHierarchy* hierarchy = nullptr;
   const std::vector<uint64_t>* uniformCorners = nullptr;  // with it: uniformCornerCells
-  const std::vector<uint64_t>* visibleCells = nullptr;    // visibleVoxelCells; null: march every sample
+  // VisibleSpace::voxelCellBits (widened for pre-integrated steps); null: march every sample.
+  const std::vector<uint64_t>* visibleCells = nullptr;
   Vec3 origin{0, 0, 0}, spacing{1, 1, 1};                 // index to world
   MarchSettings settings;
 };

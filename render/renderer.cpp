@@ -206,6 +206,7 @@ struct Renderer::State {
   int passes = 0;
 
   int integratedReach = -1;  // the stepReach the Embree scene was built for; -1: point samples
+  bool widenedBits = false;  // visibleCells are widened for pre-integrated steps
 
   // Tables, leaf tables, visible space and the Embree scene for `t`, each rebuilt only if it changed.
   void useTables(SceneTables& t, bool exactRule, bool preintegrated, float stepVoxels);
@@ -228,7 +229,9 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
     options.progress->advance(k - 1);
   };
   stage(1, "segment grids");
-  const int border = (scene.render.shading || options.gradients) ? 2 : 1;
+  // Two voxels of border for gradients and for pre-integration's widened voxel-cell bits.
+  const bool preintegrated = scene.render.classification == RenderSettings::Classification::Preintegrated;
+  const int border = (scene.render.shading || options.gradients || preintegrated) ? 2 : 1;
   {
     const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact;
     const SegmentVolume segmentVolume(volume, segmentation, st.built, border, exact);
@@ -268,7 +271,9 @@ Renderer::~Renderer() = default;
 
 bool Renderer::canApply(const Scene& scene) const {
   const State& st = *state_;
-  if (scene.render.shading && st.pool.border < 2) return false;
+  if ((scene.render.shading || scene.render.classification == RenderSettings::Classification::Preintegrated) &&
+      st.pool.border < 2)
+    return false;
   if (scene.render.boundary == RenderSettings::Boundary::Exact && st.pool.cornerLabels.empty() &&
       !st.pool.leaves.empty())
     return false;
@@ -309,7 +314,10 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrat
                                         [](const TransferFunction* f, const TransferFunction& g) { return *f == g; });
   // Only with new transfer functions do the bricks' boxes change, and only then is the Embree scene
   // rebuilt (hidden segments are switched off in it); the voxel cells' bits change with hiding too.
-  const bool newVoxelCellBits = newLeafTables || !sameFunctions;  // not on a camera move
+  // A pre-integrated step of at most a voxel ends in a cell whose 3^3 neighbours hold both its
+  // samples; a longer one is marched everywhere in the bricks.
+  const bool widened = preintegrated && stepVoxels <= 1;
+  const bool newVoxelCellBits = newLeafTables || !sameFunctions || widened != widenedBits;  // not on a camera move
   const int reach = preintegrated ? stepReach(stepVoxels) : -1;
   const bool newBricks =
       !bvh || t.tableOfBrick != tableOfBrick || !sameFunctions || ruleChanged || reach != integratedReach;
@@ -317,13 +325,14 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrat
   const bool voxelBoxes = newBricks && !exact && !preintegrated;
   if (newVoxelCellBits || voxelBoxes)
     visible = visibleSpace(pool, newVoxelCellBits ? tableOfLeaf : std::vector<uint32_t>{},
-                           voxelBoxes ? t.tableOfBrick : std::vector<uint32_t>{}, tables);
+                           voxelBoxes ? t.tableOfBrick : std::vector<uint32_t>{}, tables, widened);
   if (newVoxelCellBits) {
     visibleCells = std::move(visible.voxelCellBits);
+    widenedBits = widened;
     visibleFor.clear();
     for (const TransferFunction* tf : t.functions) visibleFor.push_back(*tf);
   }
-  march.visibleCells = &visibleCells;
+  march.visibleCells = preintegrated && !widened ? nullptr : &visibleCells;
   if (newBricks) {
     bvh.reset();
     const std::vector<std::array<float, 2>> ranges =

@@ -156,7 +156,8 @@ template <bool exact, class T>
 std::pair<Rgba, Rgba> integratedStep(const MarchScene& scene, const RayState& r, uint32_t table, uint32_t segment,
                                      int32_t leaf, const T* blocks, const std::array<float, 3>& q, float value) {
   const float length = scene.settings.stepVoxels;
-  const RayState::Sample previous = r.last.k == r.k - 1 ? r.last : probe(scene, r, r.k - 1, blocks);
+  const bool known = r.last.k == r.k - 1 && !std::isnan(r.last.value);  // (NaN: skipped in a transparent cell)
+  const RayState::Sample previous = known ? r.last : probe(scene, r, r.k - 1, blocks);
   if constexpr (exact) {
     if (mayCrossBoundary(previous, r.k, table))
       if (const auto split = boundaryInStep(scene, r, previous, r.k, table, leaf, blocks, q, value, segment)) {

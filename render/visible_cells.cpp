@@ -12,13 +12,12 @@ namespace {
 
 constexpr int kVoxelCells = kCornerCells * kCornerCells * kCornerCells;
 
-// The range of each of a leaf's voxel cells' eight values (numbered as uniformCornerCells numbers
-// them), taken axis by axis over the block. Widened a little: interpolation in float can round
-// just past the corners' values.
-template <class T> void voxelCellRanges(const BrickPool& pool, const T* block, std::array<float, kVoxelCells>& lo,
-                                        std::array<float, kVoxelCells>& hi) {
-  const int side = pool.blockSide(), first = pool.border - 1;  // the block index of voxel cell 0
-  constexpr int n = kCornerCells;
+// The range of the eight values of each of n^3 voxel cells, the first at block index `first` on
+// each axis, taken axis by axis over the block (numbered x fastest). Widened a little:
+// interpolation in float can round just past the corners' values.
+template <int n, class T>
+void cellRanges(const BrickPool& pool, const T* block, int first, float* lo, float* hi) {
+  const int side = pool.blockSide();
   float pairLo[n + 1][n + 1][n], pairHi[n + 1][n + 1][n];  // [z][y][x]: over x pairs
   for (int z = 0; z <= n; ++z)
     for (int y = 0; y <= n; ++y)
@@ -39,12 +38,35 @@ template <class T> void voxelCellRanges(const BrickPool& pool, const T* block, s
       }
 }
 
-void voxelCellRanges(const BrickPool& pool, size_t leaf, std::array<float, kVoxelCells>& lo,
+// The range of each of a leaf's voxel cells' eight values (numbered as uniformCornerCells numbers
+// them); with `widened`, of the values of the 3^3 voxel cells around each instead (the block's
+// border must be 2): where a step of at most a voxel ends in a cell, both its samples lie there.
+template <class T> void voxelCellRanges(const BrickPool& pool, const T* block, bool widened,
+                                        std::array<float, kVoxelCells>& lo, std::array<float, kVoxelCells>& hi) {
+  if (!widened) return cellRanges<kCornerCells>(pool, block, pool.border - 1, lo.data(), hi.data());
+  constexpr int n = kCornerCells + 2;  // from one cell before voxel cell 0 to one after the last
+  std::array<float, n * n * n> wideLo, wideHi;
+  cellRanges<n>(pool, block, pool.border - 2, wideLo.data(), wideHi.data());
+  for (int z = 0, i = 0; z < kCornerCells; ++z)
+    for (int y = 0; y < kCornerCells; ++y)
+      for (int x = 0; x < kCornerCells; ++x, ++i) {
+        float l = INFINITY, h = -INFINITY;
+        for (int dz = 0; dz < 3; ++dz)
+          for (int dy = 0; dy < 3; ++dy)
+            for (int dx = 0; dx < 3; ++dx) {
+              const int j = (x + dx) + n * ((y + dy) + n * (z + dz));
+              l = std::min(l, wideLo[j]), h = std::max(h, wideHi[j]);
+            }
+        lo[i] = l, hi[i] = h;
+      }
+}
+
+void voxelCellRanges(const BrickPool& pool, size_t leaf, bool widened, std::array<float, kVoxelCells>& lo,
                      std::array<float, kVoxelCells>& hi) {
   if (pool.bytes8.empty())
-    voxelCellRanges(pool, pool.values.data() + int64_t(leaf) * pool.blockSize(), lo, hi);
+    voxelCellRanges(pool, pool.values.data() + int64_t(leaf) * pool.blockSize(), widened, lo, hi);
   else
-    voxelCellRanges(pool, pool.bytes8.data() + int64_t(leaf) * pool.blockSize(), lo, hi);
+    voxelCellRanges(pool, pool.bytes8.data() + int64_t(leaf) * pool.blockSize(), widened, lo, hi);
 }
 
 // Which voxel cells of a leaf a table can make visible, as rows along x: bit x of [z][y].
@@ -144,7 +166,8 @@ std::vector<std::array<float, 2>> stepRanges(const BrickPool& pool, double stepV
 }
 
 VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
-                          const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables) {
+                          const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables,
+                          bool widenedBits) {
   VisibleSpace out;
   const bool withBits = !tableOfLeaf.empty(), boxes = !tableOfBrick.empty();
   if (withBits) out.voxelCellBits.assign(pool.leaves.size() * kUniformWords, 0);
@@ -162,8 +185,9 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ta
     if (table == kMixedLeaf) std::fill_n(out.voxelCellBits.data() + c * kUniformWords, kUniformWords, ~uint64_t{0});
     const bool leafNeedsRows = table < kMixedLeaf;
     if (!leafNeedsRows && firstOfLeaf[c] == firstOfLeaf[c + 1]) return;
-    std::array<float, kVoxelCells> lo, hi;
-    voxelCellRanges(pool, c, lo, hi);
+    std::array<float, kVoxelCells> lo, hi, wideLo, wideHi;
+    voxelCellRanges(pool, c, false, lo, hi);
+    if (widenedBits && leafNeedsRows) voxelCellRanges(pool, c, true, wideLo, wideHi);
     VoxelCellRows visible;
     uint32_t visibleFor = kNoTable;  // the table `visible` is for: a leaf's bricks mostly share its one
     auto rowsFor = [&](uint32_t t) -> const VoxelCellRows& {
@@ -171,7 +195,7 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ta
       return visible;
     };
     if (leafNeedsRows) {  // the rows laid end to end
-      const VoxelCellRows& rows = rowsFor(table);
+      const VoxelCellRows rows = widenedBits ? visibleRows(wideLo, wideHi, tables[table]) : rowsFor(table);
       uint64_t* bits = out.voxelCellBits.data() + c * kUniformWords;
       for (int z = 0, i = 0; z < kCornerCells; ++z)
         for (int y = 0; y < kCornerCells; ++y)

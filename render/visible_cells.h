@@ -19,7 +19,8 @@ struct VisibleSpace {
   // lie in (numbered as uniformCornerCells numbers them): set unless the leaf's one table
   // (tableOfLeaf) is transparent over the range of that voxel cell's eight values. A sample's value
   // lies in that range, so where the bit is clear its opacity is 0. Cells without one table
-  // (mixed) have every bit set.
+  // (mixed) have every bit set. Widened (for pre-integrated steps of at most a voxel), a bit is
+  // clear only where the table is transparent over the values of the 3^3 voxel cells around it.
   std::vector<uint64_t> voxelCellBits;
   // Per brick of the pool, the box of the points where a sample can take the brick's segment by
   // the nearest-voxel rule and be visible: the parts of its voxels' own boxes (within half a voxel
@@ -30,9 +31,10 @@ struct VisibleSpace {
 };
 
 // Either part or both in one pass over the leaves (they share most of the work); a part whose
-// tables are given empty is left empty.
+// tables are given empty is left empty. `widenedBits` needs the pool's border at 2.
 VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
-                          const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables);
+                          const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables,
+                          bool widenedBits = false);
 
 // Per leaf, the range of the values a pre-integrated step of `stepVoxels` (along any axis at most)
 // ending at a sample in it runs through: both its samples read blocks of leaves within reach, so

@@ -175,11 +175,11 @@ void Panels::scenePanel(Session& s) {
     s.changed();
   }
   if (ImGui::Checkbox("shading", &r.shading)) s.changed();
-  bool exact = r.boundary == RenderSettings::Boundary::Exact;
-  if (ImGui::Checkbox("exact boundaries", &exact)) s.setBoundary(exact);
   ImGui::SameLine();
   bool preintegrated = r.classification == RenderSettings::Classification::Preintegrated;
   if (ImGui::Checkbox("pre-integrated", &preintegrated)) s.setClassification(preintegrated);
+  bool exact = r.boundary == RenderSettings::Boundary::Exact;
+  if (ImGui::Checkbox("exact boundaries", &exact)) s.setBoundary(exact);
   ImGui::SameLine();
   std::array<float, 3> background{float(r.background[0]), float(r.background[1]), float(r.background[2])};
   if (ImGui::ColorEdit3("background", background.data(), ImGuiColorEditFlags_NoInputs)) {

@@ -334,8 +334,7 @@ void accuracyTable(const Options& o, const std::string& name) {
   front.close();
   // Drawn by bench_plot beside this binary, so that OpenImageIO is not loaded here.
   const std::string title = name + " " + std::to_string(o.accuracySize) + "x" + std::to_string(o.accuracySize) +
-                            ": best error by time against a reference at step 1/16, " +
-                            std::to_string(o.referencePasses) + " passes (steps 4 to 1/4, 1 to 64 passes)";
+                            ": best PSNR by time; reference step 1/16, " + std::to_string(o.referencePasses) + " passes";
   const std::string command = "'" + (std::filesystem::path(o.self).parent_path() / "bench_plot").string() + "' '" +
                               frontPath + "' '" + plotPath + "' '" + title +
                               "' 'time of the passes (ms, 2 threads)' 'PSNR (dB)'";

@@ -25,23 +25,27 @@ Scene integratedScene(const Volume& v, RenderSettings::Boundary rule) {
 
 TEST_CASE("pre-integrated, skipping and thread counts change no pixel", "[render]") {
   const Volume v = twoBumps();
-  for (auto rule : {RenderSettings::Boundary::Exact, RenderSettings::Boundary::Voxel}) {
+  for (auto [rule, split] : {std::pair{RenderSettings::Boundary::Exact, true}, {RenderSettings::Boundary::Voxel, true},
+                             {RenderSettings::Boundary::Exact, false}, {RenderSettings::Boundary::Voxel, false}}) {
     Scene s = integratedScene(v, rule);
     const Segmented seg = segment(v, s);
     const uint32_t peak = peakSegment(seg.segmentation);
-    s.hidden = {peak};
-    // Another segment with its own, sharper function: boundaries between two tables.
-    SegmentGroup sharp{"sharp", {}, ramp(0.2, 0.5, 0.7)};
-    for (uint32_t id = 0; id < seg.segmentation.segments.size(); ++id)
-      if (id != peak && id % 2) sharp.segments.push_back(id);
-    s.groups = {sharp};
-    for (double step : {0.3, 1.0, 2.5, 7.0, 40.0}) {  // reaching one leaf, two, and all
+    if (split) {
+      s.hidden = {peak};
+      // Another segment with its own, sharper function: boundaries between two tables.
+      SegmentGroup sharp{"sharp", {}, ramp(0.2, 0.5, 0.7)};
+      for (uint32_t id = 0; id < seg.segmentation.segments.size(); ++id)
+        if (id != peak && id % 2) sharp.segments.push_back(id);
+      s.groups = {sharp};
+    }  // else one table: every leaf takes it, and transparent voxel cells are skipped
+    // Reaching one leaf (with voxel cells skipped up to a step of one voxel), two, and all.
+    for (double step : {0.3, 1.0, 2.5, 7.0, 40.0}) {
       for (bool shading : {false, true}) {
         s.render.step = step;
         s.render.shading = shading;
         Scene off = s;
         off.render.skipping = false;
-        INFO("rule " << int(rule) << ", step " << step << ", shading " << shading);
+        INFO("rule " << int(rule) << ", two tables " << split << ", step " << step << ", shading " << shading);
         const Image a = render(v, s, 2, 2), b = render(v, off, 2, 2), one = render(v, s, 2, 1);
         if (step < 5) CHECK(litPixels(a) > 100);
         CHECK(allFinite(a));
