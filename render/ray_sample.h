@@ -54,19 +54,21 @@ template <class T>
   const float fx = q[0] - float(ix), fy = q[1] - float(iy), fz = q[2] - float(iz);
   const T* c = block + ix + side * (iy + side * iz);
   const int sy = side, sz = side * side;
-  auto at = [&](int x, int y, int z) { return float(c[x + sy * y + sz * z]); };
-  auto lerp = [](float a, float b, float f) { return a * (1 - f) + b * f; };
-  auto acrossX = [&](int x) {
+  // (Each lambda inlined: left to the inliner, the marcher's growth once made them calls, 25 %
+  // of a shaded pass.)
+  auto at = [&](int x, int y, int z) __attribute__((always_inline)) { return float(c[x + sy * y + sz * z]); };
+  auto lerp = [](float a, float b, float f) __attribute__((always_inline)) { return a * (1 - f) + b * f; };
+  auto acrossX = [&](int x) __attribute__((always_inline)) {
     return lerp(lerp(at(x, 0, 0), at(x, 1, 0), fy), lerp(at(x, 0, 1), at(x, 1, 1), fy), fz);
   };
-  auto acrossY = [&](int y) {
+  auto acrossY = [&](int y) __attribute__((always_inline)) {
     return lerp(lerp(at(0, y, 0), at(1, y, 0), fx), lerp(at(0, y, 1), at(1, y, 1), fx), fz);
   };
-  auto acrossZ = [&](int z) {
+  auto acrossZ = [&](int z) __attribute__((always_inline)) {
     return lerp(lerp(at(0, 0, z), at(1, 0, z), fx), lerp(at(0, 1, z), at(1, 1, z), fx), fy);
   };
   // (The planes at -1, 0 give the field at q - 1; those at 1, 2 the field at q + 1.)
-  auto difference = [&](float m1, float p0, float p1, float p2, float f) {
+  auto difference = [&](float m1, float p0, float p1, float p2, float f) __attribute__((always_inline)) {
     return double(lerp(p1, p2, f)) - double(lerp(m1, p0, f));
   };
   return {difference(acrossX(-1), acrossX(0), acrossX(1), acrossX(2), fx) / (2 * spacing[0]),
