@@ -99,10 +99,9 @@ TransferTable::StepIntegrals TransferTable::between(double a, double b) const {
 }
 
 Rgba TransferTable::integrate(double front, double back, float lengthVoxels) const {
-  const double a = position(front), b = position(back), lo = std::min(a, b), hi = std::max(a, b);
-  const int last = static_cast<int>(hi) + (static_cast<int>(hi) < hi);  // as transparentOver counts
   Rgba out;
-  if (opaqueBefore_[last + 1] - opaqueBefore_[static_cast<int>(lo)] == 0) return out;
+  if (transparentOver(std::min(front, back), std::max(front, back))) return out;
+  const double a = position(front), b = position(back), lo = std::min(a, b), hi = std::max(a, b);
   constexpr double kShortest = 1e-6;  // entries; below it, the rates midway (their mean to 1e-12)
   const StepIntegrals in = hi - lo < kShortest ? StepIntegrals{} : between(lo, hi);
   if (!(in.depth > 0)) {  // one value, or no extinction between
