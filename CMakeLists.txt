@@ -48,6 +48,7 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB 10 REQUIRED)
 find_package(embree 3.13 CONFIG REQUIRED)
+find_package(hwy CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 # OpenImageIO's target names /usr/include/opencv4, which exists only with libopencv-dev installed
 # (see shared/notes/STACK.md): drop it, or CMake's generate step fails.

@@ -5,7 +5,7 @@
 # OpenImageIO's CMake config checks that its tools, openimageio-tools, are there).
 build_packages=(cmake ninja-build ccache g++ pkgconf
                 libopenvdb-dev libnanovdb-dev libblosc-dev libboost-iostreams-dev zlib1g-dev libtbb-dev
-                libembree-dev libopenimageio-dev openimageio-tools libglfw3-dev libimgui-dev libgl-dev
+                libembree-dev libhwy-dev libopenimageio-dev openimageio-tools libglfw3-dev libimgui-dev libgl-dev
                 catch2 nlohmann-json3-dev libcli11-dev)
 # To run the tests: the independent checking tools, a headless X server, cpack's DEB tools,
 # clang with its sanitizer and libFuzzer runtimes for the fuzzing (fuzz.sh), and the font of the

@@ -9,11 +9,15 @@ add_library(topovol_render STATIC
   image.cpp
   ray_marcher.cpp
   renderer.cpp
+  sample_batch.cpp
   segment_rule.cpp
   transfer_table.cpp
   visible_cells.cpp
 )
 target_include_directories(topovol_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(topovol_render PUBLIC topovol_scene topovol_grids PRIVATE embree TBB::tbb)
+target_link_libraries(topovol_render PUBLIC topovol_scene topovol_grids PRIVATE embree TBB::tbb hwy::hwy)
+# No fused multiply-adds anywhere in the renderer: the SIMD sample batches (sample_batch.cpp, one
+# copy per instruction set) give the per-sample loop's bits only if neither is contracted.
+target_compile_options(topovol_render PRIVATE -ffp-contract=off)
 
 add_subdirectory(output)

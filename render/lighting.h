@@ -20,6 +20,9 @@ class SpecularPower {
       : n_(n), whole_(n == std::floor(n) && n >= 1 && n <= 65535 ? unsigned(n) : 0),
         below_(std::pow(1e-9f, 1 / n)) {}
 
+  unsigned whole() const { return whole_; }  // n if it is a whole number (squaring), else 0 (powf)
+  float below() const { return below_; }     // x^n is taken as 0 for x <= below()
+
   float operator()(float x) const {
     if (!(x > below_)) return 0;  // NaN too
     if (!whole_) return std::pow(x, n_);

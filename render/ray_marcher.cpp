@@ -6,9 +6,11 @@
 #include <limits>
 #include <optional>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 #include "render/ray_sample.h"
+#include "render/sample_batch.h"
 #include "render/segment_rule.h"
 #include "render/step_split.h"
 #include "render/visible_cells.h"
@@ -139,6 +141,59 @@ template <class T> struct LeafCursor {
   }
 };
 
+// Adds a sample (or part of a step) to the ray, front to back.
+[[gnu::always_inline]] inline void composite(RayState& r, const Rgba& part, const Lighting& light, bool shading) {
+  if (!(part.alpha > 0)) return;
+  const std::array<float, 3> rgb = shading ? light.apply(part.rgb) : part.rgb;
+  const float weight = (1 - r.alpha) * part.alpha;
+  for (int c = 0; c < 3; ++c) r.color[c] += weight * rgb[c];
+  r.alpha += weight;
+}
+
+// Reads the queued samples (SIMD) and composites them in order. If the ray turns opaque at one,
+// leaves the ray as if the samples after it were never taken (r.k just past it) and returns true.
+template <bool exact>
+bool compositeQueue(const MarchScene& scene, RayState& r, const march::SampleQueue& queue,
+                    const march::BatchBlocks& blocks, const march::BatchShading& shading, int64_t& samples) {
+  const MarchSettings& s = scene.settings;
+  march::SampleValues values;
+  march::evaluateQueue(queue, blocks, (*scene.tables)[queue.table], shading, values);
+  for (int j = 0; j < queue.count; ++j) {
+    composite(r, values.color[j], values.light[j], s.shading);
+    if (r.alpha < s.termination) continue;
+    r.k = queue.k[j] + 1;
+    samples = queue.samples[j];
+    if constexpr (exact)
+      r.last.set(queue.k[j], queue.table, values.value[j], {queue.qx[j], queue.qy[j], queue.qz[j]}, queue.leaf[j],
+                 kSegmentNotRead);
+    return true;
+  }
+  const int last = queue.count - 1;
+  if (exact && r.last.k == queue.k[last]) r.last.value = values.value[last];
+  return false;
+}
+
+// Takes a run's samples (all in leaves of table `table`): counts them, queues those that may be
+// visible (reading the queue when it is full) and leaves r.k at the last. True if the ray turned
+// opaque at a queued one.
+template <bool exact, class Flush>
+bool queueRun(RayState& r, const march::RunSamples& lanes, uint32_t table, march::SampleQueue& queue,
+              int64_t& samples, Flush&& flush) {
+  const int64_t first = r.k;
+  for (int j = 0; j < lanes.count; ++j) {
+    r.k = first + j;
+    ++samples;
+    const std::array<float, 3> q{lanes.qx[j], lanes.qy[j], lanes.qz[j]};
+    if constexpr (exact) r.last.set(r.k, table, NAN, q, lanes.leaf[j], kSegmentNotRead);  // (a queued one's value: flush)
+    if (!(lanes.visible >> j & 1)) continue;
+    const int i = queue.count++;
+    queue.qx[i] = q[0], queue.qy[i] = q[1], queue.qz[i] = q[2];
+    queue.leaf[i] = lanes.leaf[j], queue.k[i] = r.k, queue.samples[i] = samples, queue.table = table;
+    if (queue.count == march::kBatchSamples && flush()) return true;
+  }
+  return false;
+}
+
 // Composites the samples of `spans` into the ray. Samples sit at (k + offset) * step whatever the
 // spans, so skipping moves none of them: outside the spans no sample has a visible owner, and the
 // image is the same with skipping off. Pre-integrated (`integrated`), each sample composites the
@@ -156,6 +211,24 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   CellRule cell;  // the exact rule's, of the cell the last sample was in
   // Skipping off marches every sample: the baseline that shows the skipping changes no pixel.
   const uint64_t* visible = s.skipping && scene.visibleCells ? scene.visibleCells->data() : nullptr;
+  const bool batches = march::batchesOn() && march::fitsBatches(pool.blockSize() * int64_t(pool.leaves.size()));
+  const march::BatchShading shading{s.shading, scene.spacing, s.towardsLight, r.halfway, s.ambient,
+                                    s.diffuse, s.specular, &s.shininess};
+  march::BatchBlocks batchBlocks;
+  if constexpr (std::is_same_v<T, uint8_t>) batchBlocks.bytes = blocks; else batchBlocks.floats = blocks;
+  batchBlocks.side = side, batchBlocks.blockSize = pool.blockSize();
+  march::SampleQueue queue;
+  march::RunSamples lanes;
+  march::SampleRun run;  // (the ray's part; each run's start, end and table below)
+  run.org = r.org, run.d = r.d, run.offset = r.offset, run.step = s.step;
+  for (int a = 0; a < 3; ++a) run.dims[a] = double(pool.dims[a]);
+  run.leafDims = pool.leafDims, run.leafIndex = pool.leafIndex.data(), run.tableOfLeaf = tablesOfLeaves;
+  run.visibleCells = visible, run.border = pool.border, run.side = side, run.reach = s.shading ? 1 : 0;
+  auto flush = [&] {  // true: the ray turned opaque at a queued sample
+    const bool opaque = compositeQueue<exact>(scene, r, queue, batchBlocks, shading, samples);
+    queue.count = 0;
+    return opaque;
+  };
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
     // With exact boundaries one sample past the span too: the step leaving a segment is split.
@@ -167,6 +240,22 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       const int32_t leaf = at.leaf;
       const uint32_t tableOfLeaf = at.table;
       const T* block = at.block;
+      // Visible samples of leaves that take one table (point samples; with exact boundaries where
+      // the step into them stays in that table, so none is split) wait in the queue; any other
+      // sample is marched after the queue is read.
+      const bool queueable = !integrated && batches && leaf >= 0 && tableOfLeaf < kMixedLeaf &&
+                             (!exact || (r.last.k == r.k - 1 && r.last.table == tableOfLeaf));
+      if (queue.count && (!queueable || tableOfLeaf != queue.table) && flush()) break;
+      if (queueable) {
+        run.k = r.k, run.end = end, run.table = tableOfLeaf;
+        march::stepRun(run, lanes);
+        if (lanes.count > 0) {
+          at.region = LeafRegion();  // (the run may have left the leaf: find the next sample's afresh)
+          if (queueRun<exact>(r, lanes, tableOfLeaf, queue, samples, flush)) break;
+          continue;
+        }
+        if (queue.count && flush()) break;  // (none taken: the sample is marched below)
+      }
       // (Pre-integrated with exact boundaries, a hidden leaf's samples are read as probe() would
       // read them, so that the step after one is split alike whether or not it was skipped.)
       const bool leaving = exact && (integrated || (r.last.k == r.k - 1 && r.last.table != kNoTable));
@@ -205,16 +294,10 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
       ++samples;
       if (!(before.alpha > 0) && !(sample.alpha > 0)) continue;
       const Lighting light = s.shading ? lightingAt(gradientAt(block, side, q, scene.spacing), r.halfway, s) : Lighting{};
-      auto composite = [&](const Rgba& part) {
-        if (!(part.alpha > 0)) return;
-        const std::array<float, 3> rgb = s.shading ? light.apply(part.rgb) : part.rgb;
-        const float weight = (1 - r.alpha) * part.alpha;
-        for (int c = 0; c < 3; ++c) r.color[c] += weight * rgb[c];
-        r.alpha += weight;
-      };
-      composite(before);  // the split step's first part, if any
-      composite(sample);
+      composite(r, before, light, s.shading);  // the split step's first part, if any
+      composite(r, sample, light, s.shading);
     }
+    if (queue.count) flush();
     if (r.alpha >= s.termination) break;
   }
   return samples;

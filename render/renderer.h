@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "render/image.h"
@@ -40,6 +41,14 @@ struct RenderMemory {
   int64_t bricks = 0, brickCount = 0;                   // the marcher's bricks and value blocks
   int64_t frame = 0;                                    // accumulation buffers
 };
+
+// The instruction sets the marcher's SIMD sample batches can use on this machine, best first (Highway's
+// names: "AVX3", "AVX2", "SSE4", "EMU128", ...). Passes use the best unless setSimdTarget names
+// another, or "none": the per-sample loop alone; "" restores the best. The image is the same bits
+// under each (tested). For tests and benchmarks; not while a pass runs. Throws
+// std::invalid_argument for a name not listed.
+std::vector<std::string> simdTargets();
+void setSimdTarget(const std::string& name);
 
 class Renderer {
  public:

@@ -17,6 +17,7 @@ class TransferTable {
     std::array<float, 3> rgb;
     float alpha;  // corrected for the step
   };
+  static_assert(sizeof(Entry) == 4 * sizeof(float), "layout() reads the entries as floats");
   static constexpr float kExactAbove = 0.9f;
 
  public:
@@ -46,6 +47,16 @@ class TransferTable {
     }
     return out;
   }
+
+  // What a vectorized lookup() reads: the entries as four floats each (linear colour, corrected
+  // opacity), where values fall in them (position()), and the least opacity from which lookup()
+  // may take its exact branch (a lane whose two entries reach it asks lookup() itself).
+  struct Layout {
+    const float* entries;
+    double lo, scale, last;
+    float exactFrom;
+  };
+  Layout layout() const { return {entries_.front().rgb.data(), lo_, scale_, last_, exactFrom_}; }
 
   // Whether lookup() gives opacity 0 for every value in [lo, hi]: a region whose values all lie
   // there is invisible and need not be marched. O(1).

@@ -45,6 +45,7 @@ room_tests(render topovol_render
   render/renderer_test.cpp
   render/saddle_boundary_test.cpp
   render/segment_rule_test.cpp
+  render/simd_batch_test.cpp
   render/transfer_table_test.cpp
   render/visible_cells_test.cpp
 )

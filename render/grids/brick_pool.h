@@ -21,6 +21,9 @@ constexpr int kLeafVoxels = kBrickSide * kBrickSide * kBrickSide;
 constexpr uint32_t kNoSegment = UINT32_MAX;  // a voxel of no shown segment
 constexpr int kCornerBlockSide = kBrickSide + 2;
 constexpr int kCornerBlockSize = kCornerBlockSide * kCornerBlockSide * kCornerBlockSide;
+// Bytes kept past the last 8-bit block, so that a 4-byte load at any value stays in the array (the
+// SIMD marcher gathers bytes so).
+constexpr int kBlockSlack = 3;
 
 // An axis-aligned box in index space; empty (the default) when lo > hi on some axis.
 struct Box3 {
@@ -58,7 +61,7 @@ struct BrickPool {
   std::vector<Leaf> leaves;
   std::vector<float> values;  // per leaf, blockSide()^3 values, x fastest
   // The same as bytes when every value is an integer in [0, 255] (8-bit scans): exact, and a
-  // quarter of the memory traffic; `values` is then empty.
+  // quarter of the memory traffic; `values` is then empty. kBlockSlack zeros follow the blocks.
   std::vector<uint8_t> bytes8;
   std::vector<uint32_t> labels;  // per leaf, kLeafVoxels segment ids, x fastest (kNoSegment: not shown)
   // For exact boundaries: per leaf, kCornerBlockSide^3 segment ids of every voxel (shown or not)

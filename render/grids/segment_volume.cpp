@@ -234,6 +234,7 @@ BrickPool SegmentVolume::bricks() const {
   if (std::all_of(pool.values.begin(), pool.values.end(),
                   [](float v) { return v >= 0 && v <= 255 && v == std::floor(v); })) {
     pool.bytes8.assign(pool.values.begin(), pool.values.end());
+    pool.bytes8.resize(pool.bytes8.size() + kBlockSlack, 0);
     pool.values = {};
   }
   std::sort(pool.bricks.begin(), pool.bricks.end(), [](const Brick& a, const Brick& b) {

@@ -12,7 +12,9 @@
 //
 // usage: render_bench [--data DIR] [--scenes DIR] [--runs N] [--sizes 512,1024] [--only NAME]
 //                     [--vtk SCRIPT] [--accuracy] [--accuracy-size N] [--reference-passes N] [--plot PNG]
-//                     [--boundaries] [--shipped]
+//                     [--boundaries] [--shipped] [--simd TARGET|none]
+// (--simd: the instruction set of the marcher's SIMD batches, as simdTargets() names them, or none:
+// the per-sample loop alone; default the best. --shipped also times the per-sample loop alone.)
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -51,6 +53,7 @@ struct Options {
   std::string self;  // this binary's path (bench_plot lies beside it)
   bool boundaries = false;
   bool shipped = false;
+  std::string simd;  // "" the best target, "none" no SIMD batches
 };
 
 struct PassFigures {
@@ -191,12 +194,19 @@ void shippedTable(const Options& o, const std::string& name) {
   Renderer r(data.volume, data.segmentation, shipped, all);
   constexpr int kPassesARound = 3;
   std::vector<double> oursShipped, vtkShaded, oursFavourable, vtkUnshaded, rateShipped, rateFavourable;
+  std::vector<double> loopShipped, loopFavourable;  // the per-sample loop alone (no SIMD batches)
   for (int round = 0; round < o.runs; ++round) {
     r.setScene(shipped);
+    setSimdTarget("none");
+    loopShipped.push_back(timePasses(r, kPassesARound).ms);
+    setSimdTarget(o.simd);
     const PassFigures a = timePasses(r, kPassesARound);
     oursShipped.push_back(a.ms), rateShipped.push_back(a.samplesPerSecond);
     vtkShaded.push_back(1e3 * vtkSeconds(o, shipped, data.volume, r.camera(), o.sizes.front(), kPassesARound));
     r.setScene(favourable);
+    setSimdTarget("none");
+    loopFavourable.push_back(timePasses(r, kPassesARound).ms);
+    setSimdTarget(o.simd);
     const PassFigures b = timePasses(r, kPassesARound);
     oursFavourable.push_back(b.ms), rateFavourable.push_back(b.samplesPerSecond);
     vtkUnshaded.push_back(1e3 * vtkSeconds(o, favourable, data.volume, r.camera(), o.sizes.front(), kPassesARound));
@@ -214,14 +224,18 @@ void shippedTable(const Options& o, const std::string& name) {
     return out + ")";
   };
   const bool vtk = vtkShaded.front() > 0;
-  std::printf("%-9s %4dpx  as shipped (step %.2g, %s, %s boundaries%s): ours %6.1f ms (%5.1f Ms/s)", name.c_str(),
-              o.sizes.front(), shipped.render.step, shipped.render.shading ? "shaded" : "unshaded",
+  const std::string simd = o.simd.empty() ? simdTargets().front() : o.simd;
+  std::printf("%-9s %4dpx  as shipped (step %.2g, %s, %s boundaries%s): ours %6.1f ms (%5.1f Ms/s; %s, per-sample "
+              "loop %6.1f ms: %.2fx)",
+              name.c_str(), o.sizes.front(), shipped.render.step, shipped.render.shading ? "shaded" : "unshaded",
               shipped.render.boundary == RenderSettings::Boundary::Exact ? "exact" : "voxel",
               shipped.groups.empty() && shipped.hidden.empty() ? "" : ", groups/hidden", median(oursShipped),
-              median(rateShipped) / 1e6);
+              median(rateShipped) / 1e6, simd.c_str(), median(loopShipped), median(loopShipped) / median(oursShipped));
   if (vtk) std::printf(", VTK shaded %6.1f ms, VTK ÷ ours %s", median(vtkShaded), ratios(vtkShaded, oursShipped).c_str());
-  std::printf("\n%-9s %4dpx  favourable (step 1, unshaded, voxel, all shown):          ours %6.1f ms (%5.1f Ms/s)", "",
-              o.sizes.front(), median(oursFavourable), median(rateFavourable) / 1e6);
+  std::printf("\n%-9s %4dpx  favourable (step 1, unshaded, voxel, all shown):          ours %6.1f ms (%5.1f Ms/s; %s, "
+              "per-sample loop %6.1f ms: %.2fx)",
+              "", o.sizes.front(), median(oursFavourable), median(rateFavourable) / 1e6, simd.c_str(),
+              median(loopFavourable), median(loopFavourable) / median(oursFavourable));
   if (vtk)
     std::printf(", VTK unshaded %6.1f ms, VTK ÷ ours %s", median(vtkUnshaded),
                 ratios(vtkUnshaded, oursFavourable).c_str());
@@ -429,12 +443,15 @@ int main(int argc, char** argv) {
       o.boundaries = true;
     else if (a == "--shipped")
       o.shipped = true;
+    else if (a == "--simd")
+      o.simd = value();
     else {
       std::fprintf(stderr, "unknown option %s (see the comment at the top of render_bench.cpp)\n", a.c_str());
       return 2;
     }
   }
   try {
+    setSimdTarget(o.simd);
     if (o.shipped) {
       for (const char* name : {"tooth", "bonsai", "aneurism"})
         if (o.only.empty() || o.only == name) shippedTable(o, name);

@@ -28,7 +28,7 @@ TEST_CASE("blocks are bytes exactly when every value is a byte", "[grids]") {
       floatVolume({20, 17, 15}, [](int x, int y, int z) { return std::round(200 * gaussian(x, y, z, 9, 8, 7, 4)); });
   const BrickPool bytes = poolOf(v);
   CHECK(bytes.values.empty());
-  CHECK(bytes.bytes8.size() == bytes.leaves.size() * bytes.blockSize());
+  CHECK(bytes.bytes8.size() == bytes.leaves.size() * bytes.blockSize() + kBlockSlack);
   v.data<float>()[0] = 0.5f;
   const BrickPool floats = poolOf(v);
   CHECK(floats.bytes8.empty());
