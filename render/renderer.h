@@ -42,13 +42,15 @@ struct RenderMemory {
   int64_t frame = 0;                                    // accumulation buffers
 };
 
-// The instruction sets the marcher's SIMD sample batches can use on this machine, best first (Highway's
-// names: "AVX3", "AVX2", "SSE4", "EMU128", ...). Passes use the best unless setSimdTarget names
-// another, or "none": the per-sample loop alone; "" restores the best. The image is the same bits
+// The instruction sets the marcher's SIMD sample batches can use on this machine, best first
+// (Highway's names: "AVX3", "AVX2", "SSE4", "SCALAR", ...). By default passes use the best if it
+// holds eight lanes of doubles (AVX-512), else the per-sample loop alone; setSimdTarget names a
+// target to use, "none" for the per-sample loop, "" for the default. The image is the same bits
 // under each (tested). For tests and benchmarks; not while a pass runs. Throws
 // std::invalid_argument for a name not listed.
 std::vector<std::string> simdTargets();
 void setSimdTarget(const std::string& name);
+std::string simdTarget();  // the one passes use now, or "none"
 
 class Renderer {
  public:

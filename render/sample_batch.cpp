@@ -132,52 +132,36 @@ std::pair<VF, VF> lightingOf(const std::array<VD, 3>& g, const BatchShading& s, 
   return {hn::IfThenElse(lit, diffuse, hn::Set(DF(), 1.0f)), hn::IfThenElseZero(lit, specular)};
 }
 
-// The table's lookup() over the lanes; `exact` marks the lanes that need lookup() itself.
-std::array<VF, 4> lookupAt(const TransferTable::Layout& t, VF value, uint8_t* exact) {
+// The table's lookup() for `count` lanes into out[first...]: where the values fall in the entries
+// over the lanes, then per lane its two entries (16 bytes each, read whole rather than gathered
+// channel by channel) interpolated, or lookup() itself where they reach its exact branch.
+void lookupAt(const TransferTable& table, VF value, int count, const float* values, Rgba* out) {
+  const TransferTable::Layout t = table.layout();
   VD x = hn::Mul(hn::Sub(hn::PromoteTo(D(), value), hn::Set(D(), t.lo)), hn::Set(D(), t.scale));
   x = hn::IfThenElse(hn::Gt(x, hn::Zero(D())), hn::IfThenElse(hn::Lt(x, hn::Set(D(), t.last)), x, hn::Set(D(), t.last)),
                      hn::Zero(D()));
   const VD whole = hn::Floor(x);  // (x >= 0: the truncation lookup() takes)
-  const VF f = hn::DemoteTo(DF(), hn::Sub(x, whole));
-  const VI first = hn::ShiftLeft<2>(hn::DemoteTo(DI(), whole));
-  std::array<VF, 4> out;
-  VF most = hn::Zero(DF());
-  for (int c = 0; c < 4; ++c) {
-    const VF a = hn::GatherIndex(DF(), t.entries, hn::Add(first, hn::Set(DI(), c)));
-    const VF b = hn::GatherIndex(DF(), t.entries, hn::Add(first, hn::Set(DI(), 4 + c)));
-    out[c] = lerp(a, b, f);
-    if (c == 3) most = hn::Max(a, b);
-  }
-  hn::StoreMaskBits(DF(), hn::Ge(most, hn::Set(DF(), t.exactFrom)), exact);
-  return out;
-}
-
-// As mayBeVisible() over the lanes: the bits of the voxel cells the block positions lie in.
-uint32_t visibleBits(const SampleRun& run, VI leaf, VF qx, VF qy, VF qz, int count) {
-  if (!run.visibleCells) return (1u << count) - 1;
-  const VI shift = hn::Set(DI(), 1 - run.border), size = hn::Set(DI(), kCornerCells);
-  const VI x = hn::Add(hn::ConvertTo(DI(), qx), shift), y = hn::Add(hn::ConvertTo(DI(), qy), shift),
-           z = hn::Add(hn::ConvertTo(DI(), qz), shift);
-  // (Outside the cells' range, or at a negative position: may be visible.)
-  auto outside = hn::Or(hn::Or(hn::Lt(qx, hn::Zero(DF())), hn::Lt(qy, hn::Zero(DF()))), hn::Lt(qz, hn::Zero(DF())));
-  for (const VI& c : {x, y, z})
-    outside = hn::Or(outside, hn::RebindMask(DF(), hn::Or(hn::Lt(c, hn::Zero(DI())), hn::Gt(c, hn::Set(DI(), kCornerCells - 1)))));
-  alignas(64) std::array<int32_t, kBatchSamples> index{}, leaves{};
-  hn::StoreU(hn::Add(x, hn::Mul(size, hn::Add(y, hn::Mul(size, z)))), DI(), index.data());
-  hn::StoreU(leaf, DI(), leaves.data());
-  uint8_t outsideBits = 0;
-  hn::StoreMaskBits(DF(), outside, &outsideBits);
-  uint32_t bits = 0;
+  alignas(64) std::array<float, kBatchSamples> fraction;
+  alignas(64) std::array<int32_t, kBatchSamples> entry;
+  hn::StoreU(hn::DemoteTo(DF(), hn::Sub(x, whole)), DF(), fraction.data());
+  hn::StoreU(hn::DemoteTo(DI(), whole), DI(), entry.data());
   for (int l = 0; l < count; ++l) {
-    const unsigned i = unsigned(index[l]);
-    const uint64_t* cells = run.visibleCells + int64_t(leaves[l]) * kUniformWords;
-    bits |= uint32_t((outsideBits >> l & 1) || (cells[i >> 6] >> (i & 63) & 1)) << l;
+    const float* a = t.entries + 4 * int64_t(entry[l]);
+    const float* b = a + 4;
+    if (std::max(a[3], b[3]) >= t.exactFrom) {
+      out[l] = table.lookup(values[l]);
+      continue;
+    }
+    const float f = fraction[l];
+    for (int c = 0; c < 3; ++c) out[l].rgb[c] = a[c] * (1 - f) + b[c] * f;
+    out[l].alpha = a[3] * (1 - f) + b[3] * f;
   }
-  return bits;
 }
 
-// The run's samples `first` on, a vector of them; false once the run has ended. Each lane's leaf
-// is the one its nearest voxel (nearestVoxel, leafOf) lies in.
+// The run's samples `first` on, a vector of them; false once the run has ended (at the first lane
+// outside it). Positions over the lanes; then per lane its leaf (that of its nearest voxel, as
+// nearestVoxel and leafOf find it), whether that leaf takes the run's table, and its voxel cell's
+// bit (as mayBeVisible).
 bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
   const D d;
   const DI di;
@@ -190,7 +174,7 @@ bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
   const VF blockLo = hn::Set(DF(), float(run.reach - 1)), blockHi = hn::Set(DF(), float(run.side - 1 - run.reach));
   for (int a = 0; a < 3; ++a) {
     const VD p = hn::Add(hn::Set(d, run.org[a]), hn::Mul(t, hn::Set(d, run.d[a])));
-    // The nearest voxel, clamped to the volume (as nearestVoxel), and its leaf's block origin.
+    // The nearest voxel, clamped to the volume, and its leaf's block origin.
     const VD v = hn::Min(hn::Max(hn::Sub(hn::Floor(hn::Add(p, hn::Set(d, 1.5))), hn::Set(d, 1.0)), hn::Zero(d)),
                          hn::Set(d, run.dims[a] - 1));
     const VD leafOrigin = hn::Mul(hn::Floor(hn::Mul(v, hn::Set(d, 1.0 / kBrickSide))), hn::Set(d, double(kBrickSide)));
@@ -198,22 +182,37 @@ bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
     q[a] = hn::DemoteTo(DF(), hn::Sub(p, hn::Sub(leafOrigin, hn::Set(d, double(run.border)))));
     in = hn::And(in, hn::And(hn::Gt(q[a], blockLo), hn::Lt(q[a], blockHi)));
   }
-  const VI cell = hn::Add(c[0], hn::Mul(hn::Set(di, int32_t(run.leafDims[0])),
-                                        hn::Add(c[1], hn::Mul(hn::Set(di, int32_t(run.leafDims[1])), c[2]))));
-  const VI leaf = hn::GatherIndex(di, run.leafIndex, cell);
-  const auto shown = hn::Gt(leaf, hn::Set(di, -1));
-  const VI safeLeaf = hn::IfThenElseZero(shown, leaf);
-  const VI table = hn::GatherIndex(di, reinterpret_cast<const int32_t*>(run.tableOfLeaf), safeLeaf);
-  in = hn::And(in, hn::RebindMask(DF(), hn::And(shown, hn::Eq(table, hn::Set(di, int32_t(run.table))))));
-  uint8_t inBits = 0;
-  hn::StoreMaskBits(DF(), in, &inBits);
-  // The run ends at the first lane out of it.
-  const int count = std::min(int(hwy::Num0BitsBelowLS1Bit_Nonzero32(~uint32_t(inBits))), n);
+  const VI region = hn::Add(c[0], hn::Mul(hn::Set(di, int32_t(run.leafDims[0])),
+                                          hn::Add(c[1], hn::Mul(hn::Set(di, int32_t(run.leafDims[1])), c[2]))));
+  // The voxel cell within the leaf (mayBeVisible's index; outside its range: may be visible).
+  const VI shift = hn::Set(di, 1 - run.border), cells = hn::Set(di, kCornerCells);
+  const VI x = hn::Add(hn::ConvertTo(di, q[0]), shift), y = hn::Add(hn::ConvertTo(di, q[1]), shift),
+           z = hn::Add(hn::ConvertTo(di, q[2]), shift);
+  auto outside = hn::Or(hn::Or(hn::Lt(q[0], hn::Zero(DF())), hn::Lt(q[1], hn::Zero(DF()))), hn::Lt(q[2], hn::Zero(DF())));
+  for (const VI& axis : {x, y, z})
+    outside = hn::Or(outside, hn::RebindMask(DF(), hn::Or(hn::Lt(axis, hn::Zero(di)),
+                                                            hn::Gt(axis, hn::Set(di, kCornerCells - 1)))));
+  alignas(64) std::array<int32_t, kBatchSamples> regions, bit;
+  hn::StoreU(region, di, regions.data());
+  hn::StoreU(hn::Add(x, hn::Mul(cells, hn::Add(y, hn::Mul(cells, z)))), di, bit.data());
   hn::StoreU(q[0], DF(), &out.qx[first]), hn::StoreU(q[1], DF(), &out.qy[first]), hn::StoreU(q[2], DF(), &out.qz[first]);
-  hn::StoreU(safeLeaf, di, &out.leaf[first]);
-  out.visible |= visibleBits(run, safeLeaf, q[0], q[1], q[2], count) << first;
-  out.count = first + count;
-  return count == n;
+  uint8_t inBits = 0, outsideBits = 0;
+  hn::StoreMaskBits(DF(), in, &inBits);
+  hn::StoreMaskBits(DF(), outside, &outsideBits);
+  int l = 0;
+  for (int32_t lastRegion = -1, leaf = -1; l < n && (inBits >> l & 1); ++l) {
+    if (regions[l] != lastRegion) {  // (neighbouring samples mostly share a leaf)
+      lastRegion = regions[l], leaf = run.leafIndex[lastRegion];
+      if (leaf < 0 || run.tableOfLeaf[leaf] != run.table) break;
+    }
+    out.leaf[first + l] = leaf;
+    const unsigned i = unsigned(bit[l]);
+    const bool visible = !run.visibleCells || (outsideBits >> l & 1) ||
+                         (run.visibleCells[int64_t(leaf) * kUniformWords + (i >> 6)] >> (i & 63) & 1);
+    out.visible |= uint32_t(visible) << (first + l);
+  }
+  out.count = first + l;
+  return l == n;
 }
 
 void StepRun(const SampleRun& run, RunSamples& out) {
@@ -237,17 +236,9 @@ void evaluateLanes(const SampleQueue& queue, const BatchBlocks& blocks, const Tr
                                  hn::Set(DI(), queue.leaf[0]));
   const VF value = trilinearAt(blocks, cellAt(leaf, q[0], q[1], q[2], blocks));
   hn::StoreU(value, DF(), &out.value[first]);
-  uint8_t exactBits = 0;
-  const std::array<VF, 4> rgba = lookupAt(table.layout(), value, &exactBits);
-  alignas(64) std::array<std::array<float, kBatchSamples>, 4> lanes;
-  for (int c = 0; c < 4; ++c) hn::StoreU(rgba[c], DF(), lanes[c].data());
+  lookupAt(table, value, count, &out.value[first], &out.color[first]);
   bool anyShown = false;
-  for (int l = 0; l < count; ++l) {
-    const int j = first + l;
-    out.color[j] = exactBits >> l & 1 ? table.lookup(out.value[j])
-                                      : Rgba{{lanes[0][l], lanes[1][l], lanes[2][l]}, lanes[3][l]};
-    anyShown |= out.color[j].alpha > 0;
-  }
+  for (int l = 0; l < count; ++l) anyShown |= out.color[first + l].alpha > 0;
   if (!shading.on || !anyShown) return;
 
   // Gradients: lanes within the 32-read range here, the others (near the block's faces) by six reads.
@@ -286,6 +277,9 @@ void evaluateLanes(const SampleQueue& queue, const BatchBlocks& blocks, const Tr
   }
 }
 
+int BatchLanes() { return int(hn::Lanes(D())); }
+const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
+
 void EvaluateQueue(const SampleQueue& queue, const BatchBlocks& blocks, const TransferTable& table,
                    const BatchShading& shading, SampleValues& out) {
   const int n = int(hn::Lanes(D()));
@@ -304,6 +298,8 @@ HWY_AFTER_NAMESPACE();
 namespace topovol {
 namespace march {
 
+HWY_EXPORT(BatchLanes);
+HWY_EXPORT(TargetName);
 HWY_EXPORT(StepRun);
 HWY_EXPORT(EvaluateQueue);
 
@@ -315,7 +311,7 @@ void evaluateQueue(const SampleQueue& queue, const BatchBlocks& blocks, const Tr
 }
 
 namespace {
-std::atomic<bool> batches{true};
+std::atomic<int> forced{-1};  // setSimdTarget's choice: -1 none made, 0 no batches, 1 batches
 
 // The instruction sets compiled in that this machine runs, best first, with their Highway bits
 // (taken before any choice narrows what Highway reports).
@@ -329,7 +325,14 @@ const std::vector<std::pair<std::string, int64_t>>& targetsHere() {
 }
 }  // namespace
 
-bool batchesOn() { return batches.load(std::memory_order_relaxed); }
+// By default batches run where the best target holds all eight samples in one vector of doubles
+// (AVX-512): with four lanes (AVX2) they were no faster than the per-sample loop (README, "Renderer").
+bool batchesOn() {
+  const int choice = forced.load(std::memory_order_relaxed);
+  if (choice >= 0) return choice;
+  static const bool wide = HWY_DYNAMIC_DISPATCH(BatchLanes)() >= kBatchSamples;
+  return wide;
+}
 
 }  // namespace march
 
@@ -339,17 +342,19 @@ std::vector<std::string> simdTargets() {
   return names;
 }
 
+std::string simdTarget() { return march::batchesOn() ? HWY_DYNAMIC_DISPATCH(march::TargetName)() : "none"; }
+
 void setSimdTarget(const std::string& name) {
   const auto& targets = march::targetsHere();
   if (name.empty() || name == "none") {
     hwy::SetSupportedTargetsForTest(0);  // (0: what the machine supports)
-    march::batches = name.empty();
+    march::forced = name.empty() ? -1 : 0;
     return;
   }
   for (const auto& [target, bits] : targets)
     if (target == name) {
       hwy::SetSupportedTargetsForTest(bits);
-      march::batches = true;
+      march::forced = 1;
       return;
     }
   std::string known;

@@ -39,8 +39,8 @@ struct SampleRun {
 struct RunSamples {
   int count = 0;
   uint32_t visible = 0;
-  alignas(64) std::array<float, kBatchSamples> qx, qy, qz;
-  std::array<int32_t, kBatchSamples> leaf;
+  alignas(64) std::array<float, kBatchSamples> qx{}, qy{}, qz{};
+  std::array<int32_t, kBatchSamples> leaf{};
 };
 
 void stepRun(const SampleRun& run, RunSamples& out);
@@ -49,10 +49,10 @@ void stepRun(const SampleRun& run, RunSamples& out);
 struct SampleQueue {
   int count = 0;
   uint32_t table = 0;
-  alignas(64) std::array<float, kBatchSamples> qx, qy, qz;  // in their leaf's block
-  std::array<int32_t, kBatchSamples> leaf;
-  std::array<int64_t, kBatchSamples> k;        // the sample's index on the ray
-  std::array<int64_t, kBatchSamples> samples;  // the ray's sample count once it was taken
+  alignas(64) std::array<float, kBatchSamples> qx{}, qy{}, qz{};  // in their leaf's block
+  std::array<int32_t, kBatchSamples> leaf{};
+  std::array<int64_t, kBatchSamples> k{};        // the sample's index on the ray
+  std::array<int64_t, kBatchSamples> samples{};  // the ray's sample count once it was taken
 };
 
 // The pool's value blocks (one of the two arrays; bytes with kBlockSlack readable bytes past them),

@@ -224,7 +224,7 @@ void shippedTable(const Options& o, const std::string& name) {
     return out + ")";
   };
   const bool vtk = vtkShaded.front() > 0;
-  const std::string simd = o.simd.empty() ? simdTargets().front() : o.simd;
+  const std::string simd = simdTarget();
   std::printf("%-9s %4dpx  as shipped (step %.2g, %s, %s boundaries%s): ours %6.1f ms (%5.1f Ms/s; %s, per-sample "
               "loop %6.1f ms: %.2fx)",
               name.c_str(), o.sizes.front(), shipped.render.step, shipped.render.shading ? "shaded" : "unshaded",

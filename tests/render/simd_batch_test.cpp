@@ -46,7 +46,15 @@ TEST_CASE("the machine runs at least the scalar target and one SIMD target", "[r
   INFO("targets: " << targets.size());
   CHECK(targets.size() >= 2);
   CHECK_THROWS_AS(setSimdTarget("no such target"), std::invalid_argument);
+  for (const std::string& target : targets) {
+    setSimdTarget(target);
+    CHECK(simdTarget() == target);
+  }
+  setSimdTarget("none");
+  CHECK(simdTarget() == "none");
   setSimdTarget("");
+  // (The best where it holds eight lanes of doubles, else the per-sample loop.)
+  CHECK((simdTarget() == targets.front() || simdTarget() == "none"));
 }
 
 TEST_CASE("SIMD batches give the per-sample loop's bits under every instruction set", "[render][simd]") {
