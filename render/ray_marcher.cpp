@@ -174,21 +174,24 @@ bool compositeQueue(const MarchScene& scene, RayState& r, const march::SampleQue
 }
 
 // Takes a run's samples (all in leaves of table `table`): counts them, queues those that may be
-// visible (reading the queue when it is full) and leaves r.k at the last. True if the ray turned
-// opaque at a queued one.
+// visible (reading the queue when it is full) and leaves r.k and r.last at the last. True if the
+// ray turned opaque at a queued one (then compositeQueue left the ray at that one).
 template <bool exact, class Flush>
 bool queueRun(RayState& r, const march::RunSamples& lanes, uint32_t table, march::SampleQueue& queue,
               int64_t& samples, Flush&& flush) {
   const int64_t first = r.k;
-  for (int j = 0; j < lanes.count; ++j) {
-    r.k = first + j;
-    ++samples;
-    const std::array<float, 3> q{lanes.qx[j], lanes.qy[j], lanes.qz[j]};
-    if constexpr (exact) r.last.set(r.k, table, NAN, q, lanes.leaf[j], kSegmentNotRead);  // (a queued one's value: flush)
-    if (!(lanes.visible >> j & 1)) continue;
-    const int i = queue.count++;
-    queue.qx[i] = q[0], queue.qy[i] = q[1], queue.qz[i] = q[2];
-    queue.leaf[i] = lanes.leaf[j], queue.k[i] = r.k, queue.samples[i] = samples, queue.table = table;
+  const int last = lanes.count - 1;
+  // (A queued sample's value is filled in when the queue is read.)
+  if constexpr (exact)
+    r.last.set(first + last, table, NAN, {lanes.qx[last], lanes.qy[last], lanes.qz[last]}, lanes.leaf[last],
+               kSegmentNotRead);
+  const int64_t before = samples;
+  samples += lanes.count;
+  r.k = first + last;
+  for (uint32_t visible = lanes.visible; visible; visible &= visible - 1) {
+    const int j = int(__builtin_ctz(visible)), i = queue.count++;
+    queue.qx[i] = lanes.qx[j], queue.qy[i] = lanes.qy[j], queue.qz[i] = lanes.qz[j];
+    queue.leaf[i] = lanes.leaf[j], queue.k[i] = first + j, queue.samples[i] = before + j + 1, queue.table = table;
     if (queue.count == march::kBatchSamples && flush()) return true;
   }
   return false;
