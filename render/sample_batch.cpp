@@ -2,8 +2,8 @@
 // foreach_target) and dispatched at run time. Every lane repeats the per-sample loop's operations
 // (render/ray_sample.h, lighting.h, transfer_table.h) in their order and precision, without fused
 // multiply-adds (this file is built with -ffp-contract=off), so each instruction set gives the same
-// bits; the rare branches (the lookup's exact opacity, gradients by six reads near a block's faces,
-// a specular power that is not whole) call the scalar code for their lanes.
+// bits; per lane they call the scalar code for the table's entries (interpolate) and the rare
+// branches (gradients by six reads near a block's faces, a specular power that is not whole).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "render/sample_batch.cpp"
 #include <hwy/foreach_target.h>  // (includes this file again, once per target)
@@ -132,10 +132,9 @@ std::pair<VF, VF> lightingOf(const std::array<VD, 3>& g, const BatchShading& s, 
   return {hn::IfThenElse(lit, diffuse, hn::Set(DF(), 1.0f)), hn::IfThenElseZero(lit, specular)};
 }
 
-// The table's lookup() for `count` lanes into out[first...]: where the values fall in the entries
-// over the lanes, then per lane its two entries (16 bytes each, read whole rather than gathered
-// channel by channel) interpolated, or lookup() itself where they reach its exact branch.
-void lookupAt(const TransferTable& table, VF value, int count, const float* values, Rgba* out) {
+// The table's lookup() for `count` lanes into out[]: where the values fall in the entries over
+// the lanes, then each lane's entries interpolated.
+void lookupAt(const TransferTable& table, VF value, int count, Rgba* out) {
   const TransferTable::Layout t = table.layout();
   VD x = hn::Mul(hn::Sub(hn::PromoteTo(D(), value), hn::Set(D(), t.lo)), hn::Set(D(), t.scale));
   x = hn::IfThenElse(hn::Gt(x, hn::Zero(D())), hn::IfThenElse(hn::Lt(x, hn::Set(D(), t.last)), x, hn::Set(D(), t.last)),
@@ -145,17 +144,7 @@ void lookupAt(const TransferTable& table, VF value, int count, const float* valu
   alignas(64) std::array<int32_t, kBatchSamples> entry;
   hn::StoreU(hn::DemoteTo(DF(), hn::Sub(x, whole)), DF(), fraction.data());
   hn::StoreU(hn::DemoteTo(DI(), whole), DI(), entry.data());
-  for (int l = 0; l < count; ++l) {
-    const float* a = t.entries + 4 * int64_t(entry[l]);
-    const float* b = a + 4;
-    if (std::max(a[3], b[3]) >= t.exactFrom) {
-      out[l] = table.lookup(values[l]);
-      continue;
-    }
-    const float f = fraction[l];
-    for (int c = 0; c < 3; ++c) out[l].rgb[c] = a[c] * (1 - f) + b[c] * f;
-    out[l].alpha = a[3] * (1 - f) + b[3] * f;
-  }
+  for (int l = 0; l < count; ++l) out[l] = table.interpolate(entry[l], fraction[l]);
 }
 
 // The run's samples `first` on, a vector of them; false once the run has ended (at the first lane
@@ -236,7 +225,7 @@ void evaluateLanes(const SampleQueue& queue, const BatchBlocks& blocks, const Tr
                                  hn::Set(DI(), queue.leaf[0]));
   const VF value = trilinearAt(blocks, cellAt(leaf, q[0], q[1], q[2], blocks));
   hn::StoreU(value, DF(), &out.value[first]);
-  lookupAt(table, value, count, &out.value[first], &out.color[first]);
+  lookupAt(table, value, count, &out.color[first]);
   bool anyShown = false;
   for (int l = 0; l < count; ++l) anyShown |= out.color[first + l].alpha > 0;
   if (!shading.on || !anyShown) return;

@@ -17,7 +17,6 @@ class TransferTable {
     std::array<float, 3> rgb;
     float alpha;  // corrected for the step
   };
-  static_assert(sizeof(Entry) == 4 * sizeof(float), "layout() reads the entries as floats");
   static constexpr float kExactAbove = 0.9f;
 
  public:
@@ -32,7 +31,10 @@ class TransferTable {
   Rgba lookup(double value) const {
     const double x = position(value);
     const int i = static_cast<int>(x);
-    const float f = static_cast<float>(x - i);
+    return interpolate(i, static_cast<float>(x - i));
+  }
+  // lookup() once the value's place in the entries is known: entry i and the fraction f past it.
+  Rgba interpolate(int i, float f) const {
     const Entry& a = entries_[i];
     const Entry& b = entries_[i + 1];
     Rgba out;
@@ -48,15 +50,12 @@ class TransferTable {
     return out;
   }
 
-  // What a vectorized lookup() reads: the entries as four floats each (linear colour, corrected
-  // opacity), where values fall in them (position()), and the least opacity from which lookup()
-  // may take its exact branch (a lane whose two entries reach it asks lookup() itself).
+  // Where values fall in the entries (position(): (value - lo) * scale, clamped to [0, last]), for
+  // a vectorized lookup() that then calls interpolate().
   struct Layout {
-    const float* entries;
     double lo, scale, last;
-    float exactFrom;
   };
-  Layout layout() const { return {entries_.front().rgb.data(), lo_, scale_, last_, exactFrom_}; }
+  Layout layout() const { return {lo_, scale_, last_}; }
 
   // Whether lookup() gives opacity 0 for every value in [lo, hi]: a region whose values all lie
   // there is invisible and need not be marched. O(1).

@@ -1,8 +1,8 @@
 // The SIMD sample batches against the per-sample loop: under every instruction set this machine
 // runs (each forced in turn), the image is the same bits as with batches off, for byte and float
 // blocks, both boundary rules, shading with whole and fractional specular powers, hidden segments,
-// two tables, steps from a third of a voxel to several, skipping on and off; and on real scans as
-// shipped.
+// two tables (one reaching opacity 1), steps from a third of a voxel to several, skipping on and
+// off; and on real scans as shipped.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -72,7 +72,9 @@ TEST_CASE("SIMD batches give the per-sample loop's bits under every instruction 
           const Segmented seg = segment(*v, s);
           const uint32_t peak = peakSegment(seg.segmentation);
           s.hidden = {peak};
-          SegmentGroup sharp{"sharp", {}, ramp(range[0] + 0.4 * (range[1] - range[0]), range[1], 0.9)};
+          // (Up to opacity 1: the table's exact branch near it.)
+          const double span = range[1] - range[0];
+          SegmentGroup sharp{"sharp", {}, ramp(range[0] + 0.1 * span, range[0] + 0.4 * span, 1.0)};
           for (uint32_t id = 0; id < seg.segmentation.segments.size(); ++id)
             if (id != peak && id % 2) sharp.segments.push_back(id);
           s.groups = {sharp};
