@@ -10,7 +10,6 @@
 #include <hwy/highway.h>
 
 #include "render/ray_sample.h"
-#include "render/visible_cells.h"
 #include "render/sample_batch.h"
 
 HWY_BEFORE_NAMESPACE();

@@ -27,10 +27,14 @@ SCENE = os.path.join(SOURCE, "scenes", "default.json")
 WINDOW_ENV = dict(os.environ)
 if WINDOW_ENV.get("TOPOVOL_SANITIZED"):
     WINDOW_ENV["ASAN_OPTIONS"] = WINDOW_ENV.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
+# How long one run of the window may take before it counts as hung: the whole check takes 4-5
+# minutes under the sanitizers on a quiet 2-core host, and on a CI run at load 6 its first script
+# alone passed 300 s.
+TIMEOUT = 1200 if WINDOW_ENV.get("TOPOVOL_SANITIZED") else 300
 
 
 def run(*args):
-    p = subprocess.run([*map(str, args)], capture_output=True, text=True, timeout=300, env=WINDOW_ENV)
+    p = subprocess.run([*map(str, args)], capture_output=True, text=True, timeout=TIMEOUT, env=WINDOW_ENV)
     if p.returncode != 0:
         sys.exit(f"{' '.join(map(str, args))}: exit {p.returncode}\n{p.stdout}\n{p.stderr}")
     return p
@@ -100,7 +104,7 @@ def view_script(work, name, arguments, steps, status=0):
             f.write(steps)
     p = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", *map(str, arguments),
                         "--script", script, "--width", "640", "--height", "400"],
-                       capture_output=True, text=True, timeout=300, env=WINDOW_ENV)
+                       capture_output=True, text=True, timeout=TIMEOUT, env=WINDOW_ENV)
     if p.returncode != status:
         sys.exit(f"view {arguments} {name}: exit {p.returncode}, expected {status}\n{p.stdout}\n{p.stderr}")
     return p
