@@ -1,10 +1,11 @@
-// The costly part of the marcher's samples, eight at a time: a ray's visible point samples in
-// leaves whose voxels all take one table wait in a queue (the cheap ones, skipped by their voxel
-// cell's bit, do not) and are then read together: trilinear values, table lookups and Blinn-Phong
-// lighting over SIMD lanes (Google Highway, dispatched at run time to the best instruction set
-// this machine has). Each lane repeats the per-sample loop's operations in their order and
-// precision, so that the image is the same bits under every instruction set (internal to
-// render/ray_marcher.cpp, which composites the queue in order).
+// The marcher's samples eight at a time over SIMD lanes (Google Highway, dispatched at run time to
+// the best instruction set this machine has), where a ray's point samples lie in leaves whose
+// voxels all take one table: stepRun places the next eight (position, leaf, block position, voxel
+// cell bit); those that may be visible wait in a queue, and evaluateQueue reads eight of them
+// together (trilinear values, table lookups, Blinn-Phong lighting). Each lane repeats the
+// per-sample loop's operations in their order and precision, so that the image is the same bits
+// under every instruction set (internal to render/ray_marcher.cpp, which composites the queue in
+// order).
 #pragma once
 
 #include <array>
