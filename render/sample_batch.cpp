@@ -10,6 +10,7 @@
 #include <hwy/highway.h>
 
 #include "render/ray_sample.h"
+#include "render/visible_cells.h"
 #include "render/sample_batch.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -148,8 +149,7 @@ void lookupAt(const TransferTable& table, VF value, int count, Rgba* out) {
 
 // The run's samples `first` on, a vector of them; false once the run has ended (at the first lane
 // outside it). Positions over the lanes; then per lane its leaf (that of its nearest voxel, as
-// nearestVoxel and leafOf find it), whether that leaf takes the run's table, and its voxel cell's
-// bit (as mayBeVisible).
+// nearestVoxel and leafOf find it), whether that leaf takes the run's table, and mayBeVisible.
 bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
   const D d;
   const DI di;
@@ -172,32 +172,22 @@ bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
   }
   const VI region = hn::Add(c[0], hn::Mul(hn::Set(di, int32_t(run.leafDims[0])),
                                           hn::Add(c[1], hn::Mul(hn::Set(di, int32_t(run.leafDims[1])), c[2]))));
-  // The voxel cell within the leaf (mayBeVisible's index; outside its range: may be visible).
-  const VI shift = hn::Set(di, 1 - run.border), cells = hn::Set(di, kCornerCells);
-  const VI x = hn::Add(hn::ConvertTo(di, q[0]), shift), y = hn::Add(hn::ConvertTo(di, q[1]), shift),
-           z = hn::Add(hn::ConvertTo(di, q[2]), shift);
-  auto outside = hn::Or(hn::Or(hn::Lt(q[0], hn::Zero(DF())), hn::Lt(q[1], hn::Zero(DF()))), hn::Lt(q[2], hn::Zero(DF())));
-  for (const VI& axis : {x, y, z})
-    outside = hn::Or(outside, hn::RebindMask(DF(), hn::Or(hn::Lt(axis, hn::Zero(di)),
-                                                            hn::Gt(axis, hn::Set(di, kCornerCells - 1)))));
-  alignas(64) std::array<int32_t, kBatchSamples> regions, bit;
+  alignas(64) std::array<int32_t, kBatchSamples> regions;
   hn::StoreU(region, di, regions.data());
-  hn::StoreU(hn::Add(x, hn::Mul(cells, hn::Add(y, hn::Mul(cells, z)))), di, bit.data());
   hn::StoreU(q[0], DF(), &out.qx[first]), hn::StoreU(q[1], DF(), &out.qy[first]), hn::StoreU(q[2], DF(), &out.qz[first]);
-  uint8_t inBits = 0, outsideBits = 0;
+  uint8_t inBits = 0;
   hn::StoreMaskBits(DF(), in, &inBits);
-  hn::StoreMaskBits(DF(), outside, &outsideBits);
   int l = 0;
   for (int32_t lastRegion = -1, leaf = -1; l < n && (inBits >> l & 1); ++l) {
     if (regions[l] != lastRegion) {  // (neighbouring samples mostly share a leaf)
       lastRegion = regions[l], leaf = run.leafIndex[lastRegion];
       if (leaf < 0 || run.tableOfLeaf[leaf] != run.table) break;
     }
-    out.leaf[first + l] = leaf;
-    const unsigned i = unsigned(bit[l]);
-    const bool visible = !run.visibleCells || (outsideBits >> l & 1) ||
-                         (run.visibleCells[int64_t(leaf) * kUniformWords + (i >> 6)] >> (i & 63) & 1);
-    out.visible |= uint32_t(visible) << (first + l);
+    const int j = first + l;
+    out.leaf[j] = leaf;
+    const bool visible = !run.visibleCells || mayBeVisible(run.visibleCells + int64_t(leaf) * kUniformWords,
+                                                           run.border, out.qx[j], out.qy[j], out.qz[j]);
+    out.visible |= uint32_t(visible) << j;
   }
   out.count = first + l;
   return l == n;
