@@ -7,6 +7,9 @@ add_subdirectory(grids)
 add_library(topovol_render STATIC
   brick_bvh.cpp
   image.cpp
+  medium.cpp
+  path_scene.cpp
+  path_tracer.cpp
   ray_marcher.cpp
   renderer.cpp
   sample_batch.cpp

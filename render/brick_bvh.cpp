@@ -175,6 +175,18 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   rtcIntersect8(valid, impl_->scene, &context.base, &rays);
 }
 
+void spansOf(std::vector<LeafHit>& hits, std::vector<std::array<double, 2>>& spans) {
+  spans.clear();
+  std::sort(hits.begin(), hits.end(), [](const LeafHit& a, const LeafHit& b) {
+    return a.enter != b.enter ? a.enter < b.enter : a.leaf < b.leaf;
+  });
+  for (const LeafHit& h : hits)
+    if (!spans.empty() && h.enter <= spans.back()[1])
+      spans.back()[1] = std::max(spans.back()[1], double(h.exit));
+    else
+      spans.push_back({h.enter, h.exit});
+}
+
 void RayHits::add(uint32_t leaf, float enter, float exit) {
   if (const LeafHit* found = find(leaf)) {
     LeafHit& c = leaves[size_t(found - leaves.data())];

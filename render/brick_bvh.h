@@ -45,6 +45,9 @@ class RayHits {
   std::array<uint8_t, kSlots> slot_{};  // where the latest such leaf is in `leaves` (when it fits)
 };
 
+// The collected leaves' intervals (sorted in place) as sorted, disjoint spans of the ray.
+void spansOf(std::vector<LeafHit>& hits, std::vector<std::array<double, 2>>& spans);
+
 constexpr int kPacketSize = 8;  // rays traced together (Embree's 8-wide packets)
 
 // Up to kPacketSize rays to collect together; inactive lanes are skipped.

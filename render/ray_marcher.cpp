@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "render/ray_clip.h"
 #include "render/ray_sample.h"
 #include "render/sample_batch.h"
 #include "render/segment_rule.h"
@@ -26,33 +27,6 @@ using namespace march;
 inline bool insideBlock(const std::array<float, 3>& q, int side, int reach) {
   const float first = float(reach - 1), last = float(side - 1 - reach);
   return q[0] > first && q[0] < last && q[1] > first && q[1] < last && q[2] > first && q[2] < last;
-}
-
-// The slab intersection of a ray with the volume's index-space box [-0.5, dims - 0.5].
-bool clipToVolume(const Vec3& org, const Vec3& dir, const std::array<int64_t, 3>& dims, double& t0, double& t1) {
-  t0 = 0;
-  t1 = INFINITY;
-  for (int a = 0; a < 3; ++a) {
-    const double lo = -0.5, hi = double(dims[a]) - 0.5;
-    if (dir[a] == 0) {
-      if (org[a] < lo || org[a] > hi) return false;
-      continue;
-    }
-    double ta = (lo - org[a]) / dir[a], tb = (hi - org[a]) / dir[a];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  return t0 < t1;
-}
-
-// Whether Embree can take the ray in float (its limit is 1.8e18 on every coordinate): one it cannot
-// (a camera far beyond kMaxCameraCoordinate, which scene files refuse) is not traced.
-bool fitsFloatRay(const Vec3& org, const Vec3& dir, double t1) {
-  constexpr double kLimit = 1e18;
-  for (int a = 0; a < 3; ++a)
-    if (!(std::abs(org[a]) < kLimit && std::abs(dir[a]) < kLimit)) return false;
-  return t1 < kLimit;
 }
 
 Lighting lightingAt(const Vec3& gradient, const Vec3& halfway, const MarchSettings& s) {
@@ -105,19 +79,6 @@ struct LeafRegion {
     return in;
   }
 };
-
-// The collected leaves as sorted, disjoint spans to march.
-void spansOf(std::vector<LeafHit>& hits, std::vector<std::array<double, 2>>& spans) {
-  spans.clear();
-  std::sort(hits.begin(), hits.end(), [](const LeafHit& a, const LeafHit& b) {
-    return a.enter != b.enter ? a.enter < b.enter : a.leaf < b.leaf;
-  });
-  for (const LeafHit& h : hits)
-    if (!spans.empty() && h.enter <= spans.back()[1])
-      spans.back()[1] = std::max(spans.back()[1], double(h.exit));
-    else
-      spans.push_back({h.enter, h.exit});
-}
 
 // The leaf a ray's samples are in, and what reading it needs: consecutive samples mostly share one.
 template <class T> struct LeafCursor {

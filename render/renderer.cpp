@@ -6,12 +6,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
 #include "render/brick_bvh.h"
 #include "render/grids/segment_volume.h"
+#include "render/path_tracer.h"
 #include "render/pixel_ray.h"
 #include "render/ray_marcher.h"
 #include "render/scene/scene.h"
@@ -93,16 +95,21 @@ BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tabl
 
 using Pixels = std::array<std::array<int, 2>, kPacketSize>;  // x, y
 
+void addCounts(const MarchScratch& s, PassStats& stats) { stats.samples += s.samples, stats.leaves += s.leaves; }
+void addCounts(const PathScratch& s, PassStats& stats) { stats.samples += s.collisions, stats.capped += s.capped; }
+
 // Calls shade(pixels, n, scratch) for every block of n <= kPacketSize pixels (4 wide, 2 high: rays
 // that stay close together, as Embree's packets like) of a width x height image, in parallel over
-// tiles.
-template <class F> PassStats forEachPacket(int width, int height, const std::atomic<bool>* cancel, F&& shade) {
-  std::atomic<int64_t> samples{0}, leaves{0};
+// tiles, each with its Scratch (MarchScratch or PathScratch).
+template <class Scratch, class F>
+PassStats forEachPacket(int width, int height, const std::atomic<bool>* cancel, F&& shade) {
+  PassStats stats;
+  std::mutex counting;
   tbb::parallel_for(
       tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
       [&](const tbb::blocked_range2d<int>& r) {
         if (cancel && cancel->load(std::memory_order_relaxed)) return;
-        MarchScratch scratch;
+        Scratch scratch;
         for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += 2)
           for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kPacketSize / 2) {
             Pixels pixels;
@@ -111,14 +118,11 @@ template <class F> PassStats forEachPacket(int width, int height, const std::ato
               for (int x = x0; x < std::min(x0 + kPacketSize / 2, r.cols().end()); ++x) pixels[n++] = {x, y};
             shade(pixels, n, scratch);
           }
-        samples += scratch.samples;
-        leaves += scratch.leaves;
+        const std::lock_guard<std::mutex> lock(counting);
+        addCounts(scratch, stats);
       },
       tbb::simple_partitioner());
-  PassStats stats;
   stats.rays = int64_t(width) * height;
-  stats.samples = samples;
-  stats.leaves = leaves;
   stats.cancelled = cancel && cancel->load();
   return stats;
 }
@@ -200,6 +204,9 @@ struct Renderer::State {
   std::vector<uint64_t> visibleCells;    // VisibleSpace::voxelCellBits for tableOfLeaf and the functions below
   std::vector<TransferFunction> visibleFor;
   MarchScene march;
+  bool pathMode = false;  // passes trace paths (render.mode "path") through `path`
+  std::vector<TransferTable> pathTables;
+  PathScene path;
   Camera camera;
   int width = 0, height = 0;
   Image sum, pass, preview;
@@ -292,6 +299,8 @@ void Renderer::setScene(const Scene& scene) {
                r.classification == RenderSettings::Classification::Preintegrated, float(r.step));
   st.bvh->setVisible(shownSegments(scene, st.segmentCount));
   st.march.settings = marchSettings(r, st.minSpacing);
+  st.pathMode = r.mode == RenderSettings::Mode::Path;
+  if (st.pathMode) st.path = pathScene(st.march, tables.functions, st.lo, st.hi, st.minSpacing, r, st.pathTables);
   st.setPreview(tables.functions, r.step);
   st.camera = scene.camera ? *scene.camera : st.framed;
   st.setImageSize(r.width, r.height);
@@ -381,7 +390,7 @@ PassStats Renderer::renderPreview() {
   State& st = *state_;
   const auto start = std::chrono::steady_clock::now();
   const PinholeCamera camera(st.camera, st.width, st.height);
-  PassStats stats = forEachPacket(
+  PassStats stats = forEachPacket<MarchScratch>(
       st.preview.width, st.preview.height, nullptr, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
         std::array<Vec3, kPacketSize> dirs;
         std::array<double, kPacketSize> offsets;
@@ -406,7 +415,7 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
   const PinholeCamera camera(st.camera, st.width, st.height);
   const int pass = st.passes + 1;
   // Into a pass buffer first, so that a cancelled pass leaves the running mean untouched.
-  PassStats stats = forEachPacket(st.width, st.height, cancel, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
+  auto march = [&](const Pixels& pixels, int n, MarchScratch& scratch) {
     std::array<Vec3, kPacketSize> dirs;
     std::array<double, kPacketSize> offsets;
     std::array<std::array<float, 3>, kPacketSize> colors;
@@ -418,7 +427,18 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
     marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
     for (int i = 0; i < n; ++i)
       std::copy(colors[i].begin(), colors[i].end(), st.pass.pixel(pixels[i][0], pixels[i][1]));
-  });
+  };
+  auto trace = [&](const Pixels& pixels, int n, PathScratch& scratch) {
+    for (int i = 0; i < n; ++i) {
+      const auto [x, y] = pixels[i];
+      const PixelRay ray = pixelRay(camera, st.width, x, y, pass);
+      const std::array<float, 3> c =
+          tracePath(st.path, camera.eye(), ray.direction, uint64_t(y) * uint64_t(st.width) + uint64_t(x), pass, scratch);
+      std::copy(c.begin(), c.end(), st.pass.pixel(x, y));
+    }
+  };
+  PassStats stats = st.pathMode ? forEachPacket<PathScratch>(st.width, st.height, cancel, trace)
+                                : forEachPacket<MarchScratch>(st.width, st.height, cancel, march);
   if (!stats.cancelled) {
     for (size_t i = 0; i < st.sum.rgb.size(); ++i) st.sum.rgb[i] += st.pass.rgb[i];
     st.passes = pass;

@@ -31,8 +31,9 @@ constexpr int kBuildStages = 4;
 struct PassStats {
   double seconds = 0;
   int64_t rays = 0;
-  int64_t samples = 0;  // taken inside shown segments
+  int64_t samples = 0;  // taken inside shown segments (paths: tentative collisions)
   int64_t leaves = 0;   // leaves with visible bricks the rays crossed
+  int64_t capped = 0;   // paths stopped at their collision cap (kMostCollisions)
   bool cancelled = false;
 };
 

@@ -152,6 +152,14 @@ bool TransferTable::transparentOver(double lo, double hi) const {
   return opaqueBefore_[last + 1] - opaqueBefore_[first] == 0;
 }
 
+float TransferTable::maxOpacityOver(double lo, double hi) const {
+  const double end = position(hi);
+  const int first = static_cast<int>(position(lo)), last = static_cast<int>(end) + (static_cast<int>(end) < end);
+  float most = 0;
+  for (int i = first; i <= last; ++i) most = std::max(most, entries_[i].alpha);
+  return most;
+}
+
 void TransferTable::transparentOver(const float* lo, const float* hi, int n, bool* out) const {
   const float base = float(lo_), scale = float(scale_), end = float(last_) + 1;
   for (int i = 0; i < n; ++i) {

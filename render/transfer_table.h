@@ -64,6 +64,10 @@ class TransferTable {
   // false where rounding leaves it in doubt (an entry of slack at each end): a true is always right.
   void transparentOver(const float* lo, const float* hi, int n, bool* out) const;
 
+  // The most opacity lookup() gives a value in [lo, hi]: the greatest of the entries around it
+  // (interpolation never exceeds them). O(entries in the range).
+  float maxOpacityOver(double lo, double hi) const;
+
   // Pre-integrated classification (Engel et al. 2001): a step `lengthVoxels` long along which the
   // value runs linearly from `front` to `back`, integrated over the values between, from integral
   // functions of the value (no 2D table, so any length: a step split at a boundary keeps its

@@ -52,24 +52,32 @@ int runRender(const RenderOptions& o, Progress& progress) {
   const PassStats preview = renderer.renderPreview();
   progress.begin("rendering", scene.render.passes, "passes");
   std::vector<double> passSeconds;
-  int64_t samples = 0, leaves = 0;
+  int64_t samples = 0, leaves = 0, capped = 0;
   for (int p = 0; p < scene.render.passes; ++p) {
     const PassStats s = renderer.renderPass();
     passSeconds.push_back(s.seconds);
     samples += s.samples;
     leaves += s.leaves;
+    capped += s.capped;
     progress.advance(1);
   }
   progress.begin("writing the image");
   writeImage(renderer.image(), o.output);
   progress.pause();
   const double perPass = median(passSeconds);
-  std::cout << "render    " << scene.render.width << "x" << scene.render.height << ", step " << scene.render.step
-            << ", preview " << std::setprecision(1) << 1e3 * preview.seconds << " ms, " << scene.render.passes
-            << " passes, median " << 1e3 * perPass << " ms/pass, " << std::setprecision(1)
-            << double(samples) / scene.render.passes / std::max(perPass, 1e-9) / 1e6 << " M samples/s, "
-            << double(leaves) / scene.render.passes / (double(scene.render.width) * scene.render.height)
-            << " leaves/ray\n";
+  const double rate = double(samples) / scene.render.passes / std::max(perPass, 1e-9) / 1e6;
+  std::cout << "render    " << scene.render.width << "x" << scene.render.height << ", preview " << std::setprecision(1)
+            << 1e3 * preview.seconds << " ms, " << scene.render.passes << " passes, median " << 1e3 * perPass
+            << " ms/pass, ";
+  if (scene.render.mode == RenderSettings::Mode::Path) {
+    std::cout << "paths, " << rate << " M collisions/s";
+    if (capped > 0) std::cout << ", " << capped << " path(s) stopped at the collision cap";
+    std::cout << "\n";
+  } else {
+    std::cout << "step " << scene.render.step << ", " << rate << " M samples/s, "
+              << double(leaves) / scene.render.passes / (double(scene.render.width) * scene.render.height)
+              << " leaves/ray\n";
+  }
   std::cout << "wrote     " << o.output << "\n";
   return kExitOk;
 }

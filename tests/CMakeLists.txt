@@ -40,6 +40,7 @@ room_tests(render topovol_render
   render/brick_bvh_test.cpp
   render/lighting_test.cpp
   render/pick_test.cpp
+  render/path_tracer_test.cpp
   render/preintegrated_test.cpp
   render/ray_sample_test.cpp
   render/renderer_test.cpp

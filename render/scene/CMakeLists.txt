@@ -6,6 +6,7 @@ add_library(topovol_scene STATIC
   scene_data.cpp
   scene_defaults.cpp
   scene_edit.cpp
+  render_file.cpp
   scene_file.cpp
   scene_segments.cpp
   transfer_function.cpp

@@ -59,7 +59,24 @@ struct Light {
   double ambient = 0.3, diffuse = 0.7, specular = 0.2, shininess = 32;
 };
 
+// Light transport for render.mode "path" (render/path_tracer.h). Radiances and irradiances are
+// linear RGB; the sun shines along render.light.direction.
+struct PathSettings {
+  int maxBounces = 4;        // scattering events a path continues past; 0: single scattering
+  double densityScale = 1;   // extinction = densityScale * -ln(1 - opacity) per voxel
+  std::array<double, 3> sun{2.5, 2.5, 2.5};  // irradiance on a plane facing it
+  double sunRadiusDegrees = 0.27;            // angular radius (0: a point at infinity)
+  // The sky: radiance along +z (top) to -z (bottom), linear between in the direction's z.
+  std::array<double, 3> skyTop{0.45, 0.5, 0.55}, skyBottom{0.1, 0.1, 0.1};
+  bool skyVisible = false;   // rays from the eye that leave see the sky (else the background)
+  bool operator==(const PathSettings&) const = default;
+};
+
 struct RenderSettings {
+  // march: emission-absorption marching with local shading (exact integral of the segment
+  // tables); path: the path tracer (scattering, shadows, sun and sky).
+  enum class Mode { March, Path } mode = Mode::March;
+  PathSettings path;
   int width = 512, height = 512;
   double step = 1.0;  // voxels
   int passes = 16;

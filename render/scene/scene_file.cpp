@@ -14,10 +14,15 @@
 //                "boundary": "exact" | "voxel", "classification": "point" | "preintegrated",
 //                "background": [0,0,0],
 //                "light": {"direction": [-1,-1,-1], "ambient": 0.3, "diffuse": 0.7,
-//                          "specular": 0.2, "shininess": 32}}
+//                          "specular": 0.2, "shininess": 32},
+//                "mode": "march" | "path",
+//                "path": {"max_bounces": 4, "density_scale": 1,
+//                         "sun": {"irradiance": [2.5,2.5,2.5], "angular_radius": 0.27},
+//                         "sky": {"top": [0.45,0.5,0.55], "bottom": [0.1,0.1,0.1], "visible": false}}}
 //   TF          {"opacity": [[value, opacity], ...], "color": NAME | [[value, r, g, b], ...],
-//                "color_range": [lo, hi]}   NAME: grayscale, viridis, cool-warm; a named map spans
-//                color_range, by default the opacity points' values. Colours are sRGB in [0, 1].
+//                "color_range": [lo, hi], "g": 0, "emission": 0}   NAME: grayscale, viridis,
+//                cool-warm; a named map spans color_range, by default the opacity points' values.
+//                Colours are sRGB in [0, 1]; the path tracer's radiances linear (PathSettings).
 //
 // Any other key, a wrong type or a value out of range is an error naming the file and the key.
 #include "render/scene/scene_description.h"
@@ -33,114 +38,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/scene/object_reader.h"
 #include "topology/base/base.h"
 
 namespace topovol {
 
-namespace {
-
-using nlohmann::json;
+using namespace scene_file;
 namespace fs = std::filesystem;
 
-// Reads one JSON object, remembering which keys were used so that finish() can refuse the rest.
-class ObjectReader {
- public:
-  ObjectReader(const json& object, std::string file, std::string where)
-      : object_(object), file_(std::move(file)), where_(std::move(where)) {
-    if (!object_.is_object()) fail(where_.empty() ? "the scene must be a JSON object" : where_ + " must be an object");
-  }
-
-  [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
-  std::string keyPath(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
-  bool has(const std::string& key) const { return object_.contains(key); }
-
-  const json& raw(const std::string& key) {
-    used_.insert(key);
-    if (!object_.contains(key)) fail("missing " + keyPath(key));
-    return object_.at(key);
-  }
-  ObjectReader object(const std::string& key) { return ObjectReader(raw(key), file_, keyPath(key)); }
-
-  double number(const std::string& key, double fallback, double lo, double hi) {
-    if (!has(key)) return fallback;
-    const json& v = raw(key);
-    if (!v.is_number()) fail(keyPath(key) + " must be a number");
-    const double x = v.get<double>();
-    if (!(x >= lo && x <= hi))
-      fail(keyPath(key) + " must be between " + format(lo) + " and " + format(hi) + " (got " + format(x) + ")");
-    return x;
-  }
-  int integer(const std::string& key, int fallback, int lo, int hi) {
-    if (!has(key)) return fallback;
-    const json& v = raw(key);
-    if (!v.is_number_integer()) fail(keyPath(key) + " must be a whole number");
-    // Compared as a double: an unsigned 2^63 must not read as a negative int64 (the message shows the text).
-    const double x = v.get<double>();
-    if (x < lo || x > hi)
-      fail(keyPath(key) + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
-           v.dump() + ")");
-    return static_cast<int>(v.get<int64_t>());
-  }
-  bool boolean(const std::string& key, bool fallback) {
-    if (!has(key)) return fallback;
-    const json& v = raw(key);
-    if (!v.is_boolean()) fail(keyPath(key) + " must be true or false");
-    return v.get<bool>();
-  }
-  std::string text(const std::string& key, const std::string& fallback) {
-    if (!has(key)) return fallback;
-    const json& v = raw(key);
-    if (!v.is_string()) fail(keyPath(key) + " must be a string");
-    return v.get<std::string>();
-  }
-  std::array<double, 3> vec3(const std::string& key, std::array<double, 3> fallback) {
-    if (!has(key)) return fallback;
-    const std::vector<double> v = numbers(raw(key), keyPath(key), 3);
-    return {v[0], v[1], v[2]};
-  }
-  // An array of numbers, of `count` entries if count > 0.
-  std::vector<double> numbers(const json& v, const std::string& path, std::size_t count) const {
-    if (!v.is_array() || (count > 0 && v.size() != count))
-      fail(path + " must be an array of " + (count > 0 ? std::to_string(count) + " " : "") + "numbers");
-    std::vector<double> out;
-    for (const json& x : v) {
-      if (!x.is_number() || !std::isfinite(x.get<double>())) fail(path + " must hold finite numbers");
-      out.push_back(x.get<double>());
-    }
-    return out;
-  }
-  std::vector<uint32_t> segmentIds(const std::string& key) {
-    std::vector<uint32_t> ids;
-    if (!has(key)) return ids;
-    const json& v = raw(key);
-    if (!v.is_array()) fail(keyPath(key) + " must be an array of segment ids");
-    for (const json& x : v) {
-      if (!x.is_number_integer() || x.get<int64_t>() < 0 || x.get<int64_t>() > UINT32_MAX)
-        fail(keyPath(key) + " must hold segment ids (whole numbers >= 0)");
-      ids.push_back(x.get<uint32_t>());
-    }
-    return ids;
-  }
-
-  // Refuses every key that was not read.
-  void finish() const {
-    for (const auto& [key, value] : object_.items())
-      if (!used_.count(key)) fail("unknown key " + keyPath(key));
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  static std::string format(double x) {
-    std::ostringstream s;
-    s << x;
-    return s.str();
-  }
-
-  const json& object_;
-  std::string file_, where_;
-  std::set<std::string> used_;
-};
+namespace {
 
 std::string resolvePath(const std::string& path, const std::string& sceneFile, const std::vector<std::string>& dirs) {
   if (fs::path(path).is_absolute()) return path;
@@ -215,38 +121,6 @@ VolumeSource readVolume(ObjectReader r, const std::vector<std::string>& dirs) {
   return v;
 }
 
-TransferFunction readTransferFunction(ObjectReader r) {
-  TransferFunction tf;
-  const json& opacity = r.raw("opacity");
-  if (!opacity.is_array()) r.fail(r.keyPath("opacity") + " must be an array of [value, opacity]");
-  for (std::size_t i = 0; i < opacity.size(); ++i) {
-    const auto p = r.numbers(opacity[i], r.keyPath("opacity") + "[" + std::to_string(i) + "]", 2);
-    tf.opacity.push_back({p[0], p[1]});
-  }
-  const json& color = r.raw("color");
-  if (color.is_string()) {
-    tf.colorMapName = color.get<std::string>();
-    std::array<double, 2> range{0, 1};
-    if (!tf.opacity.empty()) range = {tf.opacity.front().value, tf.opacity.back().value};
-    if (r.has("color_range")) {
-      const auto c = r.numbers(r.raw("color_range"), r.keyPath("color_range"), 2);
-      range = {c[0], c[1]};
-    }
-    if (!namedColorMap(tf.colorMapName, range[0], range[1], tf.color))
-      r.fail(r.keyPath("color") + ": unknown colour map '" + tf.colorMapName + "' (grayscale, viridis, cool-warm)");
-  } else if (color.is_array()) {
-    for (std::size_t i = 0; i < color.size(); ++i) {
-      const auto p = r.numbers(color[i], r.keyPath("color") + "[" + std::to_string(i) + "]", 4);
-      tf.color.push_back({p[0], {p[1], p[2], p[3]}});
-    }
-  } else {
-    r.fail(r.keyPath("color") + " must be a colour map name or an array of [value, r, g, b]");
-  }
-  if (const std::string e = validateTransferFunction(tf); !e.empty()) r.fail(r.keyPath("") + e);
-  r.finish();
-  return tf;
-}
-
 Scene readScene(const json& doc, const std::string& file, const std::vector<std::string>& dirs) {
   ObjectReader r(doc, file, "");
   Scene s;
@@ -309,40 +183,47 @@ Scene readScene(const json& doc, const std::string& file, const std::vector<std:
     s.render.height = i.integer("height", s.render.height, 1, 16384);
     i.finish();
   }
-  if (r.has("render")) {
-    ObjectReader o = r.object("render");
-    s.render.step = o.number("step", s.render.step, 1e-6, 1e6);
-    s.render.passes = o.integer("passes", s.render.passes, 1, 1 << 16);
-    s.render.shading = o.boolean("shading", s.render.shading);
-    s.render.termination = o.number("termination", s.render.termination, 1e-3, 1);
-    s.render.skipping = o.boolean("skipping", s.render.skipping);
-    const std::string boundary = o.text("boundary", "exact");
-    if (boundary != "voxel" && boundary != "exact")
-      o.fail(o.keyPath("boundary") + ": '" + boundary + "' is neither voxel nor exact");
-    s.render.boundary = boundary == "exact" ? RenderSettings::Boundary::Exact : RenderSettings::Boundary::Voxel;
-    const std::string classification = o.text("classification", "point");
-    if (classification != "point" && classification != "preintegrated")
-      o.fail(o.keyPath("classification") + ": '" + classification + "' is neither point nor preintegrated");
-    s.render.classification = classification == "preintegrated" ? RenderSettings::Classification::Preintegrated
-                                                                : RenderSettings::Classification::Point;
-    s.render.background = o.vec3("background", s.render.background);
-    for (double c : s.render.background)
-      if (!(c >= 0 && c <= 1)) o.fail(o.keyPath("background") + " components must be in [0, 1]");
-    if (o.has("light")) {
-      ObjectReader l = o.object("light");
-      Light& light = s.render.light;
-      light.direction = l.vec3("direction", light.direction);
-      if (light.direction == std::array<double, 3>{0, 0, 0}) l.fail(l.keyPath("direction") + " must not be zero");
-      light.ambient = l.number("ambient", light.ambient, 0, 1);
-      light.diffuse = l.number("diffuse", light.diffuse, 0, 1);
-      light.specular = l.number("specular", light.specular, 0, 1);
-      light.shininess = l.number("shininess", light.shininess, 1, 1e4);
-      l.finish();
-    }
-    o.finish();
-  }
+  if (r.has("render")) readRender(r.object("render"), s.render);
   r.finish();
   return s;
+}
+
+}  // namespace
+
+namespace scene_file {
+
+TransferFunction readTransferFunction(ObjectReader r) {
+  TransferFunction tf;
+  const json& opacity = r.raw("opacity");
+  if (!opacity.is_array()) r.fail(r.keyPath("opacity") + " must be an array of [value, opacity]");
+  for (std::size_t i = 0; i < opacity.size(); ++i) {
+    const auto p = r.numbers(opacity[i], r.keyPath("opacity") + "[" + std::to_string(i) + "]", 2);
+    tf.opacity.push_back({p[0], p[1]});
+  }
+  const json& color = r.raw("color");
+  if (color.is_string()) {
+    tf.colorMapName = color.get<std::string>();
+    std::array<double, 2> range{0, 1};
+    if (!tf.opacity.empty()) range = {tf.opacity.front().value, tf.opacity.back().value};
+    if (r.has("color_range")) {
+      const auto c = r.numbers(r.raw("color_range"), r.keyPath("color_range"), 2);
+      range = {c[0], c[1]};
+    }
+    if (!namedColorMap(tf.colorMapName, range[0], range[1], tf.color))
+      r.fail(r.keyPath("color") + ": unknown colour map '" + tf.colorMapName + "' (grayscale, viridis, cool-warm)");
+  } else if (color.is_array()) {
+    for (std::size_t i = 0; i < color.size(); ++i) {
+      const auto p = r.numbers(color[i], r.keyPath("color") + "[" + std::to_string(i) + "]", 4);
+      tf.color.push_back({p[0], {p[1], p[2], p[3]}});
+    }
+  } else {
+    r.fail(r.keyPath("color") + " must be a colour map name or an array of [value, r, g, b]");
+  }
+  tf.g = r.number("g", tf.g, -0.999, 0.999);
+  tf.emission = r.number("emission", tf.emission, 0, 1e6);
+  if (const std::string e = validateTransferFunction(tf); !e.empty()) r.fail(r.keyPath("") + e);
+  r.finish();
+  return tf;
 }
 
 json toJson(const TransferFunction& tf) {
@@ -356,10 +237,12 @@ json toJson(const TransferFunction& tf) {
     t["color"] = json::array();
     for (const auto& p : tf.color) t["color"].push_back({p.value, p.srgb[0], p.srgb[1], p.srgb[2]});
   }
+  if (tf.g != 0) t["g"] = tf.g;
+  if (tf.emission != 0) t["emission"] = tf.emission;
   return t;
 }
 
-}  // namespace
+}  // namespace scene_file
 
 std::vector<std::string> dataSearchPath(const std::string& option) {
   std::vector<std::string> dirs;
@@ -441,23 +324,7 @@ void saveScene(const Scene& s, const std::string& path, const std::vector<std::s
   if (s.camera)
     doc["camera"] = {
         {"eye", s.camera->eye}, {"target", s.camera->target}, {"up", s.camera->up}, {"fov", s.camera->fovDegrees}};
-  const Light& l = s.render.light;
-  doc["render"] = {{"step", s.render.step},
-                   {"passes", s.render.passes},
-                   {"shading", s.render.shading},
-                   {"termination", s.render.termination},
-                   {"skipping", s.render.skipping},
-                   {"boundary", s.render.boundary == RenderSettings::Boundary::Exact ? "exact" : "voxel"},
-                   {"classification", s.render.classification == RenderSettings::Classification::Preintegrated
-                                          ? "preintegrated"
-                                          : "point"},
-                   {"background", s.render.background},
-                   {"light",
-                    {{"direction", l.direction},
-                     {"ambient", l.ambient},
-                     {"diffuse", l.diffuse},
-                     {"specular", l.specular},
-                     {"shininess", l.shininess}}}};
+  doc["render"] = renderJson(s.render);
   writeFileAtomically(path, [&](std::ostream& out) { out << doc.dump(2) << '\n'; });
 }
 

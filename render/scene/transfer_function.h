@@ -31,6 +31,10 @@ struct TransferFunction {
   std::vector<OpacityPoint> opacity;
   std::vector<ColorPoint> color;
   std::string colorMapName;  // the named map `color` came from, or empty for explicit points
+  // For the path tracer: the Henyey-Greenstein phase function's g in (-1, 1) (> 0: forward), and
+  // the radiance each unit of optical depth emits, as a multiple of the colour (1: the marcher's
+  // emission-absorption look).
+  double g = 0, emission = 0;
   bool operator==(const TransferFunction&) const = default;
 };
 

@@ -56,6 +56,10 @@ TEST_CASE("a minimal scene takes the documented defaults", "[scene]") {
   CHECK_FALSE(s.camera);
   CHECK(s.render.width == 512);
   CHECK(s.render.step == 1.0);
+  CHECK(s.render.mode == RenderSettings::Mode::March);
+  CHECK(s.render.path == PathSettings{});
+  CHECK(s.defaultTransferFunction.g == 0);
+  CHECK(s.defaultTransferFunction.emission == 0);
   CHECK(s.defaultTransferFunction.colorMapName == "viridis");
   CHECK(s.defaultTransferFunction.color.back().value == 255);  // the map spans the opacity points
   CHECK(loadSceneVolume(s).voxelCount() == 512);
@@ -108,6 +112,21 @@ TEST_CASE("mistakes name the file and the key", "[scene]") {
         "render.classification: 'smooth' is neither point nor preintegrated");
   check(withTopLevel("render", R"({"background": [0, 0, 2]})"), "render.background components");
   check(withTopLevel("render", R"({"light": {"direction": [0, 0, 0]}})"), "render.light.direction must not be zero");
+  check(withTopLevel("render", R"({"mode": "raytrace"})"), "render.mode: 'raytrace' is neither march nor path");
+  check(withTopLevel("render", R"({"path": {"max_bounces": -1}})"), "render.path.max_bounces must be between 0 and 1024");
+  check(withTopLevel("render", R"({"path": {"density_scale": 0}})"), "render.path.density_scale must be between");
+  check(withTopLevel("render", R"({"path": {"sun": {"irradiance": [1, -1, 1]}}})"),
+        "render.path.sun.irradiance components must be between 0 and 1e6");
+  check(withTopLevel("render", R"({"path": {"sun": {"angular_radius": 90}}})"), "render.path.sun.angular_radius");
+  check(withTopLevel("render", R"({"path": {"sky": {"top": [1, 1]}}})"), "render.path.sky.top must be an array of 3");
+  check(withTopLevel("render", R"({"path": {"sky": {"visible": 1}}})"), "render.path.sky.visible must be true or false");
+  check(withTopLevel("render", R"({"path": {"bounces": 3}})"), "unknown key render.path.bounces");
+  check(R"({"volume": {"generate": {"name": "phantom"}},
+            "transfer_function": {"opacity": [[0, 1]], "color": "viridis", "g": 1}})",
+        "transfer_function.g must be between -0.999 and 0.999");
+  check(R"({"volume": {"generate": {"name": "phantom"}},
+            "transfer_function": {"opacity": [[0, 1]], "color": "viridis", "emission": -1}})",
+        "transfer_function.emission must be between 0 and");
   check(withTopLevel("topology", R"({"tree": "forest"})"), "topology.tree: unknown tree 'forest'");
   check(withTopLevel("topology", R"({"mesh": "tetrahedral"})"), "topology.mesh: unknown mesh 'tetrahedral'");
   check(withTopLevel("topology", R"({"persistence": 2, "relative": true})"),
@@ -137,11 +156,13 @@ TEST_CASE("mistakes name the file and the key", "[scene]") {
 TEST_CASE("a saved scene loads back the same", "[scene]") {
   SceneDir dir;
   const std::string text = withTopLevel("groups", R"([{"name": "pocket", "segments": [3, 4],
-      "transfer_function": {"opacity": [[10, 0], [80, 0.7]], "color": [[10, 1, 0, 0], [80, 0, 0, 1]]}}],
+      "transfer_function": {"opacity": [[10, 0], [80, 0.7]], "color": [[10, 1, 0, 0], [80, 0, 0, 1]], "g": 0.6, "emission": 2}}],
       "hidden": [0], "camera": {"eye": [40, -90, 30], "target": [4, 4, 4], "up": [0, 0, 1], "fov": 25},
       "image": {"width": 320, "height": 200}, "topology": {"tree": "join", "mesh": "trilinear", "persistence": 0.05, "relative": true},
       "render": {"step": 0.5, "passes": 8, "shading": true, "termination": 0.9, "skipping": false,
-                 "classification": "preintegrated", "background": [0.1, 0.2, 0.3], "light": {"direction": [1, 0, -1], "ambient": 0.2, "diffuse": 0.6, "specular": 0.4, "shininess": 16}})");
+                 "classification": "preintegrated", "background": [0.1, 0.2, 0.3], "light": {"direction": [1, 0, -1], "ambient": 0.2, "diffuse": 0.6, "specular": 0.4, "shininess": 16},
+                 "mode": "path", "path": {"max_bounces": 7, "density_scale": 0.25, "sun": {"irradiance": [3, 2, 1], "angular_radius": 2},
+                                          "sky": {"top": [0.5, 0.6, 0.7], "bottom": [0.01, 0.02, 0.03], "visible": true}}})");
   const Scene a = loadScene(dir.write("a.json", text));
   saveScene(a, (dir.path / "b.json").string());
   const Scene b = loadScene((dir.path / "b.json").string());
@@ -164,6 +185,15 @@ TEST_CASE("a saved scene loads back the same", "[scene]") {
   CHECK_FALSE(b.render.skipping);
   CHECK(b.render.classification == RenderSettings::Classification::Preintegrated);
   CHECK(b.render.background == a.render.background);
+  CHECK(b.render.mode == RenderSettings::Mode::Path);
+  CHECK(a.render.path.maxBounces == 7);
+  CHECK(a.render.path.sun == std::array<double, 3>{3, 2, 1});
+  CHECK(a.render.path.skyBottom[2] == 0.03);
+  CHECK(a.render.path.skyVisible);
+  CHECK(b.render.path == a.render.path);
+  CHECK(b.groups[0].transferFunction.g == 0.6);
+  CHECK(b.groups[0].transferFunction.emission == 2);
+  CHECK(b.groups[0].transferFunction == a.groups[0].transferFunction);
   CHECK(b.defaultTransferFunction.colorMapName == "viridis");
   CHECK(b.defaultTransferFunction.color.size() == a.defaultTransferFunction.color.size());
   CHECK(b.volume.recipe->dims == a.volume.recipe->dims);

@@ -1,0 +1,54 @@
+// The participating medium the path tracer sees: at any point, the extinction, albedo, phase
+// function and emission its segment's transfer function gives its interpolated value (the segment
+// chosen by the marcher's rule), and per leaf a majorant that bounds the extinction at every point
+// whose nearest voxel lies in the leaf, for delta and ratio tracking.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "render/grids/brick_pool.h"
+#include "render/segment_rule.h"
+#include "render/transfer_table.h"
+#include "topology/topology.h"
+
+namespace topovol {
+
+// Opacity alpha per voxel as extinction per voxel of path, -ln(1 - alpha), the marcher's opacity
+// correction read backwards; alpha = 1 is taken as 1 - 1e-6 (13.8 per voxel), so that every
+// extinction is finite.
+float extinctionPerVoxel(float alpha);
+
+struct Medium {
+  const BrickPool* pool = nullptr;
+  const std::vector<uint32_t>* tableOfSegment = nullptr;  // segment id -> table, or kNoTable
+  const std::vector<uint32_t>* tableOfLeaf = nullptr;     // as MarchScene::tableOfLeaf
+  const SegmentHierarchy* hierarchy = nullptr;            // exact boundaries; null: the nearest voxel's segment
+  const std::vector<uint64_t>* uniformCorners = nullptr;  // with hierarchy: uniformCornerCells
+  const std::vector<TransferTable>* tables = nullptr;     // opacity per voxel (step ratio 1)
+  std::vector<float> g, emission;                         // per table (TransferFunction::g, emission)
+  double perWorldUnit = 1;    // extinction per world unit over extinctionPerVoxel: density scale / voxel length
+  std::vector<float> majorant;  // per leaf, per world unit (leafMajorants)
+};
+
+// What the medium holds at a point; sigma 0 (and table kNoTable) where nothing shown is.
+struct MediumPoint {
+  float sigma = 0;                       // extinction per world unit
+  std::array<float, 3> albedo{0, 0, 0};  // the colour (linear)
+  uint32_t table = kNoTable;
+};
+
+// At index-space point p.
+MediumPoint mediumAt(const Medium& medium, const Vec3& p);
+
+// Per leaf, the most extinction per voxel (extinctionPerVoxel) a point whose nearest voxel lies in
+// it can take: over the range of the values of the leaf's block (every value interpolated there
+// lies in it), the greatest opacity of the tables its points can take: its one table, or with the
+// nearest-voxel rule its voxels' tables, or with exact boundaries (whose rule can pick a segment
+// between its corners' in the tree) every table.
+std::vector<float> leafMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
+                                 const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
+                                 bool exact);
+
+}  // namespace topovol

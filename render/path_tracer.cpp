@@ -1,0 +1,208 @@
+// Paths through the medium: the majorants along a ray, delta and ratio tracking, the estimator.
+#include "render/path_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/path_sampling.h"
+#include "render/ray_clip.h"
+
+namespace topovol {
+
+namespace {
+
+using namespace path;
+
+constexpr double kChunkVoxels = 64;  // Embree collects a ray's bricks this much at a time
+constexpr double kRouletteBelow = 0.1;  // ratio tracking plays Russian roulette under this transmittance
+constexpr int kRouletteFrom = 3;        // bounces before a path's throughput plays it
+
+// A ray in index space; t is the world distance from its origin, [t0, t1] its part in the volume.
+struct TrackRay {
+  Vec3 org{}, d{};
+  double t0 = 0, t1 = 0;
+};
+
+bool startTrack(const PathScene& s, const Vec3& from, const Vec3& dir, TrackRay& r) {
+  for (int a = 0; a < 3; ++a) {
+    r.org[a] = (from[a] - s.origin[a]) / s.spacing[a];
+    r.d[a] = dir[a] / s.spacing[a];
+  }
+  return clipToVolume(r.org, r.d, s.medium.pool->dims, r.t0, r.t1) && fitsFloatRay(r.org, r.d, r.t1);
+}
+
+Vec3 pointAt(const TrackRay& r, double t) {
+  return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
+}
+
+// Calls piece(a, b, majorant) for the parts [a, b) of [t0, t1] in one leaf region each (the points
+// whose nearest voxel lies in one leaf: a 3D walk over the leaf grid), in order, with that leaf's
+// majorant (0 where there is none). Stops, returning false, when piece does.
+template <class F> bool walkLeaves(const PathScene& s, const TrackRay& r, double t0, double t1, F& piece) {
+  const BrickPool& pool = *s.medium.pool;
+  const std::array<int64_t, 3>& n = pool.leafDims;
+  const Vec3 p = pointAt(r, t0);
+  std::array<int64_t, 3> c;
+  for (int a = 0; a < 3; ++a) c[a] = std::clamp(int64_t(std::floor((p[a] + 0.5) / kBrickSide)), int64_t{0}, n[a] - 1);
+  auto leave = [&](int a) {  // where the ray leaves region c along axis a
+    if (r.d[a] > 0 && c[a] + 1 < n[a]) return (double(kBrickSide * (c[a] + 1)) - 0.5 - r.org[a]) / r.d[a];
+    if (r.d[a] < 0 && c[a] > 0) return (double(kBrickSide * c[a]) - 0.5 - r.org[a]) / r.d[a];
+    return double(INFINITY);
+  };
+  double t = t0;
+  for (int64_t steps = n[0] + n[1] + n[2] + 3; steps-- > 0 && t < t1;) {
+    const std::array<double, 3> out{leave(0), leave(1), leave(2)};
+    const int a = int(std::min_element(out.begin(), out.end()) - out.begin());
+    const double end = std::min(out[a], t1);
+    const int32_t leaf = pool.leafIndex[c[0] + n[0] * (c[1] + n[1] * c[2])];
+    if (end > t && !piece(t, end, leaf < 0 ? 0.0 : double(s.medium.majorant[leaf]))) return false;
+    t = std::max(t, end);
+    if (!(out[a] < t1)) break;
+    c[a] += r.d[a] > 0 ? 1 : -1;
+  }
+  return true;
+}
+
+// walkLeaves over the parts of the ray inside the shown bricks, a chunk at a time.
+template <class F> bool forEachPiece(const PathScene& s, const TrackRay& r, PathScratch& scratch, F&& piece) {
+  const double chunk = kChunkVoxels / length(r.d);
+  for (double ta = r.t0; ta < r.t1;) {
+    const double tb = std::min(r.t1, ta + chunk);
+    RayPacket packet;
+    packet.active[0] = true;
+    for (int a = 0; a < 3; ++a) packet.org[0][a] = float(r.org[a]), packet.dir[0][a] = float(r.d[a]);
+    packet.tnear[0] = float(ta);
+    packet.tfar[0] = float(tb);
+    s.bvh->collect(packet, scratch.hits.data());
+    spansOf(scratch.hits[0].leaves, scratch.spans);
+    for (const auto& [a, b] : scratch.spans)
+      if (std::max(a, ta) < std::min(b, tb) && !walkLeaves(s, r, std::max(a, ta), std::min(b, tb), piece))
+        return false;
+    ta = tb;
+  }
+  return true;
+}
+
+double exponential(PathRandom& rng) { return -std::log1p(-rng.next()); }
+
+struct Flight {
+  enum class End { Escaped, Collided, Capped } end = End::Escaped;
+  double t = 0;
+  MediumPoint medium;
+};
+
+// Delta tracking: where the ray's first real collision is, if any. Tentative collisions come at
+// the majorant's rate (an optical depth drawn once and spent piece by piece); each is real with
+// probability sigma / majorant (1 where rounding at a region's face puts a point's sigma above it).
+Flight freeFlight(const PathScene& s, const TrackRay& r, PathRandom& rng, PathScratch& scratch, int64_t& budget) {
+  Flight out;
+  double depth = exponential(rng);
+  forEachPiece(s, r, scratch, [&](double a, double b, double majorant) {
+    for (double t = a; majorant > 0;) {
+      const double room = (b - t) * majorant;
+      if (depth >= room) {
+        depth -= room;
+        return true;
+      }
+      t += depth / majorant;
+      ++scratch.collisions;
+      if (--budget < 0) {
+        out.end = Flight::End::Capped;
+        return false;
+      }
+      const MediumPoint m = mediumAt(s.medium, pointAt(r, t));
+      if (rng.next() * majorant < m.sigma) {
+        out = {Flight::End::Collided, t, m};
+        return false;
+      }
+      depth = exponential(rng);
+    }
+    return true;
+  });
+  return out;
+}
+
+// Ratio tracking: an unbiased estimate of the transmittance from `from` along unit `dir` to the
+// volume's end, the product of 1 - sigma / majorant over the tentative collisions, with Russian
+// roulette once it falls below kRouletteBelow.
+double transmittance(const PathScene& s, const Vec3& from, const Vec3& dir, PathRandom& rng, PathScratch& scratch,
+                     int64_t& budget) {
+  TrackRay r;
+  if (!startTrack(s, from, dir, r)) return 1;
+  double out = 1, depth = exponential(rng);
+  forEachPiece(s, r, scratch, [&](double a, double b, double majorant) {
+    for (double t = a; majorant > 0;) {
+      const double room = (b - t) * majorant;
+      if (depth >= room) {
+        depth -= room;
+        return true;
+      }
+      t += depth / majorant;
+      ++scratch.collisions;
+      if (--budget < 0) return out = 0, false;
+      out *= std::max(0.0, 1 - double(mediumAt(s.medium, pointAt(r, t)).sigma) / majorant);
+      if (out < kRouletteBelow) {
+        if (rng.next() * kRouletteBelow >= out) return out = 0, false;
+        out = kRouletteBelow;
+      }
+      depth = exponential(rng);
+    }
+    return true;
+  });
+  return out;
+}
+
+bool isBlack(const std::array<float, 3>& c) { return !(c[0] > 0 || c[1] > 0 || c[2] > 0); }
+
+}  // namespace
+
+std::array<float, 3> tracePath(const PathScene& s, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
+                               PathScratch& scratch) {
+  const PathLights& lights = s.lights;
+  const Sky sky{lights.skyTop, lights.skyBottom};
+  PathRandom rng(pixel, pass);
+  std::array<double, 3> radiance{0, 0, 0}, throughput{1, 1, 1};
+  auto gather = [&](const std::array<float, 3>& light, double weight) {
+    for (int c = 0; c < 3; ++c) radiance[c] += throughput[c] * double(light[c]) * weight;
+  };
+  int64_t budget = kMostCollisions;
+  Vec3 from = eye, d = dir;
+  for (int bounce = 0;; ++bounce) {
+    TrackRay r;
+    const Flight f = startTrack(s, from, d, r) ? freeFlight(s, r, rng, scratch, budget) : Flight{};
+    if (f.end == Flight::End::Capped) {
+      ++scratch.capped;
+      break;
+    }
+    if (f.end == Flight::End::Escaped) {
+      gather(bounce == 0 && !lights.skyVisible ? lights.background : sky(d), 1);
+      break;
+    }
+    for (int a = 0; a < 3; ++a) from[a] += f.t * d[a];
+    const uint32_t table = f.medium.table;
+    if (s.medium.emission[table] > 0) gather(f.medium.albedo, s.medium.emission[table]);
+    for (int c = 0; c < 3; ++c) throughput[c] *= double(f.medium.albedo[c]);
+    if (!(throughput[0] > 0 || throughput[1] > 0 || throughput[2] > 0)) break;
+    const double g = s.medium.g[table];
+    if (!isBlack(lights.sun)) {
+      const Vec3 w = sampleCone(lights.towardsSun, lights.cosSunRadius, rng.next(), rng.next());
+      gather(lights.sun, henyeyGreenstein(g, dot(d, w)) * transmittance(s, from, w, rng, scratch, budget));
+    }
+    const Vec3 w = sampleHenyeyGreenstein(d, g, rng.next(), rng.next());
+    if (bounce >= s.maxBounces) {  // the last: the sky along w, without further collisions
+      if (!isBlack(sky.top) || !isBlack(sky.bottom)) gather(sky(w), transmittance(s, from, w, rng, scratch, budget));
+      break;
+    }
+    if (bounce + 1 >= kRouletteFrom) {
+      const double keep = std::max({throughput[0], throughput[1], throughput[2]});
+      if (keep < 1) {
+        if (rng.next() >= keep) break;
+        for (double& t : throughput) t /= keep;
+      }
+    }
+    d = w;
+  }
+  return {float(radiance[0]), float(radiance[1]), float(radiance[2])};
+}
+
+}  // namespace topovol

@@ -1,0 +1,63 @@
+// Light transport through the segments (render.mode "path"): one path per pixel and pass, with
+// free flights by delta tracking and shadow rays by ratio tracking against the leaves' majorants,
+// only inside the shown bricks Embree finds, so hidden and transparent space costs nothing. At each
+// collision the medium emits (TransferFunction::emission), the sun is sampled in its cone (next
+// event), and the path scatters by Henyey-Greenstein with the colour as albedo; after
+// PathSettings::maxBounces scatterings the sky is gathered along one more phase-sampled direction.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "render/brick_bvh.h"
+#include "render/medium.h"
+#include "render/ray_marcher.h"
+#include "render/scene/scene.h"
+#include "topology/base/base.h"
+
+namespace topovol {
+
+struct PathLights {
+  std::array<float, 3> sun{0, 0, 0};  // irradiance, linear
+  Vec3 towardsSun{0, 0, 1};           // unit, world
+  double cosSunRadius = 1;            // of the sun's angular radius
+  std::array<float, 3> skyTop{0, 0, 0}, skyBottom{0, 0, 0};
+  bool skyVisible = false;                   // eye rays that leave see the sky, else the background
+  std::array<float, 3> background{0, 0, 0};  // linear
+};
+
+// What a path reads; it owns nothing but the medium's per-table parameters.
+struct PathScene {
+  Medium medium;
+  const BrickBvh* bvh = nullptr;
+  Vec3 origin{0, 0, 0}, spacing{1, 1, 1};  // index to world
+  int maxBounces = 4;
+  PathLights lights;
+};
+
+// Per-thread buffers and counts.
+struct PathScratch {
+  std::array<RayHits, kPacketSize> hits;
+  std::vector<std::array<double, 2>> spans;
+  int64_t collisions = 0;  // tentative collisions (real and null), summed over paths
+  int64_t capped = 0;      // paths stopped at kMostCollisions
+};
+
+// A path past this many tentative collisions (an extreme density scale against a loose majorant)
+// stops and adds nothing more; PathScratch::capped counts them.
+constexpr int64_t kMostCollisions = int64_t{1} << 20;
+
+// The radiance (linear RGB) one path from `eye` along unit `dir` (world) brings back: the sample
+// of pixel `pixel` in pass `pass` (from 1), whose random numbers are a hash of both.
+std::array<float, 3> tracePath(const PathScene& scene, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
+                               PathScratch& scratch);
+
+// The path scene of `settings` over what the marcher reads (`march`: the pool, the boundary rule,
+// the leaves' tables and the bricks), with tables for `functions` (by table index, as
+// march.tables) over the values [lo, hi] made into `tables`, which it points at. Majorants:
+// leafMajorants, scaled by the density scale over `voxelLength` (world units per voxel of step).
+PathScene pathScene(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
+                    double hi, double voxelLength, const RenderSettings& settings, std::vector<TransferTable>& tables);
+
+}  // namespace topovol
