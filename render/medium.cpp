@@ -35,10 +35,18 @@ template <class T> MediumPoint mediumAt(const Medium& m, const Vec3& p, const T*
   return {float(extinctionPerVoxel(c.alpha) * m.perWorldUnit), c.rgb, table};
 }
 
-// The range of a leaf's block of values.
-template <class T> std::array<float, 2> blockRange(const T* block, int64_t size) {
-  const auto [lo, hi] = std::minmax_element(block, block + size);
-  return {float(*lo), float(*hi)};
+// The range of the values at the corners of the voxel cells a point of the leaf can lie in: the
+// kCornerCells + 1 voxels from one before the leaf on each axis, whatever the block's border.
+template <class T> std::array<float, 2> cornerRange(const BrickPool& pool, const T* block) {
+  const int side = pool.blockSide(), first = pool.border - 1;
+  float lo = INFINITY, hi = -INFINITY;
+  for (int z = first; z <= first + kCornerCells; ++z)
+    for (int y = first; y <= first + kCornerCells; ++y)
+      for (int x = first; x <= first + kCornerCells; ++x) {
+        const float v = float(block[x + side * (y + side * z)]);
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+  return {lo, hi};
 }
 
 }  // namespace
@@ -56,8 +64,8 @@ std::vector<float> leafMajorants(const BrickPool& pool, const std::vector<uint32
   tbb::parallel_for(size_t{0}, out.size(), [&](size_t leaf) {
     const uint32_t one = tableOfLeaf[leaf];
     if (one == kNoTable) return;
-    const auto [lo, hi] = pool.bytes8.empty() ? blockRange(pool.values.data() + int64_t(leaf) * size, size)
-                                              : blockRange(pool.bytes8.data() + int64_t(leaf) * size, size);
+    const auto [lo, hi] = pool.bytes8.empty() ? cornerRange(pool, pool.values.data() + int64_t(leaf) * size)
+                                              : cornerRange(pool, pool.bytes8.data() + int64_t(leaf) * size);
     std::vector<char> candidate(tables.size(), 0);
     if (one != kMixedLeaf) {
       candidate[one] = 1;

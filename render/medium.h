@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/grids/brick_pool.h"
+#include "render/grids/segment_volume.h"
 #include "render/segment_rule.h"
 #include "render/transfer_table.h"
 #include "topology/topology.h"
@@ -43,8 +43,8 @@ struct MediumPoint {
 MediumPoint mediumAt(const Medium& medium, const Vec3& p);
 
 // Per leaf, the most extinction per voxel (extinctionPerVoxel) a point whose nearest voxel lies in
-// it can take: over the range of the values of the leaf's block (every value interpolated there
-// lies in it), the greatest opacity of the tables its points can take: its one table, or with the
+// it can take: over the range of the values at the corners of the voxel cells such a point can lie
+// in (every value interpolated there lies in it), the greatest opacity of the tables its points can take: its one table, or with the
 // nearest-voxel rule its voxels' tables, or with exact boundaries (whose rule can pick a segment
 // between its corners' in the tree) every table.
 std::vector<float> leafMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,

@@ -181,6 +181,10 @@ void Panels::scenePanel(Session& s) {
   bool exact = r.boundary == RenderSettings::Boundary::Exact;
   if (ImGui::Checkbox("exact boundaries", &exact)) s.setBoundary(exact);
   ImGui::SameLine();
+  bool path = r.mode == RenderSettings::Mode::Path;
+  if (ImGui::Checkbox("path tracing", &path)) s.setMode(path);
+  if (path) pathSettings(s);
+  ImGui::SameLine();
   std::array<float, 3> background{float(r.background[0]), float(r.background[1]), float(r.background[2])};
   if (ImGui::ColorEdit3("background", background.data(), ImGuiColorEditFlags_NoInputs)) {
     for (int c = 0; c < 3; ++c) r.background[c] = background[c];
@@ -208,6 +212,26 @@ void Panels::scenePanel(Session& s) {
     dock();
   if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
   ImGui::End();
+}
+
+// The path tracer's light: bounces, density, the sun's strength (white) and the sky's colours.
+void Panels::pathSettings(Session& s) {
+  PathSettings& p = s.scene.render.path;
+  bool changed = ImGui::SliderInt("bounces", &p.maxBounces, 0, 16);
+  float density = float(p.densityScale), sun = float(p.sun[1]);
+  if (ImGui::SliderFloat("density", &density, 0.01f, 100, "%.3g", ImGuiSliderFlags_Logarithmic))
+    p.densityScale = density, changed = true;
+  if (ImGui::SliderFloat("sun", &sun, 0, 20, "%.2f")) p.sun = {sun, sun, sun}, changed = true;
+  for (auto [name, sky] : {std::pair{"sky top", &p.skyTop}, std::pair{"sky bottom", &p.skyBottom}}) {
+    std::array<float, 3> c{float((*sky)[0]), float((*sky)[1]), float((*sky)[2])};
+    if (ImGui::ColorEdit3(name, c.data(), ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_HDR)) {
+      *sky = {c[0], c[1], c[2]};
+      changed = true;
+    }
+    ImGui::SameLine();
+  }
+  changed |= ImGui::Checkbox("sky visible", &p.skyVisible);
+  if (changed) s.changed();
 }
 
 void Panels::segmentsPanel(Session& s) {

@@ -38,6 +38,7 @@ struct Panels {
   void follow(const Session& session);  // forgets the layouts of what the session replaced
   void scenePanel(Session& session);
   void segmentsPanel(Session& session);
+  void pathSettings(Session& session);  // in the scene panel, in path mode
   void persistencePanel(Session& session);
   void treePanel(Session& session);
   void transferFunctionPanel(Session& session);

@@ -92,7 +92,7 @@ void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
 }
 
 // The verbs, in the order the reference lists them.
-const std::array<ScriptVerb, 36> kVerbs{{
+const std::array<ScriptVerb, 37> kVerbs{{
     {"open", "PATH", "open a scene (.json) or volume file (in the background)", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.open(s.argument), true; }},
     {"tree", "join|split|contour", "compute that tree (in the background)", Takes::Choice, true,
@@ -171,6 +171,8 @@ const std::array<ScriptVerb, 36> kVerbs{{
        c.session.setClassification(s.argument == "preintegrated");
        return true;
      }},
+    {"mode", "march|path", "render by marching or by path tracing", Takes::Choice, true,
+     [](ScriptContext& c, const ScriptStep& s) { return c.session.setMode(s.argument == "path"), true; }},
     {"opacity-axis", "TOP", "the opacity at the top of the transfer-function editor (zoom)", Takes::Numbers, true,
      [](ScriptContext& c, const ScriptStep& s) {
        window(c, s).transferFunctions.axisTop = std::clamp(float(s.numbers[0]), 1e-3f, 1.0f);

@@ -137,6 +137,11 @@ void Session::setBoundary(bool exact) {
   changed();
 }
 
+void Session::setMode(bool path) {
+  scene.render.mode = path ? RenderSettings::Mode::Path : RenderSettings::Mode::March;
+  changed();
+}
+
 void Session::setClassification(bool preintegrated) {
   scene.render.classification =
       preintegrated ? RenderSettings::Classification::Preintegrated : RenderSettings::Classification::Point;

@@ -87,6 +87,7 @@ struct Session {
   bool pickAt(double px, double py, bool add);
   void setBoundary(bool exact);  // the render thread rebuilds the first time exact ones are asked for
   void setClassification(bool preintegrated);
+  void setMode(bool path);  // render.mode: the path tracer or the marcher
   // A new threshold (a fraction of the value range): re-simplified in the background from the
   // hierarchy computed once; asked for again while it runs, the latest wins.
   void setThreshold(double fraction);

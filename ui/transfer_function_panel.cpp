@@ -51,7 +51,18 @@ bool TransferFunctionPanel::draw(Scene& scene, GroupId& editing, const View& vie
   }
   changed |= editor(tf, view);
   ImGui::TextDisabled("drag a point; click to add, right-click to delete");
+  if (scene.render.mode == RenderSettings::Mode::Path) changed |= lightTransport(tf);
   ImGui::TextDisabled("histogram: %s", view.histogramOf.c_str());
+  return changed;
+}
+
+// What the path tracer reads of the edited function besides opacity and colour.
+bool TransferFunctionPanel::lightTransport(TransferFunction& tf) {
+  float g = float(tf.g), emission = float(tf.emission);
+  bool changed = false;
+  if (ImGui::SliderFloat("phase g", &g, -0.99f, 0.99f, "%.2f")) tf.g = g, changed = true;
+  if (ImGui::SliderFloat("emission", &emission, 0, 10, "%.2f", ImGuiSliderFlags_Logarithmic))
+    tf.emission = emission, changed = true;
   return changed;
 }
 

@@ -40,6 +40,7 @@ struct TransferFunctionPanel {
   float plotWidth_ = 1, plotHeight_ = 1;
   double valueLo_ = 0, valueSpan_ = 1;
   bool groupList(Scene& scene, GroupId& editing, const View& view);
+  bool lightTransport(TransferFunction& tf);  // g and emission, in path mode
   std::string nameBuffer_;  // the group-name field while it is edited
   GroupId nameOf_;
   bool nameActive_ = false;

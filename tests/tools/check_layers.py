@@ -5,8 +5,9 @@ links only those: base <- input <- topology <- scene <- grids <- render <- outpu
 (grids sits beside scene, neither includes the other.) From outside, a room is reached through its
 one public header (FACE), which includes what it offers; the rest are its own. Headers of a room keep the heavy libraries
 (OpenVDB, Embree, CLI11, nlohmann-json, OpenImageIO, GLFW, ImGui) out, so that they stay in the few
-.cpp files that use them; render/grids/segment_volume_grids.h, the grids' OpenVDB face for the
-export, is the one exception.
+.cpp files that use them; the exceptions: render/grids/segment_volume_grids.h, the grids' OpenVDB
+face for the export, and render/scene/object_reader.h, the scene files' JSON reader that only
+scene_file.cpp and render_file.cpp include.
 
 usage: check_layers.py SOURCE_DIR     exit 0 when every include goes down, 1 otherwise
 """
@@ -37,7 +38,7 @@ FACE = {
 }
 OTHER_FACES = {"render/grids/segment_volume_grids.h"}  # the grids' OpenVDB face, for the export
 HEAVY = re.compile(r"#include <(openvdb|nanovdb|embree3|CLI|nlohmann|OpenImageIO|GLFW|imgui|backends)/?")
-HEAVY_HEADERS_ALLOWED = {"render/grids/segment_volume_grids.h"}
+HEAVY_HEADERS_ALLOWED = {"render/grids/segment_volume_grids.h", "render/scene/object_reader.h"}
 
 
 def room_of(path):

@@ -84,6 +84,12 @@ wait-passes 2
 save-image {work}/{name}_preintegrated.png
 save-scene {work}/{name}_preintegrated.json
 classification point
+mode path
+wait-passes 4
+save-image {work}/{name}_path.png
+screenshot {work}/{name}_path_window.png
+save-scene {work}/{name}_path.json
+mode march
 tree join
 wait-passes 2
 save-image {work}/{name}_join.png
@@ -335,6 +341,18 @@ def main():
                             f"{work}/a_preintegrated.png", f"{work}/cli_preintegrated.png"], capture_output=True,
                            text=True)
         assert p.returncode in (0, 1), f"the pre-integrated session renders otherwise on the command line:\n{p.stdout}"
+        # Path tracing changes the image, and the session saved with it renders alike on the command
+        # line (the same scene and passes; the paths' noise differs where the window keeps more
+        # bricks, so the images' means are compared).
+        traced = png_pixels(f"{work}/a_path.png", work)
+        assert np.abs(traced - recoloured).mean() > 2, "path tracing changed nothing"
+        with open(f"{work}/a_path.json") as f:
+            assert json.load(f)["render"]["mode"] == "path"
+        run(TOPOVOL, "render", f"{work}/a_path.json", "-o", f"{work}/cli_path.png", "--width", 640, "--height", 400,
+            "--passes", 4)
+        cli_traced = png_pixels(f"{work}/cli_path.png", work)
+        assert abs(cli_traced.mean() - traced.mean()) < 0.02 * traced.mean() + 0.5, \
+            f"the path-traced session renders otherwise on the command line: {cli_traced.mean()} against {traced.mean()}"
         # The saved session renders on the command line as in the window (the same scene, the same
         # passes; within the golden images' tolerance, as the window keeps gradients for shading).
         # (A saved scene keeps the scene's image size and passes: the window's are given here.)

@@ -82,7 +82,7 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
     CHECK(steps.size() == (verb == "quit" ? 1u : 2u));  // a quit is added after the last step
     ++verbs;
   }
-  CHECK(verbs == 36);
+  CHECK(verbs == 37);
 }
 
 TEST_CASE("script mistakes name the file, the line and what is wrong", "[ui]") {
@@ -117,7 +117,7 @@ TEST_CASE("a script edits the session as the window would, and saves it", "[ui]"
   const std::string script = dir.write("steps.txt", "open " + kDefaultScene +
                                                         "\n"
                                                         "function bone\nassign 0\ncolormap cool-warm\n"
-                                                        "opacity 200 0.5\nhide 2\nboundary voxel\nclassification preintegrated\norbit 90\n"
+                                                        "opacity 200 0.5\nhide 2\nboundary voxel\nclassification preintegrated\nmode path\norbit 90\n"
                                                         "wait-passes 1\nsave-scene " +
                                                         saved + "\n");
   REQUIRE(runWithoutWindow(script, s).empty());
@@ -130,6 +130,7 @@ TEST_CASE("a script edits the session as the window would, and saves it", "[ui]"
   CHECK(std::find(back.hidden.begin(), back.hidden.end(), 2u) != back.hidden.end());
   CHECK(back.render.boundary == RenderSettings::Boundary::Voxel);
   CHECK(back.render.classification == RenderSettings::Classification::Preintegrated);
+  CHECK(back.render.mode == RenderSettings::Mode::Path);
   CHECK(back.camera->eye != loadScene(kDefaultScene).camera->eye);
   // The script's wait-passes and the window's size are not the scene's.
   CHECK(back.render.passes == 16);
