@@ -149,9 +149,11 @@ void saveScene(const Scene& scene, const std::string& path, const std::vector<st
 std::string segmentTransferFunctionsJson(const Scene& scene, const std::vector<GroupId>& groups,
                                          const std::vector<char>& shown);
 
-// JSON text with how the scene is viewed, for the metadata of exported files (the keys as in a
-// scene file): {"image": {"width": W, "height": H}, "background": [r, g, b] (sRGB), "camera":
-// {"eye", "target", "up", "fov" (vertical, degrees)}} (no camera if the scene has none yet).
+// JSON text with how the scene is viewed and lit, for the metadata of exported files (the keys as
+// in a scene file): {"image": {"width": W, "height": H}, "background": [r, g, b] (sRGB), "camera":
+// {"eye", "target", "up", "fov" (vertical, degrees)} (none if the scene has none yet), "mode",
+// "light": {"direction"}, "path": {render.path's keys, and the default transfer function's "g"
+// and "emission"}}.
 std::string viewJson(const Scene& scene);
 
 // The scene's volume: read from its file or generated.

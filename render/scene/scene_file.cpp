@@ -345,6 +345,12 @@ std::string viewJson(const Scene& scene) {
             {"background", scene.render.background}};
   if (const auto& c = scene.camera)
     view["camera"] = {{"eye", c->eye}, {"target", c->target}, {"up", c->up}, {"fov", c->fovDegrees}};
+  const json render = renderJson(scene.render);
+  view["mode"] = render["mode"];
+  view["light"] = {{"direction", scene.render.light.direction}};
+  view["path"] = render["path"];
+  view["path"]["g"] = scene.defaultTransferFunction.g;
+  view["path"]["emission"] = scene.defaultTransferFunction.emission;
   return view.dump();
 }
 

@@ -4,6 +4,13 @@ field of view) at the scene's image size over the scene's background, lit by a s
 The view comes from the file's `topovol:view` metadata, read with python3-openvdb; without it (an
 older export, or no python3-openvdb) a three-quarter view frames the volume over a dark grey.
 
+A scene made for the path tracer (`render.mode` "path") is lit as TopoVol lights it: its sun
+(direction, irradiance, angular radius), its sky (the gradient along z; seen by camera rays only
+if `visible`), its bounces, and its medium exactly: extinction density_scale * -ln(1 - opacity)
+per voxel, scattering with the colour as albedo and absorbing the rest, emission times colour
+per unit of optical depth, and the default transfer function's Henyey-Greenstein g (Cycles takes
+one g for the whole volume).
+
 usage: blender -b --factory-startup --python render_vdb.py -- OUT.vdb IMAGE.png [SAMPLES [PERCENT]]
 
 SAMPLES: Cycles samples a pixel (default 64); PERCENT: of the scene's image size (default 100).
@@ -86,6 +93,102 @@ def world(background):
     return w
 
 
+def path_world(view):
+    """Path mode: camera rays see the background (or the sky if it is visible), others the sky."""
+    p = view["path"]
+    w = bpy.data.worlds.new("world")
+    w.use_nodes = True
+    nodes, links = w.node_tree.nodes, w.node_tree.links
+    nodes.clear()
+    # The sky along direction d: bottom to top, linear in d's z (the world's generated coordinates
+    # are the direction).
+    coords = nodes.new("ShaderNodeTexCoord")
+    xyz = nodes.new("ShaderNodeSeparateXYZ")
+    links.new(coords.outputs["Generated"], xyz.inputs["Vector"])
+    height = nodes.new("ShaderNodeMath")
+    height.operation = "MULTIPLY_ADD"
+    height.use_clamp = True
+    links.new(xyz.outputs["Z"], height.inputs[0])
+    height.inputs[1].default_value = 0.5
+    height.inputs[2].default_value = 0.5
+    gradient = nodes.new("ShaderNodeMixRGB")
+    links.new(height.outputs["Value"], gradient.inputs["Fac"])
+    gradient.inputs["Color1"].default_value = (*p["sky"]["bottom"], 1)
+    gradient.inputs["Color2"].default_value = (*p["sky"]["top"], 1)
+    sky = nodes.new("ShaderNodeBackground")
+    links.new(gradient.outputs["Color"], sky.inputs["Color"])
+    out = nodes.new("ShaderNodeOutputWorld")
+    if p["sky"]["visible"]:
+        links.new(sky.outputs["Background"], out.inputs["Surface"])
+        return w
+    seen = nodes.new("ShaderNodeBackground")
+    seen.inputs["Color"].default_value = (*[srgb_to_linear(c) for c in view["background"]], 1)
+    path = nodes.new("ShaderNodeLightPath")
+    mix = nodes.new("ShaderNodeMixShader")
+    links.new(path.outputs["Is Camera Ray"], mix.inputs["Fac"])
+    links.new(sky.outputs["Background"], mix.inputs[1])
+    links.new(seen.outputs["Background"], mix.inputs[2])
+    links.new(mix.outputs["Shader"], out.inputs["Surface"])
+    return w
+
+
+def path_material(material, p, voxel):
+    """TopoVol's medium: extinction sigma = density_scale * -ln(1 - opacity) per voxel, scattering
+    sigma * colour, absorbing sigma * (1 - colour), emitting sigma * emission * colour."""
+    nodes, links = material.node_tree.nodes, material.node_tree.links
+
+    def op(operation, a, b):
+        node = nodes.new("ShaderNodeMath")
+        node.operation = operation
+        for i, x in enumerate((a, b)):
+            if isinstance(x, (int, float)):
+                node.inputs[i].default_value = x
+            else:
+                links.new(x, node.inputs[i])
+        return node.outputs["Value"]
+
+    density = nodes.new("ShaderNodeAttribute")
+    density.attribute_name = "density"
+    color = nodes.new("ShaderNodeAttribute")
+    color.attribute_name = "color"
+    opacity = op("MINIMUM", density.outputs["Fac"], 1 - 1e-6)  # as TopoVol: finite at opacity 1
+    sigma = op("MULTIPLY", op("LOGARITHM", op("SUBTRACT", 1.0, opacity), 2.718281828459045),
+              -p["density_scale"] / voxel)
+    scatter = nodes.new("ShaderNodeVolumeScatter")
+    links.new(color.outputs["Color"], scatter.inputs["Color"])
+    links.new(sigma, scatter.inputs["Density"])
+    scatter.inputs["Anisotropy"].default_value = p["g"]
+    absorb = nodes.new("ShaderNodeVolumeAbsorption")
+    links.new(color.outputs["Color"], absorb.inputs["Color"])
+    links.new(sigma, absorb.inputs["Density"])
+    medium = nodes.new("ShaderNodeAddShader")
+    links.new(scatter.outputs["Volume"], medium.inputs[0])
+    links.new(absorb.outputs["Volume"], medium.inputs[1])
+    shader = medium.outputs["Shader"]
+    if p["emission"] > 0:
+        emit = nodes.new("ShaderNodeEmission")
+        links.new(color.outputs["Color"], emit.inputs["Color"])
+        links.new(op("MULTIPLY", sigma, p["emission"]), emit.inputs["Strength"])
+        both = nodes.new("ShaderNodeAddShader")
+        links.new(shader, both.inputs[0])
+        links.new(emit.outputs["Emission"], both.inputs[1])
+        shader = both.outputs["Shader"]
+    return shader
+
+
+def path_sun(view):
+    """The scene's sun: shining along render.light.direction (a Blender sun shines along its -Z)."""
+    p = view["path"]["sun"]
+    strength = max(p["irradiance"])
+    data = bpy.data.lights.new("sun", type="SUN")
+    data.energy = strength
+    data.color = [c / strength for c in p["irradiance"]] if strength > 0 else (1, 1, 1)
+    data.angle = 2 * math.radians(p["angular_radius"])
+    sun = bpy.data.objects.new("sun", data)
+    sun.rotation_euler = Vector(view["light"]["direction"]).to_track_quat("-Z", "Y").to_euler()
+    return sun
+
+
 def main():
     args = sys.argv[sys.argv.index("--") + 1:]
     vdb, image = args[0], args[1]
@@ -112,24 +215,35 @@ def main():
     material.use_nodes = True
     nodes = material.node_tree.nodes
     nodes.clear()
-    shader = nodes.new("ShaderNodeVolumePrincipled")
     output = nodes.new("ShaderNodeOutputMaterial")
-    material.node_tree.links.new(shader.outputs["Volume"], output.inputs["Volume"])
-    shader.inputs["Density Attribute"].default_value = "density"
-    shader.inputs["Color Attribute"].default_value = "color"
     voxel = min(volume.grids["density"].matrix_object.to_scale())
-    shader.inputs["Density"].default_value = 1.0 / voxel
+    lit_as_topovol = view is not None and view.get("mode") == "path"
+    if lit_as_topovol:
+        material.node_tree.links.new(path_material(material, view["path"], voxel), output.inputs["Volume"])
+    else:
+        shader = nodes.new("ShaderNodeVolumePrincipled")
+        material.node_tree.links.new(shader.outputs["Volume"], output.inputs["Volume"])
+        shader.inputs["Density Attribute"].default_value = "density"
+        shader.inputs["Color Attribute"].default_value = "color"
+        shader.inputs["Density"].default_value = 1.0 / voxel
     volume.materials.append(material)
 
     camera = scene_camera(view) if view and "camera" in view else framing_camera(obj)
     scene.collection.objects.link(camera)
     scene.camera = camera
 
-    sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", type="SUN"))
-    sun.data.energy = 6.0
-    sun.rotation_euler = (math.radians(40), 0, math.radians(30))
-    scene.collection.objects.link(sun)
-    scene.world = world(view["background"] if view else (0.15, 0.15, 0.17))
+    if lit_as_topovol:
+        scene.collection.objects.link(path_sun(view))
+        scene.world = path_world(view)
+        # Light reaches the eye after at most max_bounces + 1 scatterings in both: Cycles counts the
+        # bounces after the first.
+        scene.cycles.max_bounces = scene.cycles.volume_bounces = view["path"]["max_bounces"]
+    else:
+        sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", type="SUN"))
+        sun.data.energy = 6.0
+        sun.rotation_euler = (math.radians(40), 0, math.radians(30))
+        scene.collection.objects.link(sun)
+        scene.world = world(view["background"] if view else (0.15, 0.15, 0.17))
     scene.view_settings.view_transform = "Standard"  # colours as TopoVol shows them, not Filmic's
 
     scene.render.engine = "CYCLES"

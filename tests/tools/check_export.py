@@ -4,7 +4,9 @@ expected active voxel counts, python3-openvdb reads back values equal to the one
 the raw volume, its segments and the scene's transfer functions, Blender 3.4 imports the file
 as a volume object, sees the grids by name and renders it with Cycles on the CPU (not empty; a
 hidden segment's pixels gone; through the scene's camera, at its image size, over its background:
-the volume's box where our camera model puts it), and topovol analyzes its own export again.
+the volume's box where our camera model puts it; a path-traced scene lit by its sun and sky, with
+emission and scattering, as our path tracer renders it: the lit pixels' mean radiance within 10 %
+a channel), and topovol analyzes its own export again.
 
 usage: check_export.py TOPOVOL SOURCE_DIR [--no-blender]
 """
@@ -156,6 +158,36 @@ def check_framing(work, scene):
           f"ours {lit_box(ours, background)}")
 
 
+def check_path_lighting(work, scene):
+    """A scene for the path tracer renders in Cycles as in ours: the same medium (extinction from
+    the opacity, the colour as albedo, emission), sun, sky and bounces. Every segment is shown:
+    Cycles interpolates the exported densities across a hidden segment's border, where our exact
+    boundaries cut."""
+    scene = dict(scene, groups=[], hidden=[], image={"width": 128, "height": 96},
+                 transfer_function={"opacity": [[54, 0.0], [240, 0.3]], "color": [[54, 0.9, 0.5, 0.2], [240, 0.3, 0.6, 0.9]],
+                                    "g": 0.4, "emission": 0.5})
+    target = np.array(scene["camera"]["target"], float)
+    scene["camera"] = dict(scene["camera"], eye=(target + 1.6 * (np.array(scene["camera"]["eye"], float) - target)).tolist())
+    scene["render"] = {"mode": "path", "passes": 64, "background": [0.2, 0.3, 0.4], "light": {"direction": [-1, 0.5, -1.5]},
+                       "path": {"max_bounces": 2, "sun": {"irradiance": [3, 2.5, 2], "angular_radius": 1},
+                                "sky": {"top": [0.4, 0.5, 0.6], "bottom": [0.1, 0.1, 0.1]}}}
+    path = os.path.join(work, "lit.json")
+    with open(path, "w") as f:
+        json.dump(scene, f)
+    run(TOPOVOL, "export", path, "-o", os.path.join(work, "lit.vdb"))
+    run(TOPOVOL, "render", path, "-o", os.path.join(work, "ours_lit.png"))
+    run("blender", "-b", "--factory-startup", "--python", os.path.join(SOURCE, "src", "blender", "render_vdb.py"),
+        "--", os.path.join(work, "lit.vdb"), os.path.join(work, "blender_lit.png"), 64, 100)
+    ours = srgb_to_linear(png_pixels(os.path.join(work, "ours_lit.png"), work) / 255)
+    blender = srgb_to_linear(png_pixels(os.path.join(work, "blender_lit.png"), work) / 255)
+    background = srgb_to_linear(np.array(scene["render"]["background"]))
+    lit = np.abs(ours - background).sum(axis=2) > 0.05
+    assert lit.mean() > 0.2, f"our path-traced image is nearly empty ({lit.mean():.1%} lit)"
+    ratio = blender[lit].mean(axis=0) / ours[lit].mean(axis=0)
+    print(f"path lighting: {lit.mean():.0%} of the pixels lit; Blender's mean over ours {np.round(ratio, 3)}")
+    assert np.all(np.abs(ratio - 1) < 0.1), f"Cycles lights the path-traced scene otherwise: {ratio}"
+
+
 def main():
     work = tempfile.mkdtemp(prefix="topovol_export_")
     try:
@@ -188,6 +220,7 @@ def main():
             assert lit_without.mean() < 0.6 * lit.mean(), f"the hidden shell still shows ({lit_without.mean():.1%} vs {lit.mean():.1%})"
             print(f"Blender: {lit.mean():.1%} of the pixels lit with the shell, {lit_without.mean():.1%} without")
             check_framing(work, scene)
+            check_path_lighting(work, scene)
         print("export checks passed:", counts)
     finally:
         shutil.rmtree(work)
