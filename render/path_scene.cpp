@@ -25,7 +25,6 @@ PathScene pathScene(const MarchScene& march, const std::vector<const TransferFun
   m.perWorldUnit = settings.path.densityScale / voxelLength;
   m.majorant = leafMajorants(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy != nullptr);
   for (float& x : m.majorant) x = float(x * m.perWorldUnit);
-  s.bvh = march.bvh;
   s.origin = march.origin;
   s.spacing = march.spacing;
   s.maxBounces = settings.path.maxBounces;

@@ -13,7 +13,6 @@ namespace {
 
 using namespace path;
 
-constexpr double kChunkVoxels = 64;  // Embree collects a ray's bricks this much at a time
 constexpr double kRouletteBelow = 0.1;  // ratio tracking plays Russian roulette under this transmittance
 constexpr int kRouletteFrom = 3;        // bounces before a path's throughput plays it
 
@@ -35,10 +34,12 @@ Vec3 pointAt(const TrackRay& r, double t) {
   return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
 }
 
-// Calls piece(a, b, majorant) for the parts [a, b) of [t0, t1] in one leaf region each (the points
-// whose nearest voxel lies in one leaf: a 3D walk over the leaf grid), in order, with that leaf's
-// majorant (0 where there is none). Stops, returning false, when piece does.
-template <class F> bool walkLeaves(const PathScene& s, const TrackRay& r, double t0, double t1, F& piece) {
+// Calls piece(a, b, majorant) for the parts [a, b) of the ray in the volume in one leaf region each
+// (the points whose nearest voxel lies in one leaf: a 3D walk over the leaf grid), in order, with
+// that leaf's majorant (0 where nothing shown is visible: no collision is drawn there). Stops,
+// returning false, when piece does.
+template <class F> bool walkLeaves(const PathScene& s, const TrackRay& r, F&& piece) {
+  const double t0 = r.t0, t1 = r.t1;
   const BrickPool& pool = *s.medium.pool;
   const std::array<int64_t, 3>& n = pool.leafDims;
   const Vec3 p = pointAt(r, t0);
@@ -63,26 +64,6 @@ template <class F> bool walkLeaves(const PathScene& s, const TrackRay& r, double
   return true;
 }
 
-// walkLeaves over the parts of the ray inside the shown bricks, a chunk at a time.
-template <class F> bool forEachPiece(const PathScene& s, const TrackRay& r, PathScratch& scratch, F&& piece) {
-  const double chunk = kChunkVoxels / length(r.d);
-  for (double ta = r.t0; ta < r.t1;) {
-    const double tb = std::min(r.t1, ta + chunk);
-    RayPacket packet;
-    packet.active[0] = true;
-    for (int a = 0; a < 3; ++a) packet.org[0][a] = float(r.org[a]), packet.dir[0][a] = float(r.d[a]);
-    packet.tnear[0] = float(ta);
-    packet.tfar[0] = float(tb);
-    s.bvh->collect(packet, scratch.hits.data());
-    spansOf(scratch.hits[0].leaves, scratch.spans);
-    for (const auto& [a, b] : scratch.spans)
-      if (std::max(a, ta) < std::min(b, tb) && !walkLeaves(s, r, std::max(a, ta), std::min(b, tb), piece))
-        return false;
-    ta = tb;
-  }
-  return true;
-}
-
 double exponential(PathRandom& rng) { return -std::log1p(-rng.next()); }
 
 struct Flight {
@@ -97,7 +78,7 @@ struct Flight {
 Flight freeFlight(const PathScene& s, const TrackRay& r, PathRandom& rng, PathScratch& scratch, int64_t& budget) {
   Flight out;
   double depth = exponential(rng);
-  forEachPiece(s, r, scratch, [&](double a, double b, double majorant) {
+  walkLeaves(s, r, [&](double a, double b, double majorant) {
     for (double t = a; majorant > 0;) {
       const double room = (b - t) * majorant;
       if (depth >= room) {
@@ -130,7 +111,7 @@ double transmittance(const PathScene& s, const Vec3& from, const Vec3& dir, Path
   TrackRay r;
   if (!startTrack(s, from, dir, r)) return 1;
   double out = 1, depth = exponential(rng);
-  forEachPiece(s, r, scratch, [&](double a, double b, double majorant) {
+  walkLeaves(s, r, [&](double a, double b, double majorant) {
     for (double t = a; majorant > 0;) {
       const double room = (b - t) * majorant;
       if (depth >= room) {

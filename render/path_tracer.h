@@ -1,6 +1,6 @@
 // Light transport through the segments (render.mode "path"): one path per pixel and pass, with
-// free flights by delta tracking and shadow rays by ratio tracking against the leaves' majorants,
-// only inside the shown bricks Embree finds, so hidden and transparent space costs nothing. At each
+// free flights by delta tracking and shadow rays by ratio tracking against the leaves' majorants
+// along a walk over the leaf grid, so hidden and transparent space draws no collision. At each
 // collision the medium emits (TransferFunction::emission), the sun is sampled in its cone (next
 // event), and the path scatters by Henyey-Greenstein with the colour as albedo; after
 // PathSettings::maxBounces scatterings the sky is gathered along one more phase-sampled direction.
@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/brick_bvh.h"
 #include "render/medium.h"
 #include "render/ray_marcher.h"
 #include "render/scene/scene.h"
@@ -30,16 +29,13 @@ struct PathLights {
 // What a path reads; it owns nothing but the medium's per-table parameters.
 struct PathScene {
   Medium medium;
-  const BrickBvh* bvh = nullptr;
   Vec3 origin{0, 0, 0}, spacing{1, 1, 1};  // index to world
   int maxBounces = 4;
   PathLights lights;
 };
 
-// Per-thread buffers and counts.
+// Per-thread counts.
 struct PathScratch {
-  std::array<RayHits, kPacketSize> hits;
-  std::vector<std::array<double, 2>> spans;
   int64_t collisions = 0;  // tentative collisions (real and null), summed over paths
   int64_t capped = 0;      // paths stopped at kMostCollisions
 };
@@ -54,7 +50,7 @@ std::array<float, 3> tracePath(const PathScene& scene, const Vec3& eye, const Ve
                                PathScratch& scratch);
 
 // The path scene of `settings` over what the marcher reads (`march`: the pool, the boundary rule,
-// the leaves' tables and the bricks), with tables for `functions` (by table index, as
+// the leaves' tables), with tables for `functions` (by table index, as
 // march.tables) over the values [lo, hi] made into `tables`, which it points at. Majorants:
 // leafMajorants, scaled by the density scale over `voxelLength` (world units per voxel of step).
 PathScene pathScene(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,

@@ -87,21 +87,28 @@ double exitDistance(const Vec3& p, const Vec3& w) {
 
 }  // namespace
 
-TEST_CASE("delta tracking: light through the ramp is its transmittance", "[render][path]") {
+TEST_CASE("delta tracking: light through a homogeneous box is exp(-sigma d), through the ramp its quadrature",
+          "[render][path]") {
   const Volume v = rampAlongX();
-  for (double scale : {1.0, 4.0}) {
-    TransferFunction tf = ramp(0, kSide - 1, 0.08);
-    tf.color = flat(0, 0).color;  // black: no scattering, so a path is lit only if it escapes
-    Scene s = dark(v, tf);
-    s.render.background = {1, 1, 1};
-    s.render.path.densityScale = scale;
-    const Agreement a = agreement(v, s, 48, [&](const Vec3& dir, const Vec3& eye) {
-      return 3 * (1 - integrate(tf, eye, dir, fieldAt, scale, kSteps).alpha);
-    });
-    INFO("density scale " << scale << ": " << a.mean << " against " << a.expected << " +- " << a.standardError);
-    CHECK(a.within(4));
-    CHECK(a.standardError < 0.01 * a.expected);
-  }
+  for (bool homogeneous : {true, false})
+    for (double scale : {1.0, 4.0}) {
+      // Black: no scattering, so a path is lit only if it escapes.
+      TransferFunction tf = homogeneous ? flat(0.05, 0) : ramp(0, kSide - 1, 0.08);
+      tf.color = flat(0, 0).color;
+      Scene s = dark(v, tf);
+      s.render.background = {1, 1, 1};
+      s.render.path.densityScale = scale;
+      const double sigma = -std::log(1 - 0.05) * scale;  // per voxel, world = index here
+      const Agreement a = agreement(v, s, 48, [&](const Vec3& dir, const Vec3& eye) {
+        double t0, t1;
+        if (homogeneous) return 3 * (clip(eye, dir, t0, t1) ? std::exp(-sigma * (t1 - t0)) : 1.0);
+        return 3 * (1 - integrate(tf, eye, dir, fieldAt, scale, kSteps).alpha);
+      });
+      INFO((homogeneous ? "box" : "ramp") << ", density scale " << scale << ": " << a.mean << " against "
+                                          << a.expected << " +- " << a.standardError);
+      CHECK(a.within(4));
+      CHECK(a.standardError < 0.01 * a.expected);
+    }
 }
 
 TEST_CASE("ratio tracking: single scattering of the sun in a homogeneous cube", "[render][path]") {
@@ -261,4 +268,84 @@ TEST_CASE("a path stops at its collision cap, and the pass counts it", "[render]
   CHECK(stats.capped > 0);
   CHECK(stats.samples >= stats.capped * kMostCollisions);
   CHECK(allFinite(r.image()));
+}
+
+TEST_CASE("hiding a segment changes only the pixels whose paths meet its leaves", "[render][path]") {
+  // Emission alone and no light: a path is its eye ray up to its first collision. Hiding a segment
+  // changes the medium only in the leaves whose voxels (or, with exact boundaries, whose voxels'
+  // neighbours) are its; an eye ray that crosses none of them gives the same bits.
+  const Volume v = twoBumps();
+  Scene s = segmentedScene(v);
+  s.render.mode = RenderSettings::Mode::Path;
+  s.render.path.sun = {0, 0, 0};
+  s.render.path.skyTop = s.render.path.skyBottom = {0, 0, 0};
+  s.render.path.maxBounces = 0;
+  s.defaultTransferFunction.emission = 1;
+  s.render.width = s.render.height = 48;
+  const Segmented seg = segment(v, s);
+  const uint32_t peak = peakSegment(seg.segmentation);
+  std::vector<Box3> leaves;  // the leaf regions of the peak's voxels and their neighbours, a voxel wider
+  std::vector<char> marked;
+  const std::array<int64_t, 3> n{(v.dims[0] + 7) / 8, (v.dims[1] + 7) / 8, (v.dims[2] + 7) / 8};
+  marked.assign(size_t(n[0] * n[1] * n[2]), 0);
+  for (int64_t z = 0; z < v.dims[2]; ++z)
+    for (int64_t y = 0; y < v.dims[1]; ++y)
+      for (int64_t x = 0; x < v.dims[0]; ++x) {
+        if (seg.segmentation.voxelSegment[size_t(x + v.dims[0] * (y + v.dims[1] * z))] != peak) continue;
+        for (int64_t dz = -1; dz <= 1; ++dz)
+          for (int64_t dy = -1; dy <= 1; ++dy)
+            for (int64_t dx = -1; dx <= 1; ++dx) {
+              const std::array<int64_t, 3> c{std::clamp(x + dx, int64_t{0}, v.dims[0] - 1) / 8,
+                                             std::clamp(y + dy, int64_t{0}, v.dims[1] - 1) / 8,
+                                             std::clamp(z + dz, int64_t{0}, v.dims[2] - 1) / 8};
+              marked[size_t(c[0] + n[0] * (c[1] + n[1] * c[2]))] = 1;
+            }
+      }
+  for (int64_t c = 0; c < int64_t(marked.size()); ++c)
+    if (marked[size_t(c)]) {
+      const std::array<int64_t, 3> at{c % n[0], c / n[0] % n[1], c / (n[0] * n[1])};
+      Box3 box;
+      box.extend({float(8 * at[0]) - 1.5f, float(8 * at[1]) - 1.5f, float(8 * at[2]) - 1.5f},
+                 {float(8 * at[0]) + 8.5f, float(8 * at[1]) + 8.5f, float(8 * at[2]) + 8.5f});
+      leaves.push_back(box);
+    }
+  auto crosses = [&](const Vec3& eye, const Vec3& dir) {
+    for (const Box3& b : leaves) {
+      double t0 = 0, t1 = INFINITY;
+      for (int a = 0; a < 3; ++a) {
+        double ta = (b.lo[a] - eye[a]) / dir[a], tb = (b.hi[a] - eye[a]) / dir[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+      }
+      if (t0 <= t1) return true;
+    }
+    return false;
+  };
+  const int passes = 3;
+  for (auto rule : {RenderSettings::Boundary::Exact, RenderSettings::Boundary::Voxel}) {
+    s.render.boundary = rule;
+    Scene hidden = s;
+    hidden.hidden = {peak};
+    const Image all = render(v, s, passes), without = render(v, hidden, passes);
+    const Segmented same = segment(v, s);
+    Renderer r(v, same.segmentation, s);
+    const PinholeCamera camera(r.camera(), s.render.width, s.render.height);
+    int untouched = 0, changed = 0;
+    for (int y = 0; y < s.render.height; ++y)
+      for (int x = 0; x < s.render.width; ++x) {
+        bool meets = false;
+        for (int p = 1; p <= passes; ++p) meets |= crosses(camera.eye(), pixelRay(camera, s.render.width, x, y, p).direction);
+        const size_t i = 3 * size_t(y * s.render.width + x);
+        const bool same_bits = std::equal(&all.rgb[i], &all.rgb[i] + 3, &without.rgb[i]);
+        if (!meets) {
+          ++untouched;
+          CHECK(same_bits);
+        }
+        changed += !same_bits;
+      }
+    INFO((rule == RenderSettings::Boundary::Exact ? "exact" : "voxel") << ": " << untouched << " pixels miss the leaves, "
+                                                                        << changed << " changed");
+    CHECK(untouched > 200);
+    CHECK(changed > 20);
+  }
 }
