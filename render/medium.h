@@ -30,6 +30,9 @@ struct Medium {
   std::vector<float> g, emission;                         // per table (TransferFunction::g, emission)
   double perWorldUnit = 1;    // extinction per world unit over extinctionPerVoxel: density scale / voxel length
   std::vector<float> majorant;  // per leaf, per world unit (leafMajorants)
+  // Index space: the box of the points whose nearest voxel lies in a leaf of majorant > 0, within
+  // the volume's box (outside it nothing is visible); empty (lo > hi) if there is none.
+  Vec3 visibleLo{0, 0, 0}, visibleHi{-1, -1, -1};
 };
 
 // What the medium holds at a point; sigma 0 (and table kNoTable) where nothing shown is.

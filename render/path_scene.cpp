@@ -1,10 +1,30 @@
 // A path scene from a scene's settings and the marcher's data.
+#include <algorithm>
 #include <cmath>
 
 #include "render/path_sampling.h"
 #include "render/path_tracer.h"
 
 namespace topovol {
+
+namespace {
+
+// Medium::visibleLo and visibleHi from the majorants.
+void visibleBox(Medium& m) {
+  const BrickPool& pool = *m.pool;
+  m.visibleLo = {INFINITY, INFINITY, INFINITY};
+  m.visibleHi = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t leaf = 0; leaf < m.majorant.size(); ++leaf) {
+    if (!(m.majorant[leaf] > 0)) continue;
+    for (int a = 0; a < 3; ++a) {
+      const double origin = pool.leaves[leaf].origin[a];
+      m.visibleLo[a] = std::min(m.visibleLo[a], std::max(origin - 0.5, -0.5));
+      m.visibleHi[a] = std::max(m.visibleHi[a], std::min(origin + kBrickSide - 0.5, double(pool.dims[a]) - 0.5));
+    }
+  }
+}
+
+}  // namespace
 
 PathScene pathScene(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
                     double hi, double voxelLength, const RenderSettings& settings, std::vector<TransferTable>& tables) {
@@ -25,6 +45,7 @@ PathScene pathScene(const MarchScene& march, const std::vector<const TransferFun
   m.perWorldUnit = settings.path.densityScale / voxelLength;
   m.majorant = leafMajorants(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy != nullptr);
   for (float& x : m.majorant) x = float(x * m.perWorldUnit);
+  visibleBox(m);
   s.origin = march.origin;
   s.spacing = march.spacing;
   s.maxBounces = settings.path.maxBounces;

@@ -16,7 +16,8 @@ using namespace path;
 constexpr double kRouletteBelow = 0.1;  // ratio tracking plays Russian roulette under this transmittance
 constexpr int kRouletteFrom = 3;        // bounces before a path's throughput plays it
 
-// A ray in index space; t is the world distance from its origin, [t0, t1] its part in the volume.
+// A ray in index space; t is the world distance from its origin, [t0, t1] its part in the box of
+// the visible leaves.
 struct TrackRay {
   Vec3 org{}, d{};
   double t0 = 0, t1 = 0;
@@ -27,7 +28,8 @@ bool startTrack(const PathScene& s, const Vec3& from, const Vec3& dir, TrackRay&
     r.org[a] = (from[a] - s.origin[a]) / s.spacing[a];
     r.d[a] = dir[a] / s.spacing[a];
   }
-  return clipToVolume(r.org, r.d, s.medium.pool->dims, r.t0, r.t1) && fitsFloatRay(r.org, r.d, r.t1);
+  // Only the part of the ray where something is visible: outside it no collision is drawn.
+  return clipToBox(r.org, r.d, s.medium.visibleLo, s.medium.visibleHi, r.t0, r.t1) && fitsFloatRay(r.org, r.d, r.t1);
 }
 
 Vec3 pointAt(const TrackRay& r, double t) {
@@ -72,11 +74,12 @@ struct Flight {
   MediumPoint medium;
 };
 
-// Delta tracking: where the ray's first real collision is, if any. Tentative collisions come at
-// the majorant's rate (an optical depth drawn once and spent piece by piece); each is real with
-// probability sigma / majorant (1 where rounding at a region's face puts a point's sigma above it).
-Flight freeFlight(const PathScene& s, const TrackRay& r, PathRandom& rng, PathScratch& scratch, int64_t& budget) {
-  Flight out;
+// Calls visit(t, majorant, medium) at each tentative collision along the ray, at the majorants'
+// rate (an optical depth drawn, spent piece by piece, drawn anew after each), until visit returns
+// false. Sets `capped` and stops once the path's budget of collisions is spent.
+template <class F>
+void tentativeCollisions(const PathScene& s, const TrackRay& r, PathRandom& rng, PathScratch& scratch,
+                         int64_t& budget, bool& capped, F&& visit) {
   double depth = exponential(rng);
   walkLeaves(s, r, [&](double a, double b, double majorant) {
     for (double t = a; majorant > 0;) {
@@ -87,50 +90,49 @@ Flight freeFlight(const PathScene& s, const TrackRay& r, PathRandom& rng, PathSc
       }
       t += depth / majorant;
       ++scratch.collisions;
-      if (--budget < 0) {
-        out.end = Flight::End::Capped;
-        return false;
-      }
-      const MediumPoint m = mediumAt(s.medium, pointAt(r, t));
-      if (rng.next() * majorant < m.sigma) {
-        out = {Flight::End::Collided, t, m};
-        return false;
-      }
+      if (--budget < 0) return capped = true, false;
+      if (!visit(t, majorant, mediumAt(s.medium, pointAt(r, t)))) return false;
       depth = exponential(rng);
     }
     return true;
   });
+}
+
+// Delta tracking: where the ray's first real collision is, if any. Each tentative collision is
+// real with probability sigma / majorant (1 where rounding at a region's face puts a point's sigma
+// above it).
+Flight freeFlight(const PathScene& s, const TrackRay& r, PathRandom& rng, PathScratch& scratch, int64_t& budget) {
+  Flight out;
+  bool capped = false;
+  tentativeCollisions(s, r, rng, scratch, budget, capped, [&](double t, double majorant, const MediumPoint& m) {
+    if (!(rng.next() * majorant < m.sigma)) return true;
+    out = {Flight::End::Collided, t, m};
+    return false;
+  });
+  if (capped) out.end = Flight::End::Capped;
   return out;
 }
 
+// The running transmittance of ratio tracking after a tentative collision: times 1 - sigma /
+// majorant, with Russian roulette once it falls below kRouletteBelow. 0 ends the walk.
+double ratioStep(double transmittance, double sigma, double majorant, PathRandom& rng) {
+  transmittance *= std::max(0.0, 1 - sigma / majorant);
+  if (transmittance >= kRouletteBelow) return transmittance;
+  return rng.next() * kRouletteBelow < transmittance ? kRouletteBelow : 0;
+}
+
 // Ratio tracking: an unbiased estimate of the transmittance from `from` along unit `dir` to the
-// volume's end, the product of 1 - sigma / majorant over the tentative collisions, with Russian
-// roulette once it falls below kRouletteBelow.
+// volume's end, the product of 1 - sigma / majorant over the tentative collisions.
 double transmittance(const PathScene& s, const Vec3& from, const Vec3& dir, PathRandom& rng, PathScratch& scratch,
                      int64_t& budget) {
   TrackRay r;
   if (!startTrack(s, from, dir, r)) return 1;
-  double out = 1, depth = exponential(rng);
-  walkLeaves(s, r, [&](double a, double b, double majorant) {
-    for (double t = a; majorant > 0;) {
-      const double room = (b - t) * majorant;
-      if (depth >= room) {
-        depth -= room;
-        return true;
-      }
-      t += depth / majorant;
-      ++scratch.collisions;
-      if (--budget < 0) return out = 0, false;
-      out *= std::max(0.0, 1 - double(mediumAt(s.medium, pointAt(r, t)).sigma) / majorant);
-      if (out < kRouletteBelow) {
-        if (rng.next() * kRouletteBelow >= out) return out = 0, false;
-        out = kRouletteBelow;
-      }
-      depth = exponential(rng);
-    }
-    return true;
+  double out = 1;
+  bool capped = false;
+  tentativeCollisions(s, r, rng, scratch, budget, capped, [&](double, double majorant, const MediumPoint& m) {
+    return (out = ratioStep(out, m.sigma, majorant, rng)) > 0;
   });
-  return out;
+  return capped ? 0 : out;
 }
 
 bool isBlack(const std::array<float, 3>& c) { return !(c[0] > 0 || c[1] > 0 || c[2] > 0); }

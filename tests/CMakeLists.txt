@@ -90,7 +90,7 @@ add_test(NAME viewer COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_v
                              ${PROJECT_SOURCE_DIR} ${TOPOVOL_SHARED_DIR}/data)
 
 # Golden images of the bundled scenes: compared by the tests, rewritten only by `update_golden`.
-set(golden_scenes default nucleon neghip tooth)
+set(golden_scenes default nucleon neghip tooth tooth_path)
 set(golden_args $<TARGET_FILE:topovol> ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data
                 ${CMAKE_CURRENT_SOURCE_DIR}/golden ${CMAKE_CURRENT_BINARY_DIR}/golden_out)
 foreach(scene IN LISTS golden_scenes)
@@ -155,6 +155,12 @@ add_executable(topology_bench bench/topology_bench.cpp)
 target_link_libraries(topology_bench PRIVATE topovol_topology)
 target_include_directories(topology_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(topology_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}")
+
+add_executable(path_bench bench/path_bench.cpp)
+target_link_libraries(path_bench PRIVATE topovol_render topovol_output)
+target_include_directories(path_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(path_bench PRIVATE TOPOVOL_SHARED_DIR="${TOPOVOL_SHARED_DIR}"
+                                              TOPOVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(render_bench bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE topovol_render topovol_output)

@@ -11,9 +11,10 @@ per voxel, scattering with the colour as albedo and absorbing the rest, emission
 per unit of optical depth, and the default transfer function's Henyey-Greenstein g (Cycles takes
 one g for the whole volume).
 
-usage: blender -b --factory-startup --python render_vdb.py -- OUT.vdb IMAGE.png [SAMPLES [PERCENT]]
+usage: blender -b --factory-startup --python render_vdb.py -- OUT.vdb IMAGE.png|IMAGE.exr [SAMPLES [PERCENT [SEED]]]
 
-SAMPLES: Cycles samples a pixel (default 64); PERCENT: of the scene's image size (default 100).
+SAMPLES: Cycles samples a pixel (default 64); PERCENT: of the scene's image size (default 100);
+SEED: Cycles' seed (default 0). An .exr image holds linear radiance.
 Prints the grids Blender sees ("grids: color density value ...") and writes IMAGE.png. Our
 density is an opacity per voxel; Cycles wants an extinction per world unit, so the density is
 scaled by 1 / voxel size (exact for small opacities).
@@ -194,6 +195,7 @@ def main():
     vdb, image = args[0], args[1]
     samples = int(args[2]) if len(args) > 2 else 64
     percent = int(args[3]) if len(args) > 3 else 100
+    seed = int(args[4]) if len(args) > 4 else 0
     view = exported_view(vdb)
 
     bpy.ops.wm.read_factory_settings(use_empty=True)
@@ -249,11 +251,16 @@ def main():
     scene.render.engine = "CYCLES"
     scene.cycles.device = "CPU"
     scene.cycles.samples = samples
+    scene.cycles.seed = seed
     scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
     scene.render.resolution_x = view["image"]["width"] if view else 512
     scene.render.resolution_y = view["image"]["height"] if view else 512
     scene.render.resolution_percentage = percent
-    scene.render.image_settings.file_format = "PNG"
+    if image.endswith(".exr"):  # linear float, for comparing images by their radiance
+        scene.render.image_settings.file_format = "OPEN_EXR"
+        scene.render.image_settings.color_depth = "32"
+    else:
+        scene.render.image_settings.file_format = "PNG"
     scene.render.filepath = image
     bpy.ops.render.render(write_still=True)
 

@@ -1,4 +1,4 @@
-// Shared by the benchmarks: wall time, peak memory and medians.
+// Shared by the benchmarks: wall time, peak memory, medians and the "one small segment".
 #pragma once
 
 #include <algorithm>
@@ -6,6 +6,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "topology/topology.h"
 
 namespace topovol::bench {
 
@@ -26,6 +28,17 @@ inline double peakMemoryMiB() {
 inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// The smallest segment with at least 0.1 % of the voxels (and 1000): "one small segment".
+inline uint32_t smallSegment(const Segmentation& seg, int64_t voxels) {
+  const int64_t floor = std::max<int64_t>(1000, voxels / 1000);
+  int64_t best = -1;
+  for (uint32_t s = 0; s < seg.segments.size(); ++s) {
+    const int64_t n = seg.segments[s].stats.voxelCount;
+    if (n >= floor && (best < 0 || n < seg.segments[best].stats.voxelCount)) best = s;
+  }
+  return uint32_t(std::max<int64_t>(best, 0));
 }
 
 }  // namespace topovol::bench

@@ -77,17 +77,6 @@ double medianPreviewMs(Renderer& r, int runs) {
   return median(ms);
 }
 
-// The smallest segment with at least 0.1 % of the voxels (and 1000): "one small segment".
-uint32_t smallSegment(const Segmentation& seg, int64_t voxels) {
-  const int64_t floor = std::max<int64_t>(1000, voxels / 1000);
-  int64_t best = -1;
-  for (uint32_t s = 0; s < seg.segments.size(); ++s) {
-    const int64_t n = seg.segments[s].stats.voxelCount;
-    if (n >= floor && (best < 0 || n < seg.segments[best].stats.voxelCount)) best = s;
-  }
-  return uint32_t(std::max<int64_t>(best, 0));
-}
-
 // Runs VTK's ray caster on the view `r` shows, through the Python script; -1 if it failed.
 double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const Camera& camera, int size, int runs) {
   if (o.vtkScript.empty() || v.type != ScalarType::UInt8 || scene.volume.path.empty()) return -1;
