@@ -26,11 +26,10 @@ void visibleBox(Medium& m) {
 
 }  // namespace
 
-PathScene pathScene(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
-                    double hi, double voxelLength, const RenderSettings& settings, std::vector<TransferTable>& tables) {
-  PathScene s;
+Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
+                  double hi, double perWorldUnit, std::vector<TransferTable>& tables) {
+  Medium m;
   tables.clear();
-  Medium& m = s.medium;
   for (const TransferFunction* tf : functions) {
     tables.emplace_back(*tf, lo, hi, 1.0f);
     m.g.push_back(float(tf->g));
@@ -42,10 +41,16 @@ PathScene pathScene(const MarchScene& march, const std::vector<const TransferFun
   m.hierarchy = march.hierarchy;
   m.uniformCorners = march.uniformCorners;
   m.tables = &tables;
-  m.perWorldUnit = settings.path.densityScale / voxelLength;
+  m.perWorldUnit = perWorldUnit;
   m.majorant = leafMajorants(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy != nullptr);
   for (float& x : m.majorant) x = float(x * m.perWorldUnit);
   visibleBox(m);
+  return m;
+}
+
+PathScene pathScene(const MarchScene& march, const Medium& medium, const RenderSettings& settings) {
+  PathScene s;
+  s.medium = medium;
   s.origin = march.origin;
   s.spacing = march.spacing;
   s.maxBounces = settings.path.maxBounces;

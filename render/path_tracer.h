@@ -49,11 +49,15 @@ constexpr int64_t kMostCollisions = int64_t{1} << 20;
 std::array<float, 3> tracePath(const PathScene& scene, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
                                PathScratch& scratch);
 
-// The path scene of `settings` over what the marcher reads (`march`: the pool, the boundary rule,
-// the leaves' tables), with tables for `functions` (by table index, as
-// march.tables) over the values [lo, hi] made into `tables`, which it points at. Majorants:
-// leafMajorants, scaled by the density scale over `voxelLength` (world units per voxel of step).
-PathScene pathScene(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
-                    double hi, double voxelLength, const RenderSettings& settings, std::vector<TransferTable>& tables);
+// The medium over what the marcher reads (`march`: the pool, the boundary rule, the leaves'
+// tables), with tables for `functions` (by table index, as march.tables) over the values
+// [lo, hi] made into `tables`, which it points at; extinction per world unit = perWorldUnit times
+// extinctionPerVoxel. Majorants: leafMajorants, scaled so. Its cost is a pass over the leaves, so
+// the renderer remakes it only when the transfer functions, segments or density change.
+Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
+                  double hi, double perWorldUnit, std::vector<TransferTable>& tables);
+
+// The path scene of `settings` (bounces, sun, sky, background) over `medium`.
+PathScene pathScene(const MarchScene& march, const Medium& medium, const RenderSettings& settings);
 
 }  // namespace topovol

@@ -20,9 +20,12 @@ inline double passJitter(uint64_t pixel, int pass, int dim) {
   return unitInterval(mixBits((uint64_t(pass) << 40) ^ (pixel << 2) ^ uint64_t(dim)));
 }
 
+// Pixel (x, y)'s number in a `width`-wide image, for the hashes of its random numbers.
+inline uint64_t pixelIndex(int width, int x, int y) { return uint64_t(y) * uint64_t(width) + uint64_t(x); }
+
 // The ray through pixel (x, y) of a `width`-wide image in pass `pass`.
 inline PixelRay pixelRay(const PinholeCamera& camera, int width, int x, int y, int pass) {
-  const uint64_t pixel = uint64_t(y) * uint64_t(width) + uint64_t(x);
+  const uint64_t pixel = pixelIndex(width, x, y);
   return {camera.direction(x + passJitter(pixel, pass, 0), y + passJitter(pixel, pass, 1)), passJitter(pixel, pass, 2)};
 }
 

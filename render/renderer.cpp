@@ -206,6 +206,11 @@ struct Renderer::State {
   MarchScene march;
   bool pathMode = false;  // passes trace paths (render.mode "path") through `path`
   std::vector<TransferTable> pathTables;
+  // What path.medium was made for (a camera or light move keeps it): functions, density, segments' tables.
+  std::vector<TransferFunction> mediumFunctions;
+  double mediumPerWorldUnit = 0;
+  std::vector<uint32_t> mediumTableOfSegment;
+  bool mediumExact = false;
   PathScene path;
   Camera camera;
   int width = 0, height = 0;
@@ -218,6 +223,8 @@ struct Renderer::State {
   // Tables, leaf tables, visible space and the Embree scene for `t`, each rebuilt only if it changed.
   void useTables(SceneTables& t, bool exactRule, bool preintegrated, float stepVoxels);
   void setPreview(const std::vector<const TransferFunction*>& functions, double step);
+  // The path scene for `r`, its medium remade only if what it depends on changed.
+  void usePath(const std::vector<const TransferFunction*>& functions, const RenderSettings& r);
   void setImageSize(int width, int height);
 };
 
@@ -300,7 +307,7 @@ void Renderer::setScene(const Scene& scene) {
   st.bvh->setVisible(shownSegments(scene, st.segmentCount));
   st.march.settings = marchSettings(r, st.minSpacing);
   st.pathMode = r.mode == RenderSettings::Mode::Path;
-  if (st.pathMode) st.path = pathScene(st.march, tables.functions, st.lo, st.hi, st.minSpacing, r, st.pathTables);
+  if (st.pathMode) st.usePath(tables.functions, r);
   st.setPreview(tables.functions, r.step);
   st.camera = scene.camera ? *scene.camera : st.framed;
   st.setImageSize(r.width, r.height);
@@ -353,6 +360,23 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrat
     integratedReach = reach;
     march.bvh = bvh.get();
   }
+}
+
+void Renderer::State::usePath(const std::vector<const TransferFunction*>& functions, const RenderSettings& r) {
+  const double perWorldUnit = r.path.densityScale / minSpacing;
+  const bool sameFunctions =
+      std::equal(functions.begin(), functions.end(), mediumFunctions.begin(), mediumFunctions.end(),
+                 [](const TransferFunction* f, const TransferFunction& g) { return *f == g; });
+  if (!sameFunctions || perWorldUnit != mediumPerWorldUnit || tableOfSegment != mediumTableOfSegment ||
+      exact != mediumExact || pathTables.empty()) {
+    path.medium = pathMedium(march, functions, lo, hi, perWorldUnit, pathTables);
+    mediumFunctions.clear();
+    for (const TransferFunction* tf : functions) mediumFunctions.push_back(*tf);
+    mediumPerWorldUnit = perWorldUnit;
+    mediumTableOfSegment = tableOfSegment;
+    mediumExact = exact;
+  }
+  path = pathScene(march, path.medium, r);
 }
 
 // The preview marches at least a voxel a step (half the work of the scenes' finer steps; the
@@ -433,7 +457,7 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
       const auto [x, y] = pixels[i];
       const PixelRay ray = pixelRay(camera, st.width, x, y, pass);
       const std::array<float, 3> c =
-          tracePath(st.path, camera.eye(), ray.direction, uint64_t(y) * uint64_t(st.width) + uint64_t(x), pass, scratch);
+          tracePath(st.path, camera.eye(), ray.direction, pixelIndex(st.width, x, y), pass, scratch);
       std::copy(c.begin(), c.end(), st.pass.pixel(x, y));
     }
   };

@@ -349,3 +349,24 @@ TEST_CASE("hiding a segment changes only the pixels whose paths meet its leaves"
     CHECK(changed > 20);
   }
 }
+
+TEST_CASE("a path-traced scene set on a renderer draws what a new renderer draws", "[render][path]") {
+  // The medium is kept across camera and light moves and remade when the segments' tables change.
+  const Volume v = twoBumps();
+  Scene s = segmentedScene(v);
+  s.render.mode = RenderSettings::Mode::Path;
+  const Segmented seg = segment(v, s);
+  Renderer r(v, seg.segmentation, s, RendererOptions{true});
+  Scene moved = s;
+  moved.camera = Camera{{-30, 10, 40}, {12, 10, 9}, {0, 0, 1}, 35};
+  moved.render.light.direction = {1, -0.5, -1};
+  Scene hidden = moved;
+  hidden.hidden = {peakSegment(seg.segmentation)};
+  for (const Scene* next : {&moved, &hidden}) {
+    r.setScene(*next);
+    r.renderPass();
+    Renderer fresh(v, seg.segmentation, *next, RendererOptions{true});
+    fresh.renderPass();
+    CHECK(r.image().rgb == fresh.image().rgb);
+  }
+}
