@@ -26,6 +26,7 @@ room_tests(input topovol_input input/raw_io_test.cpp input/vdb_volume_test.cpp)
 target_link_libraries(input_tests PRIVATE OpenVDB::openvdb)  # to write the files it reads
 room_tests(topology topovol_topology
   topology/interpolant_mesh_test.cpp
+  topology/merge_tree_slabs_test.cpp
   topology/merge_tree_test.cpp
   topology/persistence_test.cpp
   topology/segment_hierarchy_test.cpp

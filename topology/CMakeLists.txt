@@ -7,6 +7,7 @@ add_library(topovol_topology STATIC
   interpolant_mesh.cpp
   interpolant_saddles.cpp
   merge_tree.cpp
+  merge_tree_slabs.cpp
   overlap.cpp
   persistence.cpp
   segment_hierarchy.cpp

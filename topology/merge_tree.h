@@ -22,9 +22,17 @@ struct MergeTree {
 };
 
 // Sweeps the vertices of `volume` in `order` upwards (Join) or downwards (Split), advancing
-// `progress` by one unit a vertex. Cost: O(n * 14 * alpha(n)); memory 9 bytes a vertex while it runs.
+// `progress` by one unit a vertex. The grid is cut into `slabs` slabs along z (at most one a
+// layer; 0: slabCount(volume, 0)), swept side by side; the slabs' trees are then joined along
+// their faces. The result is the same for any slab and thread count (pairs sorted as sortPairs
+// sorts them). Cost: O(n * 14 * alpha(n)); memory 9 bytes a vertex while it runs.
 MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction,
-                         Progress& progress = noProgress());
+                         Progress& progress = noProgress(), int slabs = 0);
+
+// How many slabs to sweep `volume` in on `threads` threads (0: the TBB arena's): one a thread,
+// but none thinner than a layer or smaller than 2^16 vertices, whose faces would cost more than
+// the slab saves.
+int slabCount(const Volume& volume, int threads);
 
 class InterpolantMesh;
 // The same sweep over the trilinear interpolant's mesh: voxels and saddles, in mesh.order().

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 
 #include "topology/contour_tree.h"
 #include "topology/interpolant_mesh.h"
@@ -86,9 +87,12 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
   const PersistencePair global = globalPair(volume, vo);
 
   if (mesh == MeshConvention::Freudenthal) {
+    // The contour tree's two sweeps run side by side: each takes half the threads' slabs.
+    const int threads = tbb::this_task_arena::max_concurrency();
+    const int slabs = slabCount(volume, type == TreeType::Contour ? (threads + 1) / 2 : threads);
     computeTrees(
         t, volume.voxelCount(), progress,
-        [&](TreeType direction) { return sweepMergeTree(volume, vo, direction, progress); },
+        [&](TreeType direction) { return sweepMergeTree(volume, vo, direction, progress, slabs); },
         [&](MergeTree&& join, MergeTree&& split) {
           return mergeContourTree(std::move(join), std::move(split), vo, volume);
         },

@@ -1,6 +1,6 @@
 // Topology benchmark: per volume, the time of each stage of a contour tree with segmentation,
 // re-simplification at ten thresholds, and peak memory, at 1 and 2 threads; medians of several
-// runs. A std::stable_sort of the same vertices is timed in the same run as a baseline for the sort.
+// runs. Then each sweep alone (a join or split tree, in slabs on every thread). A std::stable_sort of the same vertices is timed in the same run as a baseline for the sort.
 // With --mesh both, each volume's trees on TTK's triangulation and on the trilinear interpolant's
 // mesh are timed in alternation, run by run, so that the two are compared under the same load.
 //
@@ -25,6 +25,7 @@
 #include "topology/base/large_vector.h"
 #include "topology/input/generate.h"
 #include "topology/input/raw_io.h"
+#include "topology/merge_tree.h"
 #include "topology/topology.h"
 
 using namespace topovol;
@@ -34,7 +35,7 @@ namespace {
 
 struct Figures {
   std::vector<double> load, sort, saddles, join, split, merge, build, pruning, segment, total, resimplify,
-      resimplifyMax, peak, stdSort;
+      resimplifyMax, peak, stdSort, joinAlone, splitAlone;
   std::size_t saddleCount = 0;
 };
 
@@ -80,17 +81,31 @@ void runOnce(const std::function<Volume()>& load, MeshConvention mesh, Figures& 
   f.resimplify.push_back(median(times));
   f.resimplifyMax.push_back(*std::max_element(times.begin(), times.end()));
   f.peak.push_back(peakMemoryMiB());
+  if (mesh == MeshConvention::Freudenthal) {
+    const VertexOrder order = sortVertices(v);
+    for (TreeType direction : {TreeType::Join, TreeType::Split}) {
+      t = Clock::now();
+      sweepMergeTree(v, order, direction);
+      (direction == TreeType::Join ? f.joinAlone : f.splitAlone).push_back(since(t));
+    }
+  }
   if (baseline) f.stdSort.push_back(stdSortSeconds(v));
+}
+
+std::string format(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", seconds);
+  return text;
 }
 
 void report(const std::string& name, int64_t voxels, int threads, MeshConvention mesh, const Figures& f) {
   std::printf(
       "| %s | %.1fM | %d | %s | %.3f | %.3f | %.3f (%.2fM) | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.1f / %.1f "
-      "| %.0f |",
+      "| %.0f | %s |",
       name.c_str(), voxels / 1e6, threads, std::string(meshConventionName(mesh)).c_str(), median(f.load),
       median(f.sort), median(f.saddles), f.saddleCount / 1e6, median(f.join), median(f.split), median(f.merge),
       median(f.build), median(f.pruning), median(f.total), median(f.resimplify) * 1e3, median(f.resimplifyMax) * 1e3,
-      median(f.peak));
+      median(f.peak), f.joinAlone.empty() ? "-" : (format(median(f.joinAlone)) + " / " + format(median(f.splitAlone))).c_str());
   if (!f.stdSort.empty()) std::printf(" %.3f |", median(f.stdSort));
   std::printf("\n");
   std::fflush(stdout);
@@ -151,8 +166,8 @@ int main(int argc, char** argv) {
   std::printf("contour tree + segmentation, median of %d runs; seconds unless stated\n\n", runs);
   std::printf(
       "| volume | voxels | threads | mesh | load | sort | saddles (count) | join | split | merge | arcs | pruning "
-      "| total (no load) | re-simplify median / max ms | peak MiB | std::stable_sort |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "| total (no load) | re-simplify median / max ms | peak MiB | join / split alone | std::stable_sort |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [name, load] : inputs) {
     if (!only.empty() && name.find(only) == std::string::npos) continue;
     for (int threads : {1, 2}) {
