@@ -2,6 +2,7 @@
 #include "topology/tree.h"
 
 #include <algorithm>
+#include <climits>
 #include <numeric>
 #include <stdexcept>
 
@@ -69,29 +70,37 @@ template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexAr
   LargeVector<uint8_t> isNode(n, 0);
   for (const auto& [lo, hi] : arcEnds) isNode[lo] = isNode[hi] = 1;
   for (const auto& [position, v] : selectInOrder(isNode, vo)) tree.nodes.push_back({v, position, valueOf(v)});
-  LargeVector<int32_t> nodeIndex(n);  // read only at nodes
-  for (int32_t k = 0; k < static_cast<int32_t>(tree.nodes.size()); ++k) nodeIndex[tree.nodes[k].vertex] = k;
-  auto nodeOf = [&](int32_t v) { return nodeIndex[v]; };
+  isNode = {};
+  // A node's index from its vertex: (vertex, index) pairs by vertex, 8 bytes a node where an
+  // array over the vertices would take 4 bytes a vertex.
+  std::vector<std::pair<int32_t, int32_t>> byVertex(tree.nodes.size());
+  for (int32_t k = 0; k < static_cast<int32_t>(tree.nodes.size()); ++k) byVertex[k] = {tree.nodes[k].vertex, k};
+  std::sort(byVertex.begin(), byVertex.end());
+  auto nodeOf = [&](int32_t v) {
+    return std::lower_bound(byVertex.begin(), byVertex.end(), std::pair(v, INT32_MIN))->second;
+  };
 
   // Arcs by (lower node, upper node), so that ids do not depend on how the tree was built.
-  std::vector<TreeArc> arcs(arcEnds.size());
+  std::vector<std::array<int32_t, 2>> ends(arcEnds.size());
   for (std::size_t a = 0; a < arcEnds.size(); ++a) {
-    arcs[a].lowerNode = nodeOf(arcEnds[a][0]);
-    arcs[a].upperNode = nodeOf(arcEnds[a][1]);
-    ++tree.nodes[arcs[a].lowerNode].upDegree;
-    ++tree.nodes[arcs[a].upperNode].downDegree;
+    ends[a] = {nodeOf(arcEnds[a][0]), nodeOf(arcEnds[a][1])};
+    ++tree.nodes[ends[a][0]].upDegree;
+    ++tree.nodes[ends[a][1]].downDegree;
   }
+  byVertex = {};
   for (TreeNode& node : tree.nodes) node.type = classifyNode(node.downDegree, node.upDegree);
-  std::vector<int32_t> byEnds(arcs.size());
+  std::vector<int32_t> byEnds(ends.size());
   std::iota(byEnds.begin(), byEnds.end(), 0);
-  std::sort(byEnds.begin(), byEnds.end(), [&](int32_t a, int32_t b) {
-    return std::pair(arcs[a].lowerNode, arcs[a].upperNode) < std::pair(arcs[b].lowerNode, arcs[b].upperNode);
-  });
-  std::vector<int32_t> newId(arcs.size());
+  std::sort(byEnds.begin(), byEnds.end(), [&](int32_t a, int32_t b) { return ends[a] < ends[b]; });
+  std::vector<int32_t> newId(ends.size());
+  tree.arcs.resize(ends.size());
   for (std::size_t k = 0; k < byEnds.size(); ++k) {
     newId[byEnds[k]] = static_cast<int32_t>(k);
-    tree.arcs.push_back(arcs[byEnds[k]]);
+    tree.arcs[k].lowerNode = ends[byEnds[k]][0];
+    tree.arcs[k].upperNode = ends[byEnds[k]][1];
   }
+  ends = {};
+  byEnds = {};
   tbb::parallel_for(int32_t(0), n, [&](int32_t v) { tree.vertexArc[v] = newId[tree.vertexArc[v]]; });
   for (TreeNode& node : tree.nodes) node.arc = tree.vertexArc[node.vertex];
   tree.vertexArc.resize(voxels);  // saddles are no voxels

@@ -3,6 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <string>
+#include <vector>
+
 using namespace topovol;
 
 TEST_CASE("a snapshot and its line say the stage and how much of it is done", "[base]") {
@@ -20,6 +23,17 @@ TEST_CASE("a snapshot and its line say the stage and how much of it is done", "[
   p.begin("sorting the values");
   CHECK(progressText(p.snapshot()).find("sorting the values  ") == 0);
   CHECK(progressText(p.snapshot()).find('%') == std::string::npos);
+}
+
+TEST_CASE("the stage listener hears each stage's name before it begins", "[base]") {
+  Progress p;
+  std::vector<std::string> heard;
+  p.setStageListener([&](const std::string& stage) {
+    heard.push_back(stage + " after " + p.snapshot().stage);
+  });
+  p.begin("sorting");
+  p.begin("sweeping", 10);
+  CHECK(heard == std::vector<std::string>{"sorting after ", "sweeping after sorting"});
 }
 
 TEST_CASE("pause clears the stage and calls the listener before returning", "[base]") {

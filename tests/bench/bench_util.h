@@ -17,13 +17,15 @@ inline double since(Clock::time_point t) { return std::chrono::duration<double>(
 
 // Peak resident memory since the last reset, in MiB (Linux: VmHWM, reset through clear_refs).
 inline void resetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
-inline double peakMemoryMiB() {
+// A line of /proc/self/status ("VmHWM", the peak resident memory; "VmRSS", the current), in MiB.
+inline double statusMiB(const std::string& key) {
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
   return 0;
 }
+inline double peakMemoryMiB() { return statusMiB("VmHWM"); }
 
 inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

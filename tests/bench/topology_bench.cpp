@@ -37,6 +37,7 @@ struct Figures {
   std::vector<double> load, sort, saddles, join, split, merge, build, pruning, segment, total, resimplify,
       resimplifyMax, peak, stdSort, joinAlone, splitAlone;
   std::size_t saddleCount = 0;
+  std::vector<std::pair<std::string, double>> stageBytes;  // the last run's peak by stage, bytes a voxel beyond the input
 };
 
 double stdSortSeconds(const Volume& v) {
@@ -56,10 +57,24 @@ void runOnce(const std::function<Volume()>& load, MeshConvention mesh, Figures& 
   auto t = Clock::now();
   const Volume v = load();
   f.load.push_back(since(t));
+  // Each stage's peak as the next begins: resident memory beyond what the loaded input holds.
+  const double loaded = statusMiB("VmRSS");
+  std::string stage = "start";
+  f.stageBytes.clear();
+  auto endStage = [&](const std::string& next) {
+    f.stageBytes.push_back({stage, (peakMemoryMiB() - loaded) * 1048576.0 / double(v.voxelCount())});
+    resetPeakMemory();
+    stage = next;
+  };
+  Progress progress;
+  progress.setStageListener(endStage);
   t = Clock::now();
-  const Topology topo = computeTopology(v, TreeType::Contour, mesh);
+  const Topology topo = computeTopology(v, TreeType::Contour, mesh, progress);
+  endStage("segmentation");
   const Segmentation s = segmentAtThreshold(topo.tree, topo.pruning, 0.0);
   const double total = since(t);
+  endStage("");
+  f.stageBytes.erase(f.stageBytes.begin());  // "start": nothing ran
   f.sort.push_back(topo.times.sort);
   f.saddles.push_back(topo.times.saddles);
   f.saddleCount = topo.saddles.size();
@@ -92,9 +107,9 @@ void runOnce(const std::function<Volume()>& load, MeshConvention mesh, Figures& 
   if (baseline) f.stdSort.push_back(stdSortSeconds(v));
 }
 
-std::string format(double seconds) {
+std::string format(double x, const char* how = "%.3f") {
   char text[32];
-  std::snprintf(text, sizeof text, "%.3f", seconds);
+  std::snprintf(text, sizeof text, how, x);
   return text;
 }
 
@@ -168,6 +183,7 @@ int main(int argc, char** argv) {
       "| volume | voxels | threads | mesh | load | sort | saddles (count) | join | split | merge | arcs | pruning "
       "| total (no load) | re-simplify median / max ms | peak MiB | join / split alone | std::stable_sort |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> stagePeaks;
   for (const auto& [name, load] : inputs) {
     if (!only.empty() && name.find(only) == std::string::npos) continue;
     for (int threads : {1, 2}) {
@@ -177,8 +193,16 @@ int main(int argc, char** argv) {
         for (std::size_t m = 0; m < meshes.size(); ++m)
           runOnce(load, meshes[m], f[m], threads == 1 && run == 0 && m == 0);
       const Volume probe = load();
-      for (std::size_t m = 0; m < meshes.size(); ++m) report(name, probe.voxelCount(), threads, meshes[m], f[m]);
+      for (std::size_t m = 0; m < meshes.size(); ++m) {
+        report(name, probe.voxelCount(), threads, meshes[m], f[m]);
+        std::string line = name + ", " + std::to_string(threads) + " threads, " + std::string(meshConventionName(meshes[m])) + ":";
+        for (const auto& [stageName, bytes] : f[m].stageBytes) line += " " + stageName + " " + format(bytes, "%.1f") + ",";
+        stagePeaks.push_back(line.substr(0, line.size() - 1));
+      }
     }
   }
+  std::printf("\npeak resident memory by stage, bytes a voxel beyond the loaded input (the last run; freed\n"
+              "large blocks stay cached for the next stage and count):\n");
+  for (const std::string& line : stagePeaks) std::printf("- %s\n", line.c_str());
   return 0;
 }

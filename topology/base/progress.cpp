@@ -23,6 +23,12 @@ int interruptSignal() noexcept { return interruptedBy.load(std::memory_order_rel
 
 void Progress::begin(std::string name, int64_t total, std::string unit) {
   check();
+  std::function<void(const std::string&)> listener;
+  {
+    std::lock_guard lock(mutex_);
+    listener = stageListener_;
+  }
+  if (listener) listener(name);
   std::lock_guard lock(mutex_);
   stage_ = std::move(name);
   unit_ = std::move(unit);
@@ -44,6 +50,11 @@ void Progress::pause() {
 void Progress::setPauseListener(std::function<void()> listener) {
   std::lock_guard lock(mutex_);
   pauseListener_ = std::move(listener);
+}
+
+void Progress::setStageListener(std::function<void(const std::string&)> listener) {
+  std::lock_guard lock(mutex_);
+  stageListener_ = std::move(listener);
 }
 
 void Progress::advance(int64_t units) {

@@ -35,6 +35,9 @@ class Progress {
   // line) before returning.
   void pause();
   void setPauseListener(std::function<void()> listener);
+  // Calls listener(name) as each stage begins, before it starts (a benchmark notes the memory
+  // the stage before it reached).
+  void setStageListener(std::function<void(const std::string&)> listener);
   // Throws Cancelled when cancel() or interrupt() was called.
   void check() const;
   void cancel() noexcept { cancelled_.store(true, std::memory_order_relaxed); }
@@ -47,9 +50,10 @@ class Progress {
   Snapshot snapshot() const;
 
  private:
-  mutable std::mutex mutex_;  // guards stage_, unit_, began_ and pauseListener_
+  mutable std::mutex mutex_;  // guards stage_, unit_, began_ and the listeners
   std::string stage_, unit_;
   std::function<void()> pauseListener_;
+  std::function<void(const std::string&)> stageListener_;
   int64_t began_ = 0;  // steady-clock nanoseconds
   std::atomic<int64_t> done_{0}, total_{0};
   std::atomic<bool> cancelled_{false};
