@@ -15,6 +15,7 @@ from cli_case import CliCase, run
 
 SCENES = DATA = None
 GIB = 1 << 30
+MIB = 1 << 20
 
 
 def limited(*args, memory=2 * GIB, timeout=60, env=None):
@@ -115,7 +116,10 @@ class InputLimits(CliCase):
         chunk past its buffer (OpenVDB 10.0's own bug; the sanitizer suite reads them all under
         AddressSanitizer), or (`negation`) gave a chunk length of -2^63, whose negation our chunk
         reader overflowed (UndefinedBehaviorSanitizer); a `readable` one once ended in an invalid
-        free in the fuzz build and must read."""
+        free in the fuzz build and must read; `descriptor` has a corrupt grid whose data ends
+        early, where OpenVDB, reading grid after grid, took a 787 MB name length for the next
+        grid's descriptor. The refused ones are read in 768 MiB of address space (topovol itself
+        maps about 140 MiB), so that any large allocation on the way fails the message."""
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
         for name in sorted(os.listdir(folder)):
             path = os.path.join(folder, name)
@@ -126,7 +130,8 @@ class InputLimits(CliCase):
             else:
                 # an overflow: refused by TopoVol's chunk reader before reading the chunk
                 chunk = ("uncompressed blosc chunk",) if "overflow" in name else ()
-                self.assert_refused(path, says=("not a readable OpenVDB file", *chunk))
+                p = self.assert_refused(path, says=("not a readable OpenVDB file", *chunk), memory=768 * MIB)
+                self.assertNotIn("absurd allocation", p.stderr)
 
     def test_fifos_are_refused_without_opening(self):
         for name, args in (("v.vdb", ["analyze"]), ("v_4x4x4_uint8.raw", ["analyze"])):

@@ -1,6 +1,7 @@
 # The input room: volumes in. The Volume type, Open SciVis raw files, OpenVDB files and the
 # synthetic generators; OpenVDB's headers stay in vdb_volume.cpp (and openvdb_chunks.cpp).
 add_library(topovol_input STATIC
+  file_pieces.cpp
   generate.cpp
   openvdb_chunks.cpp
   raw_io.cpp

@@ -101,10 +101,11 @@ std::vector<VdbGridEntry> checkVdbFile(const std::string& path) {
   std::vector<VdbGridEntry> out;
   for (int32_t g = 0; g < grids; ++g) {
     VdbGridEntry e;
-    e.name = r.text("a grid name");
-    e.name = e.name.substr(0, e.name.find('\x1e'));  // OpenVDB's suffix that makes names unique
+    e.descriptor = r.at();
+    auto withoutSuffix = [](const std::string& name) { return name.substr(0, name.find('\x1e')); };  // OpenVDB's, for unique names
+    e.name = withoutSuffix(r.text("a grid name"));
     e.type = r.text("a grid type");
-    r.text("a grid's instance parent");
+    e.parent = withoutSuffix(r.text("a grid's instance parent"));
     const int64_t header = r.number<int64_t>("a grid position"), blocks = r.number<int64_t>("a grid position");
     e.end = r.number<int64_t>("a grid position");
     e.begin = r.at();

@@ -11,6 +11,8 @@ namespace topovol {
 
 struct VdbGridEntry {
   std::string name, type;      // the name without OpenVDB's suffix that makes names unique
+  std::string parent;          // the grid whose tree an instance grid shares, or empty
+  int64_t descriptor = 0;      // where its descriptor (name, type, positions) begins
   int64_t begin = 0, end = 0;  // the grid's bytes in the file
 };
 

@@ -10,6 +10,7 @@
 #include <openvdb/openvdb.h>
 
 #include "topology/base/base.h"
+#include "topology/input/file_pieces.h"
 #include "topology/input/raw_io.h"
 #include "topology/input/vdb_header.h"
 
@@ -62,6 +63,21 @@ template <class F> auto withoutCerr(F&& f) {
   return f();
 }
 
+// The file as OpenVDB's stream reader is to see it: the header and file metadata (everything
+// before the grid count), the count, and the chosen grid after its instance parent, if any.
+std::vector<FilePiece> streamPieces(const std::vector<VdbGridEntry>& entries, const VdbGridEntry& chosen) {
+  std::vector<const VdbGridEntry*> grids{&chosen};
+  if (!chosen.parent.empty()) {
+    const auto parent = std::find_if(entries.begin(), entries.end(), [&](const VdbGridEntry& e) { return e.name == chosen.parent; });
+    if (parent != entries.end()) grids.insert(grids.begin(), &*parent);
+  }
+  const int32_t count = int32_t(grids.size());
+  std::vector<FilePiece> pieces{{0, entries.front().descriptor - int64_t(sizeof count), {}},
+                                {0, 0, std::string(reinterpret_cast<const char*>(&count), sizeof count)}};
+  for (const VdbGridEntry* g : grids) pieces.push_back({g->descriptor, g->end, {}});
+  return pieces;
+}
+
 }  // namespace
 
 Volume readVdbVolume(const std::string& path, const std::string& gridName) {
@@ -85,9 +101,13 @@ Volume readVdbVolume(const std::string& path, const std::string& gridName) {
   }
   openvdb::initialize();
   try {
-    // Read from our own stream, which throws at the first read past the end: OpenVDB goes on
-    // reading zeros from a failed stream, so a corrupt node count would loop for hours.
-    std::ifstream in(path, std::ios::binary);
+    // OpenVDB reads the header and the chosen grid (with its instance parent) from where
+    // checkVdbFile checked them: reading grid after grid, it would take a corrupt grid's wrong end
+    // for the next grid's descriptor and allocate for whatever lengths it found there. Our own
+    // stream throws at the first read past the pieces: OpenVDB goes on reading zeros from a failed
+    // stream, so a corrupt node count would loop for hours.
+    FilePiecesBuffer pieces(path, streamPieces(entries, *named(chosen)));
+    std::istream in(&pieces);
     in.exceptions(std::ios::failbit | std::ios::badbit);
     const openvdb::GridPtrVecPtr grids = withoutCerr([&] { return openvdb::io::Stream(in, false).getGrids(); });
     openvdb::GridBase::Ptr base;
