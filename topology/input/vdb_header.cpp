@@ -3,6 +3,7 @@
 #include "topology/input/vdb_header.h"
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 
 #include "topology/base/base.h"
@@ -61,13 +62,28 @@ class Reader {
   std::ifstream in_;
 };
 
+// The bytes OpenVDB reads for a value of each fixed-size metadata type, whatever size the file
+// gives it (TypedMetadata::readValue): a size that differs would put OpenVDB's next read elsewhere
+// than ours.
+uint32_t fixedMetadataSize(const std::string& type) {
+  static const std::map<std::string, uint32_t> sizes{
+      {"bool", 1},   {"int32", 4},  {"int64", 8},  {"float", 4},  {"double", 8}, {"vec2i", 8},
+      {"vec2s", 8},  {"vec2d", 16}, {"vec3i", 12}, {"vec3s", 12}, {"vec3d", 24}, {"vec4i", 16},
+      {"vec4s", 16}, {"vec4d", 32}, {"mat4s", 64}, {"mat4d", 128}};
+  const auto it = sizes.find(type);
+  return it == sizes.end() ? 0 : it->second;
+}
+
 void checkMetadata(Reader& r) {
   const uint32_t entries = r.number<uint32_t>("the metadata count");
   if (entries > kMostEntries) r.fail(std::to_string(entries) + " metadata entries");
   for (uint32_t i = 0; i < entries; ++i) {
     r.text("a metadata name");
-    r.text("a metadata type");
-    r.skip(r.number<uint32_t>("a metadata size"), "a metadata value");
+    const std::string type = r.text("a metadata type");
+    const uint32_t size = r.number<uint32_t>("a metadata size"), fixed = fixedMetadataSize(type);
+    if (fixed != 0 && size != fixed)
+      r.fail("a " + type.substr(0, 16) + " metadata value of " + std::to_string(size) + " bytes, not " + std::to_string(fixed));
+    r.skip(size, "a metadata value");
   }
 }
 
