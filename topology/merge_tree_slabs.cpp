@@ -130,17 +130,14 @@ template <class T, bool Upwards> class SlabSweep {
     const FreudenthalGraph<T> graph(dims, values_ + slab.base);
     auto inOrder = [&](auto&& visit) { forEachInSlabOrder(slab, visit); };
     slab.arcs = sweepGraph<Upwards>(graph, inOrder, out_.vertexArc.data() + slab.base, progress).arcs;
-    const int32_t faceEnd = int32_t(std::min(layer_, slab.count)), lastFace = int32_t(slab.count - layer_);
-    std::vector<int32_t> nodes;
+    std::vector<int32_t>& kept = slab.kept;
     for (const auto& [a, b] : slab.arcs)
       for (int32_t v : {a, b})
-        if (v >= faceEnd && v < lastFace) nodes.push_back(v);
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    slab.kept.resize(faceEnd);
-    std::iota(slab.kept.begin(), slab.kept.end(), 0);
-    slab.kept.insert(slab.kept.end(), nodes.begin(), nodes.end());
-    for (int32_t v = std::max(faceEnd, lastFace); v < slab.count; ++v) slab.kept.push_back(v);
+        if (!slab.onFace(v)) kept.push_back(v);
+    for (int64_t v = 0; v < slab.layer; ++v) kept.push_back(int32_t(v));  // the first face
+    for (int64_t v = std::max(slab.layer, slab.count - slab.layer); v < slab.count; ++v) kept.push_back(int32_t(v));
+    std::sort(kept.begin(), kept.end());
+    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
   }
 
   // In the slab's sweep order: joins each kept vertex to the next kept vertex on the slab's tree,

@@ -2,7 +2,6 @@
 #include "topology/input/vdb_volume.h"
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
