@@ -119,8 +119,11 @@ class InputLimits(CliCase):
         free in the fuzz build and must read; `descriptor` has a corrupt grid whose data ends
         early, where OpenVDB, reading grid after grid, took a 787 MB name length for the next
         grid's descriptor; `metadata_size` gives a mat4d metadata value 8 bytes, where
-        OpenVDB reads 128 and takes bytes beyond for the next entry's name length. The refused ones are read in 768 MiB of address space (topovol itself
-        maps about 140 MiB), so that any large allocation on the way fails the message."""
+        OpenVDB reads 128 and takes bytes beyond for the next entry's name length; `delayed_load`
+        gives a "__delayedload" value whose content (read by OpenVDB by its content, not its
+        stated size) asks for 10^9 entries or runs past its size. The refused ones are read in
+        768 MiB of address space (topovol itself maps about 140 MiB), so that any large allocation
+        on the way fails the message."""
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
         for name in sorted(os.listdir(folder)):
             path = os.path.join(folder, name)

@@ -2,6 +2,8 @@
 // file's size (format: openvdb/io/Archive.cc, File.cc, GridDescriptor.cc).
 #include "topology/input/vdb_header.h"
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <fstream>
@@ -42,6 +44,13 @@ class Reader {
     at_ += length;
     return s;
   }
+  std::string bytes(uint32_t count, const char* what) {
+    need(count, what);
+    std::string s(count, '\0');
+    in_.read(s.data(), count);
+    at_ += count;
+    return s;
+  }
   void skip(int64_t bytes, const char* what) {
     need(bytes, what);
     seek(at_ + bytes);
@@ -51,6 +60,7 @@ class Reader {
     in_.seekg(to);
   }
   int64_t at() const { return at_; }
+  int64_t left() const { return size_ - at_; }
   void setEnd(int64_t end) { size_ = end; }  // reads past `end` fail as truncated
 
  private:
@@ -74,6 +84,44 @@ uint32_t fixedMetadataSize(const std::string& type) {
   return it == sizes.end() ? 0 : it->second;
 }
 
+// A blosc block's header (blosc.h): its uncompressed size at byte 4, its whole size at byte 12.
+// OpenVDB pads fewer than 128 bytes to 128 before compressing them (StreamCompression.cc).
+constexpr uint32_t kBloscHeader = 16, kBloscPadBytes = 128;
+
+// OpenVDB reads a "__delayedload" value by its content, not its stated size
+// (DelayedLoadMetadata::readValue): a count of entries, then the one-byte masks and the 8-byte
+// compressed sizes, each either raw or in one blosc block. Each part must lie within the stated
+// size, a blosc block must say it holds the part's bytes (or their padding), and the count must be no more
+// than the bytes left (each entry is a leaf, whose 64-byte mask the grid holds).
+void checkDelayedLoad(Reader& r, uint32_t size, int64_t mostEntries) {
+  const std::string value = r.bytes(size, "a delayed-load metadata value");
+  if (size == 0) return;
+  size_t at = 0;
+  auto word = [&]() {
+    if (value.size() - at < 4) r.fail("a delayed-load metadata value that ends early");
+    uint32_t x;
+    std::memcpy(&x, value.data() + at, 4);
+    at += 4;
+    return x;
+  };
+  const uint32_t count = word();
+  if (count > mostEntries) r.fail("a delayed-load metadata value of " + std::to_string(count) + " entries");
+  auto part = [&](uint32_t stored, uint64_t bytes) {
+    if (stored == 0) stored = uint32_t(std::min<uint64_t>(bytes, UINT32_MAX));
+    else {
+      uint32_t header[4];
+      if (stored < kBloscHeader || value.size() - at < kBloscHeader) r.fail("a delayed-load metadata value that ends early");
+      std::memcpy(header, value.data() + at, kBloscHeader);
+      const bool padded = header[1] == kBloscPadBytes && bytes <= kBloscPadBytes;
+      if ((header[1] != bytes && !padded) || header[3] != stored) r.fail("a delayed-load metadata block of the wrong size");
+    }
+    if (value.size() - at < stored) r.fail("a delayed-load metadata value that ends early");
+    at += stored;
+  };
+  part(word(), count);
+  if (const uint32_t stored = word(); stored != UINT32_MAX) part(stored, uint64_t(count) * 8);
+}
+
 void checkMetadata(Reader& r) {
   const uint32_t entries = r.number<uint32_t>("the metadata count");
   if (entries > kMostEntries) r.fail(std::to_string(entries) + " metadata entries");
@@ -83,7 +131,8 @@ void checkMetadata(Reader& r) {
     const uint32_t size = r.number<uint32_t>("a metadata size"), fixed = fixedMetadataSize(type);
     if (fixed != 0 && size != fixed)
       r.fail("a " + type.substr(0, 16) + " metadata value of " + std::to_string(size) + " bytes, not " + std::to_string(fixed));
-    r.skip(size, "a metadata value");
+    if (type == "__delayedload") checkDelayedLoad(r, size, r.left());
+    else r.skip(size, "a metadata value");
   }
 }
 
