@@ -35,18 +35,76 @@ template <class T> MediumPoint mediumAt(const Medium& m, const Vec3& p, const T*
   return {float(extinctionPerVoxel(c.alpha) * m.perWorldUnit), c.rgb, table};
 }
 
-// The range of the values at the corners of the voxel cells a point of the leaf can lie in: the
-// kCornerCells + 1 voxels from one before the leaf on each axis, whatever the block's border.
-template <class T> std::array<float, 2> cornerRange(const BrickPool& pool, const T* block) {
+// The range of the values at the corners of the voxel cells a point of region r (its low voxel
+// in the leaf per axis) can lie in: from one voxel before it to one after, whatever the border.
+template <class T> std::array<float, 2> cornerRange(const BrickPool& pool, const T* block, const std::array<int, 3>& r) {
   const int side = pool.blockSide(), first = pool.border - 1;
   float lo = INFINITY, hi = -INFINITY;
-  for (int z = first; z <= first + kCornerCells; ++z)
-    for (int y = first; y <= first + kCornerCells; ++y)
-      for (int x = first; x <= first + kCornerCells; ++x) {
+  for (int z = r[2] + first; z <= r[2] + first + kRegionSide + 1; ++z)
+    for (int y = r[1] + first; y <= r[1] + first + kRegionSide + 1; ++y)
+      for (int x = r[0] + first; x <= r[0] + first + kRegionSide + 1; ++x) {
         const float v = float(block[x + side * (y + side * z)]);
         lo = std::min(lo, v), hi = std::max(hi, v);
       }
   return {lo, hi};
+}
+
+// Adds `t` to the candidate tables unless it is none or in already.
+void addTable(std::vector<uint32_t>& tables, uint32_t t) {
+  if (t != kNoTable && std::find(tables.begin(), tables.end(), t) == tables.end()) tables.push_back(t);
+}
+
+// A walk over the tree longer than this gives up and takes every table.
+constexpr int kMostSpanSteps = 4096;
+
+// Adds the tables of the segments on the tree paths between any two of `segments` (their spanning
+// subtree: each climbs, deepest first, until all meet, or all are roots, which meet at the root
+// node). `segments` is used up. False if the walk was too long.
+bool addSpanningTables(const SegmentHierarchy& h, const std::vector<uint32_t>& tableOfSegment,
+                       std::vector<uint32_t>& segments, std::vector<uint32_t>& tables) {
+  for (const uint32_t s : segments) addTable(tables, tableOfSegment[s]);
+  for (int steps = 0; segments.size() > 1; ++steps) {
+    if (steps > kMostSpanSteps) return false;
+    const auto deepest = std::max_element(segments.begin(), segments.end(),
+                                          [&](uint32_t a, uint32_t b) { return h.depth[a] < h.depth[b]; });
+    const uint32_t parent = h.parent[*deepest];
+    if (parent == kNoParent) break;  // every one a root
+    segments.erase(deepest);
+    if (std::find(segments.begin(), segments.end(), parent) == segments.end()) {
+      segments.push_back(parent);
+      addTable(tables, tableOfSegment[parent]);
+    }
+  }
+  return true;
+}
+
+// The tables a point of region r of a mixed leaf can take under the scene's rule.
+void regionTables(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment, const SegmentHierarchy* h,
+                  size_t leaf, const std::array<int, 3>& r, size_t tableCount, std::vector<uint32_t>& segments,
+                  std::vector<uint32_t>& tables) {
+  tables.clear();
+  segments.clear();
+  auto addSegment = [&](uint32_t s) {
+    if (s != kNoSegment && std::find(segments.begin(), segments.end(), s) == segments.end()) segments.push_back(s);
+  };
+  if (!h) {
+    for (int z = r[2]; z < r[2] + kRegionSide; ++z)
+      for (int y = r[1]; y < r[1] + kRegionSide; ++y)
+        for (int x = r[0]; x < r[0] + kRegionSide; ++x) addSegment(pool.label(uint32_t(leaf), x, y, z));
+    for (const uint32_t s : segments) addTable(tables, tableOfSegment[s]);
+    return;
+  }
+  // The corners of its cells: voxels from one before the region to one after (corner-label block
+  // index = voxel + 1).
+  const uint32_t* labels = pool.cornerLabels.data() + leaf * kCornerBlockSize;
+  for (int z = r[2]; z <= r[2] + kRegionSide + 1; ++z)
+    for (int y = r[1]; y <= r[1] + kRegionSide + 1; ++y)
+      for (int x = r[0]; x <= r[0] + kRegionSide + 1; ++x)
+        addSegment(labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
+  if (!addSpanningTables(*h, tableOfSegment, segments, tables)) {
+    tables.clear();
+    for (size_t t = 0; t < tableCount; ++t) tables.push_back(uint32_t(t));
+  }
 }
 
 }  // namespace
@@ -56,31 +114,26 @@ MediumPoint mediumAt(const Medium& m, const Vec3& p) {
   return pool.bytes8.empty() ? mediumAt(m, p, pool.values.data()) : mediumAt(m, p, pool.bytes8.data());
 }
 
-std::vector<float> leafMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
-                                 const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
-                                 bool exact) {
-  std::vector<float> out(pool.leaves.size(), 0.0f);
+std::vector<float> regionMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
+                                   const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
+                                   const SegmentHierarchy* hierarchy) {
+  std::vector<float> out(pool.leaves.size() * kRegionsPerLeaf, 0.0f);
   const int64_t size = pool.blockSize();
-  tbb::parallel_for(size_t{0}, out.size(), [&](size_t leaf) {
+  tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t leaf) {
     const uint32_t one = tableOfLeaf[leaf];
     if (one == kNoTable) return;
-    const auto [lo, hi] = pool.bytes8.empty() ? cornerRange(pool, pool.values.data() + int64_t(leaf) * size)
-                                              : cornerRange(pool, pool.bytes8.data() + int64_t(leaf) * size);
-    std::vector<char> candidate(tables.size(), 0);
-    if (one != kMixedLeaf) {
-      candidate[one] = 1;
-    } else if (exact) {
-      std::fill(candidate.begin(), candidate.end(), 1);
-    } else {
-      for (int v = 0; v < kLeafVoxels; ++v) {
-        const uint32_t t = tableOf(tableOfSegment, pool.labels[leaf * kLeafVoxels + size_t(v)]);
-        if (t != kNoTable) candidate[t] = 1;
-      }
+    std::vector<uint32_t> segments, candidates{one};
+    for (int i = 0; i < kRegionsPerLeaf; ++i) {
+      const std::array<int, 3> r{kRegionSide * (i % kRegionsPerAxis), kRegionSide * (i / kRegionsPerAxis % kRegionsPerAxis),
+                                 kRegionSide * (i / (kRegionsPerAxis * kRegionsPerAxis))};
+      if (one == kMixedLeaf) regionTables(pool, tableOfSegment, hierarchy, leaf, r, tables.size(), segments, candidates);
+      if (candidates.empty()) continue;
+      const auto [lo, hi] = pool.bytes8.empty() ? cornerRange(pool, pool.values.data() + int64_t(leaf) * size, r)
+                                                : cornerRange(pool, pool.bytes8.data() + int64_t(leaf) * size, r);
+      float most = 0;
+      for (const uint32_t t : candidates) most = std::max(most, tables[t].maxOpacityOver(lo, hi));
+      out[leaf * kRegionsPerLeaf + size_t(i)] = most > 0 ? extinctionPerVoxel(most) : 0.0f;
     }
-    float most = 0;
-    for (size_t t = 0; t < tables.size(); ++t)
-      if (candidate[t]) most = std::max(most, tables[t].maxOpacityOver(lo, hi));
-    out[leaf] = most > 0 ? extinctionPerVoxel(most) : 0.0f;
   });
   return out;
 }

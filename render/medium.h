@@ -1,7 +1,7 @@
 // The participating medium the path tracer sees: at any point, the extinction, albedo, phase
 // function and emission its segment's transfer function gives its interpolated value (the segment
-// chosen by the marcher's rule), and per leaf a majorant that bounds the extinction at every point
-// whose nearest voxel lies in the leaf, for delta and ratio tracking.
+// chosen by the marcher's rule), and per region of 4^3 voxels a majorant that bounds the
+// extinction at every point whose nearest voxel lies in the region, for delta and ratio tracking.
 #pragma once
 
 #include <array>
@@ -20,6 +20,13 @@ namespace topovol {
 // extinction is finite.
 float extinctionPerVoxel(float alpha);
 
+// The majorants' regions: each leaf's voxels in kRegionsPerAxis^3 cubes of kRegionSide voxels,
+// numbered leaf * kRegionsPerLeaf + x + kRegionsPerAxis * (y + kRegionsPerAxis * z). Finer than a
+// leaf, so that the hidden or transparent part of a leaf that holds a shown segment draws no
+// collisions.
+constexpr int kRegionSide = 4, kRegionsPerAxis = kBrickSide / kRegionSide;
+constexpr int kRegionsPerLeaf = kRegionsPerAxis * kRegionsPerAxis * kRegionsPerAxis;
+
 struct Medium {
   const BrickPool* pool = nullptr;
   const std::vector<uint32_t>* tableOfSegment = nullptr;  // segment id -> table, or kNoTable
@@ -29,8 +36,8 @@ struct Medium {
   const std::vector<TransferTable>* tables = nullptr;     // opacity per voxel (step ratio 1)
   std::vector<float> g, emission;                         // per table (TransferFunction::g, emission)
   double perWorldUnit = 1;    // extinction per world unit over extinctionPerVoxel: density scale / voxel length
-  std::vector<float> majorant;  // per leaf, per world unit (leafMajorants)
-  // Index space: the box of the points whose nearest voxel lies in a leaf of majorant > 0, within
+  std::vector<float> majorant;  // per region, per world unit (regionMajorants)
+  // Index space: the box of the points whose nearest voxel lies in a region of majorant > 0, within
   // the volume's box (outside it nothing is visible); empty (lo > hi) if there is none.
   Vec3 visibleLo{0, 0, 0}, visibleHi{-1, -1, -1};
 };
@@ -45,13 +52,14 @@ struct MediumPoint {
 // At index-space point p.
 MediumPoint mediumAt(const Medium& medium, const Vec3& p);
 
-// Per leaf, the most extinction per voxel (extinctionPerVoxel) a point whose nearest voxel lies in
-// it can take: over the range of the values at the corners of the voxel cells such a point can lie
-// in (every value interpolated there lies in it), the greatest opacity of the tables its points can take: its one table, or with the
-// nearest-voxel rule its voxels' tables, or with exact boundaries (whose rule can pick a segment
-// between its corners' in the tree) every table.
-std::vector<float> leafMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
-                                 const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
-                                 bool exact);
+// Per region, the most extinction per voxel (extinctionPerVoxel) a point whose nearest voxel lies
+// in it can take: over the range of the values at the corners of the voxel cells such a point can
+// lie in (every value interpolated there lies in it), the greatest opacity of the tables its
+// points can take: its leaf's one table, or with the nearest-voxel rule its voxels' tables, or
+// with exact boundaries (`hierarchy`; its rule picks a segment on the tree path between two
+// corners' segments) the tables of the segments on the paths between its cells' corners'.
+std::vector<float> regionMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
+                                   const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
+                                   const SegmentHierarchy* hierarchy);
 
 }  // namespace topovol

@@ -14,12 +14,15 @@ void visibleBox(Medium& m) {
   const BrickPool& pool = *m.pool;
   m.visibleLo = {INFINITY, INFINITY, INFINITY};
   m.visibleHi = {-INFINITY, -INFINITY, -INFINITY};
-  for (size_t leaf = 0; leaf < m.majorant.size(); ++leaf) {
-    if (!(m.majorant[leaf] > 0)) continue;
+  for (size_t region = 0; region < m.majorant.size(); ++region) {
+    if (!(m.majorant[region] > 0)) continue;
+    const size_t i = region % kRegionsPerLeaf;
+    const std::array<size_t, 3> r{i % kRegionsPerAxis, i / kRegionsPerAxis % kRegionsPerAxis,
+                                  i / (kRegionsPerAxis * kRegionsPerAxis)};
     for (int a = 0; a < 3; ++a) {
-      const double origin = pool.leaves[leaf].origin[a];
+      const double origin = pool.leaves[region / kRegionsPerLeaf].origin[a] + double(kRegionSide * r[a]);
       m.visibleLo[a] = std::min(m.visibleLo[a], std::max(origin - 0.5, -0.5));
-      m.visibleHi[a] = std::max(m.visibleHi[a], std::min(origin + kBrickSide - 0.5, double(pool.dims[a]) - 0.5));
+      m.visibleHi[a] = std::max(m.visibleHi[a], std::min(origin + kRegionSide - 0.5, double(pool.dims[a]) - 0.5));
     }
   }
 }
@@ -42,7 +45,7 @@ Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunct
   m.uniformCorners = march.uniformCorners;
   m.tables = &tables;
   m.perWorldUnit = perWorldUnit;
-  m.majorant = leafMajorants(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy != nullptr);
+  m.majorant = regionMajorants(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy);
   for (float& x : m.majorant) x = float(x * m.perWorldUnit);
   visibleBox(m);
   return m;

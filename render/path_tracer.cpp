@@ -36,29 +36,36 @@ Vec3 pointAt(const TrackRay& r, double t) {
   return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
 }
 
-// Calls piece(a, b, majorant) for the parts [a, b) of the ray in the volume in one leaf region each
-// (the points whose nearest voxel lies in one leaf: a 3D walk over the leaf grid), in order, with
-// that leaf's majorant (0 where nothing shown is visible: no collision is drawn there). Stops,
-// returning false, when piece does.
-template <class F> bool walkLeaves(const PathScene& s, const TrackRay& r, F&& piece) {
+// Calls piece(a, b, majorant) for the parts [a, b) of the ray in the volume in one majorant region
+// each (the points whose nearest voxel lies in one region: a 3D walk over the regions' grid), in
+// order, with that region's majorant (0 where nothing shown is visible: no collision is drawn
+// there). Stops, returning false, when piece does.
+template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& piece) {
   const double t0 = r.t0, t1 = r.t1;
   const BrickPool& pool = *s.medium.pool;
-  const std::array<int64_t, 3>& n = pool.leafDims;
+  const std::array<int64_t, 3> n{pool.leafDims[0] * kRegionsPerAxis, pool.leafDims[1] * kRegionsPerAxis,
+                                 pool.leafDims[2] * kRegionsPerAxis};
   const Vec3 p = pointAt(r, t0);
   std::array<int64_t, 3> c;
-  for (int a = 0; a < 3; ++a) c[a] = std::clamp(int64_t(std::floor((p[a] + 0.5) / kBrickSide)), int64_t{0}, n[a] - 1);
+  for (int a = 0; a < 3; ++a) c[a] = std::clamp(int64_t(std::floor((p[a] + 0.5) / kRegionSide)), int64_t{0}, n[a] - 1);
   auto leave = [&](int a) {  // where the ray leaves region c along axis a
-    if (r.d[a] > 0 && c[a] + 1 < n[a]) return (double(kBrickSide * (c[a] + 1)) - 0.5 - r.org[a]) / r.d[a];
-    if (r.d[a] < 0 && c[a] > 0) return (double(kBrickSide * c[a]) - 0.5 - r.org[a]) / r.d[a];
+    if (r.d[a] > 0 && c[a] + 1 < n[a]) return (double(kRegionSide * (c[a] + 1)) - 0.5 - r.org[a]) / r.d[a];
+    if (r.d[a] < 0 && c[a] > 0) return (double(kRegionSide * c[a]) - 0.5 - r.org[a]) / r.d[a];
     return double(INFINITY);
+  };
+  auto majorant = [&]() {
+    const int32_t leaf = pool.leafIndex[c[0] / kRegionsPerAxis +
+                                        pool.leafDims[0] * (c[1] / kRegionsPerAxis + pool.leafDims[1] * (c[2] / kRegionsPerAxis))];
+    if (leaf < 0) return 0.0;
+    const int64_t i = c[0] % kRegionsPerAxis + kRegionsPerAxis * (c[1] % kRegionsPerAxis + kRegionsPerAxis * (c[2] % kRegionsPerAxis));
+    return double(s.medium.majorant[size_t(leaf) * kRegionsPerLeaf + size_t(i)]);
   };
   double t = t0;
   for (int64_t steps = n[0] + n[1] + n[2] + 3; steps-- > 0 && t < t1;) {
     const std::array<double, 3> out{leave(0), leave(1), leave(2)};
     const int a = int(std::min_element(out.begin(), out.end()) - out.begin());
     const double end = std::min(out[a], t1);
-    const int32_t leaf = pool.leafIndex[c[0] + n[0] * (c[1] + n[1] * c[2])];
-    if (end > t && !piece(t, end, leaf < 0 ? 0.0 : double(s.medium.majorant[leaf]))) return false;
+    if (end > t && !piece(t, end, majorant())) return false;
     t = std::max(t, end);
     if (!(out[a] < t1)) break;
     c[a] += r.d[a] > 0 ? 1 : -1;
@@ -81,7 +88,7 @@ template <class F>
 void tentativeCollisions(const PathScene& s, const TrackRay& r, PathRandom& rng, PathScratch& scratch,
                          int64_t& budget, bool& capped, F&& visit) {
   double depth = exponential(rng);
-  walkLeaves(s, r, [&](double a, double b, double majorant) {
+  walkRegions(s, r, [&](double a, double b, double majorant) {
     for (double t = a; majorant > 0;) {
       const double room = (b - t) * majorant;
       if (depth >= room) {

@@ -1,6 +1,6 @@
 // Light transport through the segments (render.mode "path"): one path per pixel and pass, with
-// free flights by delta tracking and shadow rays by ratio tracking against the leaves' majorants
-// along a walk over the leaf grid, so hidden and transparent space draws no collision. At each
+// free flights by delta tracking and shadow rays by ratio tracking against the majorants of 4^3
+// voxel regions along a walk over their grid, so hidden and transparent space draws no collision. At each
 // collision the medium emits (TransferFunction::emission), the sun is sampled in its cone (next
 // event), and the path scatters by Henyey-Greenstein with the colour as albedo; after
 // PathSettings::maxBounces scatterings the sky is gathered along one more phase-sampled direction.
@@ -52,7 +52,7 @@ std::array<float, 3> tracePath(const PathScene& scene, const Vec3& eye, const Ve
 // The medium over what the marcher reads (`march`: the pool, the boundary rule, the leaves'
 // tables), with tables for `functions` (by table index, as march.tables) over the values
 // [lo, hi] made into `tables`, which it points at; extinction per world unit = perWorldUnit times
-// extinctionPerVoxel. Majorants: leafMajorants, scaled so. Its cost is a pass over the leaves, so
+// extinctionPerVoxel. Majorants: regionMajorants, scaled so. Its cost is a pass over the leaves, so
 // the renderer remakes it only when the transfer functions, segments or density change.
 Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
                   double hi, double perWorldUnit, std::vector<TransferTable>& tables);

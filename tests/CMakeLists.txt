@@ -40,6 +40,7 @@ room_tests(render topovol_render
   render/analytic_image_test.cpp
   render/brick_bvh_test.cpp
   render/lighting_test.cpp
+  render/medium_test.cpp
   render/pick_test.cpp
   render/path_tracer_test.cpp
   render/preintegrated_test.cpp

@@ -1,0 +1,115 @@
+// The path tracer's majorants: each region's bounds the extinction at every point whose nearest
+// voxel lies in it, under both boundary rules, with some segments hidden; and regions of a leaf
+// that only hidden segments can reach have none, though the leaf holds a shown segment.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/grids/segment_volume.h"
+#include "render/medium.h"
+#include "tests/support/render_scenes.h"
+
+using namespace topovol;
+using namespace topovol::test;
+
+namespace {
+
+// Twelve bumps of different heights and widths with a little noise: a contour tree of some depth,
+// so that the exact rule's paths between corners pass segments that no corner holds.
+Volume manyBumps() {
+  uint32_t state = 99;
+  auto next = [&] { return double((state = state * 1664525u + 1013904223u) >> 8) / double(1 << 24); };
+  std::array<std::array<double, 5>, 12> bumps;
+  for (auto& b : bumps) b = {4 + 32 * next(), 4 + 32 * next(), 4 + 32 * next(), 2 + 4 * next(), 0.3 + next()};
+  return floatVolume({40, 40, 40}, [&](int x, int y, int z) {
+    double f = 0.02 * next();
+    for (const auto& b : bumps) f += b[4] * gaussian(x, y, z, b[0], b[1], b[2], b[3]);
+    return f;
+  });
+}
+
+}  // namespace
+
+TEST_CASE("a region's majorant bounds the extinction wherever its points' nearest voxel lies in it",
+          "[render][path]") {
+  const Volume v = manyBumps();
+  Scene scene = sceneFor(v);
+  scene.persistence = 0.002;
+  scene.relative = true;
+  const Segmented seg = segment(v, scene);
+  const size_t segments = seg.segmentation.segments.size();
+  INFO(segments << " segments");
+  REQUIRE(segments > 8);
+  const SegmentHierarchy hierarchy = segmentHierarchy(seg.segmentation);
+  const auto range = valueRange(v);
+  // Narrow tents at two of the field's quantiles, whose greatest opacity over a range depends on
+  // every value in it.
+  std::vector<float> sorted(v.data<float>(), v.data<float>() + v.voxelCount());
+  std::sort(sorted.begin(), sorted.end());
+  auto tent = [&](double quantile) {
+    TransferFunction tf = ramp(range[0], range[1], 1);
+    const double width = 0.02 * (range[1] - range[0]), peak = sorted[size_t(quantile * double(sorted.size()))];
+    tf.opacity = {{peak - width, 0}, {peak, 1}, {peak + width, 0}};
+    return TransferTable(tf, range[0], range[1], 1);
+  };
+  const std::vector<TransferTable> tables{tent(0.6), tent(0.95)};
+  // Shown: the thin segments (under 8 voxels, some with none: the exact rule gives them to points
+  // between voxels of their neighbours in the tree) and two in three others, alternating between
+  // the two tables.
+  std::vector<int64_t> voxels(segments, 0);
+  for (const uint32_t s : seg.segmentation.voxelSegment) ++voxels[s];
+  std::vector<uint32_t> tableOfSegment(segments);
+  for (uint32_t s = 0; s < segments; ++s) tableOfSegment[s] = voxels[s] < 8 || s % 3 != 0 ? s % 2 : kNoTable;
+  std::vector<char> shown(segments);
+  for (uint32_t s = 0; s < segments; ++s) shown[s] = tableOfSegment[s] != kNoTable;
+  for (const bool exact : {false, true}) {
+    INFO((exact ? "exact" : "voxel") << " rule");
+    BrickPool pool = SegmentVolume(v, seg.segmentation, shown, 1, exact).bricks();
+    if (exact) addCornerLabels(pool, seg.segmentation.voxelSegment);
+    const std::vector<uint64_t> uniform = exact ? uniformCornerCells(pool, tableOfSegment) : std::vector<uint64_t>{};
+    const std::vector<uint32_t> tableOfLeaf(pool.leaves.size(), kMixedLeaf);  // the rule at every point
+    Medium m;
+    m.pool = &pool;
+    m.tableOfSegment = &tableOfSegment;
+    m.tableOfLeaf = &tableOfLeaf;
+    m.hierarchy = exact ? &hierarchy : nullptr;
+    m.uniformCorners = &uniform;
+    m.tables = &tables;
+    m.majorant = regionMajorants(pool, tableOfSegment, tableOfLeaf, tables, m.hierarchy);
+    REQUIRE(m.majorant.size() == pool.leaves.size() * kRegionsPerLeaf);
+    // Regions with no majorant in leaves with one: what finer regions than leaves are for.
+    int emptyInLit = 0, lit = 0;
+    for (size_t leaf = 0; leaf < pool.leaves.size(); ++leaf) {
+      const float* r = m.majorant.data() + leaf * kRegionsPerLeaf;
+      const int nonzero = int(std::count_if(r, r + kRegionsPerLeaf, [](float x) { return x > 0; }));
+      lit += nonzero > 0;
+      if (nonzero > 0) emptyInLit += kRegionsPerLeaf - nonzero;
+    }
+    CHECK(lit > 0);
+    CHECK(emptyInLit > 0);
+    uint64_t state = 7;
+    auto uniformDraw = [&] {
+      return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53);
+    };
+    int visible = 0;
+    for (int n = 0; n < 300000; ++n) {
+      Vec3 p;
+      for (int a = 0; a < 3; ++a) p[a] = -0.5 + uniformDraw() * double(v.dims[a]);
+      const MediumPoint at = mediumAt(m, p);
+      if (!(at.sigma > 0)) continue;
+      ++visible;
+      const std::array<int64_t, 3> voxel = nearestVoxel(pool, p);
+      const int32_t leaf = leafOf(pool, voxel);
+      REQUIRE(leaf >= 0);
+      const int64_t i = (voxel[0] & 7) / kRegionSide +
+                        kRegionsPerAxis * ((voxel[1] & 7) / kRegionSide + kRegionsPerAxis * ((voxel[2] & 7) / kRegionSide));
+      const float majorant = m.majorant[size_t(leaf) * kRegionsPerLeaf + size_t(i)];
+      if (!(at.sigma <= majorant * (1 + 1e-6f)))
+        FAIL("extinction " << at.sigma << " above its region's majorant " << majorant << " at " << p[0] << ", "
+                           << p[1] << ", " << p[2]);
+    }
+    INFO(visible << " visible points");
+    CHECK(visible > 1000);
+  }
+}
