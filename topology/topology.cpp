@@ -70,11 +70,14 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
 
 }  // namespace
 
+double topologyBytesPerVoxel(MeshConvention mesh) {
+  // The peak working memory per voxel, measured (README, "Topology"), with a little slack.
+  return mesh == MeshConvention::Freudenthal ? 28 : 44;
+}
+
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {
   using Clock = std::chrono::steady_clock;
-  // The peak working memory per voxel, measured (README, "Topology"), with a little slack.
-  const double perVoxel = mesh == MeshConvention::Freudenthal ? 28 : 44;
-  checkMemory(perVoxel * double(volume.voxelCount()), volume.source, "the tree");
+  checkMemory(topologyBytesPerVoxel(mesh) * double(volume.voxelCount()), volume.source, "the tree");
   Topology t;
   t.type = type;
   t.mesh = mesh;

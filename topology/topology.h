@@ -41,6 +41,10 @@ struct Topology {
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh = MeshConvention::Freudenthal,
                          Progress& progress = noProgress());
 
+// The memory computeTopology expects to need per voxel beyond the volume, which it checks is
+// available before it starts (and a loader can check with the volume's own, WorkAfterLoad).
+double topologyBytesPerVoxel(MeshConvention mesh);
+
 // Where a node's or pair's element lies, in voxel coordinates (a saddle's between voxels).
 std::array<double, 3> elementPosition(const Topology& topology, const Volume& volume, int32_t element);
 

@@ -373,7 +373,11 @@ Scene loadSceneOrVolume(const std::string& path, const std::vector<std::string>&
 }
 
 Volume loadSceneVolume(const Scene& s) {
-  Volume v = s.volume.recipe ? generateVolume(*s.volume.recipe) : loadVolumeFile(s.volume.path, s.volume.file);
+  // Refused before it is read if its tree will not fit beside it.
+  const WorkAfterLoad tree{topologyBytesPerVoxel(s.mesh), "its tree"};
+  VolumeFileOptions file = s.volume.file;
+  file.work = tree;
+  Volume v = s.volume.recipe ? generateVolume(*s.volume.recipe, tree) : loadVolumeFile(s.volume.path, file);
   if (s.volume.spacing) v.spacing = *s.volume.spacing;
   return v;
 }

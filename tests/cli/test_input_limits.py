@@ -121,9 +121,11 @@ class InputLimits(CliCase):
         grid's descriptor; `metadata_size` gives a mat4d metadata value 8 bytes, where
         OpenVDB reads 128 and takes bytes beyond for the next entry's name length; `delayed_load`
         gives a "__delayedload" value whose content (read by OpenVDB by its content, not its
-        stated size) asks for 10^9 entries or runs past its size. The refused ones are read in
-        768 MiB of address space (topovol itself maps about 140 MiB), so that any large allocation
-        on the way fails the message."""
+        stated size) asks for 10^9 entries or runs past its size; `dense_box`, a well-formed 20 KB
+        file of one constant grid in a box of 128x512x3968 voxels, whose tree could not fit beside
+        it, is refused before it is made dense. The refused ones are read in 768 MiB of address
+        space (topovol itself maps about 140 MiB) with 512 MiB said to be available, so that any
+        large allocation on the way fails the message."""
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
         for name in sorted(os.listdir(folder)):
             path = os.path.join(folder, name)
@@ -134,7 +136,10 @@ class InputLimits(CliCase):
             else:
                 # an overflow: refused by TopoVol's chunk reader before reading the chunk
                 chunk = ("uncompressed blosc chunk",) if "overflow" in name else ()
-                p = self.assert_refused(path, says=("not a readable OpenVDB file", *chunk), memory=768 * MIB)
+                says = ("needs about", "for the volume and its tree") if "dense_box" in name else (
+                    "not a readable OpenVDB file", *chunk)
+                p = self.assert_refused(path, says=says, memory=768 * MIB,
+                                        env=dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(512 * MIB)))
                 self.assertNotIn("absurd allocation", p.stderr)
 
     def test_fifos_are_refused_without_opening(self):
@@ -146,7 +151,8 @@ class InputLimits(CliCase):
     def test_work_needing_more_memory_than_there_is_is_refused_first(self):
         env = dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(16 << 20))
         tooth = os.path.join(DATA, "tooth_103x94x161_uint8.raw")
-        self.assert_refused(["analyze", tooth], says=(tooth, "needs about", "for the tree", "16 MiB are available"),
+        self.assert_refused(["analyze", tooth], says=(tooth, "needs about", "for the volume and its tree",
+                                                      "16 MiB are available"),
                             env=env)
         self.assert_refused(["generate", "phantom", "--size", "1000", "-o", self.path("big_1000x1000x1000_float32.raw"),
                              "--type", "float32"], says=("needs about 3.7 GiB for the volume",), env=env)

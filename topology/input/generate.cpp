@@ -82,7 +82,7 @@ const std::vector<std::string>& recipeNames() {
   return names;
 }
 
-Volume generateVolume(const GenerateRecipe& r) {
+Volume generateVolume(const GenerateRecipe& r, const WorkAfterLoad& work) {
   if (std::find(recipeNames().begin(), recipeNames().end(), r.name) == recipeNames().end())
     throw InputError("generate: unknown volume '" + r.name + "' (known: gaussians, phantom, noise)");
   if (r.name == "gaussians" && !(r.count >= 1 && r.count <= kMaxBumps))
@@ -90,7 +90,7 @@ Volume generateVolume(const GenerateRecipe& r) {
                      std::to_string(r.count) + ")");
   if (r.name == "noise" && r.levels < 1) throw InputError("generate: --levels must be at least 1");
   if (!(r.noise >= 0 && r.noise <= 1)) throw InputError("generate: --noise must be in [0, 1]");
-  Volume v = makeVolume(r.dims, r.type, "generated " + r.name);
+  Volume v = makeVolume(r.dims, r.type, "generated " + r.name, work);
   const std::vector<Bump> bumps = r.name == "gaussians" ? randomBumps(r) : std::vector<Bump>{};
   visitValues(v, [&](const auto* values) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;

@@ -32,6 +32,6 @@ const std::vector<std::string>& recipeNames();
 // Integer types span [0, largest value] (or the type's range for signed types' positive half);
 // float types span [0, 1]. The same recipe gives the same bytes on every machine.
 // Throws InputError for an unknown name or bad dimensions.
-Volume generateVolume(const GenerateRecipe& recipe);
+Volume generateVolume(const GenerateRecipe& recipe, const WorkAfterLoad& work = {});
 
 }  // namespace topovol

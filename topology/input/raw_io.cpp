@@ -35,7 +35,7 @@ std::string openSciVisName(const std::string& stem, const RawLayout& layout) {
          std::to_string(layout.dims[2]) + "_" + std::string(scalarTypeName(layout.type)) + ".raw";
 }
 
-Volume readRawVolume(const std::string& path, const std::optional<RawLayout>& given) {
+Volume readRawVolume(const std::string& path, const std::optional<RawLayout>& given, const WorkAfterLoad& work) {
   namespace fs = std::filesystem;
   std::error_code ec;
   checkRegularFile(path, "volume file");
@@ -53,7 +53,7 @@ Volume readRawVolume(const std::string& path, const std::optional<RawLayout>& gi
     throw InputError(path + ": size is " + std::to_string(actual) + " bytes but " + std::to_string(layout->dims[0]) +
                      "x" + std::to_string(layout->dims[1]) + "x" + std::to_string(layout->dims[2]) + " " +
                      std::string(scalarTypeName(layout->type)) + " needs " + std::to_string(expected) + " bytes");
-  Volume volume = makeVolume(layout->dims, layout->type, path);
+  Volume volume = makeVolume(layout->dims, layout->type, path, work);
   std::ifstream in(path, std::ios::binary);
   if (!in.read(reinterpret_cast<char*>(volume.bytes.data()), static_cast<std::streamsize>(expected)))
     throw InputError(path + ": read failed after " + std::to_string(in.gcount()) + " bytes");

@@ -25,7 +25,8 @@ std::string openSciVisName(const std::string& stem, const RawLayout& layout);
 // Reads a raw volume. The layout comes from `layout` if given, else from the file name.
 // Throws InputError (naming the file) for a missing file, an unknown layout, a size that is not
 // X*Y*Z*bytes, bad dimensions, or NaN/Inf in float data.
-Volume readRawVolume(const std::string& path, const std::optional<RawLayout>& layout = std::nullopt);
+Volume readRawVolume(const std::string& path, const std::optional<RawLayout>& layout = std::nullopt,
+                     const WorkAfterLoad& work = {});
 
 // Throws InputError naming `what` if float data holds NaN or +-Inf: how many, and where the first is.
 void checkFiniteValues(const Volume& volume, const std::string& what);

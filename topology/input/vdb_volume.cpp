@@ -22,7 +22,8 @@ namespace {
 constexpr int64_t kMostDensePerActive = 4096, kAlwaysDense = int64_t{1} << 24;
 
 // The active voxels' box as a dense volume of `type` (float32 or float64, as the grid's values).
-template <class GridT> Volume denseCopy(const GridT& grid, ScalarType type, const std::string& path) {
+template <class GridT>
+Volume denseCopy(const GridT& grid, ScalarType type, const std::string& path, const WorkAfterLoad& work) {
   const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
   const int64_t active = int64_t(grid.activeVoxelCount());
   if (box.empty() || active == 0) throw InputError(path + ": grid '" + grid.getName() + "' has no active voxels");
@@ -36,7 +37,7 @@ template <class GridT> Volume denseCopy(const GridT& grid, ScalarType type, cons
                      std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
                      "), which TopoVol would store densely; at most " + std::to_string(kMostDensePerActive) +
                      " voxels per active one past 2^24");
-  Volume v = makeVolume(dims, type, path);
+  Volume v = makeVolume(dims, type, path, work);
   const openvdb::Vec3d voxel = grid.voxelSize();
   const openvdb::Vec3d origin = grid.indexToWorld(box.min());
   v.spacing = {voxel.x(), voxel.y(), voxel.z()};
@@ -79,7 +80,7 @@ std::vector<FilePiece> streamPieces(const std::vector<VdbGridEntry>& entries, co
 
 }  // namespace
 
-Volume readVdbVolume(const std::string& path, const std::string& gridName) {
+Volume readVdbVolume(const std::string& path, const std::string& gridName, const WorkAfterLoad& work) {
   checkRegularFile(path, "volume file");
   const std::vector<VdbGridEntry> entries = checkVdbFile(path);  // before OpenVDB reads a length from it
   auto scalar = [](const VdbGridEntry& e) {
@@ -115,9 +116,9 @@ Volume readVdbVolume(const std::string& path, const std::string& gridName) {
     if (!base) throw InputError(path + ": has no grid named '" + shortText(chosen) + "'");
     Volume v;
     if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(base))
-      v = denseCopy(*f, ScalarType::Float32, path);
+      v = denseCopy(*f, ScalarType::Float32, path, work);
     else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base))
-      v = denseCopy(*d, ScalarType::Float64, path);
+      v = denseCopy(*d, ScalarType::Float64, path, work);
     else
       throw InputError(path + ": grid '" + shortText(chosen) + "' is of type " + base->type() +
                        ", not float or double");

@@ -12,6 +12,6 @@ namespace topovol {
 // its active bounding box; inactive voxels take the grid's background value. Spacing and origin
 // come from the grid's transform. Throws InputError naming the file for a file that is not VDB,
 // a missing grid, an empty grid, or NaN/Inf values.
-Volume readVdbVolume(const std::string& path, const std::string& gridName = "");
+Volume readVdbVolume(const std::string& path, const std::string& gridName = "", const WorkAfterLoad& work = {});
 
 }  // namespace topovol

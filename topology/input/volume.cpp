@@ -68,9 +68,10 @@ void checkRegularFile(const std::string& path, const std::string& kind) {
     throw InputError(path + ": is not a regular file (a FIFO or a device?), not a " + kind);
 }
 
-Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what) {
+Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what, const WorkAfterLoad& work) {
   checkDims(dims, what);
-  checkMemory(double(dims[0]) * double(dims[1]) * double(dims[2]) * double(scalarTypeSize(type)), what, "the volume");
+  checkMemory(double(dims[0]) * double(dims[1]) * double(dims[2]) * (double(scalarTypeSize(type)) + work.bytesPerVoxel),
+              what, work.bytesPerVoxel > 0 ? "the volume and " + work.what : "the volume");
   Volume v;
   v.dims = dims;
   v.type = type;

@@ -42,9 +42,16 @@ struct Volume {
   template <class T> T* data() { return reinterpret_cast<T*>(bytes.data()); }
 };
 
+// What a caller will allocate per voxel once a volume is made (its tree, say): the memory check
+// counts it too, so that a volume too large to work on is refused before it is read.
+struct WorkAfterLoad {
+  double bytesPerVoxel = 0;
+  std::string what;  // e.g. "its tree"
+};
+
 // Allocates a zero-filled volume after checking the dimensions and that the memory is available
-// (throws InputError naming `what`).
-Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what);
+// for it and `work` (throws InputError naming `what`).
+Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what, const WorkAfterLoad& work = {});
 
 // Checks that each dimension is >= 1 and their product fits vertex ids; throws InputError.
 void checkDims(const Dims& dims, const std::string& what);

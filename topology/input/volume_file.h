@@ -11,6 +11,7 @@ namespace topovol {
 struct VolumeFileOptions {
   std::optional<RawLayout> layout;  // for raw files not named in the Open SciVis way
   std::string gridName;             // for .vdb files; empty: the first float grid
+  WorkAfterLoad work;               // counted in the memory check before the volume is read
 };
 
 // Reads `path` by its extension (.vdb, else raw). Throws InputError naming the file.
