@@ -71,8 +71,10 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
 }  // namespace
 
 double topologyBytesPerVoxel(MeshConvention mesh) {
-  // The peak working memory per voxel, measured (README, "Topology"), with a little slack.
-  return mesh == MeshConvention::Freudenthal ? 28 : 44;
+  // The peak working memory per voxel beyond the volume, with some slack over the most measured
+  // (README, "Sweeps in slabs, and memory by stage"): 42 on engine and on a constant float grid;
+  // the trilinear mesh's in the ratio measured before (44 to 28).
+  return mesh == MeshConvention::Freudenthal ? 48 : 75;
 }
 
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {

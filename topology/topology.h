@@ -34,9 +34,10 @@ struct Topology {
 // Computes the augmented tree of `type` on the mesh `mesh`, its pairs (join: min-saddle; split:
 // saddle-max; contour: both and the global min-max pair) and its pruning sequence. The
 // join and split sweeps of a contour tree run in parallel. Threads come from the TBB arena;
-// results do not depend on their number. Peak memory about 27 bytes a voxel for a contour tree
-// of 8-bit data on the Freudenthal mesh; the trilinear mesh's saddles (about half as many as the
-// voxels on noisy data) are elements of every stage, and its trees have more nodes. Reports each
+// results do not depend on their number. Peak memory beyond the volume 23-42 bytes a voxel for a
+// contour tree on the Freudenthal mesh (topologyBytesPerVoxel); the trilinear mesh's saddles
+// (about half as many as the voxels on noisy data) are elements of every stage, and its trees have
+// more nodes. Reports each
 // stage to `progress` (the sweeps per element) and throws Cancelled when it is cancelled.
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh = MeshConvention::Freudenthal,
                          Progress& progress = noProgress());

@@ -3,9 +3,11 @@
 #include <cstdint>
 #include <cstdlib>
 #include <new>
+#include <string>
 
 #include "tests/fuzz/fuzz_input.h"
 #include "topology/input/input.h"
+#include "topology/topology.h"
 
 // A corrupt chunk length inside a grid's compressed data makes OpenVDB ask `new` for exabytes: the
 // release build gets bad_alloc and reports the file, but AddressSanitizer's `new` aborts and
@@ -31,9 +33,18 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
+// A well-formed grid in a box of hundreds of millions of voxels is refused by the memory check on
+// a machine of 512 MiB, as the harness runs it, instead of densified towards libFuzzer's limit.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  setenv("TOPOVOL_MEMORY_LIMIT", std::to_string(std::size_t{512} << 20).c_str(), 0);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    topovol::loadVolumeFile(topovol::fuzz::asFile("f.vdb", data, size), {});
+    topovol::VolumeFileOptions options;
+    options.work = {topovol::topologyBytesPerVoxel(topovol::MeshConvention::Freudenthal), "its tree"};  // as analyze loads it
+    topovol::loadVolumeFile(topovol::fuzz::asFile("f.vdb", data, size), options);
   } catch (const topovol::InputError&) {
   }
   return 0;
