@@ -33,6 +33,22 @@ if WINDOW_ENV.get("TOPOVOL_SANITIZED"):
 TIMEOUT = 1200 if WINDOW_ENV.get("TOPOVOL_SANITIZED") else 300
 
 
+def start_display():
+    """One Xvfb server, on a free display it names itself, for every window of the check: xvfb-run
+    around each window sometimes failed its own clean-up (exit 5) after the window had exited."""
+    read_end, write_end = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x720x24", "-nolisten", "tcp"],
+                              pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_end)
+    with os.fdopen(read_end) as f:
+        number = f.readline().strip()
+    if not number.isdigit():
+        server.kill()
+        sys.exit(f"Xvfb did not start (exit {server.wait()})")
+    WINDOW_ENV["DISPLAY"] = ":" + number
+    return server
+
+
 def run(*args):
     p = subprocess.run([*map(str, args)], capture_output=True, text=True, timeout=TIMEOUT, env=WINDOW_ENV)
     if p.returncode != 0:
@@ -108,8 +124,7 @@ def view_script(work, name, arguments, steps, status=0):
     if steps:
         with open(script, "w") as f:
             f.write(steps)
-    p = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", *map(str, arguments),
-                        "--script", script, "--width", "640", "--height", "400"],
+    p = subprocess.run([TOPOVOL, "view", *map(str, arguments), "--script", script, "--width", "640", "--height", "400"],
                        capture_output=True, text=True, timeout=TIMEOUT, env=WINDOW_ENV)
     if p.returncode != status:
         sys.exit(f"view {arguments} {name}: exit {p.returncode}, expected {status}\n{p.stdout}\n{p.stderr}")
@@ -120,7 +135,7 @@ def view_full(work, name, steps):
     """The default scene at the window's full default size (1280x720, as a user sees it) through `steps`."""
     with open(f"{work}/{name}.txt", "w") as f:
         f.write(steps + "quit\n")
-    run("xvfb-run", "-a", "-s", "-screen 0 1280x720x24", TOPOVOL, "view", SCENE, "--script", f"{work}/{name}.txt")
+    run(TOPOVOL, "view", SCENE, "--script", f"{work}/{name}.txt")
 
 
 def check_mouse(work):
@@ -284,6 +299,7 @@ quit
 
 def main():
     work = tempfile.mkdtemp(prefix="topovol_view_")
+    server = start_display()
     try:
         # A script that is empty, or lacks quit, runs its steps and closes the window (it hung).
         view_script(work, "empty", [SCENE], "# nothing\n")
@@ -391,6 +407,8 @@ def main():
         print(f"viewer checks passed: {lit.mean():.1%} lit, {lit_without.mean():.1%} with the shell hidden; "
               f"a click picked segment {picked}")
     finally:
+        server.terminate()
+        server.wait()
         shutil.rmtree(work)
 
 
