@@ -54,30 +54,6 @@ void addTable(std::vector<uint32_t>& tables, uint32_t t) {
   if (t != kNoTable && std::find(tables.begin(), tables.end(), t) == tables.end()) tables.push_back(t);
 }
 
-// A walk over the tree longer than this gives up and takes every table.
-constexpr int kMostSpanSteps = 4096;
-
-// Adds the tables of the segments on the tree paths between any two of `segments` (their spanning
-// subtree: each climbs, deepest first, until all meet, or all are roots, which meet at the root
-// node). `segments` is used up. False if the walk was too long.
-bool addSpanningTables(const SegmentHierarchy& h, const std::vector<uint32_t>& tableOfSegment,
-                       std::vector<uint32_t>& segments, std::vector<uint32_t>& tables) {
-  for (const uint32_t s : segments) addTable(tables, tableOfSegment[s]);
-  for (int steps = 0; segments.size() > 1; ++steps) {
-    if (steps > kMostSpanSteps) return false;
-    const auto deepest = std::max_element(segments.begin(), segments.end(),
-                                          [&](uint32_t a, uint32_t b) { return h.depth[a] < h.depth[b]; });
-    const uint32_t parent = h.parent[*deepest];
-    if (parent == kNoParent) break;  // every one a root
-    segments.erase(deepest);
-    if (std::find(segments.begin(), segments.end(), parent) == segments.end()) {
-      segments.push_back(parent);
-      addTable(tables, tableOfSegment[parent]);
-    }
-  }
-  return true;
-}
-
 // The tables a point of region r of a mixed leaf can take under the scene's rule.
 void regionTables(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment, const SegmentHierarchy* h,
                   size_t leaf, const std::array<int, 3>& r, size_t tableCount, std::vector<uint32_t>& segments,
@@ -101,7 +77,7 @@ void regionTables(const BrickPool& pool, const std::vector<uint32_t>& tableOfSeg
     for (int y = r[1]; y <= r[1] + kRegionSide + 1; ++y)
       for (int x = r[0]; x <= r[0] + kRegionSide + 1; ++x)
         addSegment(labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
-  if (!addSpanningTables(*h, tableOfSegment, segments, tables)) {
+  if (!forSpanningSegments(*h, segments, [&](uint32_t s) { addTable(tables, tableOfSegment[s]); })) {
     tables.clear();
     for (size_t t = 0; t < tableCount; ++t) tables.push_back(uint32_t(t));
   }

@@ -27,15 +27,14 @@ namespace {
 
 constexpr int kTile = 16;
 
-// Per leaf, the table every sample in it takes, or kMixedLeaf. With exact boundaries a sample can
-// take the segment of any corner of its voxel cell, so the voxels one beyond the leaf count too.
-std::vector<uint32_t> tablesOfLeaves(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment, bool exact) {
+// Per leaf, the table every sample in it takes by the nearest-voxel rule (its voxels'), or
+// kMixedLeaf. (The exact rule's: uniformCornerCells.)
+std::vector<uint32_t> tablesOfLeaves(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment) {
   std::vector<uint32_t> out(pool.leaves.size());
-  const size_t count = exact ? kCornerBlockSize : kLeafVoxels;
   tbb::parallel_for(size_t{0}, out.size(), [&](size_t c) {
-    const uint32_t* labels = (exact ? pool.cornerLabels.data() : pool.labels.data()) + c * count;
+    const uint32_t* labels = pool.labels.data() + c * kLeafVoxels;
     const uint32_t first = tableOf(tableOfSegment, labels[0]);
-    out[c] = std::all_of(labels, labels + count, [&](uint32_t l) { return tableOf(tableOfSegment, l) == first; })
+    out[c] = std::all_of(labels, labels + kLeafVoxels, [&](uint32_t l) { return tableOf(tableOfSegment, l) == first; })
                  ? first
                  : kMixedLeaf;
   });
@@ -319,8 +318,14 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrat
   const bool newLeafTables = t.tableOfSegment != tableOfSegment || tableOfLeaf.empty() || ruleChanged;
   if (newLeafTables) {  // not on a camera move
     tableOfSegment = std::move(t.tableOfSegment);
-    tableOfLeaf = tablesOfLeaves(pool, tableOfSegment, exact);
-    uniformCorners = exact ? uniformCornerCells(pool, tableOfSegment) : std::vector<uint64_t>{};
+    if (exact) {
+      UniformCells uniform = uniformCornerCells(pool, hierarchy, tableOfSegment);
+      tableOfLeaf = std::move(uniform.tableOfLeaf);
+      uniformCorners = std::move(uniform.bits);
+    } else {
+      tableOfLeaf = tablesOfLeaves(pool, tableOfSegment);
+      uniformCorners.clear();
+    }
   }
   march.hierarchy = exact ? &hierarchy : nullptr;
   march.uniformCorners = &uniformCorners;

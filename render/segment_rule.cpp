@@ -25,25 +25,55 @@ void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment)
   });
 }
 
-std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment) {
-  std::vector<uint64_t> bits(pool.leaves.size() * kUniformWords, 0);
+namespace {
+
+// The one table every sample takes in a voxel cell whose corners hold `segments` (distinct, some
+// perhaps kNoSegment; used up), or kMixedLeaf.
+uint32_t oneTable(const SegmentHierarchy& h, const std::vector<uint32_t>& tableOfSegment,
+                  std::vector<uint32_t>& segments) {
+  const uint32_t first = tableOf(tableOfSegment, segments[0]);
+  if (std::any_of(segments.begin(), segments.end(), [&](uint32_t s) { return tableOf(tableOfSegment, s) != first; }))
+    return kMixedLeaf;
+  segments.erase(std::remove(segments.begin(), segments.end(), kNoSegment), segments.end());
+  // Two segments, one the other's parent (most cells that hold two), have none between them.
+  if (segments.size() <= 1 || (segments.size() == 2 && (h.parent[segments[0]] == segments[1] ||
+                                                         h.parent[segments[1]] == segments[0])))
+    return first;
+  bool same = true;
+  const bool walked = forSpanningSegments(h, segments, [&](uint32_t s) { same &= tableOfSegment[s] == first; });
+  return walked && same ? first : kMixedLeaf;
+}
+
+}  // namespace
+
+UniformCells uniformCornerCells(const BrickPool& pool, const SegmentHierarchy& h,
+                                const std::vector<uint32_t>& tableOfSegment) {
+  UniformCells out;
+  out.bits.assign(pool.leaves.size() * kUniformWords, 0);
+  out.tableOfLeaf.assign(pool.leaves.size(), kMixedLeaf);
   tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
     const uint32_t* labels = pool.cornerLabels.data() + c * kCornerBlockSize;
-    uint64_t* out = bits.data() + c * kUniformWords;
+    uint64_t* bits = out.bits.data() + c * kUniformWords;
+    std::vector<uint32_t> segments;
+    uint32_t leafTable = kMixedLeaf;  // the first cell's table, kMixedLeaf once two differ
     for (int z = 0; z < kCornerCells; ++z)
       for (int y = 0; y < kCornerCells; ++y)
         for (int x = 0; x < kCornerCells; ++x) {
-          const uint32_t first = tableOf(tableOfSegment, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
-          bool same = true;
-          for (int k = 1; k < 8 && same; ++k)
-            same = tableOf(tableOfSegment,
-                           labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) +
-                                                                      kCornerBlockSide * (z + (k >> 2)))]) == first;
+          segments.clear();
+          for (int k = 0; k < 8; ++k) {
+            const uint32_t s = labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) +
+                                                                          kCornerBlockSide * (z + (k >> 2)))];
+            if (std::find(segments.begin(), segments.end(), s) == segments.end()) segments.push_back(s);
+          }
+          const uint32_t table = oneTable(h, tableOfSegment, segments);
           const int i = x + kCornerCells * (y + kCornerCells * z);
-          if (same) out[i >> 6] |= uint64_t{1} << (i & 63);
+          if (table != kMixedLeaf) bits[i >> 6] |= uint64_t{1} << (i & 63);
+          if (i == 0) leafTable = table;
+          if (table != leafTable) leafTable = kMixedLeaf;
         }
+    out.tableOfLeaf[c] = leafTable;
   });
-  return bits;
+  return out;
 }
 
 }  // namespace topovol

@@ -50,9 +50,41 @@ inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t leaf, const 
 constexpr int kCornerCells = kBrickSide + 1;
 constexpr int kUniformWords = (kCornerCells * kCornerCells * kCornerCells + 63) / 64;
 
-// Per leaf, kUniformWords words: bit i set where voxel cell i's eight corners all take one table
-// (tableOfSegment: segment id -> table), so that a sample there needs no walk.
-std::vector<uint64_t> uniformCornerCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment);
+// A walk over the hierarchy longer than this gives up (forSpanningSegments).
+constexpr int kMostSpanSteps = 4096;
+
+// Calls visit(s) once for each segment on the tree paths between any two of `segments` (their
+// spanning subtree, themselves included): the segments the exact rule can give a sample in a voxel
+// cell whose corners hold them, as it picks one on the path between two corners' segments. Each
+// climbs, deepest first, until all meet or all are roots (which meet at the root node).
+// `segments` (distinct, no kNoSegment) is used up. False if the walk was too long.
+template <class F> bool forSpanningSegments(const SegmentHierarchy& h, std::vector<uint32_t>& segments, F&& visit) {
+  for (const uint32_t s : segments) visit(s);
+  for (int steps = 0; segments.size() > 1; ++steps) {
+    if (steps > kMostSpanSteps) return false;
+    const auto deepest = std::max_element(segments.begin(), segments.end(),
+                                          [&](uint32_t a, uint32_t b) { return h.depth[a] < h.depth[b]; });
+    const uint32_t parent = h.parent[*deepest];
+    if (parent == kNoParent) break;  // every one a root
+    segments.erase(deepest);
+    if (std::find(segments.begin(), segments.end(), parent) == segments.end()) {
+      segments.push_back(parent);
+      visit(parent);
+    }
+  }
+  return true;
+}
+
+// Where the exact rule needs no walk. `bits`: per leaf, kUniformWords words, bit i set where every
+// sample in voxel cell i takes one table (tableOfSegment: segment id -> table): the segments of its
+// eight corners and those between them in the hierarchy all take it. `tableOfLeaf`: per leaf, the
+// table all its cells take, or kMixedLeaf.
+struct UniformCells {
+  std::vector<uint64_t> bits;
+  std::vector<uint32_t> tableOfLeaf;
+};
+UniformCells uniformCornerCells(const BrickPool& pool, const SegmentHierarchy& h,
+                                const std::vector<uint32_t>& tableOfSegment);
 
 // Two corners of a voxel cell (bit 0 = +x, 1 = +y, 2 = +z) reached from the point at `u` (in
 // [0, 1]^3) by paths in the cell along which the trilinear interpolant never rises (low) or never
@@ -114,7 +146,7 @@ inline CellPosition cellPosition(const BrickPool& pool, const std::array<float, 
 }
 
 // Makes `rule` that of the cell at `at` in `leaf` (`block` its value block; `uniform` the leaves' bits from
-// uniformCornerCells).
+// uniformCornerCells: where set, any corner's segment stands for the cell's one table).
 template <class T> void makeCellRule(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
                                      uint32_t leaf, const T* block, const CellPosition& at, CellRule& rule) {
   rule.leaf = int32_t(leaf);

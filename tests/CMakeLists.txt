@@ -50,6 +50,7 @@ room_tests(render topovol_render
   render/segment_rule_test.cpp
   render/simd_batch_test.cpp
   render/transfer_table_test.cpp
+  render/uniform_cells_test.cpp
   render/visible_cells_test.cpp
 )
 target_link_libraries(render_tests PRIVATE TBB::tbb)

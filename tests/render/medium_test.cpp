@@ -13,24 +13,6 @@
 using namespace topovol;
 using namespace topovol::test;
 
-namespace {
-
-// Twelve bumps of different heights and widths with a little noise: a contour tree of some depth,
-// so that the exact rule's paths between corners pass segments that no corner holds.
-Volume manyBumps() {
-  uint32_t state = 99;
-  auto next = [&] { return double((state = state * 1664525u + 1013904223u) >> 8) / double(1 << 24); };
-  std::array<std::array<double, 5>, 12> bumps;
-  for (auto& b : bumps) b = {4 + 32 * next(), 4 + 32 * next(), 4 + 32 * next(), 2 + 4 * next(), 0.3 + next()};
-  return floatVolume({40, 40, 40}, [&](int x, int y, int z) {
-    double f = 0.02 * next();
-    for (const auto& b : bumps) f += b[4] * gaussian(x, y, z, b[0], b[1], b[2], b[3]);
-    return f;
-  });
-}
-
-}  // namespace
-
 TEST_CASE("a region's majorant bounds the extinction wherever its points' nearest voxel lies in it",
           "[render][path]") {
   const Volume v = manyBumps();
@@ -67,7 +49,8 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
     INFO((exact ? "exact" : "voxel") << " rule");
     BrickPool pool = SegmentVolume(v, seg.segmentation, shown, 1, exact).bricks();
     if (exact) addCornerLabels(pool, seg.segmentation.voxelSegment);
-    const std::vector<uint64_t> uniform = exact ? uniformCornerCells(pool, tableOfSegment) : std::vector<uint64_t>{};
+    const std::vector<uint64_t> uniform =
+        exact ? uniformCornerCells(pool, hierarchy, tableOfSegment).bits : std::vector<uint64_t>{};
     const std::vector<uint32_t> tableOfLeaf(pool.leaves.size(), kMixedLeaf);  // the rule at every point
     Medium m;
     m.pool = &pool;

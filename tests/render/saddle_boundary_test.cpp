@@ -171,7 +171,7 @@ struct RuleData {
     addCornerLabels(pool, b.segmentation.voxelSegment);
     std::vector<uint32_t> identity(b.segmentation.segments.size());
     for (uint32_t s = 0; s < identity.size(); ++s) identity[s] = s;
-    uniform = uniformCornerCells(pool, identity);
+    uniform = uniformCornerCells(pool, b.hierarchy, identity).bits;
   }
   // The rule afresh, or with the cache the marcher keeps from sample to sample.
   uint32_t segment(const Bumps& b, const P3& p, double f, CellRule* cache = nullptr) const {

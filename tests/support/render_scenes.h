@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 
 #include <tbb/global_control.h>
@@ -38,6 +39,20 @@ inline Scene sceneFor(const Volume& v, double opacity = 0.3) {
 inline Volume twoBumps() {
   return floatVolume({24, 20, 18}, [](int x, int y, int z) {
     return gaussian(x, y, z, 7, 9, 9, 3.5) + 0.8 * gaussian(x, y, z, 16, 10, 8, 3);
+  });
+}
+
+// Twelve bumps of different heights and widths with a little noise, 40^3: a contour tree of some
+// depth, so that the exact rule's paths between corners pass segments that no corner holds.
+inline Volume manyBumps() {
+  uint32_t state = 99;
+  auto next = [&] { return double((state = state * 1664525u + 1013904223u) >> 8) / double(1 << 24); };
+  std::array<std::array<double, 5>, 12> bumps;
+  for (auto& b : bumps) b = {4 + 32 * next(), 4 + 32 * next(), 4 + 32 * next(), 2 + 4 * next(), 0.3 + next()};
+  return floatVolume({40, 40, 40}, [&](int x, int y, int z) {
+    double f = 0.02 * next();
+    for (const auto& b : bumps) f += b[4] * gaussian(x, y, z, b[0], b[1], b[2], b[3]);
+    return f;
   });
 }
 

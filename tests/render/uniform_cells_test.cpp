@@ -1,0 +1,104 @@
+// The exact rule's shortcuts: a voxel cell taken as one table (its bit in uniformCornerCells) and a
+// leaf taken as one table give every sample the table the full rule gives it, also where a cell's
+// corners share a table and a segment between theirs in the hierarchy takes another (or none).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "render/grids/segment_volume.h"
+#include "render/segment_rule.h"
+#include "tests/support/render_scenes.h"
+
+using namespace topovol;
+using namespace topovol::test;
+
+namespace {
+
+// The sample at fraction u of the cell at block index `at`: its position in the block and value.
+struct CellSample {
+  std::array<float, 3> q;
+  float f;
+};
+CellSample sampleIn(const BrickPool& pool, const float* block, const std::array<int, 3>& at,
+                    const std::array<float, 3>& u) {
+  const int side = pool.blockSide();
+  float f = 0;
+  for (int k = 0; k < 8; ++k) {
+    const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
+    const float w = (dx ? u[0] : 1 - u[0]) * (dy ? u[1] : 1 - u[1]) * (dz ? u[2] : 1 - u[2]);
+    f += w * block[(at[0] + dx) + side * ((at[1] + dy) + side * (at[2] + dz))];
+  }
+  return {{float(at[0]) + u[0], float(at[1]) + u[1], float(at[2]) + u[2]}, f};
+}
+
+}  // namespace
+
+TEST_CASE("a cell or leaf the exact rule takes as one table gives every sample that table", "[render][saddle]") {
+  const Volume v = manyBumps();
+  Scene scene = sceneFor(v);
+  scene.persistence = 0.002;
+  scene.relative = true;
+  const Segmented seg = segment(v, scene);
+  const SegmentHierarchy h = segmentHierarchy(seg.segmentation);
+  const size_t segments = seg.segmentation.segments.size();
+  REQUIRE(segments > 8);
+  BrickPool pool = SegmentVolume(v, seg.segmentation, std::vector<char>(segments, 1), 1, true).bricks();
+  addCornerLabels(pool, seg.segmentation.voxelSegment);
+  REQUIRE(pool.bytes8.empty());
+  const std::vector<uint64_t> none(pool.leaves.size() * kUniformWords, 0);  // the full rule everywhere
+  // A segment and its grandparent in one table, its parent in another; every third depth hidden;
+  // one table for all but the deepest segment's parent, hidden.
+  const uint32_t deepest = uint32_t(std::max_element(h.depth.begin(), h.depth.end()) - h.depth.begin());
+  REQUIRE(h.depth[deepest] >= 2);
+  std::vector<uint32_t> byParity(segments), hiddenBetween(segments), oneHidden(segments, 0);
+  for (uint32_t s = 0; s < segments; ++s) {
+    byParity[s] = h.depth[s] % 2;
+    hiddenBetween[s] = h.depth[s] % 3 == 1 ? kNoTable : 0;
+  }
+  oneHidden[h.parent[deepest]] = kNoTable;
+  for (const auto* tableOfSegment : {&byParity, &hiddenBetween, &oneHidden}) {
+    INFO((tableOfSegment == &byParity        ? "tables by depth parity"
+          : tableOfSegment == &hiddenBetween ? "every third depth hidden"
+                                             : "one segment between others hidden"));
+    const UniformCells uniform = uniformCornerCells(pool, h, *tableOfSegment);
+    REQUIRE(uniform.bits.size() == none.size());
+    REQUIRE(uniform.tableOfLeaf.size() == pool.leaves.size());
+    const int first = pool.border - 1;
+    int64_t between = 0, oneTableLeaves = 0, wrong = 0;
+    for (uint32_t leaf = 0; leaf < pool.leaves.size(); ++leaf) {
+      const float* block = pool.values.data() + int64_t(leaf) * pool.blockSize();
+      const uint32_t* labels = pool.cornerLabels.data() + size_t(leaf) * kCornerBlockSize;
+      oneTableLeaves += uniform.tableOfLeaf[leaf] != kMixedLeaf;
+      for (int z = 0; z < kCornerCells; ++z)
+        for (int y = 0; y < kCornerCells; ++y)
+          for (int x = 0; x < kCornerCells; ++x) {
+            const int cell = x + kCornerCells * (y + kCornerCells * z);
+            const bool one = uniform.bits[leaf * kUniformWords + size_t(cell >> 6)] >> (cell & 63) & 1;
+            const uint32_t cornerTable = tableOf(*tableOfSegment, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
+            for (int n = 0; n < 27; ++n) {
+              const std::array<float, 3> u{0.1f + 0.4f * float(n % 3), 0.1f + 0.4f * float(n / 3 % 3),
+                                           0.1f + 0.4f * float(n / 9)};
+              const CellSample s = sampleIn(pool, block, {x + first, y + first, z + first}, u);
+              const uint32_t full = tableOf(*tableOfSegment, exactSegment(pool, h, none.data(), leaf, block, s.q, s.f));
+              const uint32_t shortcut =
+                  tableOf(*tableOfSegment, exactSegment(pool, h, uniform.bits.data(), leaf, block, s.q, s.f));
+              wrong += shortcut != full;
+              wrong += uniform.tableOfLeaf[leaf] != kMixedLeaf && full != uniform.tableOfLeaf[leaf];
+              // A sample whose table no corner of its cell has: what a check of the corners alone misses.
+              bool atCorner = false;
+              for (int k = 0; k < 8; ++k)
+                atCorner |= tableOf(*tableOfSegment, labels[(x + (k & 1)) + kCornerBlockSide * ((y + (k >> 1 & 1)) +
+                                                           kCornerBlockSide * (z + (k >> 2)))]) == full;
+              between += !atCorner;
+              wrong += one && full != cornerTable;
+            }
+          }
+    }
+    INFO(between << " samples take a table no corner of their cell has; " << oneTableLeaves << " leaves of one table");
+    CHECK(between > 0);
+    if (tableOfSegment == &oneHidden) CHECK(oneTableLeaves > 0);
+    CHECK(wrong == 0);
+  }
+}
