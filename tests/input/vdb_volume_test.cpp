@@ -69,3 +69,34 @@ TEST_CASE("grids read back under every compression OpenVDB writes", "[input]") {
     CHECK(differing == 0);
   }
 }
+
+// The dense volume holds every voxel of the active box as the grid gives it: inside tiles (a fill
+// over whole leaves), at inactive voxels and over the background, at negative coordinates too.
+TEST_CASE("a grid's tiles, inactive voxels and background fill its active box", "[input]") {
+  openvdb::initialize();
+  const topovol::test::TempFolder dir("vdb_dense");
+  auto grid = openvdb::FloatGrid::create(-2.5f);
+  grid->setName("density");
+  grid->fill(openvdb::CoordBBox({-16, -8, 0}, {15, 7, 7}), 3.0f);  // whole leaves: tiles
+  REQUIRE(grid->tree().activeTileCount() > 0);
+  auto acc = grid->getAccessor();
+  acc.setValue({-21, 9, 10}, 7.0f);  // the box's far corners
+  acc.setValue({19, -11, -3}, 8.0f);
+  acc.setValueOff({2, 2, -2}, 11.0f);  // inactive, not background
+  for (int x = -3; x < 5; ++x) acc.setValue({x, 20 - x, 5}, float(x) * 0.25f);
+  const std::string path = dir.file("dense.vdb");
+  openvdb::io::File(path).write({grid});
+  const Volume v = readVdbVolume(path, "");
+  const openvdb::CoordBBox box = grid->evalActiveVoxelBoundingBox();
+  REQUIRE(v.dims == Dims{box.dim().x(), box.dim().y(), box.dim().z()});
+  int64_t differing = 0, i = 0, background = 0;
+  for (int z = box.min().z(); z <= box.max().z(); ++z)
+    for (int y = box.min().y(); y <= box.max().y(); ++y)
+      for (int x = box.min().x(); x <= box.max().x(); ++x, ++i) {
+        differing += v.valueAt(i) != double(acc.getValue({x, y, z}));
+        background += v.valueAt(i) == -2.5;
+      }
+  CHECK(differing == 0);
+  CHECK(background > 0);
+  CHECK(v.valueAt((2 - box.min().x()) + v.dims[0] * ((2 - box.min().y()) + v.dims[1] * (-2 - box.min().z()))) == 11.0);
+}

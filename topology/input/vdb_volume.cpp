@@ -7,6 +7,7 @@
 
 #include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
+#include <openvdb/tools/Dense.h>
 
 #include "topology/base/base.h"
 #include "topology/input/file_pieces.h"
@@ -42,13 +43,10 @@ Volume denseCopy(const GridT& grid, ScalarType type, const std::string& path, co
   const openvdb::Vec3d origin = grid.indexToWorld(box.min());
   v.spacing = {voxel.x(), voxel.y(), voxel.z()};
   v.origin = {origin.x(), origin.y(), origin.z()};
-  auto accessor = grid.getConstAccessor();
+  // Every voxel of the box, active or not (tiles and background too), x fastest as a Volume is.
   using Value = typename GridT::ValueType;
-  Value* out = reinterpret_cast<Value*>(v.bytes.data());
-  int64_t i = 0;
-  for (int z = box.min().z(); z <= box.max().z(); ++z)
-    for (int y = box.min().y(); y <= box.max().y(); ++y)
-      for (int x = box.min().x(); x <= box.max().x(); ++x) out[i++] = accessor.getValue({x, y, z});
+  openvdb::tools::Dense<Value, openvdb::tools::LayoutXYZ> values(box, reinterpret_cast<Value*>(v.bytes.data()));
+  openvdb::tools::copyToDense(grid, values);
   return v;
 }
 
