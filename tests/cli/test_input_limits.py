@@ -123,7 +123,9 @@ class InputLimits(CliCase):
         gives a "__delayedload" value whose content (read by OpenVDB by its content, not its
         stated size) asks for 10^9 entries or runs past its size; `dense_box`, a well-formed 20 KB
         file of one constant grid in a box of 128x512x3968 voxels, whose tree could not fit beside
-        it, is refused before it is made dense. The refused ones are read in 768 MiB of address
+        it, is refused before it is made dense; `far_coordinates`, well-formed grids at y = 1.96e9 or
+        -1.49e9, where OpenVDB's parallel copy to a dense array overflowed halving the box (a
+        segfault, or a loop without end), must read. The refused ones are read in 768 MiB of address
         space (topovol itself maps about 140 MiB) with 512 MiB said to be available, so that any
         large allocation on the way fails the message."""
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
@@ -133,6 +135,10 @@ class InputLimits(CliCase):
                 p = limited("analyze", path)
                 self.assertEqual(p.returncode, 0, p.stderr)
                 self.assertIn("5x4x3 float32", p.stdout)
+            elif "far_coordinates" in name:
+                p = limited("analyze", path)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                self.assertRegex(p.stdout, r"(88x120x112|128x128x128) float32")
             else:
                 # an overflow: refused by TopoVol's chunk reader before reading the chunk
                 chunk = ("uncompressed blosc chunk",) if "overflow" in name else ()

@@ -33,10 +33,11 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
-// A well-formed grid in a box of hundreds of millions of voxels is refused by the memory check on
-// a machine of 512 MiB, as the harness runs it, instead of densified towards libFuzzer's limit.
+// The harness runs on a machine of 64 MiB: a well-formed grid in a box of more than about a
+// million voxels is refused by the memory check, instead of densified (the corpus grows into such
+// grids, and at 10 M voxels each they slowed the run to a few hundred inputs a second).
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("TOPOVOL_MEMORY_LIMIT", std::to_string(std::size_t{512} << 20).c_str(), 0);
+  setenv("TOPOVOL_MEMORY_LIMIT", std::to_string(std::size_t{64} << 20).c_str(), 0);
   return 0;
 }
 

@@ -100,3 +100,26 @@ TEST_CASE("a grid's tiles, inactive voxels and background fill its active box", 
   CHECK(background > 0);
   CHECK(v.valueAt((2 - box.min().x()) + v.dims[0] * ((2 - box.min().y()) + v.dims[1] * (-2 - box.min().z()))) == 11.0);
 }
+
+// Far from the origin: a grid at z = -2e9 and y = 2e9 reads as at the origin (OpenVDB's parallel
+// copy overflowed there: a fuzzer's finding), and one within a root node of 2^31 is refused.
+TEST_CASE("a grid far from the origin reads, and one at int32's end is refused", "[input]") {
+  openvdb::initialize();
+  const topovol::test::TempFolder dir("vdb_far");
+  auto grid = openvdb::FloatGrid::create(0.0f);
+  grid->setName("density");
+  auto acc = grid->getAccessor();
+  for (int z = 0; z < 20; ++z)
+    for (int x = 0; x < 3; ++x) acc.setValue({x + 5, 2000000000 + z % 2, -2000000000 + z}, float(x + 10 * z));
+  const std::string path = dir.file("far.vdb");
+  openvdb::io::File(path).write({grid});
+  const Volume v = readVdbVolume(path, "");
+  REQUIRE(v.dims == Dims{3, 2, 20});
+  int64_t differing = 0;
+  for (int z = 0; z < 20; ++z)
+    for (int x = 0; x < 3; ++x) differing += v.valueAt(x + 3 * (z % 2 + 2 * z)) != double(x + 10 * z);
+  CHECK(differing == 0);
+  acc.setValue({0, 0, 2147483000}, 1.0f);
+  openvdb::io::File(dir.file("end.vdb")).write({grid});
+  CHECK_THROWS_WITH(readVdbVolume(dir.file("end.vdb"), ""), Catch::Contains("2147483000") && Catch::Contains("beyond"));
+}

@@ -13,7 +13,7 @@ add_library(topovol_input STATIC
 target_include_directories(topovol_input PUBLIC ${PROJECT_SOURCE_DIR})
 find_library(BLOSC_LIBRARY blosc REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(topovol_input PUBLIC topovol_base PRIVATE OpenVDB::openvdb ${BLOSC_LIBRARY} ZLIB::ZLIB)
+target_link_libraries(topovol_input PUBLIC topovol_base PRIVATE OpenVDB::openvdb TBB::tbb ${BLOSC_LIBRARY} ZLIB::ZLIB)
 # openvdb_chunks.cpp takes the place of OpenVDB 10.0's two chunk readers: every executable that
 # links this room pulls them in and exports them, so that the library's calls reach them.
 foreach(symbol _ZN7openvdb5v10_02io15bloscFromStreamERSiPcm _ZN7openvdb5v10_02io15unzipFromStreamERSiPcm)

@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
+#include <tbb/parallel_for.h>
 
 #include "topology/base/base.h"
 #include "topology/input/file_pieces.h"
@@ -28,6 +30,13 @@ Volume denseCopy(const GridT& grid, ScalarType type, const std::string& path, co
   const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
   const int64_t active = int64_t(grid.activeVoxelCount());
   if (box.empty() || active == 0) throw InputError(path + ": grid '" + grid.getName() + "' has no active voxels");
+  // OpenVDB's node loops step to the next node's first voxel, past 2^31 - 1 in the last root node.
+  constexpr int32_t kMostCoordinate = std::numeric_limits<int32_t>::max() - 4096;
+  for (int a = 0; a < 3; ++a)
+    if (box.max()[a] > kMostCoordinate || box.min()[a] < -kMostCoordinate)
+      throw InputError(path + ": grid '" + grid.getName() + "' has active voxels at coordinate " +
+                       std::to_string(box.max()[a] > kMostCoordinate ? box.max()[a] : box.min()[a]) + ", beyond ±" +
+                       std::to_string(kMostCoordinate) + " (OpenVDB's node loops overflow there)");
   Dims dims;
   for (int a = 0; a < 3; ++a) dims[a] = int64_t(box.max()[a]) - int64_t(box.min()[a]) + 1;  // int32 would overflow
   checkDims(dims, path + ": grid '" + grid.getName() + "'");
@@ -43,10 +52,18 @@ Volume denseCopy(const GridT& grid, ScalarType type, const std::string& path, co
   const openvdb::Vec3d origin = grid.indexToWorld(box.min());
   v.spacing = {voxel.x(), voxel.y(), voxel.z()};
   v.origin = {origin.x(), origin.y(), origin.z()};
-  // Every voxel of the box, active or not (tiles and background too), x fastest as a Volume is.
+  // Every voxel of the box, active or not (tiles and background too), x fastest as a Volume is, in
+  // slabs of a leaf's depth side by side (OpenVDB's own parallel copy halves the box by (min + max) / 2
+  // in int, which overflows past 2^30).
   using Value = typename GridT::ValueType;
   openvdb::tools::Dense<Value, openvdb::tools::LayoutXYZ> values(box, reinterpret_cast<Value*>(v.bytes.data()));
-  openvdb::tools::copyToDense(grid, values);
+  const int64_t z0 = box.min().z(), firstSlab = z0 >> 3, slabs = (int64_t(box.max().z()) >> 3) - firstSlab + 1;
+  tbb::parallel_for(int64_t{0}, slabs, [&](int64_t k) {
+    const int64_t lo = std::max(z0, (firstSlab + k) * 8), hi = std::min<int64_t>(box.max().z(), lo | 7);
+    openvdb::CoordBBox slab = box;
+    slab.min().z() = int32_t(lo), slab.max().z() = int32_t(hi);
+    grid.tree().root().copyToDense(slab, values);
+  });
   return v;
 }
 
