@@ -2,6 +2,7 @@
 #include "render/segment_rule.h"
 
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include <tbb/parallel_for.h>
@@ -59,13 +60,16 @@ UniformCells uniformCornerCells(const BrickPool& pool, const SegmentHierarchy& h
     for (int z = 0; z < kCornerCells; ++z)
       for (int y = 0; y < kCornerCells; ++y)
         for (int x = 0; x < kCornerCells; ++x) {
-          segments.clear();
-          for (int k = 0; k < 8; ++k) {
-            const uint32_t s = labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) +
-                                                                          kCornerBlockSide * (z + (k >> 2)))];
-            if (std::find(segments.begin(), segments.end(), s) == segments.end()) segments.push_back(s);
+          std::array<uint32_t, 8> corner;
+          for (int k = 0; k < 8; ++k)
+            corner[k] = labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) + kCornerBlockSide * (z + (k >> 2)))];
+          uint32_t table = tableOf(tableOfSegment, corner[0]);
+          if (std::any_of(corner.begin() + 1, corner.end(), [&](uint32_t s) { return s != corner[0]; })) {
+            segments.clear();  // (most cells hold one segment)
+            for (const uint32_t s : corner)
+              if (std::find(segments.begin(), segments.end(), s) == segments.end()) segments.push_back(s);
+            table = oneTable(h, tableOfSegment, segments);
           }
-          const uint32_t table = oneTable(h, tableOfSegment, segments);
           const int i = x + kCornerCells * (y + kCornerCells * z);
           if (table != kMixedLeaf) bits[i >> 6] |= uint64_t{1} << (i & 63);
           if (i == 0) leafTable = table;
