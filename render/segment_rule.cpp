@@ -36,10 +36,6 @@ uint32_t oneTable(const SegmentHierarchy& h, const std::vector<uint32_t>& tableO
   if (std::any_of(segments.begin(), segments.end(), [&](uint32_t s) { return tableOf(tableOfSegment, s) != first; }))
     return kMixedLeaf;
   segments.erase(std::remove(segments.begin(), segments.end(), kNoSegment), segments.end());
-  // Two segments, one the other's parent (most cells that hold two), have none between them.
-  if (segments.size() <= 1 || (segments.size() == 2 && (h.parent[segments[0]] == segments[1] ||
-                                                         h.parent[segments[1]] == segments[0])))
-    return first;
   bool same = true;
   const bool walked = forSpanningSegments(h, segments, [&](uint32_t s) { same &= tableOfSegment[s] == first; });
   return walked && same ? first : kMixedLeaf;
