@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace topovol {
@@ -20,5 +21,14 @@ struct Image {
 // The image as 8-bit sRGB (clamped to [0, 1]), through a 65536-entry table: within 0.03 of a level
 // of the exact curve, and fast enough for a window's every frame.
 std::vector<uint8_t> toSrgb8(const Image& image);
+
+// The most pixels readLinearImage reads: 16384 x 8192, an environment map's largest usual size.
+constexpr int64_t kMostImagePixels = int64_t{1} << 27;
+
+// Reads an EXR file's first three channels (one channel: grey in all three) as linear RGB, as
+// writeImage writes them and Blender renders them. Refused before any pixel is read: anything but
+// a regular file, more than kMostImagePixels pixels, more than the memory available. Throws
+// InputError naming the file.
+Image readLinearImage(const std::string& path);
 
 }  // namespace topovol

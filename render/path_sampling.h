@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "render/environment_map.h"
 #include "topology/base/base.h"
 
 namespace topovol::path {
@@ -69,12 +70,29 @@ inline Vec3 sampleCone(const Vec3& axis, double cosMax, double u1, double u2) {
   return around(axis, 1 - u1 * (1 - cosMax), 2 * kPi * u2);
 }
 
-// The sky's radiance along unit direction d: top (d = +z) to bottom (d = -z), linear in d's z.
+inline bool isBlack(const std::array<float, 3>& c) { return !(c[0] > 0 || c[1] > 0 || c[2] > 0); }
+
+// The sky's radiance along unit direction d, times `strength`: the map's along d turned about +z by
+// (cosTurn, sinTurn), or without one top (d = +z) to bottom (d = -z), linear in d's z.
 struct Sky {
   std::array<float, 3> top{0, 0, 0}, bottom{0, 0, 0};
+  const EnvironmentMap* map = nullptr;
+  float strength = 1;
+  double cosTurn = 1, sinTurn = 0;
+
+  bool dark() const {
+    return !(strength > 0) || (!map && isBlack(top) && isBlack(bottom));
+  }
   std::array<float, 3> operator()(const Vec3& d) const {
-    const float w = float(std::clamp(0.5 * (d[2] + 1), 0.0, 1.0));
-    return {bottom[0] * (1 - w) + top[0] * w, bottom[1] * (1 - w) + top[1] * w, bottom[2] * (1 - w) + top[2] * w};
+    std::array<float, 3> c;
+    if (map) {
+      c = (*map)({cosTurn * d[0] - sinTurn * d[1], sinTurn * d[0] + cosTurn * d[1], d[2]});
+    } else {
+      const float w = float(std::clamp(0.5 * (d[2] + 1), 0.0, 1.0));
+      c = {bottom[0] * (1 - w) + top[0] * w, bottom[1] * (1 - w) + top[1] * w, bottom[2] * (1 - w) + top[2] * w};
+    }
+    for (float& x : c) x *= strength;
+    return c;
   }
 };
 

@@ -51,7 +51,8 @@ Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunct
   return m;
 }
 
-PathScene pathScene(const MarchScene& march, const Medium& medium, const RenderSettings& settings) {
+PathScene pathScene(const MarchScene& march, const Medium& medium, const RenderSettings& settings,
+                    const EnvironmentMap* skyMap) {
   PathScene s;
   s.medium = medium;
   s.origin = march.origin;
@@ -69,6 +70,10 @@ PathScene pathScene(const MarchScene& march, const Medium& medium, const RenderS
   l.towardsSun = normalized(Vec3{-towards[0], -towards[1], -towards[2]});
   l.cosSunRadius = std::cos(p.sunRadiusDegrees * path::kPi / 180);
   l.skyVisible = p.skyVisible;
+  l.skyMap = skyMap;
+  l.skyStrength = float(p.skyStrength);
+  l.cosSkyTurn = std::cos(p.skyRotationDegrees * path::kPi / 180);
+  l.sinSkyTurn = std::sin(p.skyRotationDegrees * path::kPi / 180);
   return s;
 }
 

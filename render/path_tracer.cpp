@@ -142,14 +142,12 @@ double transmittance(const PathScene& s, const Vec3& from, const Vec3& dir, Path
   return capped ? 0 : out;
 }
 
-bool isBlack(const std::array<float, 3>& c) { return !(c[0] > 0 || c[1] > 0 || c[2] > 0); }
-
 }  // namespace
 
 std::array<float, 3> tracePath(const PathScene& s, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
                                PathScratch& scratch) {
   const PathLights& lights = s.lights;
-  const Sky sky{lights.skyTop, lights.skyBottom};
+  const Sky sky{lights.skyTop, lights.skyBottom, lights.skyMap, lights.skyStrength, lights.cosSkyTurn, lights.sinSkyTurn};
   PathRandom rng(pixel, pass);
   std::array<double, 3> radiance{0, 0, 0}, throughput{1, 1, 1};
   auto gather = [&](const std::array<float, 3>& light, double weight) {
@@ -180,7 +178,7 @@ std::array<float, 3> tracePath(const PathScene& s, const Vec3& eye, const Vec3& 
     }
     const Vec3 w = sampleHenyeyGreenstein(d, g, rng.next(), rng.next());
     if (bounce >= s.maxBounces) {  // the last: the sky along w, without further collisions
-      if (!isBlack(sky.top) || !isBlack(sky.bottom)) gather(sky(w), transmittance(s, from, w, rng, scratch, budget));
+      if (!sky.dark()) gather(sky(w), transmittance(s, from, w, rng, scratch, budget));
       break;
     }
     if (bounce + 1 >= kRouletteFrom) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/environment_map.h"
 #include "render/medium.h"
 #include "render/ray_marcher.h"
 #include "render/scene/scene.h"
@@ -22,6 +23,9 @@ struct PathLights {
   Vec3 towardsSun{0, 0, 1};           // unit, world
   double cosSunRadius = 1;            // of the sun's angular radius
   std::array<float, 3> skyTop{0, 0, 0}, skyBottom{0, 0, 0};
+  const EnvironmentMap* skyMap = nullptr;  // instead of the gradient; not owned
+  float skyStrength = 1;
+  double cosSkyTurn = 1, sinSkyTurn = 0;   // the rotation about +z applied before a map's lookup
   bool skyVisible = false;                   // eye rays that leave see the sky, else the background
   std::array<float, 3> background{0, 0, 0};  // linear
 };
@@ -57,7 +61,9 @@ std::array<float, 3> tracePath(const PathScene& scene, const Vec3& eye, const Ve
 Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
                   double hi, double perWorldUnit, std::vector<TransferTable>& tables);
 
-// The path scene of `settings` (bounces, sun, sky, background) over `medium`.
-PathScene pathScene(const MarchScene& march, const Medium& medium, const RenderSettings& settings);
+// The path scene of `settings` (bounces, sun, sky, background) over `medium`, with `skyMap`
+// (settings.path.skyMap read, or null for the gradient sky).
+PathScene pathScene(const MarchScene& march, const Medium& medium, const RenderSettings& settings,
+                    const EnvironmentMap* skyMap);
 
 }  // namespace topovol

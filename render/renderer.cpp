@@ -211,6 +211,8 @@ struct Renderer::State {
   std::vector<uint32_t> mediumTableOfSegment;
   bool mediumExact = false;
   PathScene path;
+  std::optional<EnvironmentMap> skyMap;  // render.path.sky.map, read once per path
+  std::string skyMapPath;
   Camera camera;
   int width = 0, height = 0;
   Image sum, pass, preview;
@@ -367,6 +369,23 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrat
   }
 }
 
+namespace {
+
+EnvironmentMap readSkyMap(const std::string& sceneFile, const std::string& path) {
+  try {
+    return EnvironmentMap::read(path);
+  } catch (const InputError& e) {
+    throw InputError(sceneFile + ": render.path.sky.map: " + e.what());
+  }
+}
+
+}  // namespace
+
+void checkSkyMap(const Scene& scene) {
+  if (scene.render.mode == RenderSettings::Mode::Path && !scene.render.path.skyMap.empty())
+    readSkyMap(scene.file, scene.render.path.skyMap);
+}
+
 void Renderer::State::usePath(const std::vector<const TransferFunction*>& functions, const RenderSettings& r) {
   const double perWorldUnit = r.path.densityScale / minSpacing;
   const bool sameFunctions =
@@ -381,7 +400,13 @@ void Renderer::State::usePath(const std::vector<const TransferFunction*>& functi
     mediumTableOfSegment = tableOfSegment;
     mediumExact = exact;
   }
-  path = pathScene(march, path.medium, r);
+  if (r.path.skyMap.empty()) {
+    skyMap.reset(), skyMapPath.clear();
+  } else if (r.path.skyMap != skyMapPath) {
+    skyMap = readSkyMap(sceneFile, r.path.skyMap);
+    skyMapPath = r.path.skyMap;
+  }
+  path = pathScene(march, path.medium, r, skyMap ? &*skyMap : nullptr);
 }
 
 // The preview marches at least a voxel a step (half the work of the scenes' finer steps; the

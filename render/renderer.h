@@ -53,6 +53,11 @@ std::vector<std::string> simdTargets();
 void setSimdTarget(const std::string& name);
 std::string simdTarget();  // the one passes use now, or "none"
 
+// Reads the scene's sky map (render.path.sky.map) in path mode, as the Renderer will, so that a
+// command refuses a bad one before its other work (the export, whose Blender script lights by it).
+// Throws InputError naming the scene, the key and the map.
+void checkSkyMap(const Scene& scene);
+
 class Renderer {
  public:
   // Builds the grids, bricks and Embree geometries for the segments the scene shows (see

@@ -14,7 +14,8 @@ int runExport(const ExportCommandOptions& o, Progress& progress) {
   if (std::filesystem::path(o.output).extension() != ".vdb")
     throw InputError(o.output + ": the export is an OpenVDB file: name it .vdb");
   Scene scene = loadSceneOrVolume(o.scenePath, dataSearchPath(o.dataDir), o.volumeFile);
-  checkOutputsApart({o.output}, {o.scenePath, scene.volume.path});
+  checkOutputsApart({o.output}, {o.scenePath, scene.volume.path, scene.render.path.skyMap});
+  checkSkyMap(scene);
   const SceneData data = prepareScene(scene, progress);
   completeScene(scene, data);
   progress.begin("building and writing the grids");

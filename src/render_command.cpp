@@ -33,7 +33,7 @@ double mebibytes(int64_t bytes) { return double(bytes) / (1 << 20); }
 int runRender(const RenderOptions& o, Progress& progress) {
   checkImagePath(o.output);
   Scene scene = loadSceneOrVolume(o.scenePath, dataSearchPath(o.dataDir), o.volumeFile);
-  checkOutputsApart({o.output}, {o.scenePath, scene.volume.path});
+  checkOutputsApart({o.output}, {o.scenePath, scene.volume.path, scene.render.path.skyMap});
   applyOverrides(o, scene);
   const auto start = std::chrono::steady_clock::now();
   const SceneData data = prepareScene(scene, progress);

@@ -39,6 +39,7 @@ room_tests(grids topovol_grids grids/segment_volume_test.cpp)
 room_tests(render topovol_render
   render/analytic_image_test.cpp
   render/brick_bvh_test.cpp
+  render/environment_map_test.cpp
   render/lighting_test.cpp
   render/medium_test.cpp
   render/pick_test.cpp
@@ -53,7 +54,7 @@ room_tests(render topovol_render
   render/uniform_cells_test.cpp
   render/visible_cells_test.cpp
 )
-target_link_libraries(render_tests PRIVATE TBB::tbb)
+target_link_libraries(render_tests PRIVATE TBB::tbb OpenImageIO::OpenImageIO)  # (to write the maps it reads)
 room_tests(ui topovol_ui ui/classification_test.cpp ui/panels_test.cpp ui/script_test.cpp ui/session_test.cpp
            ui/tree_layout_test.cpp ui/plot_axes_test.cpp)
 target_link_libraries(ui_tests PRIVATE PkgConfig::IMGUI)  # the panels test draws without a window

@@ -214,7 +214,8 @@ void Panels::scenePanel(Session& s) {
   ImGui::End();
 }
 
-// The path tracer's light: bounces, density, the sun's strength (white) and the sky's colours.
+// The path tracer's light: bounces, density, the sun's strength (white) and the sky: its colours
+// or an EXR map, its strength and turn.
 void Panels::pathSettings(Session& s) {
   PathSettings& p = s.scene.render.path;
   bool changed = ImGui::SliderInt("bounces", &p.maxBounces, 0, 16);
@@ -222,15 +223,34 @@ void Panels::pathSettings(Session& s) {
   if (ImGui::SliderFloat("density", &density, 0.01f, 100, "%.3g", ImGuiSliderFlags_Logarithmic))
     p.densityScale = density, changed = true;
   if (ImGui::SliderFloat("sun", &sun, 0, 20, "%.2f")) p.sun = {sun, sun, sun}, changed = true;
-  for (auto [name, sky] : {std::pair{"sky top", &p.skyTop}, std::pair{"sky bottom", &p.skyBottom}}) {
-    std::array<float, 3> c{float((*sky)[0]), float((*sky)[1]), float((*sky)[2])};
-    if (ImGui::ColorEdit3(name, c.data(), ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_HDR)) {
-      *sky = {c[0], c[1], c[2]};
-      changed = true;
+  if (p.skyMap.empty()) {
+    for (auto [name, sky] : {std::pair{"sky top", &p.skyTop}, std::pair{"sky bottom", &p.skyBottom}}) {
+      std::array<float, 3> c{float((*sky)[0]), float((*sky)[1]), float((*sky)[2])};
+      if (ImGui::ColorEdit3(name, c.data(), ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_HDR)) {
+        *sky = {c[0], c[1], c[2]};
+        changed = true;
+      }
+      ImGui::SameLine();
     }
-    ImGui::SameLine();
   }
   changed |= ImGui::Checkbox("sky visible", &p.skyVisible);
+  pathField("##sky map", skyMapField_);
+  ImGui::SameLine();
+  if (ImGui::Button("sky map")) {
+    try {
+      s.setSkyMap(skyMapField_);
+    } catch (const std::exception& e) {
+      s.message = e.what();
+    }
+  }
+  if (!p.skyMap.empty()) {
+    ImGui::TextUnformatted(p.skyMap.c_str());
+    float strength = float(p.skyStrength), turn = float(p.skyRotationDegrees);
+    if (ImGui::SliderFloat("sky strength", &strength, 0, 100, "%.3g", ImGuiSliderFlags_Logarithmic))
+      p.skyStrength = strength, changed = true;
+    if (ImGui::SliderFloat("sky turn", &turn, -180, 180, "%.0f deg")) p.skyRotationDegrees = turn, changed = true;
+    if (ImGui::Button("gradient sky")) s.setSkyMap("");
+  }
   if (changed) s.changed();
 }
 

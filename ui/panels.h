@@ -57,6 +57,7 @@ struct Panels {
 
   std::array<char, 1024> openField_{};
   std::string fieldPath_;  // the session's loadingPath last copied into openField_
+  std::string skyMapField_;  // the path tracer's sky map being typed
   uint64_t drawnScene_ = 0, plottedTopology_ = 0, laidOutSegmentation_ = 0;
 };
 

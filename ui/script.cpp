@@ -92,7 +92,7 @@ void clickTransferFunction(ScriptContext& c, const ScriptStep& s, bool right) {
 }
 
 // The verbs, in the order the reference lists them.
-const std::array<ScriptVerb, 37> kVerbs{{
+const std::array<ScriptVerb, 38> kVerbs{{
     {"open", "PATH", "open a scene (.json) or volume file (in the background)", Takes::Text, false,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.open(s.argument), true; }},
     {"tree", "join|split|contour", "compute that tree (in the background)", Takes::Choice, true,
@@ -173,6 +173,11 @@ const std::array<ScriptVerb, 37> kVerbs{{
      }},
     {"mode", "march|path", "render by marching or by path tracing", Takes::Choice, true,
      [](ScriptContext& c, const ScriptStep& s) { return c.session.setMode(s.argument == "path"), true; }},
+    {"sky-map", "PATH", "light paths by this EXR environment map (\"gradient\": the sky's two colours)", Takes::Text,
+     true,
+     [](ScriptContext& c, const ScriptStep& s) {
+       return c.session.setSkyMap(s.argument == "gradient" ? "" : s.argument), true;
+     }},
     {"opacity-axis", "TOP", "the opacity at the top of the transfer-function editor (zoom)", Takes::Numbers, true,
      [](ScriptContext& c, const ScriptStep& s) {
        window(c, s).transferFunctions.axisTop = std::clamp(float(s.numbers[0]), 1e-3f, 1.0f);

@@ -142,6 +142,11 @@ void Session::setMode(bool path) {
   changed();
 }
 
+void Session::setSkyMap(const std::string& path) {
+  scene.render.path.skyMap = path.empty() ? "" : checkedSkyMap(path, std::filesystem::current_path().string());
+  changed();
+}
+
 void Session::setClassification(bool preintegrated) {
   scene.render.classification =
       preintegrated ? RenderSettings::Classification::Preintegrated : RenderSettings::Classification::Point;

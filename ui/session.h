@@ -88,6 +88,9 @@ struct Session {
   void setBoundary(bool exact);  // the render thread rebuilds the first time exact ones are asked for
   void setClassification(bool preintegrated);
   void setMode(bool path);  // render.mode: the path tracer or the marcher
+  // The path tracer's sky: the EXR map at `path` (relative to the working folder), or "" for the
+  // gradient. Throws InputError for a path checkedSkyMap refuses (the map is read by the renderer).
+  void setSkyMap(const std::string& path);
   // A new threshold (a fraction of the value range): re-simplified in the background from the
   // hierarchy computed once; asked for again while it runs, the latest wins.
   void setThreshold(double fraction);

@@ -79,18 +79,4 @@ void writeSrgbBytes(int width, int height, const std::vector<uint8_t>& rgb, cons
   writeAtomically(width, height, OIIO::TypeDesc::UINT8, rgb.data(), true, path);
 }
 
-Image readExr(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read the EXR file (" + OIIO::geterror() + ")");
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.nchannels < 3 || spec.width < 1 || spec.height < 1) throw InputError(path + ": not an RGB image");
-  std::vector<float> all(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
-    throw InputError(path + ": cannot read the EXR file (" + in->geterror() + ")");
-  Image out(spec.width, spec.height);
-  for (size_t p = 0; p < size_t(spec.width) * size_t(spec.height); ++p)
-    for (int c = 0; c < 3; ++c) out.rgb[3 * p + size_t(c)] = all[p * size_t(spec.nchannels) + size_t(c)];
-  return out;
-}
-
 }  // namespace topovol

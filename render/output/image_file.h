@@ -17,10 +17,6 @@ void checkImagePath(const std::string& path);
 // Throws InputError naming the file.
 void writeImage(const Image& image, const std::string& path);
 
-// Reads an EXR file's first three channels (linear RGB), as writeImage writes them and Blender
-// renders them. Throws InputError naming the file.
-Image readExr(const std::string& path);
-
 // Writes 8-bit sRGB pixels (3 per pixel, rows from the top), such as a window's screenshot, to a
 // .png or .exr file the same way.
 void writeSrgbBytes(int width, int height, const std::vector<uint8_t>& rgb, const std::string& path);

@@ -1,5 +1,6 @@
 // The render section of a scene file (keys and defaults: scene_file.cpp's opening comment).
 #include <array>
+#include <filesystem>
 #include <string>
 
 #include "render/scene/object_reader.h"
@@ -16,6 +17,17 @@ std::array<double, 3> radiance(ObjectReader& r, const std::string& key, const st
   return v;
 }
 
+// The sky map at `key`, relative to the scene's folder unless absolute (checkedSkyMap).
+std::string skyMapPath(ObjectReader& r, const std::string& key) {
+  const std::string given = r.text(key, "");
+  if (given.empty()) r.fail(r.keyPath(key) + " is empty");
+  try {
+    return checkedSkyMap(given, std::filesystem::path(r.file()).parent_path().string());
+  } catch (const InputError& e) {
+    r.fail(r.keyPath(key) + ": " + e.what());
+  }
+}
+
 void readPath(ObjectReader p, PathSettings& path) {
   path.maxBounces = p.integer("max_bounces", path.maxBounces, 0, 1024);
   path.densityScale = p.number("density_scale", path.densityScale, 1e-6, 1e6);
@@ -27,8 +39,14 @@ void readPath(ObjectReader p, PathSettings& path) {
   }
   if (p.has("sky")) {
     ObjectReader sky = p.object("sky");
+    if (sky.has("map") && (sky.has("top") || sky.has("bottom")))
+      sky.fail(sky.keyPath("map") + " is instead of " + sky.keyPath("top") + " and " + sky.keyPath("bottom") +
+               ": give one or the other");
+    path.skyMap = sky.has("map") ? skyMapPath(sky, "map") : "";
     path.skyTop = radiance(sky, "top", path.skyTop);
     path.skyBottom = radiance(sky, "bottom", path.skyBottom);
+    path.skyStrength = sky.number("strength", path.skyStrength, 0, 1e6);
+    path.skyRotationDegrees = sky.number("rotation", path.skyRotationDegrees, -360, 360);
     path.skyVisible = sky.boolean("visible", path.skyVisible);
     sky.finish();
   }
@@ -45,6 +63,13 @@ E choice(ObjectReader& r, const std::string& key, const std::array<const char*, 
 
 constexpr std::array<const char*, 2> kModes{"march", "path"}, kBoundaries{"voxel", "exact"},
     kClassifications{"point", "preintegrated"};
+
+json skyJson(const PathSettings& p) {
+  json sky = {{"strength", p.skyStrength}, {"rotation", p.skyRotationDegrees}, {"visible", p.skyVisible}};
+  if (p.skyMap.empty()) sky["top"] = p.skyTop, sky["bottom"] = p.skyBottom;
+  else sky["map"] = p.skyMap;
+  return sky;
+}
 
 }  // namespace
 
@@ -97,7 +122,7 @@ json renderJson(const RenderSettings& s) {
            {{"max_bounces", p.maxBounces},
             {"density_scale", p.densityScale},
             {"sun", {{"irradiance", p.sun}, {"angular_radius", p.sunRadiusDegrees}}},
-            {"sky", {{"top", p.skyTop}, {"bottom", p.skyBottom}, {"visible", p.skyVisible}}}}}};
+            {"sky", skyJson(p)}}}};
 }
 
 }  // namespace topovol::scene_file

@@ -66,11 +66,20 @@ struct PathSettings {
   double densityScale = 1;   // extinction = densityScale * -ln(1 - opacity) per voxel
   std::array<double, 3> sun{2.5, 2.5, 2.5};  // irradiance on a plane facing it
   double sunRadiusDegrees = 0.27;            // angular radius (0: a point at infinity)
-  // The sky: radiance along +z (top) to -z (bottom), linear between in the direction's z.
+  // The sky: radiance along +z (top) to -z (bottom), linear between in the direction's z; or,
+  // when skyMap names an EXR file (absolute), that equirectangular image (render/environment_map.h)
+  // times skyStrength, turned by skyRotationDegrees about +z (as Blender's Mapping node turns it).
   std::array<double, 3> skyTop{0.45, 0.5, 0.55}, skyBottom{0.1, 0.1, 0.1};
+  std::string skyMap;
+  double skyStrength = 1, skyRotationDegrees = 0;
   bool skyVisible = false;   // rays from the eye that leave see the sky (else the background)
   bool operator==(const PathSettings&) const = default;
 };
+
+// A sky map's path (PathSettings::skyMap) made absolute, a relative one against `folder`: an .exr
+// name of a regular file, which is not opened (a FIFO would block). Throws InputError ("PATH: not
+// an .exr file", "no such sky map", "is a folder", ...).
+std::string checkedSkyMap(const std::string& path, const std::string& folder);
 
 struct RenderSettings {
   // march: emission-absorption marching with local shading (exact integral of the segment

@@ -18,7 +18,9 @@
 //                "mode": "march" | "path",
 //                "path": {"max_bounces": 4, "density_scale": 1,
 //                         "sun": {"irradiance": [2.5,2.5,2.5], "angular_radius": 0.27},
-//                         "sky": {"top": [0.45,0.5,0.55], "bottom": [0.1,0.1,0.1], "visible": false}}}
+//                         "sky": {"top": [0.45,0.5,0.55], "bottom": [0.1,0.1,0.1], "strength": 1,
+//                                 "rotation": 0, "visible": false}}}
+//               (or "map": FILE.exr, relative to the scene's folder, instead of top and bottom)
 //   TF          {"opacity": [[value, opacity], ...], "color": NAME | [[value, r, g, b], ...],
 //                "color_range": [lo, hi], "g": 0, "emission": 0}   NAME: grayscale, viridis,
 //                cool-warm; a named map spans color_range, by default the opacity points' values.
@@ -28,6 +30,7 @@
 #include "render/scene/scene_description.h"
 #include "render/scene/scene_segments.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -255,6 +258,15 @@ std::vector<std::string> dataSearchPath(const std::string& option) {
   return dirs;
 }
 
+std::string checkedSkyMap(const std::string& path, const std::string& folder) {
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (extension != ".exr") throw InputError(shortText(path) + ": not an .exr file");
+  const fs::path full = fs::path(path).is_absolute() ? fs::path(path) : fs::path(folder) / path;
+  checkRegularFile(full.string(), "sky map");
+  return fs::absolute(full).lexically_normal().string();
+}
+
 Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs) {
   // Only a regular file is opened: a folder cannot be read, and a FIFO or device could block.
   checkRegularFile(path, "scene file");
@@ -274,11 +286,11 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& dataDir
 
 namespace {
 
-// The volume's path as a saved scene names it: relative to the scene's folder if it lies there, else
-// to the first of `dataDirs` it lies under (loadScene looks in both), else absolute.
-std::string savedVolumePath(const std::string& volume, const std::string& scenePath,
-                            const std::vector<std::string>& dataDirs) {
-  const fs::path file = fs::weakly_canonical(fs::absolute(volume));
+// A file's path as a saved scene names it (the volume, the sky map): relative to the scene's
+// folder if it lies there, else to the first of `dataDirs` it lies under (loadScene looks for the
+// volume in both), else absolute.
+std::string savedPath(const std::string& input, const std::string& scenePath, const std::vector<std::string>& dataDirs) {
+  const fs::path file = fs::weakly_canonical(fs::absolute(input));
   auto under = [&](const fs::path& dir) -> std::optional<std::string> {
     const fs::path relative = file.lexically_relative(fs::weakly_canonical(fs::absolute(dir)));
     if (relative.empty() || *relative.begin() == "..") return std::nullopt;
@@ -300,7 +312,7 @@ void saveScene(const Scene& s, const std::string& path, const std::vector<std::s
                           {"seed", r.seed},    {"count", r.count}, {"noise", r.noise},
                           {"levels", r.levels}};
   } else {
-    volume["path"] = savedVolumePath(s.volume.path, path, dataDirs);
+    volume["path"] = savedPath(s.volume.path, path, dataDirs);
     if (s.volume.file.layout) {
       volume["dims"] = s.volume.file.layout->dims;
       volume["type"] = scalarTypeName(s.volume.file.layout->type);
@@ -325,6 +337,7 @@ void saveScene(const Scene& s, const std::string& path, const std::vector<std::s
     doc["camera"] = {
         {"eye", s.camera->eye}, {"target", s.camera->target}, {"up", s.camera->up}, {"fov", s.camera->fovDegrees}};
   doc["render"] = renderJson(s.render);
+  if (!s.render.path.skyMap.empty()) doc["render"]["path"]["sky"]["map"] = savedPath(s.render.path.skyMap, path, {});
   writeFileAtomically(path, [&](std::ostream& out) { out << doc.dump(2) << '\n'; });
 }
 

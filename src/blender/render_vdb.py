@@ -5,8 +5,8 @@ The view comes from the file's `topovol:view` metadata, read with python3-openvd
 older export, or no python3-openvdb) a three-quarter view frames the volume over a dark grey.
 
 A scene made for the path tracer (`render.mode` "path") is lit as TopoVol lights it: its sun
-(direction, irradiance, angular radius), its sky (the gradient along z; seen by camera rays only
-if `visible`), its bounces, and its medium exactly: extinction density_scale * -ln(1 - opacity)
+(direction, irradiance, angular radius), its sky (the gradient along z, or its EXR map through an
+Environment Texture turned about z; times its strength; seen by camera rays only if `visible`), its bounces, and its medium exactly: extinction density_scale * -ln(1 - opacity)
 per voxel, scattering with the colour as albedo and absorbing the rest, emission times colour
 per unit of optical depth, and the default transfer function's Henyey-Greenstein g (Cycles takes
 one g for the whole volume).
@@ -101,23 +101,36 @@ def path_world(view):
     w.use_nodes = True
     nodes, links = w.node_tree.nodes, w.node_tree.links
     nodes.clear()
-    # The sky along direction d: bottom to top, linear in d's z (the world's generated coordinates
-    # are the direction).
+    # The world's generated coordinates are the direction d.
     coords = nodes.new("ShaderNodeTexCoord")
-    xyz = nodes.new("ShaderNodeSeparateXYZ")
-    links.new(coords.outputs["Generated"], xyz.inputs["Vector"])
-    height = nodes.new("ShaderNodeMath")
-    height.operation = "MULTIPLY_ADD"
-    height.use_clamp = True
-    links.new(xyz.outputs["Z"], height.inputs[0])
-    height.inputs[1].default_value = 0.5
-    height.inputs[2].default_value = 0.5
-    gradient = nodes.new("ShaderNodeMixRGB")
-    links.new(height.outputs["Value"], gradient.inputs["Fac"])
-    gradient.inputs["Color1"].default_value = (*p["sky"]["bottom"], 1)
-    gradient.inputs["Color2"].default_value = (*p["sky"]["top"], 1)
+    if "map" in p["sky"]:
+        # The map turned about +z as TopoVol turns it: looked up along Rz(rotation) d.
+        turn = nodes.new("ShaderNodeMapping")
+        turn.inputs["Rotation"].default_value = (0, 0, math.radians(p["sky"]["rotation"]))
+        links.new(coords.outputs["Generated"], turn.inputs["Vector"])
+        texture = nodes.new("ShaderNodeTexEnvironment")
+        texture.image = bpy.data.images.load(p["sky"]["map"])
+        texture.interpolation = "Linear"
+        links.new(turn.outputs["Vector"], texture.inputs["Vector"])
+        colour = texture.outputs["Color"]
+    else:
+        # Bottom to top, linear in d's z.
+        xyz = nodes.new("ShaderNodeSeparateXYZ")
+        links.new(coords.outputs["Generated"], xyz.inputs["Vector"])
+        height = nodes.new("ShaderNodeMath")
+        height.operation = "MULTIPLY_ADD"
+        height.use_clamp = True
+        links.new(xyz.outputs["Z"], height.inputs[0])
+        height.inputs[1].default_value = 0.5
+        height.inputs[2].default_value = 0.5
+        gradient = nodes.new("ShaderNodeMixRGB")
+        links.new(height.outputs["Value"], gradient.inputs["Fac"])
+        gradient.inputs["Color1"].default_value = (*p["sky"]["bottom"], 1)
+        gradient.inputs["Color2"].default_value = (*p["sky"]["top"], 1)
+        colour = gradient.outputs["Color"]
     sky = nodes.new("ShaderNodeBackground")
-    links.new(gradient.outputs["Color"], sky.inputs["Color"])
+    links.new(colour, sky.inputs["Color"])
+    sky.inputs["Strength"].default_value = p["sky"].get("strength", 1)
     out = nodes.new("ShaderNodeOutputWorld")
     if p["sky"]["visible"]:
         links.new(sky.outputs["Background"], out.inputs["Surface"])

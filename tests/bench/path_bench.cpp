@@ -129,7 +129,7 @@ void benchScene(const Options& o, const std::string& name) {
     return;
   }
   const double perSample = (tref - tn) / (3 * n);
-  const Image noisy = readExr(dir + "/topovol_cycles_n.exr"), reference = readExr(dir + "/topovol_cycles_ref.exr");
+  const Image noisy = readLinearImage(dir + "/topovol_cycles_n.exr"), reference = readLinearImage(dir + "/topovol_cycles_ref.exr");
   const double rmse = correctedRmse(squaredDifference(noisy, reference), n, 4 * n);
   const double cyclesSamplesNeeded = samplesFor(rmse, n, o.target);
   const double cyclesSeconds = (tn - n * perSample) + cyclesSamplesNeeded * perSample;

@@ -6,7 +6,7 @@ tests/tools/check_export.py).
 
 usage: test_render_cli.py TOPOVOL SCENES_DIR DATA_DIR
 """
-import json, os, subprocess, sys, unittest
+import json, os, re, subprocess, sys, unittest
 
 import cli_case
 from cli_case import CliCase, run
@@ -177,6 +177,39 @@ class RenderCli(CliCase):
             run("render", self.scene(name + ".json", camera=camera), "-o", out, "--width", "32", "--height", "32",
                 "--passes", "1", check=0)
             self.assertTrue(os.path.getsize(out) > 0)
+
+    def test_a_bad_sky_map_is_named_and_nothing_is_written(self):
+        def sky(name, **settings):
+            return self.scene(name, render={"mode": "path", "path": {"sky": settings}})
+        out = self.path("x.png")
+        with open(out, "wb") as f:
+            f.write(b"old")
+        self.assert_bad_input("render", sky("missing.json", map="none.exr"), "-o", out,
+                              says=("missing.json: render.path.sky.map: ", "none.exr: no such sky map"))
+        os.mkfifo(self.path("fifo.exr"))
+        self.assert_bad_input("render", sky("fifo.json", map="fifo.exr"), "-o", out,
+                              says=("fifo.exr: is not a regular file",))
+        with open(self.path("text.exr"), "w") as f:
+            f.write("not an image")
+        for name in ("render", "export"):
+            p = self.assert_bad_input(name, sky("text.json", map="text.exr"), "-o", out if name == "render" else
+                                      self.path("x.vdb"), says=("text.json: render.path.sky.map: ", "text.exr: cannot read"))
+            self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(), b"old")
+        self.assertFalse(os.path.exists(self.path("x.vdb")))
+        subprocess.run(["oiiotool", "--pattern", "constant:color=0.2,0.4,0.8", "32x16", "3", "-d", "half",
+                        "-o", self.path("blue.exr")], check=True)
+        blue = sky("blue.json", map="blue.exr", visible=True)
+        self.assert_bad_input("render", blue, "-o", self.path("blue.exr"), says=("blue.exr: is an input",))
+        run("render", blue, "-o", self.path("blue.exr.png"), *SMALL, check=0)
+        # The corner sees the sky: the map's radiance (linear), rendered at 2 passes without noise.
+        corner = subprocess.run(["oiiotool", self.path("blue.exr.png"), "--crop", "1x1+0+0", "--printstats"],
+                                capture_output=True, text=True, check=True).stdout
+        average = [float(x) for x in re.search(r"Stats Avg: ([\d.]+) ([\d.]+) ([\d.]+)", corner).groups()]
+        srgb = [0.2 ** (1 / 2.4) * 1.055 - 0.055, 0.4 ** (1 / 2.4) * 1.055 - 0.055, 0.8 ** (1 / 2.4) * 1.055 - 0.055]
+        for got, want in zip(average, srgb):
+            self.assertAlmostEqual(got, want, delta=1.5 / 255)
 
 
 if __name__ == "__main__":

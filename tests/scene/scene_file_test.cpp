@@ -5,6 +5,8 @@
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <sys/stat.h>
 
 #include "render/scene/scene.h"
 #include "topology/topology.h"
@@ -197,6 +199,43 @@ TEST_CASE("a saved scene loads back the same", "[scene]") {
   CHECK(b.defaultTransferFunction.colorMapName == "viridis");
   CHECK(b.defaultTransferFunction.color.size() == a.defaultTransferFunction.color.size());
   CHECK(b.volume.recipe->dims == a.volume.recipe->dims);
+}
+
+TEST_CASE("a sky map resolves against the scene's folder, is saved relative to it, and mistakes are named", "[scene]") {
+  SceneDir dir;
+  fs::create_directories(dir.path / "maps");
+  dir.write("maps/Sky.EXR", "(the scene reads only where it is)");
+  auto withSky = [](const std::string& sky) {
+    return withTopLevel("render", R"({"mode": "path", "path": {"sky": )" + sky + "}}");
+  };
+  const std::string file = dir.write("a.json", withSky(R"({"map": "maps/Sky.EXR", "strength": 2.5, "rotation": -90})"));
+  const Scene a = loadScene(file);
+  CHECK(a.render.path.skyMap == (dir.path / "maps" / "Sky.EXR").string());
+  CHECK(a.render.path.skyStrength == 2.5);
+  CHECK(a.render.path.skyRotationDegrees == -90);
+  fs::create_directories(dir.path / "saved");
+  saveScene(a, (dir.path / "b.json").string());
+  std::stringstream saved;
+  saved << std::ifstream(dir.path / "b.json").rdbuf();
+  CHECK(saved.str().find(R"("map": "maps/Sky.EXR")") != std::string::npos);
+  CHECK(loadScene((dir.path / "b.json").string()).render.path == a.render.path);
+  saveScene(a, (dir.path / "saved" / "c.json").string());  // elsewhere: absolute
+  CHECK(loadScene((dir.path / "saved" / "c.json").string()).render.path == a.render.path);
+  CHECK(loadScene(dir.write("plain.json", withSky("{}"))).render.path.skyMap.empty());
+
+  auto error = [&](const std::string& sky) { return errorOf(dir.write("bad.json", withSky(sky))); };
+  const std::string bad = (dir.path / "bad.json").string();
+  CHECK(error(R"({"map": "maps/Sky.EXR", "top": [1, 1, 1]})") ==
+        bad + ": render.path.sky.map is instead of render.path.sky.top and render.path.sky.bottom: give one or the other");
+  CHECK(error(R"({"map": "sky.png"})") == bad + ": render.path.sky.map: sky.png: not an .exr file");
+  CHECK(error(R"({"map": ""})") == bad + ": render.path.sky.map is empty");
+  CHECK(error(R"({"map": 3})") == bad + ": render.path.sky.map must be a string");
+  CHECK(error(R"({"map": "none.exr"})") ==
+        bad + ": render.path.sky.map: " + (dir.path / "none.exr").string() + ": no such sky map");
+  REQUIRE(::mkfifo((dir.path / "fifo.exr").c_str(), 0600) == 0);
+  CHECK(error(R"({"map": "fifo.exr"})").find("fifo.exr: is not a regular file") != std::string::npos);
+  CHECK(error(R"({"strength": -1})") == bad + ": render.path.sky.strength must be between 0 and 1e+06 (got -1)");
+  CHECK(error(R"({"rotation": 400})") == bad + ": render.path.sky.rotation must be between -360 and 360 (got 400)");
 }
 
 TEST_CASE("every bundled scene loads", "[scene]") {

@@ -6,7 +6,7 @@ as a volume object, sees the grids by name and renders it with Cycles on the CPU
 hidden segment's pixels gone; through the scene's camera, at its image size, over its background:
 the volume's box where our camera model puts it; a path-traced scene lit by its sun and sky, with
 emission and scattering, as our path tracer renders it: the lit pixels' mean radiance within 10 %
-a channel), and topovol analyzes its own export again.
+a channel; an environment map seen as ours shows it), and topovol analyzes its own export again.
 
 usage: check_export.py TOPOVOL SOURCE_DIR [--no-blender]
 """
@@ -188,6 +188,35 @@ def check_path_lighting(work, scene):
     assert np.all(np.abs(ratio - 1) < 0.1), f"Cycles lights the path-traced scene otherwise: {ratio}"
 
 
+def check_sky_map(work, scene):
+    """An EXR environment map, turned about z, is the sky Cycles shows as ours shows it: the camera
+    looks away from the volume at the map (four corners' colours, bilinear between, so a flipped or
+    shifted lookup shows), pixel by pixel within 0.02 of linear radiance on average."""
+    sky_map = os.path.join(work, "corners.exr")
+    run("oiiotool", "--pattern", "fill:topleft=1,0,0:topright=0,1,0:bottomleft=0,0,1:bottomright=1,1,0", "128x64", 3,
+        "-d", "float", "-o", sky_map)
+    target = np.array(scene["camera"]["target"], float)
+    eye = target + [400, 0, 0]
+    scene = dict(scene, groups=[], hidden=[], image={"width": 96, "height": 64},
+                 camera={"eye": eye.tolist(), "target": (eye + [1, 0.4, 0.3]).tolist(), "up": [0, 0, 1], "fov": 70})
+    scene["render"] = {"mode": "path", "passes": 16,
+                       "path": {"sun": {"irradiance": [0, 0, 0]},
+                                "sky": {"map": sky_map, "strength": 0.8, "rotation": 40, "visible": True}}}
+    path = os.path.join(work, "sky.json")
+    with open(path, "w") as f:
+        json.dump(scene, f)
+    run(TOPOVOL, "export", path, "-o", os.path.join(work, "sky.vdb"))
+    run(TOPOVOL, "render", path, "-o", os.path.join(work, "ours_sky.png"))
+    run("blender", "-b", "--factory-startup", "--python", os.path.join(SOURCE, "src", "blender", "render_vdb.py"),
+        "--", os.path.join(work, "sky.vdb"), os.path.join(work, "blender_sky.png"), 16, 100)
+    ours = srgb_to_linear(png_pixels(os.path.join(work, "ours_sky.png"), work) / 255)
+    blender = srgb_to_linear(png_pixels(os.path.join(work, "blender_sky.png"), work) / 255)
+    assert ours.std(axis=(0, 1)).min() > 0.02, "the map should vary across the view"
+    difference = np.abs(blender - ours).mean()
+    print(f"sky map: Blender's pixels differ from ours by {difference:.4f} on average")
+    assert difference < 0.02, f"Cycles shows the environment map otherwise ({difference:.4f})"
+
+
 def main():
     work = tempfile.mkdtemp(prefix="topovol_export_")
     try:
@@ -221,6 +250,7 @@ def main():
             print(f"Blender: {lit.mean():.1%} of the pixels lit with the shell, {lit_without.mean():.1%} without")
             check_framing(work, scene)
             check_path_lighting(work, scene)
+            check_sky_map(work, scene)
         print("export checks passed:", counts)
     finally:
         shutil.rmtree(work)

@@ -82,7 +82,7 @@ TEST_CASE("every verb the reference lists is read, with the arguments it shows",
     CHECK(steps.size() == (verb == "quit" ? 1u : 2u));  // a quit is added after the last step
     ++verbs;
   }
-  CHECK(verbs == 37);
+  CHECK(verbs == 38);
 }
 
 TEST_CASE("script mistakes name the file, the line and what is wrong", "[ui]") {

@@ -9,8 +9,10 @@
 #include <set>
 #include <thread>
 
+#include "render/output/output.h"
 #include "render/scene/scene_edit.h"
 #include "tests/support/session_loop.h"
+#include "tests/support/temp_folder.h"
 
 using namespace topovol;
 
@@ -214,4 +216,29 @@ TEST_CASE("value histograms add the segments' counts and scale them by log(1 + c
   CHECK(both[3] == 1.0f);
   CHECK(both[7] == Approx(std::log(10.0) / std::log(1000.0)));
   CHECK(logHistogram(histograms, {}) == std::vector<float>(kHistogramBins, 0.0f));
+}
+
+TEST_CASE("the sky map is set by path and lights the path-traced image; a bad path is refused", "[ui]") {
+  test::TempFolder dir("session_sky");
+  Image bright(16, 8);
+  std::fill(bright.rgb.begin(), bright.rgb.end(), 4.0f);
+  const std::string map = dir.file("bright.exr");
+  writeImage(bright, map);
+  Session s({});
+  openDefault(s);
+  s.setMode(true);
+  s.scene.render.path.sun = {0, 0, 0};
+  s.changed();
+  const Image gradient = test::imageAfter(s, 2);
+  s.setSkyMap(map);
+  CHECK(s.scene.render.path.skyMap == map);
+  const Image mapped = test::imageAfter(s, 2);
+  double sumGradient = 0, sumMapped = 0;
+  for (size_t i = 0; i < gradient.rgb.size(); ++i) sumGradient += gradient.rgb[i], sumMapped += mapped.rgb[i];
+  CHECK(sumMapped > 4 * sumGradient);  // (the gradient's brightest is 0.55)
+  CHECK_THROWS_WITH(s.setSkyMap(dir.file("sky.png")), Catch::Contains("sky.png: not an .exr file"));
+  CHECK_THROWS_WITH(s.setSkyMap(dir.file("none.exr")), Catch::Contains("none.exr: no such sky map"));
+  CHECK(s.scene.render.path.skyMap == map);
+  s.setSkyMap("");
+  CHECK(s.scene.render.path.skyMap.empty());
 }

@@ -63,9 +63,10 @@ void checkRegularFile(const std::string& path, const std::string& kind) {
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if (ec && ec != std::errc::no_such_file_or_directory) throw InputError(path + ": " + ec.message());
   if (!std::filesystem::exists(status)) throw InputError(path + ": no such " + kind);
-  if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not a " + kind);
+  const std::string article = std::string("aeiouAEIOU").find(kind.substr(0, 1)) != std::string::npos ? "an " : "a ";
+  if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not " + article + kind);
   if (!std::filesystem::is_regular_file(status))
-    throw InputError(path + ": is not a regular file (a FIFO or a device?), not a " + kind);
+    throw InputError(path + ": is not a regular file (a FIFO or a device?), not " + article + kind);
 }
 
 Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what, const WorkAfterLoad& work) {
