@@ -2,6 +2,7 @@
 #include "render/output/vdb_export.h"
 
 #include <filesystem>
+#include <optional>
 
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tree/LeafManager.h>
@@ -52,6 +53,19 @@ openvdb::GridPtrVec segmentMasks(const openvdb::Int32Grid& segments, const std::
       out.push_back(m);
     }
   return out;
+}
+
+// Whether the shown segments' groups take more than one value of a transfer function's `field`.
+bool differsAcrossGroups(const Scene& scene, const std::vector<GroupId>& groups, const std::vector<char>& shown,
+                         double TransferFunction::*field) {
+  std::optional<double> first;
+  for (size_t s = 0; s < groups.size(); ++s) {
+    if (!shown[s]) continue;
+    const double x = groupTransferFunction(scene, groups[s]).*field;
+    if (first && *first != x) return true;
+    first = x;
+  }
+  return false;
 }
 
 void writeAtomically(const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta, const std::string& path) {
@@ -118,6 +132,16 @@ std::vector<ExportedGrid> exportVdb(const Scene& scene, const SceneData& data, c
   // leaf whose red is constant would become one colour.
   openvdb::tools::pruneInactive(color->tree());
   openvdb::GridPtrVec grids{value, density, color};
+  // Cycles takes one phase function and emission per material: where shown groups scatter or emit
+  // differently, the export gives each voxel its group's, for the Blender script's attributes.
+  for (auto [name, field] : {std::pair{"g", &TransferFunction::g}, std::pair{"emission", &TransferFunction::emission}}) {
+    if (!differsAcrossGroups(scene, groups, shown, field)) continue;
+    auto grid = gridOverShownVoxels<openvdb::FloatGrid>(segments, name, [&, field = field] {
+      return [f = sampler(), field](const openvdb::Coord& c) mutable { return float(f(c).second->*field); };
+    });
+    openvdb::tools::prune(grid->tree());
+    grids.push_back(grid);
+  }
   if (options.perSegment)
     for (auto& mask : segmentMasks(segments, shown)) grids.push_back(mask);
   for (auto& grid : grids) grid->setTransform(transform->copy());

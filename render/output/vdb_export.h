@@ -21,7 +21,8 @@ struct ExportedGrid {
 
 // Writes `path` (atomically: a temporary file beside it, then renamed) with the grids, in this
 // order: `value` (float, the raw scalar), `density` (float, the transfer function's opacity),
-// `color` (vec3f, its colour in linear RGB), then the masks. Only shown segments' voxels are
+// `color` (vec3f, its colour in linear RGB), then `g` and `emission` (float, its group's
+// Henyey-Greenstein g and emission; only where the shown groups' differ), then the masks. Only shown segments' voxels are
 // active; inactive leaves are pruned, and constant ones of value and density made tiles. The transform is the scene's
 // voxel size and origin. File metadata: topovol:tree, topovol:threshold, topovol:persistence,
 // topovol:relative, topovol:volume, topovol:transfer_functions (JSON, see

@@ -8,8 +8,8 @@ A scene made for the path tracer (`render.mode` "path") is lit as TopoVol lights
 (direction, irradiance, angular radius), its sky (the gradient along z, or its EXR map through an
 Environment Texture turned about z; times its strength; seen by camera rays only if `visible`), its bounces, and its medium exactly: extinction density_scale * -ln(1 - opacity)
 per voxel, scattering with the colour as albedo and absorbing the rest, emission times colour
-per unit of optical depth, and the default transfer function's Henyey-Greenstein g (Cycles takes
-one g for the whole volume).
+per unit of optical depth, and each voxel's Henyey-Greenstein g and emission from the export's `g`
+and `emission` grids where groups differ (else the default transfer function's).
 
 usage: blender -b --factory-startup --python render_vdb.py -- OUT.vdb IMAGE.png|IMAGE.exr [SAMPLES [PERCENT [SEED]]]
 
@@ -146,10 +146,20 @@ def path_world(view):
     return w
 
 
-def path_material(material, p, voxel):
+def path_material(material, p, voxel, grids):
     """TopoVol's medium: extinction sigma = density_scale * -ln(1 - opacity) per voxel, scattering
-    sigma * colour, absorbing sigma * (1 - colour), emitting sigma * emission * colour."""
+    sigma * colour, absorbing sigma * (1 - colour), emitting sigma * emission * colour. Its g and
+    emission: the voxels' own where the export has `g` and `emission` grids (groups that differ),
+    else the default transfer function's."""
     nodes, links = material.node_tree.nodes, material.node_tree.links
+
+    def per_voxel(name):
+        """The grid `name` as a shader value, or None without one."""
+        if name not in grids:
+            return None
+        node = nodes.new("ShaderNodeAttribute")
+        node.attribute_name = name
+        return node.outputs["Fac"]
 
     def op(operation, a, b):
         node = nodes.new("ShaderNodeMath")
@@ -171,7 +181,11 @@ def path_material(material, p, voxel):
     scatter = nodes.new("ShaderNodeVolumeScatter")
     links.new(color.outputs["Color"], scatter.inputs["Color"])
     links.new(sigma, scatter.inputs["Density"])
-    scatter.inputs["Anisotropy"].default_value = p["g"]
+    g = per_voxel("g")
+    if g is None:
+        scatter.inputs["Anisotropy"].default_value = p["g"]
+    else:
+        links.new(g, scatter.inputs["Anisotropy"])
     absorb = nodes.new("ShaderNodeVolumeAbsorption")
     links.new(color.outputs["Color"], absorb.inputs["Color"])
     links.new(sigma, absorb.inputs["Density"])
@@ -179,10 +193,11 @@ def path_material(material, p, voxel):
     links.new(scatter.outputs["Volume"], medium.inputs[0])
     links.new(absorb.outputs["Volume"], medium.inputs[1])
     shader = medium.outputs["Shader"]
-    if p["emission"] > 0:
+    emission = per_voxel("emission")
+    if emission is not None or p["emission"] > 0:
         emit = nodes.new("ShaderNodeEmission")
         links.new(color.outputs["Color"], emit.inputs["Color"])
-        links.new(op("MULTIPLY", sigma, p["emission"]), emit.inputs["Strength"])
+        links.new(op("MULTIPLY", sigma, p["emission"] if emission is None else emission), emit.inputs["Strength"])
         both = nodes.new("ShaderNodeAddShader")
         links.new(shader, both.inputs[0])
         links.new(emit.outputs["Emission"], both.inputs[1])
@@ -234,7 +249,7 @@ def main():
     voxel = min(volume.grids["density"].matrix_object.to_scale())
     lit_as_topovol = view is not None and view.get("mode") == "path"
     if lit_as_topovol:
-        material.node_tree.links.new(path_material(material, view["path"], voxel), output.inputs["Volume"])
+        material.node_tree.links.new(path_material(material, view["path"], voxel, names), output.inputs["Volume"])
     else:
         shader = nodes.new("ShaderNodeVolumePrincipled")
         material.node_tree.links.new(shader.outputs["Volume"], output.inputs["Volume"])

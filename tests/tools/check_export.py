@@ -6,7 +6,7 @@ as a volume object, sees the grids by name and renders it with Cycles on the CPU
 hidden segment's pixels gone; through the scene's camera, at its image size, over its background:
 the volume's box where our camera model puts it; a path-traced scene lit by its sun and sky, with
 emission and scattering, as our path tracer renders it: the lit pixels' mean radiance within 10 %
-a channel; an environment map seen as ours shows it), and topovol analyzes its own export again.
+a channel, each voxel with its group's g and emission; an environment map seen as ours shows it), and topovol analyzes its own export again.
 
 usage: check_export.py TOPOVOL SOURCE_DIR [--no-blender]
 """
@@ -160,12 +160,14 @@ def check_framing(work, scene):
 
 def check_path_lighting(work, scene):
     """A scene for the path tracer renders in Cycles as in ours: the same medium (extinction from
-    the opacity, the colour as albedo, emission), sun, sky and bounces. Every segment is shown:
+    the opacity, the colour as albedo, emission; the shell's group scattering backwards and not
+    emitting, the rest forwards and emitting), sun, sky and bounces. Every segment is shown:
     Cycles interpolates the exported densities across a hidden segment's border, where our exact
     boundaries cut."""
-    scene = dict(scene, groups=[], hidden=[], image={"width": 128, "height": 96},
-                 transfer_function={"opacity": [[54, 0.0], [240, 0.3]], "color": [[54, 0.9, 0.5, 0.2], [240, 0.3, 0.6, 0.9]],
-                                    "g": 0.4, "emission": 0.5})
+    medium = {"opacity": [[54, 0.0], [240, 0.3]], "color": [[54, 0.9, 0.5, 0.2], [240, 0.3, 0.6, 0.9]]}
+    scene = dict(scene, hidden=[], image={"width": 128, "height": 96},
+                 transfer_function=dict(medium, g=0.6, emission=0.5),
+                 groups=[{"name": "shell", "segments": [2], "transfer_function": dict(medium, g=-0.6, emission=0)}])
     target = np.array(scene["camera"]["target"], float)
     scene["camera"] = dict(scene["camera"], eye=(target + 1.6 * (np.array(scene["camera"]["eye"], float) - target)).tolist())
     scene["render"] = {"mode": "path", "passes": 64, "background": [0.2, 0.3, 0.4], "light": {"direction": [-1, 0.5, -1.5]},
@@ -175,6 +177,11 @@ def check_path_lighting(work, scene):
     with open(path, "w") as f:
         json.dump(scene, f)
     run(TOPOVOL, "export", path, "-o", os.path.join(work, "lit.vdb"))
+    # The groups' g and emission differ: each voxel carries its own, for Cycles.
+    for name, values in (("g", {-0.6, 0.6}), ("emission", {0.0, 0.5})):
+        grid = vdb.read(os.path.join(work, "lit.vdb"), name)
+        found = {round(float(item["value"]), 6) for item in grid.iterOnValues()}
+        assert found == values, f"the {name} grid holds {sorted(found)}, expected {sorted(values)}"
     run(TOPOVOL, "render", path, "-o", os.path.join(work, "ours_lit.png"))
     run("blender", "-b", "--factory-startup", "--python", os.path.join(SOURCE, "src", "blender", "render_vdb.py"),
         "--", os.path.join(work, "lit.vdb"), os.path.join(work, "blender_lit.png"), 64, 100)
