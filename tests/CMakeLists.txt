@@ -175,6 +175,7 @@ add_executable(bench_plot bench/plot_main.cpp bench/plot.cpp)  # apart: OpenImag
 target_link_libraries(bench_plot PRIVATE topovol_output topovol_ui OpenImageIO::OpenImageIO)
 target_include_directories(bench_plot PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(render_bench bench_plot)
+add_dependencies(path_bench bench_plot)
 
 add_test(NAME bench_plot COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_plot.py $<TARGET_FILE:render_bench>
          ${CMAKE_CURRENT_BINARY_DIR}/bench_plot_work)

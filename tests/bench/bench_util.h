@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,15 @@ inline uint32_t smallSegment(const Segmentation& seg, int64_t voxels) {
     if (n >= floor && (best < 0 || n < seg.segments[best].stats.voxelCount)) best = s;
   }
   return uint32_t(std::max<int64_t>(best, 0));
+}
+
+// Draws `csv` (series,dashed,x,y rows) as `png` through bench_plot, the tool beside the benchmark
+// `self` (so that OpenImageIO's libraries are not loaded in the benchmark). Throws if it fails.
+inline void drawPlot(const std::string& self, const std::string& csv, const std::string& png, const std::string& title,
+                     const std::string& xLabel, const std::string& yLabel) {
+  const std::string command = "'" + (std::filesystem::path(self).parent_path() / "bench_plot").string() + "' '" + csv +
+                              "' '" + png + "' '" + title + "' '" + xLabel + "' '" + yLabel + "'";
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot was not written: " + command);
 }
 
 }  // namespace topovol::bench

@@ -4,12 +4,15 @@
 // RMSE, and a pass with only one small segment shown against all. In the same run, Blender's
 // Cycles (CPU, every core) on the scene's export, same camera and lights: its time a sample (from
 // two runs' reported render times) and its noise at N samples against its own render at 4N with
-// another seed, so the same target's time.
+// another seed, so the same target's time. With --plot DIR: per scene the noise (as PSNR) by time,
+// ours after 1, 2, 4, ... passes and Cycles' at 1, 2, 4, ... samples (from its noise at N falling
+// as 1/sqrt(samples), and its start-up), as DIR/<scene>_noise.csv and .png.
 //
 // usage: path_bench [--data DIR] [--scenes DIR] [--passes R] [--cycles-samples N] [--target RMSE]
-//                   [--only NAME] [--no-cycles]
+//                   [--only NAME] [--no-cycles] [--plot DIR]
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -35,6 +38,8 @@ struct Options {
   double target = 0.01;    // RMSE of linear radiance, over pixels and channels
   std::string only;
   bool cycles = true;
+  std::string plotDir;  // empty: no plot
+  std::string self;     // this binary's path (bench_plot lies beside it)
 };
 
 double squaredDifference(const Image& a, const Image& b) {
@@ -50,9 +55,19 @@ double correctedRmse(double squared, double n, double m) { return std::sqrt(squa
 // How many samples reach `target` where n gave `rmse` (noise falls as 1/sqrt(samples)).
 double samplesFor(double rmse, double n, double target) { return n * (rmse / target) * (rmse / target); }
 
+struct NoisePoint {
+  double ms = 0, rmse = 0;
+};
+
 struct Ours {
   double msPerPass = 0, smallMsPerPass = 0, rmseAt16 = 0;
+  std::vector<NoisePoint> noise;  // after 1, 2, 4, ... passes
 };
+
+// Each point as a plot row: PSNR of linear radiance against a peak of 1.
+void writeNoise(std::ofstream& csv, const std::string& series, bool dashed, const std::vector<NoisePoint>& points) {
+  for (const NoisePoint& p : points) csv << series << "," << dashed << "," << p.ms << "," << -20 * std::log10(p.rmse) << "\n";
+}
 
 Ours ours(const Options& o, const Scene& scene, const SceneData& data) {
   Ours out;
@@ -62,7 +77,7 @@ Ours ours(const Options& o, const Scene& scene, const SceneData& data) {
     std::vector<std::pair<int, Image>> checkpoints;
     for (int p = 1; p <= o.passes; ++p) {
       ms.push_back(1e3 * r.renderPass().seconds);
-      if (p == 1 || p == 4 || p == 16 || p == 64) checkpoints.emplace_back(p, r.image());
+      if ((p & (p - 1)) == 0 && 2 * p <= o.passes) checkpoints.emplace_back(p, r.image());
     }
     out.msPerPass = median(ms);
     const Image all = r.image();
@@ -73,7 +88,8 @@ Ours ours(const Options& o, const Scene& scene, const SceneData& data) {
         later.rgb[i] = (float(o.passes) * all.rgb[i] - float(k) * image.rgb[i]) / float(o.passes - k);
       const double rmse = correctedRmse(squaredDifference(image, later), k, o.passes - k);
       if (k == 16) out.rmseAt16 = rmse;
-      std::printf("  ours   %3d passes: RMSE %.4f (%.0f ms)\n", k, rmse, k * out.msPerPass);
+      out.noise.push_back({k * out.msPerPass, rmse});
+      if (k == 1 || k == 4 || k == 16 || k == 64) std::printf("  ours   %3d passes: RMSE %.4f (%.0f ms)\n", k, rmse, k * out.msPerPass);
     }
   }
   Scene small = scene;
@@ -106,6 +122,24 @@ double cyclesRender(const std::string& vdb, const std::string& exr, int samples,
   return seconds;
 }
 
+// The plot of --plot: ours, and Cycles' (`theirs`: a label and points) if it ran.
+void writeNoisePlot(const Options& o, const std::string& name, const Scene& scene, const std::vector<NoisePoint>& ours,
+                    const std::pair<std::string, std::vector<NoisePoint>>& theirs) {
+  if (o.plotDir.empty()) return;
+  const std::string csvPath = o.plotDir + "/" + name + "_noise.csv", pngPath = o.plotDir + "/" + name + "_noise.png";
+  std::ofstream csv(csvPath);
+  csv << "series,dashed,time_ms,psnr_db\n";
+  writeNoise(csv, "ours, after 1, 2, 4, ... passes", false, ours);
+  writeNoise(csv, theirs.first, true, theirs.second);
+  csv.close();
+  if (!csv) throw std::runtime_error(csvPath + ": not written");
+  drawPlot(o.self, csvPath, pngPath,
+           name + " " + std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height) +
+               ", path-traced: noise by time (PSNR of linear radiance)",
+           "time (ms, 2 threads; Cycles with its start-up)", "PSNR (dB)");
+  std::printf("  plot: %s\n", pngPath.c_str());
+}
+
 void benchScene(const Options& o, const std::string& name) {
   Scene scene = loadScene(o.scenes + "/" + name + ".json", {o.data});
   const SceneData data = prepareScene(scene);
@@ -117,7 +151,7 @@ void benchScene(const Options& o, const std::string& name) {
   const double ourSeconds = ourPasses * us.msPerPass / 1e3;
   std::printf("  ours   %.1f ms a pass; RMSE %.3f in %.0f passes, %.1f s; one small segment %.1f ms a pass (%.1fx cheaper)\n",
               us.msPerPass, o.target, ourPasses, ourSeconds, us.smallMsPerPass, us.msPerPass / us.smallMsPerPass);
-  if (!o.cycles) return;
+  if (!o.cycles) return writeNoisePlot(o, name, scene, us.noise, {});
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string vdb = dir + "/topovol_path_bench.vdb";
   exportVdb(scene, data, vdb, {});
@@ -139,12 +173,18 @@ void benchScene(const Options& o, const std::string& name) {
   std::printf("  at RMSE %.3f: ours %.1f s, Cycles %.1f s: %.1fx faster\n", o.target, ourSeconds, cyclesSeconds,
               cyclesSeconds / ourSeconds);
   std::filesystem::remove(vdb);
+  std::vector<NoisePoint> theirs;
+  for (double samples = 1; samples <= 4 * cyclesSamplesNeeded || samples <= 4 * n; samples *= 2)
+    theirs.push_back({1e3 * ((tn - n * perSample) + samples * perSample), rmse * std::sqrt(n / samples)});
+  writeNoisePlot(o, name, scene, us.noise,
+                 {"Cycles, 1, 2, 4, ... samples (from its noise at " + std::to_string(n) + ")", theirs});
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
+  o.self = argv[0];
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -155,9 +195,10 @@ int main(int argc, char** argv) {
     else if (a == "--target") o.target = std::atof(next().c_str());
     else if (a == "--only") o.only = next();
     else if (a == "--no-cycles") o.cycles = false;
+    else if (a == "--plot") o.plotDir = next();
     else {
       std::fprintf(stderr, "usage: path_bench [--data DIR] [--scenes DIR] [--passes R] [--cycles-samples N] "
-                           "[--target RMSE] [--only NAME] [--no-cycles]\n");
+                           "[--target RMSE] [--only NAME] [--no-cycles] [--plot DIR]\n");
       return 2;
     }
   }

@@ -335,14 +335,10 @@ void accuracyTable(const Options& o, const std::string& name) {
     for (const auto& p : m.front())
       front << m.name() << "," << (m.rule == RenderSettings::Boundary::Voxel) << "," << p[0] << "," << p[1] << "\n";
   front.close();
-  // Drawn by bench_plot beside this binary, so that OpenImageIO is not loaded here.
+  if (!table || !front) throw std::runtime_error("the plot's tables were not written: " + tablePath);
   const std::string title = name + " " + std::to_string(o.accuracySize) + "x" + std::to_string(o.accuracySize) +
                             ": best PSNR by time; reference step 1/16, " + std::to_string(o.referencePasses) + " passes";
-  const std::string command = "'" + (std::filesystem::path(o.self).parent_path() / "bench_plot").string() + "' '" +
-                              frontPath + "' '" + plotPath + "' '" + title +
-                              "' 'time of the passes (ms, 2 threads)' 'PSNR (dB)'";
-  if (!table || !front || std::system(command.c_str()) != 0)
-    throw std::runtime_error("the plot was not written: " + command);
+  drawPlot(o.self, frontPath, plotPath, title, "time of the passes (ms, 2 threads)", "PSNR (dB)");
   std::printf("plot: %s (table: %s)\n", plotPath.c_str(), tablePath.c_str());
 }
 
