@@ -195,8 +195,9 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
   };
   for (const auto& [enter, exit] : spans) {
     r.k = std::max(r.k, int64_t(std::ceil(enter / s.step - r.offset)));
-    // With exact boundaries one sample past the span too: the step leaving a segment is split.
-    const double end = exact ? exit + s.step : exit;
+    // With exact boundaries one sample past the span too: the step leaving a segment is split. Not
+    // past the volume: a sample there would take the segment of the clamped corners beyond its face.
+    const double end = exact ? std::min(exit + s.step, r.t1) : exit;
     for (double t = (double(r.k) + r.offset) * s.step; t < end && r.alpha < s.termination;
          t = (double(++r.k) + r.offset) * s.step) {
       const Vec3 p = pointAt(r, t);

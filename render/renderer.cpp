@@ -69,25 +69,24 @@ BrickBounds integratedBounds(const BrickPool& pool, const std::vector<uint32_t>&
 
 // With exact boundaries a sample can take a brick's segment up to half a voxel beyond its voxels'
 // boxes (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
-// which need not have a brick there: a ray crossing a brick whose values its table can show
-// samples the whole leaf, a voxel wider. Pre-integrated, the values are those steps ending in the
+// whose reach bricks (addReachBricks) cover those cells: a ray crossing a brick whose values its
+// table can show samples the whole leaf, a voxel wider. Pre-integrated, the values are those steps ending in the
 // leaf run through (`ranges`, stepRanges; empty: point samples, the brick's own).
 BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
                         const std::vector<TransferTable>& tables, const std::vector<std::array<float, 2>>& ranges) {
-  constexpr float kReach = 0.5f;
   BrickBounds out;
   out.hit.resize(pool.bricks.size());
   for (size_t b = 0; b < out.hit.size(); ++b) {
     const Brick& brick = pool.bricks[b];
     const auto [lo, hi] = ranges.empty() ? std::array<float, 2>{brick.lo, brick.hi} : ranges[brick.leaf];
-    if (!tables[tableOfBrick[b]].transparentOver(lo, hi)) out.hit[b] = brick.box.widened(kReach);
+    if (!tables[tableOfBrick[b]].transparentOver(lo, hi)) out.hit[b] = brick.box.widened(kExactReach);
   }
   out.leafSpan.resize(pool.leaves.size());
   for (size_t c = 0; c < pool.leaves.size(); ++c) {
     const std::array<int32_t, 3>& o = pool.leaves[c].origin;
     out.leafSpan[c].extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
                            {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
-    out.leafSpan[c] = out.leafSpan[c].widened(2 * kReach);
+    out.leafSpan[c] = out.leafSpan[c].widened(2 * kExactReach);
   }
   return out;
 }
@@ -261,6 +260,7 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   if (scene.render.boundary == RenderSettings::Boundary::Exact) {
     addCornerLabels(st.pool, segmentation.voxelSegment);
     st.hierarchy = segmentHierarchy(segmentation);
+    addReachBricks(st.pool, st.hierarchy, st.built);
   }
   st.memory.bricks = st.pool.bytes();
   st.memory.brickCount = int64_t(st.pool.bricks.size());

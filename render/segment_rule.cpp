@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include <tbb/parallel_for.h>
@@ -28,6 +29,61 @@ void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment)
 
 namespace {
 
+// Calls visit(s) for each segment segmentOnPath can return between a != b other than them: those on
+// their tree path within kMostWalkSteps (beyond it, it returns a corner's).
+template <class F> void forSegmentsBetween(const SegmentHierarchy& h, uint32_t a, uint32_t b, F&& visit) {
+  if (!std::isnan(sharedNodeValue(h, a, b))) return;  // neighbours: the path is a, b
+  TreePath p;
+  if (!treePath(h, a, b, p)) return;
+  for (int i = 0; i < p.na; ++i)
+    if (p.fromA[i] != a) visit(p.fromA[i]);
+  for (int i = 0; i < p.nb; ++i)
+    if (p.fromB[i] != b) visit(p.fromB[i]);
+  if (p.ancestor) visit(p.meeting);
+}
+
+// A leaf's reach: per segment between its cells' corners, the cells' box and value range.
+struct Reach {
+  uint32_t segment;
+  Box3 box;
+  float lo, hi;
+};
+
+template <class T> std::vector<Reach> reachOfLeaf(const BrickPool& pool, const SegmentHierarchy& h,
+                                                   const std::vector<char>& built, size_t leaf, const T* block) {
+  std::vector<Reach> out;
+  const uint32_t* labels = pool.cornerLabels.data() + leaf * kCornerBlockSize;
+  const std::array<int32_t, 3>& o = pool.leaves[leaf].origin;
+  const int side = pool.blockSide(), first = pool.border - 1;  // the block index of cell 0
+  for (int z = 0; z < kCornerCells; ++z)
+    for (int y = 0; y < kCornerCells; ++y)
+      for (int x = 0; x < kCornerCells; ++x) {
+        std::array<uint32_t, 8> corner;
+        float lo = INFINITY, hi = -INFINITY;
+        for (int k = 0; k < 8; ++k) {
+          const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
+          corner[k] = labels[(x + dx) + kCornerBlockSide * ((y + dy) + kCornerBlockSide * (z + dz))];
+          const float v = float(block[(x + first + dx) + side * ((y + first + dy) + side * (z + first + dz))]);
+          lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+        // Cell (x, y, z) lies between voxels x - 1 and x of the leaf on each axis.
+        const std::array<float, 3> from{float(o[0] + x - 1), float(o[1] + y - 1), float(o[2] + z - 1)};
+        const std::array<float, 3> to{from[0] + 1, from[1] + 1, from[2] + 1};
+        for (int i = 0; i < 8; ++i)
+          for (int j = i + 1; j < 8; ++j) {
+            if (corner[i] == corner[j] || corner[i] == kNoSegment || corner[j] == kNoSegment) continue;
+            forSegmentsBetween(h, corner[i], corner[j], [&](uint32_t s) {
+              if (!built[s]) return;
+              auto r = std::find_if(out.begin(), out.end(), [&](const Reach& e) { return e.segment == s; });
+              if (r == out.end()) r = out.insert(out.end(), {s, Box3{}, lo, hi});
+              r->box.extend(from, to);
+              r->lo = std::min(r->lo, lo), r->hi = std::max(r->hi, hi);
+            });
+          }
+      }
+  return out;
+}
+
 // The one table every sample takes in a voxel cell whose corners hold `segments` (distinct, some
 // perhaps kNoSegment; used up), or kMixedLeaf.
 uint32_t oneTable(const SegmentHierarchy& h, const std::vector<uint32_t>& tableOfSegment,
@@ -42,6 +98,34 @@ uint32_t oneTable(const SegmentHierarchy& h, const std::vector<uint32_t>& tableO
 }
 
 }  // namespace
+
+void addReachBricks(BrickPool& pool, const SegmentHierarchy& h, const std::vector<char>& built) {
+  std::vector<std::vector<Brick>> added(pool.leaves.size());
+  std::vector<std::vector<const Brick*>> bricksOfLeaf(pool.leaves.size());
+  for (const Brick& b : pool.bricks) bricksOfLeaf[b.leaf].push_back(&b);
+  // Whether box a lies in box b.
+  const auto inside = [](const Box3& a, const Box3& b) {
+    bool in = true;
+    for (int i = 0; i < 3; ++i) in &= a.lo[i] >= b.lo[i] && a.hi[i] <= b.hi[i];
+    return in;
+  };
+  tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
+    const int64_t at = int64_t(c) * pool.blockSize();
+    const std::vector<Reach> reach = pool.bytes8.empty() ? reachOfLeaf(pool, h, built, c, pool.values.data() + at)
+                                                         : reachOfLeaf(pool, h, built, c, pool.bytes8.data() + at);
+    for (const Reach& r : reach) {
+      // Not where the segment's own brick in the leaf finds the leaf already: its box, as the exact
+      // bounds widen it (half a voxel), holds the cells.
+      const bool found = std::any_of(bricksOfLeaf[c].begin(), bricksOfLeaf[c].end(), [&](const Brick* b) {
+        return b->segment == r.segment && inside(r.box, b->box.widened(kExactReach)) && b->lo <= r.lo && b->hi >= r.hi;
+      });
+      if (!found) added[c].push_back({uint32_t(c), r.segment, r.box, r.lo, r.hi});
+    }
+  });
+  for (const std::vector<Brick>& bricks : added) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
+  std::stable_sort(pool.bricks.begin(), pool.bricks.end(),
+                   [](const Brick& a, const Brick& b) { return a.segment < b.segment; });
+}
 
 UniformCells uniformCornerCells(const BrickPool& pool, const SegmentHierarchy& h,
                                 const std::vector<uint32_t>& tableOfSegment) {

@@ -223,4 +223,15 @@ template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHie
 // Fills pool.cornerLabels from every voxel's segment id.
 void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment);
 
+// How far beyond its voxels' boxes a sample can take a segment under the exact rule: to the
+// neighbouring voxel's centre.
+constexpr float kExactReach = 0.5f;
+
+// A sample in a voxel cell can take a segment between its corners' in the hierarchy (segmentOnPath),
+// which may have no voxel in the sample's leaf: for each such segment of `built` and leaf without a
+// brick of it there, adds a brick over the cells that can give it (box: the cells; lo, hi: their
+// corners' values), so that Embree finds the leaf whenever the segment is shown. Keeps the bricks
+// grouped by segment. Needs pool.cornerLabels.
+void addReachBricks(BrickPool& pool, const SegmentHierarchy& h, const std::vector<char>& built);
+
 }  // namespace topovol

@@ -45,36 +45,50 @@ constexpr int kMostWalkSteps = 64;
 // after every node below f (in a generic tree those come first). Not simply the first whose range
 // holds f: beside a saddle two sibling branches both hold f. `fallback` if the path is longer than
 // kMostWalkSteps.
+// The tree path between segments a != b: fromA (a, then each parent), the common ancestor
+// `meeting` (unless two children meet at one node: siblings, or two segments at the root node),
+// fromB reversed. False if it is longer than kMostWalkSteps.
+struct TreePath {
+  std::array<uint32_t, kMostWalkSteps> fromA, fromB;
+  int na = 0, nb = 0;
+  bool ancestor = true;
+  uint32_t meeting = 0;
+};
+inline bool treePath(const SegmentHierarchy& h, uint32_t a, uint32_t b, TreePath& p) {
+  p.na = p.nb = 0;
+  p.ancestor = true;
+  while (a != b) {
+    if (p.na + p.nb + 2 > kMostWalkSteps) return false;
+    const bool climbA = h.depth[a] >= h.depth[b];
+    const uint32_t s = climbA ? a : b;
+    if (h.parent[s] == kNoParent) {  // both at the root node: they meet there
+      p.fromA[p.na++] = a, p.fromB[p.nb++] = b, p.ancestor = false;
+      break;
+    }
+    (climbA ? p.fromA[p.na++] : p.fromB[p.nb++]) = s;
+    (climbA ? a : b) = h.parent[s];
+  }
+  if (p.na > 0 && p.nb > 0 && h.saddle[p.fromA[p.na - 1]] == h.saddle[p.fromB[p.nb - 1]]) p.ancestor = false;
+  p.meeting = a;
+  return true;
+}
+
 inline uint32_t segmentOnPath(const SegmentHierarchy& h, uint32_t a, uint32_t b, float f, uint32_t fallback) {
   if (a == b) return a;
   // Neighbours (most cells): the path crosses their one shared node.
   if (h.parent[a] == b) return h.saddle[a] < f ? b : a;
   if (h.parent[b] == a || (h.parent[a] == h.parent[b] && h.saddle[a] == h.saddle[b])) return h.saddle[b] < f ? b : a;
-  // The path: fromA (each segment then its parent), the common ancestor, fromB reversed; two
-  // children meeting at one node (siblings, or two segments at the root node) skip the ancestor.
-  std::array<uint32_t, kMostWalkSteps> fromA, fromB;
-  int na = 0, nb = 0;
-  bool ancestor = true;
-  while (a != b) {
-    if (na + nb + 2 > kMostWalkSteps) return fallback;
-    const bool climbA = h.depth[a] >= h.depth[b];
-    const uint32_t s = climbA ? a : b;
-    if (h.parent[s] == kNoParent) {  // both at the root node: they meet there
-      fromA[na++] = a, fromB[nb++] = b, ancestor = false;
-      break;
-    }
-    (climbA ? fromA[na++] : fromB[nb++]) = s;
-    (climbA ? a : b) = h.parent[s];
-  }
-  if (na > 0 && nb > 0 && h.saddle[fromA[na - 1]] == h.saddle[fromB[nb - 1]]) ancestor = false;
+  TreePath p;
+  if (!treePath(h, a, b, p)) return fallback;
+  const int na = p.na, nb = p.nb;
   int below = 0;  // the path's nodes below f
-  for (int i = 0; i < na; ++i) below += h.saddle[fromA[i]] < f;
-  for (int i = 0; i < nb; ++i) below += h.saddle[fromB[i]] < f;
-  if (!ancestor && na > 0 && nb > 0 && h.saddle[fromA[na - 1]] < f) --below;  // one node, counted twice
-  if (below < na) return fromA[below];
+  for (int i = 0; i < na; ++i) below += h.saddle[p.fromA[i]] < f;
+  for (int i = 0; i < nb; ++i) below += h.saddle[p.fromB[i]] < f;
+  if (!p.ancestor && na > 0 && nb > 0 && h.saddle[p.fromA[na - 1]] < f) --below;  // one node, counted twice
+  if (below < na) return p.fromA[below];
   below -= na;
-  if (ancestor && below-- == 0) return a;
-  return fromB[std::max(nb - 1 - below, 0)];
+  if (p.ancestor && below-- == 0) return p.meeting;
+  return p.fromB[std::max(nb - 1 - below, 0)];
 }
 
 }  // namespace topovol

@@ -108,6 +108,35 @@ TEST_CASE("skipping empty space moves no sample: the image is the same with it o
   }
 }
 
+TEST_CASE("a segment shown alone is drawn where the exact rule reaches it, also in leaves without its voxels", "[render]") {
+  // Many small segments: a sample between two corners of other segments can take one between them
+  // in the hierarchy, in a leaf that holds none of its voxels; skipping must still march there. And
+  // no sample past the volume's face is drawn, whose clamped corners could give it a shown segment.
+  const Volume v = manyBumps();
+  Scene s = sceneFor(v, 0.6);
+  s.persistence = 0.002;
+  s.relative = true;
+  s.render.width = s.render.height = 48;
+  const Segmented seg = segment(v, s);
+  const uint32_t segments = uint32_t(seg.segmentation.segments.size());
+  REQUIRE(segments > 8);
+  int drawn = 0, differ = 0;
+  // Every seventh segment (of about 1500; all of them pass too, in 3 minutes).
+  for (uint32_t shown = 0; shown < segments; shown += 7) {
+    s.hidden.clear();
+    for (uint32_t h = 0; h < segments; ++h)
+      if (h != shown) s.hidden.push_back(h);
+    Scene off = s;
+    off.render.skipping = false;
+    const Image a = render(v, s, 1), b = render(v, off, 1);
+    if (a.rgb != b.rgb) WARN("segment " << shown << " shown alone: " << differingPixels(a, b) << " pixels differ");
+    differ += a.rgb != b.rgb;
+    drawn += litPixels(b) > 0;
+  }
+  CHECK(differ == 0);
+  CHECK(drawn > 100);
+}
+
 TEST_CASE("chunks marched whole where the bricks cover them change no pixel either", "[render]") {
   // Everything shown and faintly visible: the bricks cover the rays, so after a packet's first
   // chunk the marcher marches chunks whole instead of collecting their bricks.

@@ -1,6 +1,8 @@
 // The exact rule's shortcuts: a voxel cell taken as one table (its bit in uniformCornerCells) and a
 // leaf taken as one table give every sample the table the full rule gives it, also where a cell's
-// corners share a table and a segment between theirs in the hierarchy takes another (or none).
+// corners share a table and a segment between theirs in the hierarchy takes another (or none); and
+// every sample the rule gives a shown segment lies where Embree finds it: in a brick of it (with the
+// reach bricks of the segments between corners) whose leaf's span holds the sample.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -101,4 +103,65 @@ TEST_CASE("a cell or leaf the exact rule takes as one table gives every sample t
     if (tableOfSegment == &oneHidden) CHECK(oneTableLeaves > 0);
     CHECK(wrong == 0);
   }
+}
+
+TEST_CASE("every sample the exact rule gives a shown segment lies in a brick of it, as the exact bounds widen it", "[render][saddle]") {
+  const Volume v = manyBumps();
+  Scene scene = sceneFor(v);
+  scene.persistence = 0.002;
+  scene.relative = true;
+  const Segmented seg = segment(v, scene);
+  const SegmentHierarchy h = segmentHierarchy(seg.segmentation);
+  const size_t segments = seg.segmentation.segments.size();
+  const std::vector<char> none;
+  int64_t outside = 0, checked = 0;
+  for (uint32_t shown = 0; shown < segments; shown += 37) {
+    std::vector<char> built(segments, 0);
+    built[shown] = 1;
+    BrickPool pool = SegmentVolume(v, seg.segmentation, built, 1, true).bricks();
+    addCornerLabels(pool, seg.segmentation.voxelSegment);
+    addReachBricks(pool, h, built);
+    const std::vector<uint64_t> full(pool.leaves.size() * kUniformWords, 0);
+    const int first = pool.border - 1;
+    for (uint32_t leaf = 0; leaf < pool.leaves.size(); ++leaf) {
+      const float* block = pool.values.data() + int64_t(leaf) * pool.blockSize();
+      const std::array<int32_t, 3>& o = pool.leaves[leaf].origin;
+      for (int z = 0; z < kCornerCells; ++z)
+        for (int y = 0; y < kCornerCells; ++y)
+          for (int x = 0; x < kCornerCells; ++x)
+            for (int n = 0; n < 27; ++n) {
+              const std::array<float, 3> u{0.05f + 0.45f * float(n % 3), 0.05f + 0.45f * float(n / 3 % 3),
+                                           0.05f + 0.45f * float(n / 9)};
+              const CellSample s = sampleIn(pool, block, {x + first, y + first, z + first}, u);
+              // Only samples whose nearest voxel lies in this leaf are its.
+              const std::array<float, 3> p{float(o[0]) + s.q[0] - float(pool.border), float(o[1]) + s.q[1] - float(pool.border),
+                                           float(o[2]) + s.q[2] - float(pool.border)};
+              bool own = true;
+              for (int a = 0; a < 3; ++a) own &= p[a] >= float(o[a]) - 0.5f && p[a] < float(o[a]) + 7.5f;
+              if (!own || exactSegment(pool, h, full.data(), leaf, block, s.q, s.f) != shown) continue;
+              ++checked;
+              // Found where a ray through the sample crosses a brick of it (widened as the exact bounds
+              // widen it) whose leaf's span (the leaf a voxel wider) holds the sample.
+              bool found = false;
+              for (const Brick& b : pool.bricks) {
+                if (b.segment != shown) continue;
+                const Box3 box = b.box.widened(kExactReach);
+                const std::array<int32_t, 3>& l = pool.leaves[b.leaf].origin;
+                bool in = s.f >= b.lo && s.f <= b.hi;
+                for (int a = 0; a < 3; ++a)
+                  in &= p[a] >= box.lo[a] && p[a] <= box.hi[a] && p[a] >= float(l[a]) - 1.5f && p[a] <= float(l[a]) + 8.5f;
+                found |= in;
+              }
+              if (!found) {
+                ++outside;
+                if (outside < 5)
+                  WARN("segment " << shown << ": the sample at " << p[0] << " " << p[1] << " " << p[2] << " (value " << s.f
+                                  << ") is in no brick of it");
+              }
+            }
+    }
+  }
+  INFO(checked << " samples of the shown segments checked");
+  CHECK(checked > 1000);
+  CHECK(outside == 0);
 }

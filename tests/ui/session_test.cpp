@@ -218,7 +218,7 @@ TEST_CASE("value histograms add the segments' counts and scale them by log(1 + c
   CHECK(logHistogram(histograms, {}) == std::vector<float>(kHistogramBins, 0.0f));
 }
 
-TEST_CASE("the sky map is set by path and lights the path-traced image; a bad path is refused", "[ui]") {
+TEST_CASE("the sky map is set by path and lights the path-traced image, and a bad path is refused", "[ui]") {
   test::TempFolder dir("session_sky");
   Image bright(16, 8);
   std::fill(bright.rgb.begin(), bright.rgb.end(), 4.0f);
