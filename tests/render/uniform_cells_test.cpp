@@ -35,15 +35,27 @@ CellSample sampleIn(const BrickPool& pool, const float* block, const std::array<
   return {{float(at[0]) + u[0], float(at[1]) + u[1], float(at[2]) + u[2]}, f};
 }
 
+// manyBumps at 0.2 % persistence: about 1500 segments, a hierarchy of some depth.
+struct ManySegments {
+  Volume v = manyBumps();
+  Segmented seg;
+  SegmentHierarchy h;
+  ManySegments() {
+    Scene scene = sceneFor(v);
+    scene.persistence = 0.002;
+    scene.relative = true;
+    seg = segment(v, scene);
+    h = segmentHierarchy(seg.segmentation);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("a cell or leaf the exact rule takes as one table gives every sample that table", "[render][saddle]") {
-  const Volume v = manyBumps();
-  Scene scene = sceneFor(v);
-  scene.persistence = 0.002;
-  scene.relative = true;
-  const Segmented seg = segment(v, scene);
-  const SegmentHierarchy h = segmentHierarchy(seg.segmentation);
+  const ManySegments many;
+  const Volume& v = many.v;
+  const Segmented& seg = many.seg;
+  const SegmentHierarchy& h = many.h;
   const size_t segments = seg.segmentation.segments.size();
   REQUIRE(segments > 8);
   BrickPool pool = SegmentVolume(v, seg.segmentation, std::vector<char>(segments, 1), 1, true).bricks();
@@ -106,14 +118,11 @@ TEST_CASE("a cell or leaf the exact rule takes as one table gives every sample t
 }
 
 TEST_CASE("every sample the exact rule gives a shown segment lies in a brick of it, as the exact bounds widen it", "[render][saddle]") {
-  const Volume v = manyBumps();
-  Scene scene = sceneFor(v);
-  scene.persistence = 0.002;
-  scene.relative = true;
-  const Segmented seg = segment(v, scene);
-  const SegmentHierarchy h = segmentHierarchy(seg.segmentation);
+  const ManySegments many;
+  const Volume& v = many.v;
+  const Segmented& seg = many.seg;
+  const SegmentHierarchy& h = many.h;
   const size_t segments = seg.segmentation.segments.size();
-  const std::vector<char> none;
   int64_t outside = 0, checked = 0;
   for (uint32_t shown = 0; shown < segments; shown += 37) {
     std::vector<char> built(segments, 0);
