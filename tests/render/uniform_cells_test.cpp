@@ -119,17 +119,15 @@ TEST_CASE("a cell or leaf the exact rule takes as one table gives every sample t
 
 TEST_CASE("every sample the exact rule gives a shown segment lies in a brick of it, as the exact bounds widen it", "[render][saddle]") {
   const ManySegments many;
-  const Volume& v = many.v;
-  const Segmented& seg = many.seg;
-  const SegmentHierarchy& h = many.h;
-  const size_t segments = seg.segmentation.segments.size();
+  const Segmentation& segmentation = many.seg.segmentation;
+  const size_t segments = segmentation.segments.size();
   int64_t outside = 0, checked = 0;
   for (uint32_t shown = 0; shown < segments; shown += 37) {
     std::vector<char> built(segments, 0);
     built[shown] = 1;
-    BrickPool pool = SegmentVolume(v, seg.segmentation, built, 1, true).bricks();
-    addCornerLabels(pool, seg.segmentation.voxelSegment);
-    addReachBricks(pool, h, built);
+    BrickPool pool = SegmentVolume(many.v, segmentation, built, 1, true).bricks();
+    addCornerLabels(pool, segmentation.voxelSegment);
+    addReachBricks(pool, many.h, built);
     const std::vector<uint64_t> full(pool.leaves.size() * kUniformWords, 0);
     const int first = pool.border - 1;
     for (uint32_t leaf = 0; leaf < pool.leaves.size(); ++leaf) {
@@ -147,7 +145,7 @@ TEST_CASE("every sample the exact rule gives a shown segment lies in a brick of 
                                            float(o[2]) + s.q[2] - float(pool.border)};
               bool own = true;
               for (int a = 0; a < 3; ++a) own &= p[a] >= float(o[a]) - 0.5f && p[a] < float(o[a]) + 7.5f;
-              if (!own || exactSegment(pool, h, full.data(), leaf, block, s.q, s.f) != shown) continue;
+              if (!own || exactSegment(pool, many.h, full.data(), leaf, block, s.q, s.f) != shown) continue;
               ++checked;
               // Found where a ray through the sample crosses a brick of it (widened as the exact bounds
               // widen it) whose leaf's span (the leaf a voxel wider) holds the sample.
