@@ -129,7 +129,7 @@ void writeNoisePlot(const Options& o, const std::string& name, const Scene& scen
   const std::string csvPath = o.plotDir + "/" + name + "_noise.csv", pngPath = o.plotDir + "/" + name + "_noise.png";
   std::ofstream csv(csvPath);
   csv << "series,dashed,time_ms,psnr_db\n";
-  writeNoise(csv, "ours, after 1, 2, 4, ... passes", false, ours);
+  writeNoise(csv, "ours, 1, 2, 4, ... passes", false, ours);
   writeNoise(csv, theirs.first, true, theirs.second);
   csv.close();
   if (!csv) throw std::runtime_error(csvPath + ": not written");
@@ -177,7 +177,7 @@ void benchScene(const Options& o, const std::string& name) {
   for (double samples = 1; samples <= 4 * cyclesSamplesNeeded || samples <= 4 * n; samples *= 2)
     theirs.push_back({1e3 * ((tn - n * perSample) + samples * perSample), rmse * std::sqrt(n / samples)});
   writeNoisePlot(o, name, scene, us.noise,
-                 {"Cycles, 1, 2, 4, ... samples (from its noise at " + std::to_string(n) + ")", theirs});
+                 {"Cycles, 1, 2, 4, ... samples", theirs});
 }
 
 }  // namespace
