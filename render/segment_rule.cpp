@@ -59,11 +59,12 @@ template <class T> std::vector<Reach> reachOfLeaf(const BrickPool& pool, const S
     for (int y = 0; y < kCornerCells; ++y)
       for (int x = 0; x < kCornerCells; ++x) {
         std::array<uint32_t, 8> corner;
+        for (int k = 0; k < 8; ++k)
+          corner[k] = labels[(x + (k & 1)) + kCornerBlockSide * ((y + (k >> 1 & 1)) + kCornerBlockSide * (z + (k >> 2)))];
+        if (std::all_of(corner.begin() + 1, corner.end(), [&](uint32_t s) { return s == corner[0]; })) continue;
         float lo = INFINITY, hi = -INFINITY;
         for (int k = 0; k < 8; ++k) {
-          const int dx = k & 1, dy = (k >> 1) & 1, dz = k >> 2;
-          corner[k] = labels[(x + dx) + kCornerBlockSide * ((y + dy) + kCornerBlockSide * (z + dz))];
-          const float v = float(block[(x + first + dx) + side * ((y + first + dy) + side * (z + first + dz))]);
+          const float v = float(block[(x + first + (k & 1)) + side * ((y + first + (k >> 1 & 1)) + side * (z + first + (k >> 2)))]);
           lo = std::min(lo, v), hi = std::max(hi, v);
         }
         // Cell (x, y, z) lies between voxels x - 1 and x of the leaf on each axis.

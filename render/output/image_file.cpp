@@ -1,7 +1,6 @@
 // PNG and EXR files through OpenImageIO, each through a temporary file.
 #include "render/output/image_file.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -17,18 +16,8 @@
 
 namespace topovol {
 
-namespace {
-
-std::string extensionOf(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return e;
-}
-
-}  // namespace
-
 void checkImagePath(const std::string& path) {
-  const std::string e = extensionOf(path);
+  const std::string e = lowercaseExtension(path);
   if (e != ".png" && e != ".exr") throw InputError(path + ": the image must be .png or .exr");
   checkOutputPath(path);
 }
@@ -41,7 +30,7 @@ namespace {
 void writeAtomically(int width, int height, OIIO::TypeDesc type, const void* pixels, bool srgb,
                      const std::string& path) {
   checkImagePath(path);
-  const bool png = extensionOf(path) == ".png";
+  const bool png = lowercaseExtension(path) == ".png";
   auto fail = [&](const std::string& why) { throw InputError(path + ": cannot write the image (" + why + ")"); };
   auto out = OIIO::ImageOutput::create(path);
   if (!out) fail(OIIO::geterror());
@@ -67,7 +56,7 @@ void writeAtomically(int width, int height, OIIO::TypeDesc type, const void* pix
 }  // namespace
 
 void writeImage(const Image& image, const std::string& path) {
-  if (extensionOf(path) == ".png") {
+  if (lowercaseExtension(path) == ".png") {
     const std::vector<uint8_t> bytes = toSrgb8(image);
     writeAtomically(image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data(), true, path);
   } else {

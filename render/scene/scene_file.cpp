@@ -259,9 +259,7 @@ std::vector<std::string> dataSearchPath(const std::string& option) {
 }
 
 std::string checkedSkyMap(const std::string& path, const std::string& folder) {
-  std::string extension = fs::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (extension != ".exr") throw InputError(shortText(path) + ": not an .exr file");
+  if (lowercaseExtension(path) != ".exr") throw InputError(shortText(path) + ": not an .exr file");
   const fs::path full = fs::path(path).is_absolute() ? fs::path(path) : fs::path(folder) / path;
   checkRegularFile(full.string(), "sky map");
   return fs::absolute(full).lexically_normal().string();

@@ -1,6 +1,7 @@
 // Temporary-file-and-rename output.
 #include "topology/base/atomic_file.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -52,6 +53,12 @@ void checkOutputPath(const std::string& path) {
                      std::to_string(size_t(most) - 15) + " here)");
   if (::access(folder.c_str(), W_OK) != 0)
     throw InputError(path + ": cannot write in folder " + folder.string() + ": " + std::strerror(errno));
+}
+
+std::string lowercaseExtension(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
 }
 
 void checkOutputsApart(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {

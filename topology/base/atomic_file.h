@@ -10,6 +10,9 @@
 
 namespace topovol {
 
+// A file name's extension in lower case, with its dot (".exr"), or "" without one.
+std::string lowercaseExtension(const std::string& path);
+
 // Throws InputError unless `path` could be written: its folder exists, and it is not a folder, a
 // symbolic link or a device (which renaming over would replace). Commands call it before long
 // work so a typo fails at once.
