@@ -81,11 +81,25 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
 }  // namespace
 
 struct BrickBvh::Impl {
+  // A brick traversed only while no cover holds it (BrickBounds::cover).
+  struct Covered {
+    uint32_t segment;
+    BrickBox box;
+    uint32_t coverFrom, coverTo;  // its covers' segments: coverSegments[coverFrom .. coverTo)
+  };
+
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<SegmentGeometry> geometries;  // by segment id
-  std::vector<Box3> leafSpans;              // by leaf, widened by kBoxMargin
-  std::vector<char> hasBricks, enabled;     // by segment id
+  uint32_t segmentCount = 0;
+  // By geometry id: segment s's bricks at s, its covered bricks that no shown cover holds at
+  // segmentCount + s.
+  std::vector<SegmentGeometry> geometries;
+  std::vector<char> enabled;            // by geometry id
+  std::vector<char> hasBricks;          // by segment id
+  std::vector<Covered> covered;         // grouped by segment
+  std::vector<uint32_t> coverSegments;  // see Covered
+  std::vector<char> coveredOn;          // by covered brick: in its segment's geometry
+  std::vector<Box3> leafSpans;          // by leaf, widened by kBoxMargin
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -96,7 +110,61 @@ struct BrickBvh::Impl {
     if (e != RTC_ERROR_NONE)
       throw std::runtime_error(std::string("Embree: ") + what + " failed (error " + std::to_string(e) + ")");
   }
+  void attach(uint32_t id) {
+    SegmentGeometry& g = geometries[id];
+    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geometry, unsigned(g.boxes.size()));
+    rtcSetGeometryUserData(geometry, &g);
+    rtcSetGeometryBoundsFunction(geometry, brickBounds, nullptr);
+    rtcSetGeometryIntersectFunction(geometry, recordBrick);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometryByID(scene, geometry, id);
+    rtcReleaseGeometry(geometry);
+    enabled[id] = 1;
+  }
+  // Whether geometry `id` changed.
+  bool enable(uint32_t id, bool on) {
+    if (bool(enabled[id]) == on) return false;
+    RTCGeometry geometry = rtcGetGeometry(scene, id);
+    on ? rtcEnableGeometry(geometry) : rtcDisableGeometry(geometry);
+    enabled[id] = on;
+    return true;
+  }
+  // Sets the geometries for `visible` (see setVisible); whether any changed.
+  bool show(const std::vector<char>& visible);
 };
+
+bool BrickBvh::Impl::show(const std::vector<char>& visible) {
+  const auto shown = [&](uint32_t s) { return s < visible.size() && visible[s]; };
+  bool changed = false;
+  for (uint32_t s = 0; s < segmentCount; ++s) changed |= enable(s, hasBricks[s] && shown(s));
+  for (size_t first = 0, end = 0; first < covered.size(); first = end) {
+    const uint32_t s = covered[first].segment;
+    bool moved = false;
+    for (end = first; end < covered.size() && covered[end].segment == s; ++end) {
+      const Covered& c = covered[end];
+      const char on =
+          shown(s) && std::none_of(coverSegments.begin() + c.coverFrom, coverSegments.begin() + c.coverTo, shown);
+      moved |= on != coveredOn[end];
+      coveredOn[end] = on;
+    }
+    if (!moved) continue;
+    const uint32_t id = segmentCount + s;
+    std::vector<BrickBox> boxes;
+    for (size_t i = first; i < end; ++i)
+      if (coveredOn[i]) boxes.push_back(covered[i].box);
+    const bool any = !boxes.empty();
+    if (any) {  // (a disabled geometry keeps its last boxes)
+      geometries[id].boxes = std::move(boxes);
+      RTCGeometry geometry = rtcGetGeometry(scene, id);
+      rtcSetGeometryUserPrimitiveCount(geometry, unsigned(geometries[id].boxes.size()));
+      rtcCommitGeometry(geometry);
+      changed = true;
+    }
+    changed |= enable(id, any);
+  }
+  return changed;
+}
 
 BrickBvh::BrickBvh(const BrickPool& pool, const BrickBounds& bounds) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -106,27 +174,31 @@ BrickBvh::BrickBvh(const BrickPool& pool, const BrickBounds& bounds) : impl_(std
   // Embree's fast (non-robust) traversal: its box tests may err by a few float ulps of the
   // coordinates (1e-5 voxels here), far below the bricks' margin (kBoxMargin); robust mode is slower.
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
-  const uint32_t segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
-  m.geometries.resize(segmentCount);
-  m.hasBricks.assign(segmentCount, 0);
-  for (uint32_t i = 0; i < pool.bricks.size(); ++i)
-    if (!bounds.hit[i].empty())
-      m.geometries[pool.bricks[i].segment].boxes.push_back({bounds.hit[i].widened(kBoxMargin), pool.bricks[i].leaf});
-  for (const Box3& span : bounds.leafSpan) m.leafSpans.push_back(span.widened(kBoxMargin));
-  for (uint32_t s = 0; s < segmentCount; ++s) {
-    SegmentGeometry& g = m.geometries[s];
-    if (g.boxes.empty()) continue;
-    RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(geometry, unsigned(g.boxes.size()));
-    rtcSetGeometryUserData(geometry, &g);
-    rtcSetGeometryBoundsFunction(geometry, brickBounds, nullptr);
-    rtcSetGeometryIntersectFunction(geometry, recordBrick);
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometryByID(m.scene, geometry, s);  // geometry id = segment id
-    rtcReleaseGeometry(geometry);
-    m.hasBricks[s] = 1;
+  m.segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
+  m.geometries.resize(2 * size_t{m.segmentCount});
+  m.enabled.assign(m.geometries.size(), 0);
+  m.hasBricks.assign(m.segmentCount, 0);
+  for (uint32_t i = 0; i < pool.bricks.size(); ++i) {
+    if (bounds.hit[i].empty()) continue;
+    const Brick& brick = pool.bricks[i];
+    const BrickBox box{bounds.hit[i].widened(kBoxMargin), brick.leaf};
+    const uint32_t from = bounds.coverStart.empty() ? 0 : bounds.coverStart[i];
+    const uint32_t to = bounds.coverStart.empty() ? 0 : bounds.coverStart[i + 1];
+    if (from == to) {
+      m.geometries[brick.segment].boxes.push_back(box);
+      continue;
+    }
+    m.covered.push_back({brick.segment, box, uint32_t(m.coverSegments.size()), 0});
+    for (uint32_t k = from; k < to; ++k) m.coverSegments.push_back(pool.bricks[bounds.cover[k]].segment);
+    m.covered.back().coverTo = uint32_t(m.coverSegments.size());
+    m.geometries[m.segmentCount + brick.segment].boxes.push_back(box);  // all at first, then show() picks
   }
-  m.enabled = m.hasBricks;
+  m.coveredOn.assign(m.covered.size(), 1);
+  for (const Box3& span : bounds.leafSpan) m.leafSpans.push_back(span.widened(kBoxMargin));
+  for (uint32_t id = 0; id < m.geometries.size(); ++id)
+    if (!m.geometries[id].boxes.empty()) m.attach(id);
+  for (uint32_t s = 0; s < m.segmentCount; ++s) m.hasBricks[s] = m.enabled[s];
+  m.show(std::vector<char>(m.segmentCount, 1));
   rtcCommitScene(m.scene);
   m.check("building the brick hierarchy");
 }
@@ -136,18 +208,8 @@ BrickBvh& BrickBvh::operator=(BrickBvh&&) noexcept = default;
 BrickBvh::~BrickBvh() = default;
 
 void BrickBvh::setVisible(const std::vector<char>& visible) {
-  Impl& m = *impl_;
-  bool changed = false;
-  for (uint32_t s = 0; s < m.hasBricks.size(); ++s) {
-    const char want = m.hasBricks[s] && s < visible.size() && visible[s];
-    if (want == m.enabled[s]) continue;
-    RTCGeometry geometry = rtcGetGeometry(m.scene, s);
-    want ? rtcEnableGeometry(geometry) : rtcDisableGeometry(geometry);
-    m.enabled[s] = want;
-    changed = true;
-  }
-  if (changed) rtcCommitScene(m.scene);
-  m.check("switching segments");
+  if (impl_->show(visible)) rtcCommitScene(impl_->scene);
+  impl_->check("switching segments");
 }
 
 void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {

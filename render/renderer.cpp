@@ -58,13 +58,34 @@ BrickBounds nearestVoxelBounds(const BrickPool& pool, std::vector<Box3>&& visibl
 // only where the brick's table is not transparent over the values steps ending in its leaf run
 // through (stepRanges).
 BrickBounds integratedBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
-                             const std::vector<TransferTable>& tables, const std::vector<std::array<float, 2>>& ranges) {
+                             const std::vector<TransferTable>& tables,
+                             const std::vector<std::array<float, 2>>& ranges) {
   std::vector<Box3> boxes(pool.bricks.size());
   for (size_t b = 0; b < boxes.size(); ++b) {
     const Brick& brick = pool.bricks[b];
     if (!tables[tableOfBrick[b]].transparentOver(ranges[brick.leaf][0], ranges[brick.leaf][1])) boxes[b] = brick.box;
   }
   return nearestVoxelBounds(pool, std::move(boxes));
+}
+
+// A reach brick's covers: the other bricks of its leaf whose hit boxes hold its cells, so that
+// wherever a ray crosses them it collects the leaf (all segments shown, nearly every one is covered).
+void addCovers(const BrickPool& pool, BrickBounds& bounds) {
+  std::vector<std::vector<uint32_t>> found(pool.bricks.size());
+  std::vector<std::vector<uint32_t>> bricksOfLeaf(pool.leaves.size());
+  for (uint32_t b = 0; b < pool.bricks.size(); ++b)
+    if (!pool.bricks[b].reach && !bounds.hit[b].empty()) bricksOfLeaf[pool.bricks[b].leaf].push_back(b);
+  tbb::parallel_for(size_t{0}, pool.bricks.size(), [&](size_t r) {
+    const Brick& brick = pool.bricks[r];
+    if (!brick.reach || bounds.hit[r].empty()) return;
+    for (const uint32_t b : bricksOfLeaf[brick.leaf])
+      if (bounds.hit[b].holds(brick.box)) found[r].push_back(b);
+  });
+  bounds.coverStart.assign(1, 0);
+  for (const std::vector<uint32_t>& covers : found) {
+    bounds.cover.insert(bounds.cover.end(), covers.begin(), covers.end());
+    bounds.coverStart.push_back(uint32_t(bounds.cover.size()));
+  }
 }
 
 // With exact boundaries a sample can take a brick's segment up to half a voxel beyond its voxels'
@@ -88,6 +109,7 @@ BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tabl
                            {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
     out.leafSpan[c] = out.leafSpan[c].widened(2 * kExactReach);
   }
+  addCovers(pool, out);
   return out;
 }
 
@@ -246,20 +268,25 @@ Renderer::Renderer(const Volume& volume, const Segmentation& segmentation, const
   // Two voxels of border for gradients and for pre-integration's widened voxel-cell bits.
   const bool preintegrated = scene.render.classification == RenderSettings::Classification::Preintegrated;
   const int border = (scene.render.shading || options.gradients || preintegrated) ? 2 : 1;
+  const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact;
+  if (exact) st.hierarchy = segmentHierarchy(segmentation);
   {
-    const bool exact = scene.render.boundary == RenderSettings::Boundary::Exact;
-    const SegmentVolume segmentVolume(volume, segmentation, st.built, border, exact);
+    // Exact, a built segment can reach leaves between other segments' voxels, far from its own.
+    const bool allBuilt = std::all_of(st.built.begin(), st.built.end(), [](char b) { return b; });
+    const SegmentVolume segmentVolume(
+        volume, segmentation, st.built, border, exact,
+        exact && !allBuilt ? leavesReaching(volume.dims, segmentation.voxelSegment, st.hierarchy, st.built)
+                           : std::vector<char>{});
     const GridInfo values = segmentVolume.valueGrid(), segments = segmentVolume.segmentGrid();
     st.memory.grids = values.bytes + segments.bytes;
     st.memory.gridLeaves = values.leaves + segments.leaves;
     st.memory.activeVoxels = segments.activeVoxels;
     stage(2, "bricks");
-    st.pool = segmentVolume.bricks();  // the grids go; the marcher reads only the bricks
+    st.pool = segmentVolume.bricks(volume);  // the grids go; the marcher reads only the bricks
   }
   stage(3, "corner labels");
-  if (scene.render.boundary == RenderSettings::Boundary::Exact) {
+  if (exact) {
     addCornerLabels(st.pool, segmentation.voxelSegment);
-    st.hierarchy = segmentHierarchy(segmentation);
     addReachBricks(st.pool, st.hierarchy, st.built);
   }
   st.memory.bricks = st.pool.bytes();

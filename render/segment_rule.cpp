@@ -42,6 +42,30 @@ template <class F> void forSegmentsBetween(const SegmentHierarchy& h, uint32_t a
   if (p.ancestor) visit(p.meeting);
 }
 
+// Calls visit(labels of the 8 corners) for each voxel cell a sample in the leaf at `origin` can lie in
+// (between voxels origin - 1 and origin + 8, clamped to the volume) whose corners differ, given
+// label(x, y, z) of the corner block (x, y, z in [0, kCornerBlockSide)).
+template <class Label, class F> void forMixedCells(Label&& label, F&& visit) {
+  for (int z = 0; z < kCornerCells; ++z)
+    for (int y = 0; y < kCornerCells; ++y)
+      for (int x = 0; x < kCornerCells; ++x) {
+        std::array<uint32_t, 8> corner;
+        for (int k = 0; k < 8; ++k) corner[k] = label(x + (k & 1), y + (k >> 1 & 1), z + (k >> 2));
+        if (std::any_of(corner.begin() + 1, corner.end(), [&](uint32_t s) { return s != corner[0]; }))
+          visit(x, y, z, corner);
+      }
+}
+
+// Whether some pair of distinct corners has a segment of `built` between them.
+bool reachesBuilt(const SegmentHierarchy& h, const std::array<uint32_t, 8>& corner, const std::vector<char>& built) {
+  bool found = false;
+  for (int i = 0; i < 8 && !found; ++i)
+    for (int j = i + 1; j < 8 && !found; ++j)
+      if (corner[i] != corner[j] && corner[i] != kNoSegment && corner[j] != kNoSegment)
+        forSegmentsBetween(h, corner[i], corner[j], [&](uint32_t s) { found |= bool(built[s]); });
+  return found;
+}
+
 // A leaf's reach: per segment between its cells' corners, the cells' box and value range.
 struct Reach {
   uint32_t segment;
@@ -50,38 +74,34 @@ struct Reach {
 };
 
 template <class T> std::vector<Reach> reachOfLeaf(const BrickPool& pool, const SegmentHierarchy& h,
-                                                   const std::vector<char>& built, size_t leaf, const T* block) {
+                                                  const std::vector<char>& built, size_t leaf, const T* block) {
   std::vector<Reach> out;
   const uint32_t* labels = pool.cornerLabels.data() + leaf * kCornerBlockSize;
   const std::array<int32_t, 3>& o = pool.leaves[leaf].origin;
   const int side = pool.blockSide(), first = pool.border - 1;  // the block index of cell 0
-  for (int z = 0; z < kCornerCells; ++z)
-    for (int y = 0; y < kCornerCells; ++y)
-      for (int x = 0; x < kCornerCells; ++x) {
-        std::array<uint32_t, 8> corner;
-        for (int k = 0; k < 8; ++k)
-          corner[k] = labels[(x + (k & 1)) + kCornerBlockSide * ((y + (k >> 1 & 1)) + kCornerBlockSide * (z + (k >> 2)))];
-        if (std::all_of(corner.begin() + 1, corner.end(), [&](uint32_t s) { return s == corner[0]; })) continue;
-        float lo = INFINITY, hi = -INFINITY;
-        for (int k = 0; k < 8; ++k) {
-          const float v = float(block[(x + first + (k & 1)) + side * ((y + first + (k >> 1 & 1)) + side * (z + first + (k >> 2)))]);
-          lo = std::min(lo, v), hi = std::max(hi, v);
-        }
-        // Cell (x, y, z) lies between voxels x - 1 and x of the leaf on each axis.
-        const std::array<float, 3> from{float(o[0] + x - 1), float(o[1] + y - 1), float(o[2] + z - 1)};
-        const std::array<float, 3> to{from[0] + 1, from[1] + 1, from[2] + 1};
-        for (int i = 0; i < 8; ++i)
-          for (int j = i + 1; j < 8; ++j) {
-            if (corner[i] == corner[j] || corner[i] == kNoSegment || corner[j] == kNoSegment) continue;
-            forSegmentsBetween(h, corner[i], corner[j], [&](uint32_t s) {
-              if (!built[s]) return;
-              auto r = std::find_if(out.begin(), out.end(), [&](const Reach& e) { return e.segment == s; });
-              if (r == out.end()) r = out.insert(out.end(), {s, Box3{}, lo, hi});
-              r->box.extend(from, to);
-              r->lo = std::min(r->lo, lo), r->hi = std::max(r->hi, hi);
-            });
-          }
+  const auto label = [&](int x, int y, int z) { return labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]; };
+  forMixedCells(label, [&](int x, int y, int z, const std::array<uint32_t, 8>& corner) {
+    float lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < 8; ++k) {
+      const float v =
+          float(block[(x + first + (k & 1)) + side * ((y + first + (k >> 1 & 1)) + side * (z + first + (k >> 2)))]);
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    // Cell (x, y, z) lies between voxels x - 1 and x of the leaf on each axis.
+    const std::array<float, 3> from{float(o[0] + x - 1), float(o[1] + y - 1), float(o[2] + z - 1)};
+    const std::array<float, 3> to{from[0] + 1, from[1] + 1, from[2] + 1};
+    for (int i = 0; i < 8; ++i)
+      for (int j = i + 1; j < 8; ++j) {
+        if (corner[i] == corner[j] || corner[i] == kNoSegment || corner[j] == kNoSegment) continue;
+        forSegmentsBetween(h, corner[i], corner[j], [&](uint32_t s) {
+          if (!built[s]) return;
+          auto r = std::find_if(out.begin(), out.end(), [&](const Reach& e) { return e.segment == s; });
+          if (r == out.end()) r = out.insert(out.end(), {s, Box3{}, lo, hi});
+          r->box.extend(from, to);
+          r->lo = std::min(r->lo, lo), r->hi = std::max(r->hi, hi);
+        });
       }
+  });
   return out;
 }
 
@@ -104,12 +124,6 @@ void addReachBricks(BrickPool& pool, const SegmentHierarchy& h, const std::vecto
   std::vector<std::vector<Brick>> added(pool.leaves.size());
   std::vector<std::vector<const Brick*>> bricksOfLeaf(pool.leaves.size());
   for (const Brick& b : pool.bricks) bricksOfLeaf[b.leaf].push_back(&b);
-  // Whether box a lies in box b.
-  const auto inside = [](const Box3& a, const Box3& b) {
-    bool in = true;
-    for (int i = 0; i < 3; ++i) in &= a.lo[i] >= b.lo[i] && a.hi[i] <= b.hi[i];
-    return in;
-  };
   tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
     const int64_t at = int64_t(c) * pool.blockSize();
     const std::vector<Reach> reach = pool.bytes8.empty() ? reachOfLeaf(pool, h, built, c, pool.values.data() + at)
@@ -118,14 +132,35 @@ void addReachBricks(BrickPool& pool, const SegmentHierarchy& h, const std::vecto
       // Not where the segment's own brick in the leaf finds the leaf already: its box, as the exact
       // bounds widen it (half a voxel), holds the cells.
       const bool found = std::any_of(bricksOfLeaf[c].begin(), bricksOfLeaf[c].end(), [&](const Brick* b) {
-        return b->segment == r.segment && inside(r.box, b->box.widened(kExactReach)) && b->lo <= r.lo && b->hi >= r.hi;
+        return b->segment == r.segment && b->box.widened(kExactReach).holds(r.box) && b->lo <= r.lo && b->hi >= r.hi;
       });
-      if (!found) added[c].push_back({uint32_t(c), r.segment, r.box, r.lo, r.hi});
+      if (!found) added[c].push_back({uint32_t(c), r.segment, r.box, r.lo, r.hi, true});
     }
   });
   for (const std::vector<Brick>& bricks : added) pool.bricks.insert(pool.bricks.end(), bricks.begin(), bricks.end());
   std::stable_sort(pool.bricks.begin(), pool.bricks.end(),
                    [](const Brick& a, const Brick& b) { return a.segment < b.segment; });
+}
+
+std::vector<char> leavesReaching(const Dims& d, const LargeVector<uint32_t>& voxelSegment, const SegmentHierarchy& h,
+                                 const std::vector<char>& built) {
+  const std::array<int64_t, 3> leaves{(d[0] + 7) / 8, (d[1] + 7) / 8, (d[2] + 7) / 8};
+  std::vector<char> out(size_t(leaves[0] * leaves[1] * leaves[2]), 0);
+  tbb::parallel_for(int64_t{0}, int64_t(out.size()), [&](int64_t c) {
+    const std::array<int64_t, 3> o{c % leaves[0] * 8, c / leaves[0] % leaves[1] * 8, c / (leaves[0] * leaves[1]) * 8};
+    const auto label = [&](int x, int y, int z) {
+      const int64_t vx = std::clamp<int64_t>(o[0] + x - 1, 0, d[0] - 1);
+      const int64_t vy = std::clamp<int64_t>(o[1] + y - 1, 0, d[1] - 1);
+      const int64_t vz = std::clamp<int64_t>(o[2] + z - 1, 0, d[2] - 1);
+      return voxelSegment[size_t(vx + d[0] * (vy + d[1] * vz))];
+    };
+    bool found = false;
+    forMixedCells(label, [&](int, int, int, const std::array<uint32_t, 8>& corner) {
+      found = found || reachesBuilt(h, corner, built);
+    });
+    out[size_t(c)] = found;
+  });
+  return out;
 }
 
 UniformCells uniformCornerCells(const BrickPool& pool, const SegmentHierarchy& h,
@@ -143,7 +178,8 @@ UniformCells uniformCornerCells(const BrickPool& pool, const SegmentHierarchy& h
         for (int x = 0; x < kCornerCells; ++x) {
           std::array<uint32_t, 8> corner;
           for (int k = 0; k < 8; ++k)
-            corner[k] = labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) + kCornerBlockSide * (z + (k >> 2)))];
+            corner[k] =
+                labels[(x + (k & 1)) + kCornerBlockSide * ((y + ((k >> 1) & 1)) + kCornerBlockSide * (z + (k >> 2)))];
           uint32_t table = tableOf(tableOfSegment, corner[0]);
           if (std::any_of(corner.begin() + 1, corner.end(), [&](uint32_t s) { return s != corner[0]; })) {
             segments.clear();  // (most cells hold one segment)

@@ -234,4 +234,10 @@ constexpr float kExactReach = 0.5f;
 // grouped by segment. Needs pool.cornerLabels.
 void addReachBricks(BrickPool& pool, const SegmentHierarchy& h, const std::vector<char>& built);
 
+// Per 8^3 region of the volume (x fastest), whether a sample in it can take a segment of `built`
+// between two corners of its voxel cell that are of other segments: such a leaf must be in the
+// pool for addReachBricks to find it even when no voxel of a built segment lies near it.
+std::vector<char> leavesReaching(const Dims& dims, const LargeVector<uint32_t>& voxelSegment, const SegmentHierarchy& h,
+                                 const std::vector<char>& built);
+
 }  // namespace topovol

@@ -33,6 +33,11 @@ struct Box3 {
   void extend(const std::array<float, 3>& a, const std::array<float, 3>& b) {
     for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], a[i]), hi[i] = std::max(hi[i], b[i]);
   }
+  bool holds(const Box3& b) const {
+    bool in = true;
+    for (int i = 0; i < 3; ++i) in &= b.lo[i] >= lo[i] && b.hi[i] <= hi[i];
+    return in;
+  }
   Box3 widened(float by) const {
     Box3 out = *this;
     for (int i = 0; i < 3; ++i) out.lo[i] -= by, out.hi[i] += by;
@@ -51,6 +56,9 @@ struct Brick {
   // The values its samples can take (those within one voxel of its voxels): where the segment's
   // transfer function is 0 over them all, the brick is left out of Embree's scene.
   float lo = 0, hi = 0;
+  // A reach brick (addReachBricks): the leaf's voxel cells where the exact rule can give the
+  // segment between its corners' segments, though none of its voxels lies there.
+  bool reach = false;
 };
 
 struct BrickPool {

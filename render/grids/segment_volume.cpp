@@ -24,15 +24,16 @@ float storedValue(double v) {
 int leafOffset(int x, int y, int z) { return (x << 6) | (y << 3) | z; }  // OpenVDB's order in a leaf
 
 struct LeafPair {
-  std::unique_ptr<ValueLeaf> values;      // if a shown voxel is within the border of the leaf
-  std::unique_ptr<SegmentLeaf> segments;  // if the leaf holds a shown voxel
+  std::unique_ptr<ValueLeaf> values;      // if a shown voxel is within the border of the leaf (or `near`)
+  std::unique_ptr<SegmentLeaf> segments;  // if the leaf holds a shown voxel (with `reach`: as `values`)
 };
 
+// The leaves at `origin`; `near`: as if a shown voxel were within the border.
+
 LeafPair leavesAt(const Volume& volume, const LargeVector<uint32_t>& voxelSegment, const std::vector<char>& shown,
-                  int border, bool reach, const openvdb::Coord& origin) {
+                  int border, bool reach, bool near, const openvdb::Coord& origin) {
   const Dims& d = volume.dims;
   auto index = [&](int64_t x, int64_t y, int64_t z) { return x + d[0] * (y + d[1] * z); };
-  bool near = false;
   for (int64_t z = std::max<int64_t>(0, origin.z() - border);
        !near && z < std::min<int64_t>(d[2], origin.z() + kBrickSide + border); ++z)
     for (int64_t y = std::max<int64_t>(0, origin.y() - border);
@@ -67,19 +68,21 @@ LeafPair leavesAt(const Volume& volume, const LargeVector<uint32_t>& voxelSegmen
   return out;
 }
 
-// The values of a leaf and `pool.border` voxels around it; clamped coordinates, so that sampling at
-// the volume's faces repeats the outermost voxels.
-void fillBlock(openvdb::FloatGrid::ConstAccessor& values, const Dims& d, const BrickPool& pool, const openvdb::Coord& o,
-               float* block) {
+// The values of a leaf and `pool.border` voxels around it, as the value grid stores them; clamped
+// coordinates, so that sampling at the volume's faces repeats the outermost voxels.
+void fillBlock(const Volume& volume, const BrickPool& pool, const std::array<int32_t, 3>& o, float* block) {
+  const Dims& d = volume.dims;
   const int side = pool.blockSide(), border = pool.border;
-  for (int z = 0; z < side; ++z)
-    for (int y = 0; y < side; ++y)
-      for (int x = 0; x < side; ++x) {
-        const openvdb::Coord at(int(std::clamp<int64_t>(o.x() + x - border, 0, d[0] - 1)),
-                                int(std::clamp<int64_t>(o.y() + y - border, 0, d[1] - 1)),
-                                int(std::clamp<int64_t>(o.z() + z - border, 0, d[2] - 1)));
-        *block++ = values.getValue(at);
-      }
+  visitValues(volume, [&](const auto* v) {
+    for (int z = 0; z < side; ++z)
+      for (int y = 0; y < side; ++y)
+        for (int x = 0; x < side; ++x) {
+          const int64_t vx = std::clamp<int64_t>(o[0] + x - border, 0, d[0] - 1);
+          const int64_t vy = std::clamp<int64_t>(o[1] + y - border, 0, d[1] - 1);
+          const int64_t vz = std::clamp<int64_t>(o[2] + z - border, 0, d[2] - 1);
+          *block++ = storedValue(double(v[vx + d[0] * (vy + d[1] * vz)]));
+        }
+  });
 }
 
 // For each voxel of a leaf, the range of the values within one voxel of it (x fastest): every
@@ -147,12 +150,15 @@ template <class GridT> GridInfo infoOf(const GridT& grid) {
 }  // namespace
 
 SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentation, const std::vector<char>& shown,
-                             int border, bool reach)
+                             int border, bool reach, const std::vector<char>& reachLeaves)
     : impl_(std::make_unique<Impl>()) {
   openvdb::initialize();
   if (segmentation.voxelSegment.size() != static_cast<size_t>(volume.voxelCount()))
     throw std::logic_error("SegmentVolume: the segmentation has no per-voxel ids for this volume");
   if (shown.size() != segmentation.segments.size()) throw std::logic_error("SegmentVolume: one flag per segment");
+  const std::array<int64_t, 3> leaves{(volume.dims[0] + 7) / 8, (volume.dims[1] + 7) / 8, (volume.dims[2] + 7) / 8};
+  if (!reachLeaves.empty() && reachLeaves.size() != size_t(leaves[0] * leaves[1] * leaves[2]))
+    throw std::logic_error("SegmentVolume: one reach flag per region");
   if (isFloatingPoint(volume.type)) {
     constexpr double kMax = std::numeric_limits<float>::max();
     const auto [lo, hi] = valueRange(volume);
@@ -162,13 +168,12 @@ SegmentVolume::SegmentVolume(const Volume& volume, const Segmentation& segmentat
   }
   impl_->border = border;
   impl_->dims = volume.dims;
-  const Dims& d = volume.dims;
-  const std::array<int64_t, 3> leaves{(d[0] + 7) / 8, (d[1] + 7) / 8, (d[2] + 7) / 8};
   std::vector<LeafPair> byOrigin(leaves[0] * leaves[1] * leaves[2]);
   tbb::parallel_for(int64_t{0}, int64_t(byOrigin.size()), [&](int64_t c) {
     const openvdb::Coord origin(int(c % leaves[0]) * 8, int(c / leaves[0] % leaves[1]) * 8,
                                 int(c / (leaves[0] * leaves[1])) * 8);
-    byOrigin[c] = leavesAt(volume, segmentation.voxelSegment, shown, border, reach, origin);
+    const bool reaching = reach && !reachLeaves.empty() && reachLeaves[size_t(c)];
+    byOrigin[c] = leavesAt(volume, segmentation.voxelSegment, shown, border, reach, reaching, origin);
   });
   impl_->values = openvdb::FloatGrid::create(0.0f);
   impl_->values->setName("value");
@@ -204,7 +209,8 @@ const SegmentVolume::Impl& SegmentVolume::grids() const { return *impl_; }
 GridInfo SegmentVolume::valueGrid() const { return infoOf(*impl_->values); }
 GridInfo SegmentVolume::segmentGrid() const { return infoOf(*impl_->segments); }
 
-BrickPool SegmentVolume::bricks() const {
+BrickPool SegmentVolume::bricks(const Volume& volume) const {
+  if (volume.dims != impl_->dims) throw std::logic_error("SegmentVolume::bricks: not the volume it was made from");
   BrickPool pool;
   pool.border = impl_->border;
   pool.dims = impl_->dims;
@@ -221,12 +227,11 @@ BrickPool SegmentVolume::bricks() const {
   pool.labels.resize(leaves.size() * kLeafVoxels);
   std::vector<std::vector<Brick>> leafBricks(leaves.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size()), [&](const tbb::blocked_range<size_t>& r) {
-    auto values = impl_->values->getConstAccessor();
     for (size_t c = r.begin(); c < r.end(); ++c) {
       const openvdb::Coord o = leaves[c]->origin();
       pool.leaves[c].origin = {o.x(), o.y(), o.z()};
       float* block = pool.values.data() + c * pool.blockSize();
-      fillBlock(values, impl_->dims, pool, o, block);
+      fillBlock(volume, pool, pool.leaves[c].origin, block);
       leafBricks[c] = bricksOfLeaf(*leaves[c], uint32_t(c), pool, block, pool.labels.data() + c * kLeafVoxels);
     }
   });

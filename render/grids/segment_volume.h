@@ -31,9 +31,11 @@ class SegmentVolume {
   // `segmentation`. `border`: see BrickPool::border. Values are stored as float; a float64 volume
   // with values beyond float's range is refused (InputError). Runs in parallel; the result does not depend on the
   // thread count. `reach`: also a (segment-less) leaf of the segment grid, and so of the pool, wherever a shown voxel
-  // is within the border of it: the exact boundary rule lets a shown segment reach a voxel beyond its own voxels.
+  // is within the border of it: the exact boundary rule lets a shown segment reach a voxel beyond its own voxels;
+  // and in each 8^3 region of the volume (x fastest) flagged in `reachLeaves` (if given), where it can reach
+  // between other segments' voxels (leavesReaching).
   SegmentVolume(const Volume& volume, const Segmentation& segmentation, const std::vector<char>& shown, int border,
-                bool reach = false);
+                bool reach = false, const std::vector<char>& reachLeaves = {});
   SegmentVolume(SegmentVolume&&) noexcept;
   SegmentVolume& operator=(SegmentVolume&&) noexcept;
   ~SegmentVolume();
@@ -41,8 +43,9 @@ class SegmentVolume {
   GridInfo valueGrid() const;
   GridInfo segmentGrid() const;
 
-  // The leaves and bricks of the shown voxels (see BrickPool).
-  BrickPool bricks() const;
+  // The leaves and bricks of the shown voxels (see BrickPool), their blocks' values read from
+  // `volume`, the one given to the constructor (the value grid holds only the leaves near shown voxels).
+  BrickPool bricks(const Volume& volume) const;
 
   struct Impl;  // the grids themselves: render/grids/segment_volume_grids.h
   const Impl& grids() const;

@@ -18,7 +18,7 @@ namespace {
 BrickPool poolOf(const Volume& v) {
   const Topology t = computeTopology(v, TreeType::Contour);
   const Segmentation s = segmentAtThreshold(t.tree, t.pruning, absoluteThreshold(t, 0.1));
-  return SegmentVolume(v, s, std::vector<char>(s.segments.size(), 1), 2).bricks();
+  return SegmentVolume(v, s, std::vector<char>(s.segments.size(), 1), 2).bricks(v);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <vector>
 
 #include "render/brick_bvh.h"
 
@@ -27,6 +29,40 @@ TEST_CASE("a ray's hits find each leaf once, however many share a slot", "[rende
     for (const LeafHit& h : hits.leaves) {
       if (h.leaf == added.back()) CHECK((h.enter == -5 && h.exit == float(h.leaf) + 1));
       if (h.leaf == added[1]) CHECK((h.enter == float(h.leaf) && h.exit == 2e6f));
+    }
+  }
+}
+
+TEST_CASE("a covered brick is traversed only while its segment is shown and no cover's is", "[render]") {
+  // Leaf 0 holds brick 0 (segment 0) over [0, 6]^3 and brick 1 (segment 1) over [2, 3]^3, covered
+  // by brick 0; a ray along z through x = y = 2.5 crosses both, one through x = y = 5 only brick 0.
+  BrickPool pool;
+  pool.leaves.resize(1);
+  Brick cover, covered;
+  cover.box.extend({0, 0, 0}, {6, 6, 6});
+  covered.segment = 1, covered.reach = true;
+  covered.box.extend({2, 2, 2}, {3, 3, 3});
+  pool.bricks = {cover, covered};
+  BrickBounds bounds;
+  bounds.hit = {cover.box, covered.box};
+  bounds.leafSpan = {cover.box};
+  bounds.coverStart = {0, 0, 1};
+  bounds.cover = {0};
+  BrickBvh bvh(pool, bounds);
+  const auto found = [&](float x) {
+    RayPacket packet;
+    packet.org[0] = {x, x, -10}, packet.dir[0] = {0, 0, 1};
+    packet.tnear[0] = 0, packet.tfar[0] = 100, packet.active[0] = true;
+    RayHits hits[kPacketSize];
+    bvh.collect(packet, hits);
+    return hits[0].leaves.size();
+  };
+  for (int round = 0; round < 2; ++round) {  // each switch undone and done again
+    for (const auto& [visible, inside, outside] :
+         {std::tuple{std::vector<char>{1, 1}, 1, 1}, {{0, 1}, 1, 0}, {{1, 0}, 1, 1}, {{0, 0}, 0, 0}, {{1, 1}, 1, 1}}) {
+      bvh.setVisible(visible);
+      CHECK(found(2.5f) == size_t(inside));
+      CHECK(found(5) == size_t(outside));
     }
   }
 }

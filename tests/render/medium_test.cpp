@@ -47,7 +47,7 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
   for (uint32_t s = 0; s < segments; ++s) shown[s] = tableOfSegment[s] != kNoTable;
   for (const bool exact : {false, true}) {
     INFO((exact ? "exact" : "voxel") << " rule");
-    BrickPool pool = SegmentVolume(v, seg.segmentation, shown, 1, exact).bricks();
+    BrickPool pool = SegmentVolume(v, seg.segmentation, shown, 1, exact).bricks(v);
     if (exact) addCornerLabels(pool, seg.segmentation.voxelSegment);
     const std::vector<uint64_t> uniform =
         exact ? uniformCornerCells(pool, hierarchy, tableOfSegment).bits : std::vector<uint64_t>{};

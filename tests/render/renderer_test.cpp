@@ -108,7 +108,8 @@ TEST_CASE("skipping empty space moves no sample: the image is the same with it o
   }
 }
 
-TEST_CASE("a segment shown alone is drawn where the exact rule reaches it, also in leaves without its voxels", "[render]") {
+TEST_CASE("a segment shown alone is drawn where the exact rule reaches it, also in leaves without its voxels",
+          "[render]") {
   // Many small segments: a sample between two corners of other segments can take one between them
   // in the hierarchy, in a leaf that holds none of its voxels; skipping must still march there. And
   // no sample past the volume's face is drawn, whose clamped corners could give it a shown segment.
@@ -135,6 +136,51 @@ TEST_CASE("a segment shown alone is drawn where the exact rule reaches it, also 
   }
   CHECK(differ == 0);
   CHECK(drawn > 100);
+}
+
+TEST_CASE("a segment between its corners' is drawn as hiding and showing others uncovers it", "[render]") {
+  // In the window every segment is built: a reach brick is traversed only while no shown brick of
+  // its leaf covers its cells. Hiding the covers, or a transfer function transparent over them,
+  // must bring it back, and showing them again take it out, as building afresh without skipping.
+  const Volume v = manyBumps();
+  Scene s = sceneFor(v, 0.6);
+  s.persistence = 0.002;
+  s.relative = true;
+  s.render.width = s.render.height = 48;
+  const auto range = valueRange(v);
+  const double middle = 0.5 * (range[0] + range[1]);
+  const Segmented seg = segment(v, s);
+  const uint32_t segments = uint32_t(seg.segmentation.segments.size());
+  RendererOptions all;
+  all.allSegments = true;
+  Renderer r(v, seg.segmentation, s, all);
+  // Everything shown, every second or third segment hidden, then segments shown alone.
+  std::vector<std::vector<uint32_t>> hidden(3);
+  for (uint32_t id = 0; id < segments; ++id) (id % 2 ? hidden[1] : hidden[2]).push_back(id);
+  for (uint32_t shown = 3; shown < segments; shown += segments / 24) {
+    hidden.emplace_back();
+    for (uint32_t id = 0; id < segments; ++id)
+      if (id != shown) hidden.back().push_back(id);
+  }
+  int drawn = 0;
+  for (const double low : {range[0], middle})
+    for (size_t pattern = 0; pattern < hidden.size(); ++pattern) {
+      s.hidden = hidden[pattern];
+      s.defaultTransferFunction = ramp(low, range[1], 0.6);
+      r.setScene(s);
+      r.renderPass();
+      Scene off = s;
+      off.render.skipping = false;
+      Renderer built(v, seg.segmentation, off, all);
+      built.renderPass();
+      const Image fresh = built.image();
+      drawn += litPixels(fresh) > 0;
+      if (differingPixels(r.image(), fresh)) WARN("pattern " << pattern << " from " << low << " differs");
+      CHECK(differingPixels(r.image(), fresh) == 0);
+      // As the command line builds it: the shown segments and the leaves they reach.
+      CHECK(differingPixels(render(v, s, 1), fresh) == 0);
+    }
+  CHECK(drawn > 20);
 }
 
 TEST_CASE("chunks marched whole where the bricks cover them change no pixel either", "[render]") {

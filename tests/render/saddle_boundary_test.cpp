@@ -167,7 +167,7 @@ struct RuleData {
   std::vector<uint64_t> uniform;
   explicit RuleData(const Bumps& b) {
     const SegmentVolume grids(b.volume, b.segmentation, std::vector<char>(b.segmentation.segments.size(), 1), 1, true);
-    pool = grids.bricks();
+    pool = grids.bricks(b.volume);
     addCornerLabels(pool, b.segmentation.voxelSegment);
     std::vector<uint32_t> identity(b.segmentation.segments.size());
     for (uint32_t s = 0; s < identity.size(); ++s) identity[s] = s;

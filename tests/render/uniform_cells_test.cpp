@@ -58,7 +58,7 @@ TEST_CASE("a cell or leaf the exact rule takes as one table gives every sample t
   const SegmentHierarchy& h = many.h;
   const size_t segments = seg.segmentation.segments.size();
   REQUIRE(segments > 8);
-  BrickPool pool = SegmentVolume(v, seg.segmentation, std::vector<char>(segments, 1), 1, true).bricks();
+  BrickPool pool = SegmentVolume(v, seg.segmentation, std::vector<char>(segments, 1), 1, true).bricks(v);
   addCornerLabels(pool, seg.segmentation.voxelSegment);
   REQUIRE(pool.bytes8.empty());
   const std::vector<uint64_t> none(pool.leaves.size() * kUniformWords, 0);  // the full rule everywhere
@@ -125,7 +125,7 @@ TEST_CASE("every sample the exact rule gives a shown segment lies in a brick of 
   for (uint32_t shown = 0; shown < segments; shown += 37) {
     std::vector<char> built(segments, 0);
     built[shown] = 1;
-    BrickPool pool = SegmentVolume(many.v, segmentation, built, 1, true).bricks();
+    BrickPool pool = SegmentVolume(many.v, segmentation, built, 1, true).bricks(many.v);
     addCornerLabels(pool, segmentation.voxelSegment);
     addReachBricks(pool, many.h, built);
     const std::vector<uint64_t> full(pool.leaves.size() * kUniformWords, 0);

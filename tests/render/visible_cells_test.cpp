@@ -18,7 +18,7 @@ TEST_CASE("a brick's visible box holds every sample of its segment that can be v
   const auto range = valueRange(v);
   const std::vector<TransferTable> tables{TransferTable(ramp(0.4, 1.2, 0.5), range[0], range[1], 1)};
   const std::vector<char> all(seg.segmentation.segments.size(), 1);
-  const BrickPool pool = SegmentVolume(v, seg.segmentation, all, 1).bricks();
+  const BrickPool pool = SegmentVolume(v, seg.segmentation, all, 1).bricks(v);
   const std::vector<Box3> boxes =
       visibleSpace(pool, {}, std::vector<uint32_t>(pool.bricks.size(), 0), tables).brickBoxes;
   int tighter = 0, empty = 0;
