@@ -78,8 +78,9 @@ void addCovers(const BrickPool& pool, BrickBounds& bounds) {
   tbb::parallel_for(size_t{0}, pool.bricks.size(), [&](size_t r) {
     const Brick& brick = pool.bricks[r];
     if (!brick.reach || bounds.hit[r].empty()) return;
+    const Box3 needed = brick.box.intersected(bounds.hit[r]);  // (clipped to the visible cells)
     for (const uint32_t b : bricksOfLeaf[brick.leaf])
-      if (bounds.hit[b].holds(brick.box)) found[r].push_back(b);
+      if (bounds.hit[b].holds(needed)) found[r].push_back(b);
   });
   bounds.coverStart.assign(1, 0);
   for (const std::vector<uint32_t>& covers : found) {
@@ -92,9 +93,12 @@ void addCovers(const BrickPool& pool, BrickBounds& bounds) {
 // boxes (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
 // whose reach bricks (addReachBricks) cover those cells: a ray crossing a brick whose values its
 // table can show samples the whole leaf, a voxel wider. Pre-integrated, the values are those steps ending in the
-// leaf run through (`ranges`, stepRanges; empty: point samples, the brick's own).
+// leaf run through (`ranges`, stepRanges; empty: point samples, the brick's own). With point
+// samples, clipped to the visible cells of leaves of one table (`leafTables`, `cellBits`; given
+// empty, not clipped).
 BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
-                        const std::vector<TransferTable>& tables, const std::vector<std::array<float, 2>>& ranges) {
+                        const std::vector<TransferTable>& tables, const std::vector<std::array<float, 2>>& ranges,
+                        const std::vector<uint32_t>& leafTables, const std::vector<uint64_t>& cellBits) {
   BrickBounds out;
   out.hit.resize(pool.bricks.size());
   for (size_t b = 0; b < out.hit.size(); ++b) {
@@ -109,6 +113,7 @@ BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tabl
                            {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
     out.leafSpan[c] = out.leafSpan[c].widened(2 * kExactReach);
   }
+  if (!leafTables.empty()) clipToVisibleCells(pool, leafTables, cellBits, out.hit, out.leafSpan);
   addCovers(pool, out);
   return out;
 }
@@ -156,6 +161,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 struct SceneTables {
   std::vector<const TransferFunction*> functions;  // by table
   std::vector<uint32_t> tableOfSegment;            // kNoTable for hidden segments
+  std::vector<uint32_t> tableOfSegmentShown;       // as if none were hidden
   std::vector<uint32_t> tableOfBrick;              // hidden ones too: Embree switches those off
 };
 
@@ -172,6 +178,7 @@ SceneTables sceneTables(const Scene& scene, size_t segmentCount, const BrickPool
   }
   t.tableOfSegment.resize(groups.size());
   for (size_t id = 0; id < groups.size(); ++id) t.tableOfSegment[id] = tableOfGroup[groups[id].code()];
+  t.tableOfSegmentShown = t.tableOfSegment;
   for (uint32_t id : scene.hidden) t.tableOfSegment[id] = kNoTable;
   t.tableOfBrick.resize(pool.bricks.size());
   for (size_t b = 0; b < t.tableOfBrick.size(); ++b)
@@ -330,6 +337,8 @@ void Renderer::setScene(const Scene& scene) {
   State& st = *state_;
   const RenderSettings& r = scene.render;
   SceneTables tables = sceneTables(scene, st.segmentCount, st.pool);
+  for (size_t s = 0; s < st.segmentCount; ++s)
+    if (!st.built[s]) tables.tableOfSegmentShown[s] = kNoTable;  // (never shown without a rebuild)
   st.useTables(tables, r.boundary == RenderSettings::Boundary::Exact && !st.pool.cornerLabels.empty(),
                r.classification == RenderSettings::Classification::Preintegrated, float(r.step));
   st.bvh->setVisible(shownSegments(scene, st.segmentCount));
@@ -387,9 +396,20 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrat
     bvh.reset();
     const std::vector<std::array<float, 2>> ranges =
         preintegrated ? stepRanges(pool, stepVoxels) : std::vector<std::array<float, 2>>{};
-    bvh = std::make_unique<BrickBvh>(pool, exact           ? exactBounds(pool, t.tableOfBrick, tables, ranges)
-                                           : preintegrated ? integratedBounds(pool, t.tableOfBrick, tables, ranges)
-                                                           : nearestVoxelBounds(pool, std::move(visible.brickBoxes)));
+    // Exact with point samples: bounds clipped to the cells visible with every segment shown, so
+    // that showing one needs no rebuild.
+    UniformCells shown;
+    std::vector<uint64_t> shownBits;
+    if (exact && !preintegrated && t.tableOfSegmentShown != tableOfSegment) {
+      shown = uniformCornerCells(pool, hierarchy, t.tableOfSegmentShown);
+      shownBits = visibleSpace(pool, shown.tableOfLeaf, {}, tables).voxelCellBits;
+    } else if (exact && !preintegrated) {
+      shown.tableOfLeaf = tableOfLeaf, shownBits = visibleCells;
+    }
+    bvh = std::make_unique<BrickBvh>(
+        pool, exact           ? exactBounds(pool, t.tableOfBrick, tables, ranges, shown.tableOfLeaf, shownBits)
+              : preintegrated ? integratedBounds(pool, t.tableOfBrick, tables, ranges)
+                              : nearestVoxelBounds(pool, std::move(visible.brickBoxes)));
     tableOfBrick = std::move(t.tableOfBrick);
     integratedReach = reach;
     march.bvh = bvh.get();

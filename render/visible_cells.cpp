@@ -15,8 +15,7 @@ constexpr int kVoxelCells = kCornerCells * kCornerCells * kCornerCells;
 // The range of the eight values of each of n^3 voxel cells, the first at block index `first` on
 // each axis, taken axis by axis over the block (numbered x fastest). Widened a little:
 // interpolation in float can round just past the corners' values.
-template <int n, class T>
-void cellRanges(const BrickPool& pool, const T* block, int first, float* lo, float* hi) {
+template <int n, class T> void cellRanges(const BrickPool& pool, const T* block, int first, float* lo, float* hi) {
   const int side = pool.blockSide();
   float pairLo[n + 1][n + 1][n], pairHi[n + 1][n + 1][n];  // [z][y][x]: over x pairs
   for (int z = 0; z <= n; ++z)
@@ -207,6 +206,40 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ta
     }
   });
   return out;
+}
+
+void clipToVisibleCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
+                        const std::vector<uint64_t>& voxelCellBits, std::vector<Box3>& hit,
+                        std::vector<Box3>& leafSpan) {
+  std::vector<std::vector<uint32_t>> bricksOfLeaf(pool.leaves.size());
+  for (uint32_t b = 0; b < pool.bricks.size(); ++b) bricksOfLeaf[pool.bricks[b].leaf].push_back(b);
+  tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
+    if (tableOfLeaf[c] == kMixedLeaf) return;
+    const uint64_t* bits = voxelCellBits.data() + c * kUniformWords;
+    const std::array<int32_t, 3>& o = pool.leaves[c].origin;
+    // Cell (x, y, z) spans voxels o - 1 + (x, y, z) to o + (x, y, z).
+    const auto cellBox = [&](int x, int y, int z) {
+      Box3 box;
+      box.extend({float(o[0] + x - 1), float(o[1] + y - 1), float(o[2] + z - 1)},
+                 {float(o[0] + x), float(o[1] + y), float(o[2] + z)});
+      return box;
+    };
+    std::vector<Box3> shrunk(bricksOfLeaf[c].size());
+    Box3 cells;
+    for (int z = 0, i = 0; z < kCornerCells; ++z)
+      for (int y = 0; y < kCornerCells; ++y)
+        for (int x = 0; x < kCornerCells; ++x, ++i) {
+          if (!(bits[i >> 6] >> (i & 63) & 1)) continue;
+          const Box3 cell = cellBox(x, y, z);
+          cells.extend(cell.lo, cell.hi);
+          for (size_t k = 0; k < shrunk.size(); ++k) {
+            const Box3 part = cell.intersected(hit[bricksOfLeaf[c][k]]);  // (a shared face counts)
+            if (!part.empty()) shrunk[k].extend(part.lo, part.hi);
+          }
+        }
+    for (size_t k = 0; k < shrunk.size(); ++k) hit[bricksOfLeaf[c][k]] = shrunk[k];
+    leafSpan[c] = leafSpan[c].intersected(cells);
+  });
 }
 
 }  // namespace topovol

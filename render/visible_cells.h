@@ -36,6 +36,15 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ta
                           const std::vector<uint32_t>& tableOfBrick, const std::vector<TransferTable>& tables,
                           bool widenedBits = false);
 
+// Exact boundaries with point samples: where every sample in a leaf takes one table (`tableOfLeaf`
+// not kMixedLeaf), only the leaf's voxel cells whose bit is set in `voxelCellBits` (as
+// VisibleSpace has them) can hold a visible sample, so each of the leaf's bricks' `hit` boxes
+// shrinks to the part of them those cells fill, and the leaf's `leafSpan` to their box, as the
+// voxel rule's visible boxes do. Boxes of mixed leaves stay as they are.
+void clipToVisibleCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
+                        const std::vector<uint64_t>& voxelCellBits, std::vector<Box3>& hit,
+                        std::vector<Box3>& leafSpan);
+
 // Per leaf, the range of the values a pre-integrated step of `stepVoxels` (along any axis at most)
 // ending at a sample in it runs through: both its samples read blocks of leaves within reach, so
 // their values and all between lie in those blocks' range. Where the step's table is transparent

@@ -38,6 +38,11 @@ struct Box3 {
     for (int i = 0; i < 3; ++i) in &= b.lo[i] >= lo[i] && b.hi[i] <= hi[i];
     return in;
   }
+  Box3 intersected(const Box3& b) const {
+    Box3 out;
+    for (int i = 0; i < 3; ++i) out.lo[i] = std::max(lo[i], b.lo[i]), out.hi[i] = std::min(hi[i], b.hi[i]);
+    return out;
+  }
   Box3 widened(float by) const {
     Box3 out = *this;
     for (int i = 0; i < 3; ++i) out.lo[i] -= by, out.hi[i] += by;
