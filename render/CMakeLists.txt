@@ -5,6 +5,7 @@ add_subdirectory(scene)
 add_subdirectory(grids)
 
 add_library(topovol_render STATIC
+  brick_bounds.cpp
   brick_bvh.cpp
   environment_map.cpp
   image.cpp

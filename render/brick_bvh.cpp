@@ -81,7 +81,7 @@ void recordBrick(const RTCIntersectFunctionNArguments* args) {
 }  // namespace
 
 struct BrickBvh::Impl {
-  // A brick traversed only while no cover holds it (BrickBounds::cover).
+  // A brick traversed only while a cover of it is hidden (BrickBounds::cover).
   struct Covered {
     uint32_t segment;
     BrickBox box;
@@ -91,7 +91,7 @@ struct BrickBvh::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   uint32_t segmentCount = 0;
-  // By geometry id: segment s's bricks at s, its covered bricks that no shown cover holds at
+  // By geometry id: segment s's bricks at s, its covered bricks with a hidden cover at
   // segmentCount + s.
   std::vector<SegmentGeometry> geometries;
   std::vector<char> enabled;            // by geometry id
@@ -144,7 +144,7 @@ bool BrickBvh::Impl::show(const std::vector<char>& visible) {
     for (end = first; end < covered.size() && covered[end].segment == s; ++end) {
       const Covered& c = covered[end];
       const char on =
-          shown(s) && std::none_of(coverSegments.begin() + c.coverFrom, coverSegments.begin() + c.coverTo, shown);
+          shown(s) && !std::all_of(coverSegments.begin() + c.coverFrom, coverSegments.begin() + c.coverTo, shown);
       moved |= on != coveredOn[end];
       coveredOn[end] = on;
     }

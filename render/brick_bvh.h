@@ -64,25 +64,25 @@ struct RayPacket {
 struct BrickBounds {
   std::vector<Box3> hit;       // by brick
   std::vector<Box3> leafSpan;  // by leaf
-  // Bricks a ray need not find while another brick finds their leaf for them: brick b's covers are
-  // cover[coverStart[b] .. coverStart[b + 1]), bricks of its leaf whose hit boxes hold every point
-  // where b can be sampled, themselves without covers. b is traversed only while its segment is
-  // shown and none of its covers' is. Empty: every brick has none.
+  // Bricks a ray need not find while others find their leaf for them: brick b's covers are
+  // cover[coverStart[b] .. coverStart[b + 1]), bricks of its leaf (themselves without covers)
+  // whose hit boxes together hold every point where b can be sampled. b is traversed only while
+  // its segment is shown and some cover's is not. Empty: every brick has none.
   std::vector<uint32_t> coverStart, cover;
 };
 
 class BrickBvh {
  public:
   // Per segment, one geometry of its bricks' hit boxes (copied) and one of those of its covered
-  // bricks that no shown cover holds. All segments start visible.
+  // bricks that some hidden cover leaves unheld. All segments start visible.
   BrickBvh(const BrickPool& pool, const BrickBounds& bounds);
   BrickBvh(BrickBvh&&) noexcept;
   BrickBvh& operator=(BrickBvh&&) noexcept;
   ~BrickBvh();
 
   // Which segments' bricks take part in traversal (one flag per segment id; ids past the end and
-  // segments without bricks are ignored), with the covered bricks (BrickBounds::cover) no shown
-  // cover holds. Not thread-safe against collect().
+  // segments without bricks are ignored), with the covered bricks (BrickBounds::cover) of which
+  // some cover is hidden. Not thread-safe against collect().
   void setVisible(const std::vector<char>& visible);
 
   // For each active ray of the packet, clears hits[i], then collects the leaf of every visible

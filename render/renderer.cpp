@@ -11,6 +11,7 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include "render/brick_bounds.h"
 #include "render/brick_bvh.h"
 #include "render/grids/segment_volume.h"
 #include "render/path_tracer.h"
@@ -38,83 +39,6 @@ std::vector<uint32_t> tablesOfLeaves(const BrickPool& pool, const std::vector<ui
                  ? first
                  : kMixedLeaf;
   });
-  return out;
-}
-
-// What Embree bounds with the nearest-voxel rule: a ray need sample only where a brick's own
-// samples can be visible (`visibleBoxes`, VisibleSpace::brickBoxes); in a leaf it samples the union
-// of those boxes of all the leaf's bricks (hidden segments' too: hiding rebuilds nothing, and their
-// samples are skipped).
-BrickBounds nearestVoxelBounds(const BrickPool& pool, std::vector<Box3>&& visibleBoxes) {
-  BrickBounds out;
-  out.leafSpan.resize(pool.leaves.size());
-  out.hit = std::move(visibleBoxes);
-  for (size_t b = 0; b < out.hit.size(); ++b)
-    if (!out.hit[b].empty()) out.leafSpan[pool.bricks[b].leaf].extend(out.hit[b].lo, out.hit[b].hi);
-  return out;
-}
-
-// Pre-integrated with the voxel rule, a step ending in a brick's voxels (its box) adds something
-// only where the brick's table is not transparent over the values steps ending in its leaf run
-// through (stepRanges).
-BrickBounds integratedBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
-                             const std::vector<TransferTable>& tables,
-                             const std::vector<std::array<float, 2>>& ranges) {
-  std::vector<Box3> boxes(pool.bricks.size());
-  for (size_t b = 0; b < boxes.size(); ++b) {
-    const Brick& brick = pool.bricks[b];
-    if (!tables[tableOfBrick[b]].transparentOver(ranges[brick.leaf][0], ranges[brick.leaf][1])) boxes[b] = brick.box;
-  }
-  return nearestVoxelBounds(pool, std::move(boxes));
-}
-
-// A reach brick's covers: the other bricks of its leaf whose hit boxes hold its cells, so that
-// wherever a ray crosses them it collects the leaf (all segments shown, nearly every one is covered).
-void addCovers(const BrickPool& pool, BrickBounds& bounds) {
-  std::vector<std::vector<uint32_t>> found(pool.bricks.size());
-  std::vector<std::vector<uint32_t>> bricksOfLeaf(pool.leaves.size());
-  for (uint32_t b = 0; b < pool.bricks.size(); ++b)
-    if (!pool.bricks[b].reach && !bounds.hit[b].empty()) bricksOfLeaf[pool.bricks[b].leaf].push_back(b);
-  tbb::parallel_for(size_t{0}, pool.bricks.size(), [&](size_t r) {
-    const Brick& brick = pool.bricks[r];
-    if (!brick.reach || bounds.hit[r].empty()) return;
-    const Box3 needed = brick.box.intersected(bounds.hit[r]);  // (clipped to the visible cells)
-    for (const uint32_t b : bricksOfLeaf[brick.leaf])
-      if (bounds.hit[b].holds(needed)) found[r].push_back(b);
-  });
-  bounds.coverStart.assign(1, 0);
-  for (const std::vector<uint32_t>& covers : found) {
-    bounds.cover.insert(bounds.cover.end(), covers.begin(), covers.end());
-    bounds.coverStart.push_back(uint32_t(bounds.cover.size()));
-  }
-}
-
-// With exact boundaries a sample can take a brick's segment up to half a voxel beyond its voxels'
-// boxes (to the neighbouring voxel's centre), or a segment between its corners' in the hierarchy,
-// whose reach bricks (addReachBricks) cover those cells: a ray crossing a brick whose values its
-// table can show samples the whole leaf, a voxel wider. Pre-integrated, the values are those steps ending in the
-// leaf run through (`ranges`, stepRanges; empty: point samples, the brick's own). With point
-// samples, clipped to the visible cells of leaves of one table (`leafTables`, `cellBits`; given
-// empty, not clipped).
-BrickBounds exactBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfBrick,
-                        const std::vector<TransferTable>& tables, const std::vector<std::array<float, 2>>& ranges,
-                        const std::vector<uint32_t>& leafTables, const std::vector<uint64_t>& cellBits) {
-  BrickBounds out;
-  out.hit.resize(pool.bricks.size());
-  for (size_t b = 0; b < out.hit.size(); ++b) {
-    const Brick& brick = pool.bricks[b];
-    const auto [lo, hi] = ranges.empty() ? std::array<float, 2>{brick.lo, brick.hi} : ranges[brick.leaf];
-    if (!tables[tableOfBrick[b]].transparentOver(lo, hi)) out.hit[b] = brick.box.widened(kExactReach);
-  }
-  out.leafSpan.resize(pool.leaves.size());
-  for (size_t c = 0; c < pool.leaves.size(); ++c) {
-    const std::array<int32_t, 3>& o = pool.leaves[c].origin;
-    out.leafSpan[c].extend({o[0] - 0.5f, o[1] - 0.5f, o[2] - 0.5f},
-                           {o[0] + kBrickSide - 0.5f, o[1] + kBrickSide - 0.5f, o[2] + kBrickSide - 0.5f});
-    out.leafSpan[c] = out.leafSpan[c].widened(2 * kExactReach);
-  }
-  if (!leafTables.empty()) clipToVisibleCells(pool, leafTables, cellBits, out.hit, out.leafSpan);
-  addCovers(pool, out);
   return out;
 }
 

@@ -33,36 +33,41 @@ TEST_CASE("a ray's hits find each leaf once, however many share a slot", "[rende
   }
 }
 
-TEST_CASE("a covered brick is traversed only while its segment is shown and no cover's is", "[render]") {
-  // Leaf 0 holds brick 0 (segment 0) over [0, 6]^3 and brick 1 (segment 1) over [2, 3]^3, covered
-  // by brick 0; a ray along z through x = y = 2.5 crosses both, one through x = y = 5 only brick 0.
+TEST_CASE("a covered brick is traversed only while its segment is shown and a cover's is not", "[render]") {
+  // Leaf 0 holds brick 0 (segment 0) over x in [0, 2.5], brick 2 (segment 2) over x in [2.5, 6],
+  // both with y, z in [0, 6], and brick 1 (segment 1) over [2, 3]^3, which they cover together.
+  // Rays along z at y = 2.5: x = 2.25 crosses bricks 0 and 1, 2.75 bricks 2 and 1, 5 brick 2.
   BrickPool pool;
   pool.leaves.resize(1);
-  Brick cover, covered;
-  cover.box.extend({0, 0, 0}, {6, 6, 6});
+  Brick left, covered, right;
+  left.box.extend({0, 0, 0}, {2.5f, 6, 6});
   covered.segment = 1, covered.reach = true;
   covered.box.extend({2, 2, 2}, {3, 3, 3});
-  pool.bricks = {cover, covered};
+  right.segment = 2;
+  right.box.extend({2.5f, 0, 0}, {6, 6, 6});
+  pool.bricks = {left, covered, right};
   BrickBounds bounds;
-  bounds.hit = {cover.box, covered.box};
-  bounds.leafSpan = {cover.box};
-  bounds.coverStart = {0, 0, 1};
-  bounds.cover = {0};
+  bounds.hit = {left.box, covered.box, right.box};
+  bounds.leafSpan.resize(1);
+  bounds.leafSpan[0].extend({0, 0, 0}, {6, 6, 6});
+  bounds.coverStart = {0, 0, 2, 2};
+  bounds.cover = {0, 2};
   BrickBvh bvh(pool, bounds);
   const auto found = [&](float x) {
     RayPacket packet;
-    packet.org[0] = {x, x, -10}, packet.dir[0] = {0, 0, 1};
+    packet.org[0] = {x, 2.5f, -10}, packet.dir[0] = {0, 0, 1};
     packet.tnear[0] = 0, packet.tfar[0] = 100, packet.active[0] = true;
     RayHits hits[kPacketSize];
     bvh.collect(packet, hits);
-    return hits[0].leaves.size();
+    return int(hits[0].leaves.size());
   };
-  for (int round = 0; round < 2; ++round) {  // each switch undone and done again
-    for (const auto& [visible, inside, outside] :
-         {std::tuple{std::vector<char>{1, 1}, 1, 1}, {{0, 1}, 1, 0}, {{1, 0}, 1, 1}, {{0, 0}, 0, 0}, {{1, 1}, 1, 1}}) {
+  using Case = std::tuple<std::vector<char>, std::array<int, 3>>;  // visible, found at x = 2.25, 2.75, 5
+  const std::vector<Case> cases{{{1, 1, 1}, {1, 1, 1}}, {{0, 1, 1}, {1, 1, 1}}, {{1, 1, 0}, {1, 1, 0}},
+                                {{0, 1, 0}, {1, 1, 0}}, {{1, 0, 1}, {1, 1, 1}}, {{0, 0, 1}, {0, 1, 1}},
+                                {{0, 0, 0}, {0, 0, 0}}};
+  for (int round = 0; round < 2; ++round)  // each switch undone and done again
+    for (const auto& [visible, expected] : cases) {
       bvh.setVisible(visible);
-      CHECK(found(2.5f) == size_t(inside));
-      CHECK(found(5) == size_t(outside));
+      CHECK(std::array<int, 3>{found(2.25f), found(2.75f), found(5)} == expected);
     }
-  }
 }
