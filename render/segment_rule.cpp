@@ -42,9 +42,9 @@ template <class F> void forSegmentsBetween(const SegmentHierarchy& h, uint32_t a
   if (p.ancestor) visit(p.meeting);
 }
 
-// Calls visit(labels of the 8 corners) for each voxel cell a sample in the leaf at `origin` can lie in
-// (between voxels origin - 1 and origin + 8, clamped to the volume) whose corners differ, given
-// label(x, y, z) of the corner block (x, y, z in [0, kCornerBlockSide)).
+// Calls visit(x, y, z, the 8 corners' labels) for each voxel cell (x, y, z) a sample in a leaf can
+// lie in whose corners differ, given label(x, y, z) of the leaf's corner block (each coordinate in
+// [0, kCornerBlockSide): voxels from one before the leaf to one after it).
 template <class Label, class F> void forMixedCells(Label&& label, F&& visit) {
   for (int z = 0; z < kCornerCells; ++z)
     for (int y = 0; y < kCornerCells; ++y)
