@@ -109,6 +109,12 @@ double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const C
   char line[256];
   while (pipe && fgets(line, sizeof line, pipe.get()))
     if (std::strncmp(line, "vtk_seconds ", 12) == 0) seconds = std::atof(line + 12);
+  static bool told = false;  // once a run
+  if (seconds < 0 && !told) {
+    std::fprintf(stderr, "render_bench: %s gave no time (python3-vtk9 and xvfb installed?): VTK columns left out\n",
+                 o.vtkScript.c_str());
+    told = true;
+  }
   return seconds;
 }
 
