@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "render/brick_bvh.h"
-#include "render/grids/brick_pool.h"
 #include "render/transfer_table.h"
 
 namespace topovol {
