@@ -31,7 +31,6 @@ void addCovers(const BrickPool& pool, const std::vector<uint32_t>& leafTables, c
     const std::array<int32_t, 3>& o = pool.leaves[reach.leaf].origin;
     const bool skipHidden = !leafTables.empty() && leafTables[reach.leaf] != kMixedLeaf;
     std::vector<uint32_t> covers;
-    // Cell (x, y, z) of the leaf spans voxels o - 1 + (x, y, z) to o + (x, y, z).
     std::array<int, 3> from, to;
     for (int a = 0; a < 3; ++a) {
       from[a] = std::max(0, int(std::floor(needed.lo[a])) - o[a] + 1);
@@ -42,10 +41,7 @@ void addCovers(const BrickPool& pool, const std::vector<uint32_t>& leafTables, c
         for (int x = from[0]; x < to[0]; ++x) {
           const int i = x + kCornerCells * (y + kCornerCells * z);
           if (skipHidden && !(cellBits[size_t(reach.leaf) * kUniformWords + size_t(i >> 6)] >> (i & 63) & 1)) continue;
-          Box3 cell;
-          cell.extend({float(o[0] + x - 1), float(o[1] + y - 1), float(o[2] + z - 1)},
-                      {float(o[0] + x), float(o[1] + y), float(o[2] + z)});
-          cell = cell.intersected(needed);
+          const Box3 cell = cornerCellBox(o, x, y, z).intersected(needed);
           if (!(cell.lo[0] < cell.hi[0] && cell.lo[1] < cell.hi[1] && cell.lo[2] < cell.hi[2])) continue;
           const auto holds = [&](uint32_t b) { return bounds.hit[b].holds(cell); };
           if (std::any_of(covers.begin(), covers.end(), holds)) continue;

@@ -19,10 +19,7 @@ void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment)
     for (int z = 0; z < kCornerBlockSide; ++z)
       for (int y = 0; y < kCornerBlockSide; ++y)
         for (int x = 0; x < kCornerBlockSide; ++x) {
-          const int64_t vx = std::clamp<int64_t>(o[0] + x - 1, 0, d[0] - 1);
-          const int64_t vy = std::clamp<int64_t>(o[1] + y - 1, 0, d[1] - 1);
-          const int64_t vz = std::clamp<int64_t>(o[2] + z - 1, 0, d[2] - 1);
-          *out++ = voxelSegment[size_t(vx + d[0] * (vy + d[1] * vz))];
+          *out++ = voxelSegment[cornerBlockVoxel(d, {o[0], o[1], o[2]}, x, y, z)];
         }
   });
 }
@@ -87,9 +84,7 @@ template <class T> std::vector<Reach> reachOfLeaf(const BrickPool& pool, const S
           float(block[(x + first + (k & 1)) + side * ((y + first + (k >> 1 & 1)) + side * (z + first + (k >> 2)))]);
       lo = std::min(lo, v), hi = std::max(hi, v);
     }
-    // Cell (x, y, z) lies between voxels x - 1 and x of the leaf on each axis.
-    const std::array<float, 3> from{float(o[0] + x - 1), float(o[1] + y - 1), float(o[2] + z - 1)};
-    const std::array<float, 3> to{from[0] + 1, from[1] + 1, from[2] + 1};
+    const Box3 cell = cornerCellBox(o, x, y, z);
     for (int i = 0; i < 8; ++i)
       for (int j = i + 1; j < 8; ++j) {
         if (corner[i] == corner[j] || corner[i] == kNoSegment || corner[j] == kNoSegment) continue;
@@ -97,7 +92,7 @@ template <class T> std::vector<Reach> reachOfLeaf(const BrickPool& pool, const S
           if (!built[s]) return;
           auto r = std::find_if(out.begin(), out.end(), [&](const Reach& e) { return e.segment == s; });
           if (r == out.end()) r = out.insert(out.end(), {s, Box3{}, lo, hi});
-          r->box.extend(from, to);
+          r->box.extend(cell.lo, cell.hi);
           r->lo = std::min(r->lo, lo), r->hi = std::max(r->hi, hi);
         });
       }
@@ -148,12 +143,7 @@ std::vector<char> leavesReaching(const Dims& d, const LargeVector<uint32_t>& vox
   std::vector<char> out(size_t(leaves[0] * leaves[1] * leaves[2]), 0);
   tbb::parallel_for(int64_t{0}, int64_t(out.size()), [&](int64_t c) {
     const std::array<int64_t, 3> o{c % leaves[0] * 8, c / leaves[0] % leaves[1] * 8, c / (leaves[0] * leaves[1]) * 8};
-    const auto label = [&](int x, int y, int z) {
-      const int64_t vx = std::clamp<int64_t>(o[0] + x - 1, 0, d[0] - 1);
-      const int64_t vy = std::clamp<int64_t>(o[1] + y - 1, 0, d[1] - 1);
-      const int64_t vz = std::clamp<int64_t>(o[2] + z - 1, 0, d[2] - 1);
-      return voxelSegment[size_t(vx + d[0] * (vy + d[1] * vz))];
-    };
+    const auto label = [&](int x, int y, int z) { return voxelSegment[cornerBlockVoxel(d, o, x, y, z)]; };
     bool found = false;
     forMixedCells(label, [&](int, int, int, const std::array<uint32_t, 8>& corner) {
       found = found || reachesBuilt(h, corner, built);

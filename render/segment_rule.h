@@ -50,6 +50,25 @@ inline uint32_t nearestVoxelSegment(const BrickPool& pool, uint32_t leaf, const 
 constexpr int kCornerCells = kBrickSide + 1;
 constexpr int kUniformWords = (kCornerCells * kCornerCells * kCornerCells + 63) / 64;
 
+// Voxel cell (x, y, z) of the leaf at `origin` (each in [0, kCornerCells)): between voxels
+// origin - 1 + (x, y, z) and origin + (x, y, z).
+inline Box3 cornerCellBox(const std::array<int32_t, 3>& origin, int x, int y, int z) {
+  Box3 box;
+  box.extend({float(origin[0] + x - 1), float(origin[1] + y - 1), float(origin[2] + z - 1)},
+             {float(origin[0] + x), float(origin[1] + y), float(origin[2] + z)});
+  return box;
+}
+
+// The voxel at (x, y, z) of the corner block of the leaf at `origin` (one voxel before the leaf
+// to one after it), clamped to a volume of `dims`, as an index (x fastest).
+inline size_t cornerBlockVoxel(const std::array<int64_t, 3>& dims, const std::array<int64_t, 3>& origin, int x, int y,
+                               int z) {
+  const int64_t vx = std::clamp<int64_t>(origin[0] + x - 1, 0, dims[0] - 1);
+  const int64_t vy = std::clamp<int64_t>(origin[1] + y - 1, 0, dims[1] - 1);
+  const int64_t vz = std::clamp<int64_t>(origin[2] + z - 1, 0, dims[2] - 1);
+  return size_t(vx + dims[0] * (vy + dims[1] * vz));
+}
+
 // A walk over the hierarchy longer than this gives up (forSpanningSegments).
 constexpr int kMostSpanSteps = 4096;
 
@@ -154,7 +173,8 @@ template <class T> void makeCellRule(const BrickPool& pool, const SegmentHierarc
   const uint32_t* labels = pool.cornerLabels.data() + size_t(leaf) * kCornerBlockSize;
   const std::array<int, 3>& c = at.corner;
   auto label = [&](int k) {
-    return labels[(c[0] + (k & 1)) + kCornerBlockSide * ((c[1] + ((k >> 1) & 1)) + kCornerBlockSide * (c[2] + (k >> 2)))];
+    return labels[(c[0] + (k & 1)) +
+                  kCornerBlockSide * ((c[1] + ((k >> 1) & 1)) + kCornerBlockSide * (c[2] + (k >> 2)))];
   };
   rule.kind = CellRule::Kind::One;
   rule.segment = label(0);
@@ -190,26 +210,24 @@ template <class T> void makeCellRule(const BrickPool& pool, const SegmentHierarc
 // belong to segments joined at a node, the boundary between them is the isosurface of that node's
 // value, and where two branches above one saddle meet in a cell (a face or body saddle) it is the
 // separatrix between them.
-inline uint32_t segmentInCell(const CellRule& rule, const SegmentHierarchy& h, const std::array<float, 3>& u,
-                              float f) {
+inline uint32_t segmentInCell(const CellRule& rule, const SegmentHierarchy& h, const std::array<float, 3>& u, float f) {
   if (rule.kind == CellRule::Kind::One) return rule.segment;
   if (rule.kind == CellRule::Kind::Node) return (f > rule.node) == rule.childAbove ? rule.segment : rule.other;
   const CellCorners reached = monotoneCorners(rule.values, u);
   const uint32_t low = rule.labels[reached.low], high = rule.labels[reached.high];
   if (low == high || high == kNoSegment) return low;
   if (low == kNoSegment) return high;
-  return segmentOnPath(h, low, high, f,
-                       f - rule.values[reached.low] <= rule.values[reached.high] - f ? low : high);
+  return segmentOnPath(h, low, high, f, f - rule.values[reached.low] <= rule.values[reached.high] - f ? low : high);
 }
 
 // The exact rule for a sample of value f whose nearest voxel lies in `leaf`: `block` is the leaf's
 // value block (BrickPool::blockSide()^3) and q the sample's position in it (as the marcher computes
 // it for interpolation). `cache` holds the rule of the cell the previous sample was in, and is
 // remade when this one lies in another. Inlined: it runs for every sample in a mixed leaf.
-template <class T>
-[[gnu::always_inline]] inline uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h,
-                                                    const uint64_t* uniform, uint32_t leaf, const T* block,
-                                                    const std::array<float, 3>& q, float f, CellRule& cache) {
+template <class T> [[gnu::always_inline]] inline uint32_t exactSegment(const BrickPool& pool, const SegmentHierarchy& h,
+                                                                       const uint64_t* uniform, uint32_t leaf,
+                                                                       const T* block, const std::array<float, 3>& q,
+                                                                       float f, CellRule& cache) {
   const CellPosition at = cellPosition(pool, q);
   if (cache.cell != at.cell || cache.leaf != int32_t(leaf)) makeCellRule(pool, h, uniform, leaf, block, at, cache);
   return segmentInCell(cache, h, at.u, f);

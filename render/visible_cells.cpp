@@ -217,20 +217,13 @@ void clipToVisibleCells(const BrickPool& pool, const std::vector<uint32_t>& tabl
     if (tableOfLeaf[c] == kMixedLeaf) return;
     const uint64_t* bits = voxelCellBits.data() + c * kUniformWords;
     const std::array<int32_t, 3>& o = pool.leaves[c].origin;
-    // Cell (x, y, z) spans voxels o - 1 + (x, y, z) to o + (x, y, z).
-    const auto cellBox = [&](int x, int y, int z) {
-      Box3 box;
-      box.extend({float(o[0] + x - 1), float(o[1] + y - 1), float(o[2] + z - 1)},
-                 {float(o[0] + x), float(o[1] + y), float(o[2] + z)});
-      return box;
-    };
     std::vector<Box3> shrunk(bricksOfLeaf[c].size());
     Box3 cells;
     for (int z = 0, i = 0; z < kCornerCells; ++z)
       for (int y = 0; y < kCornerCells; ++y)
         for (int x = 0; x < kCornerCells; ++x, ++i) {
           if (!(bits[i >> 6] >> (i & 63) & 1)) continue;
-          const Box3 cell = cellBox(x, y, z);
+          const Box3 cell = cornerCellBox(o, x, y, z);
           cells.extend(cell.lo, cell.hi);
           for (size_t k = 0; k < shrunk.size(); ++k) {
             const Box3 part = cell.intersected(hit[bricksOfLeaf[c][k]]);  // (a shared face counts)
