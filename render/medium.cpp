@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "render/ray_sample.h"
+#include "render/visible_cells.h"
 
 namespace topovol {
 
@@ -19,8 +20,12 @@ namespace {
 
 template <class T> MediumPoint mediumAt(const Medium& m, const Vec3& p, const T* blocks) {
   const BrickPool& pool = *m.pool;
-  const march::PointRead read = march::readPoint(pool, p, blocks);
+  march::PointRead read = march::locatePoint(pool, p);
   if (read.leaf < 0) return {};
+  if (!m.visibleCells.empty() &&
+      !mayBeVisible(m.visibleCells.data() + int64_t(read.leaf) * kUniformWords, pool.border, read.q[0], read.q[1], read.q[2]))
+    return {};
+  read.value = march::pointValue(pool, read, blocks);
   uint32_t table = (*m.tableOfLeaf)[read.leaf];
   if (table == kMixedLeaf) {
     const uint32_t segment =
@@ -33,20 +38,6 @@ template <class T> MediumPoint mediumAt(const Medium& m, const Vec3& p, const T*
   const Rgba c = (*m.tables)[table].lookup(read.value);
   if (!(c.alpha > 0)) return {};
   return {float(extinctionPerVoxel(c.alpha) * m.perWorldUnit), c.rgb, table};
-}
-
-// The range of the values at the corners of the voxel cells a point of region r (its low voxel
-// in the leaf per axis) can lie in: from one voxel before it to one after, whatever the border.
-template <class T> std::array<float, 2> cornerRange(const BrickPool& pool, const T* block, const std::array<int, 3>& r) {
-  const int side = pool.blockSide(), first = pool.border - 1;
-  float lo = INFINITY, hi = -INFINITY;
-  for (int z = r[2] + first; z <= r[2] + first + kRegionSide + 1; ++z)
-    for (int y = r[1] + first; y <= r[1] + first + kRegionSide + 1; ++y)
-      for (int x = r[0] + first; x <= r[0] + first + kRegionSide + 1; ++x) {
-        const float v = float(block[x + side * (y + side * z)]);
-        lo = std::min(lo, v), hi = std::max(hi, v);
-      }
-  return {lo, hi};
 }
 
 // Adds `t` to the candidate tables unless it is none or in already.
@@ -90,25 +81,45 @@ MediumPoint mediumAt(const Medium& m, const Vec3& p) {
   return pool.bytes8.empty() ? mediumAt(m, p, pool.values.data()) : mediumAt(m, p, pool.bytes8.data());
 }
 
-std::vector<float> regionMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
-                                   const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
-                                   const SegmentHierarchy* hierarchy) {
-  std::vector<float> out(pool.leaves.size() * kRegionsPerLeaf, 0.0f);
-  const int64_t size = pool.blockSize();
+RegionBounds regionBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
+                          const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
+                          const SegmentHierarchy* hierarchy, const std::vector<uint64_t>& visibleCells) {
+  RegionBounds out;
+  out.majorant.assign(pool.leaves.size() * kRegionsPerLeaf, 0.0f);
+  out.box.assign(out.majorant.size(), kNoRegionBox);
   tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t leaf) {
     const uint32_t one = tableOfLeaf[leaf];
     if (one == kNoTable) return;
+    std::array<float, kVoxelCells> cellLo, cellHi;
+    voxelCellRanges(pool, leaf, false, cellLo, cellHi);
+    const uint64_t* bits = visibleCells.data() + leaf * kUniformWords;
     std::vector<uint32_t> segments, candidates{one};
     for (int i = 0; i < kRegionsPerLeaf; ++i) {
       const std::array<int, 3> r{kRegionSide * (i % kRegionsPerAxis), kRegionSide * (i / kRegionsPerAxis % kRegionsPerAxis),
                                  kRegionSide * (i / (kRegionsPerAxis * kRegionsPerAxis))};
+      // The visible ones of the cells its points can lie in (r + 0 .. r + kRegionSide per axis):
+      // their box, and the range of their values.
+      std::array<int, 3> lo{kRegionSide, kRegionSide, kRegionSide}, hi{-1, -1, -1};
+      float valueLo = INFINITY, valueHi = -INFINITY;
+      for (int z = 0; z <= kRegionSide; ++z)
+        for (int y = 0; y <= kRegionSide; ++y)
+          for (int x = 0; x <= kRegionSide; ++x) {
+            const int c = (r[0] + x) + kCornerCells * ((r[1] + y) + kCornerCells * (r[2] + z));
+            if (!(bits[c >> 6] >> (c & 63) & 1)) continue;
+            lo = {std::min(lo[0], x), std::min(lo[1], y), std::min(lo[2], z)};
+            hi = {std::max(hi[0], x), std::max(hi[1], y), std::max(hi[2], z)};
+            valueLo = std::min(valueLo, cellLo[size_t(c)]), valueHi = std::max(valueHi, cellHi[size_t(c)]);
+          }
+      if (hi[0] < 0) continue;
       if (one == kMixedLeaf) regionTables(pool, tableOfSegment, hierarchy, leaf, r, tables.size(), segments, candidates);
-      if (candidates.empty()) continue;
-      const auto [lo, hi] = pool.bytes8.empty() ? cornerRange(pool, pool.values.data() + int64_t(leaf) * size, r)
-                                                : cornerRange(pool, pool.bytes8.data() + int64_t(leaf) * size, r);
       float most = 0;
-      for (const uint32_t t : candidates) most = std::max(most, tables[t].maxOpacityOver(lo, hi));
-      out[leaf * kRegionsPerLeaf + size_t(i)] = most > 0 ? extinctionPerVoxel(most) : 0.0f;
+      for (const uint32_t t : candidates) most = std::max(most, tables[t].maxOpacityOver(valueLo, valueHi));
+      if (!(most > 0)) continue;
+      const size_t region = leaf * kRegionsPerLeaf + size_t(i);
+      out.majorant[region] = extinctionPerVoxel(most);
+      uint32_t box = 0;
+      for (int a = 0; a < 3; ++a) box |= uint32_t(lo[a]) << (6 * a) | uint32_t(hi[a]) << (6 * a + 3);
+      out.box[region] = box;
     }
   });
   return out;

@@ -4,6 +4,7 @@
 // extinction at every point whose nearest voxel lies in the region, for delta and ratio tracking.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -26,6 +27,7 @@ float extinctionPerVoxel(float alpha);
 // collisions.
 constexpr int kRegionSide = 4, kRegionsPerAxis = kBrickSide / kRegionSide;
 constexpr int kRegionsPerLeaf = kRegionsPerAxis * kRegionsPerAxis * kRegionsPerAxis;
+static_assert(kRegionsPerLeaf <= 8, "Medium::litRegions holds a leaf's regions in a byte");
 
 struct Medium {
   const BrickPool* pool = nullptr;
@@ -36,11 +38,31 @@ struct Medium {
   const std::vector<TransferTable>* tables = nullptr;     // opacity per voxel (step ratio 1)
   std::vector<float> g, emission;                         // per table (TransferFunction::g, emission)
   double perWorldUnit = 1;    // extinction per world unit over extinctionPerVoxel: density scale / voxel length
-  std::vector<float> majorant;  // per region, per world unit (regionMajorants)
+  std::vector<float> majorant;  // per region, per world unit (regionBounds)
+  // VisibleSpace::voxelCellBits for `tables` (with exact boundaries, mixed leaves' too:
+  // clearMixedLeafCells): a point in a clear cell has no extinction, its value unread. Empty: none.
+  std::vector<uint64_t> visibleCells;
+  // Per region, the box of its points in visible cells (regionBounds): tracking runs only there.
+  std::vector<uint32_t> regionBox;
+  std::vector<uint8_t> litRegions;  // per leaf, bit i set where region i has a majorant > 0
   // Index space: the box of the points whose nearest voxel lies in a region of majorant > 0, within
   // the volume's box (outside it nothing is visible); empty (lo > hi) if there is none.
   Vec3 visibleLo{0, 0, 0}, visibleHi{-1, -1, -1};
 };
+
+// A region's box, packed: per axis a (3 bits) and b (3 bits above them), the first and the last
+// of the voxel cells 0..kRegionSide its points can lie in (cell k between its low voxel + k - 1
+// and + k) that is visible; kNoRegionBox where none is (its majorant is then 0).
+constexpr uint32_t kNoRegionBox = UINT32_MAX;
+// The box in index space of a region whose low voxel is `first`: the cells' boxes, within the
+// points whose nearest voxel lies in the region.
+inline void regionBoxBounds(uint32_t box, const std::array<int64_t, 3>& first, Vec3& lo, Vec3& hi) {
+  for (int a = 0; a < 3; ++a) {
+    const int cellLo = int(box >> (6 * a) & 7), cellHi = int(box >> (6 * a + 3) & 7);
+    lo[a] = double(first[a]) + std::max(-0.5, double(cellLo - 1));
+    hi[a] = double(first[a]) + std::min(kRegionSide - 0.5, double(cellHi));
+  }
+}
 
 // What the medium holds at a point; sigma 0 (and table kNoTable) where nothing shown is.
 struct MediumPoint {
@@ -53,13 +75,19 @@ struct MediumPoint {
 MediumPoint mediumAt(const Medium& medium, const Vec3& p);
 
 // Per region, the most extinction per voxel (extinctionPerVoxel) a point whose nearest voxel lies
-// in it can take: over the range of the values at the corners of the voxel cells such a point can
-// lie in (every value interpolated there lies in it), the greatest opacity of the tables its
-// points can take: its leaf's one table, or with the nearest-voxel rule its voxels' tables, or
-// with exact boundaries (`hierarchy`; its rule picks a segment on the tree path between two
-// corners' segments) the tables of the segments on the paths between its cells' corners'.
-std::vector<float> regionMajorants(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
-                                   const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
-                                   const SegmentHierarchy* hierarchy);
+// in it can take, and the box of such points in visible cells (`visibleCells`, as
+// Medium::visibleCells): over the range of the values at the corners of those cells (every value
+// interpolated there lies in it), the greatest opacity of the tables its points can take: its
+// leaf's one table, or with the nearest-voxel rule its voxels' tables, or with exact boundaries
+// (`hierarchy`; its rule picks a segment on the tree path between two corners' segments) the
+// tables of the segments on the paths between its cells' corners'. 0 and kNoRegionBox where no
+// cell is visible or the tables are transparent over the range.
+struct RegionBounds {
+  std::vector<float> majorant;
+  std::vector<uint32_t> box;
+};
+RegionBounds regionBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
+                          const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
+                          const SegmentHierarchy* hierarchy, const std::vector<uint64_t>& visibleCells);
 
 }  // namespace topovol

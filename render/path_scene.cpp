@@ -4,25 +4,31 @@
 
 #include "render/path_sampling.h"
 #include "render/path_tracer.h"
+#include "render/visible_cells.h"
 
 namespace topovol {
 
 namespace {
 
-// Medium::visibleLo and visibleHi from the majorants.
+// Medium::visibleLo and visibleHi from the regions' boxes.
 void visibleBox(Medium& m) {
   const BrickPool& pool = *m.pool;
   m.visibleLo = {INFINITY, INFINITY, INFINITY};
   m.visibleHi = {-INFINITY, -INFINITY, -INFINITY};
-  for (size_t region = 0; region < m.majorant.size(); ++region) {
-    if (!(m.majorant[region] > 0)) continue;
+  for (size_t region = 0; region < m.regionBox.size(); ++region) {
+    if (m.regionBox[region] == kNoRegionBox) continue;
     const size_t i = region % kRegionsPerLeaf;
     const std::array<size_t, 3> r{i % kRegionsPerAxis, i / kRegionsPerAxis % kRegionsPerAxis,
                                   i / (kRegionsPerAxis * kRegionsPerAxis)};
+    const std::array<int32_t, 3>& origin = pool.leaves[region / kRegionsPerLeaf].origin;
+    Vec3 lo, hi;
+    regionBoxBounds(m.regionBox[region],
+                    {origin[0] + int64_t(kRegionSide * r[0]), origin[1] + int64_t(kRegionSide * r[1]),
+                     origin[2] + int64_t(kRegionSide * r[2])},
+                    lo, hi);
     for (int a = 0; a < 3; ++a) {
-      const double origin = pool.leaves[region / kRegionsPerLeaf].origin[a] + double(kRegionSide * r[a]);
-      m.visibleLo[a] = std::min(m.visibleLo[a], std::max(origin - 0.5, -0.5));
-      m.visibleHi[a] = std::max(m.visibleHi[a], std::min(origin + kRegionSide - 0.5, double(pool.dims[a]) - 0.5));
+      m.visibleLo[a] = std::min(m.visibleLo[a], std::max(lo[a], -0.5));
+      m.visibleHi[a] = std::max(m.visibleHi[a], std::min(hi[a], double(pool.dims[a]) - 0.5));
     }
   }
 }
@@ -45,8 +51,16 @@ Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunct
   m.uniformCorners = march.uniformCorners;
   m.tables = &tables;
   m.perWorldUnit = perWorldUnit;
-  m.majorant = regionMajorants(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy);
+  m.visibleCells = visibleSpace(*m.pool, *m.tableOfLeaf, {}, tables).voxelCellBits;
+  if (m.hierarchy)
+    clearMixedLeafCells(*m.pool, *m.tableOfLeaf, *m.uniformCorners, *m.tableOfSegment, tables, m.visibleCells);
+  RegionBounds regions = regionBounds(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy, m.visibleCells);
+  m.majorant = std::move(regions.majorant);
+  m.regionBox = std::move(regions.box);
   for (float& x : m.majorant) x = float(x * m.perWorldUnit);
+  m.litRegions.assign(m.pool->leaves.size(), 0);
+  for (size_t region = 0; region < m.majorant.size(); ++region)
+    if (m.majorant[region] > 0) m.litRegions[region / kRegionsPerLeaf] |= uint8_t(1u << (region % kRegionsPerLeaf));
   visibleBox(m);
   return m;
 }

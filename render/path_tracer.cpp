@@ -19,7 +19,7 @@ constexpr int kRouletteFrom = 3;        // bounces before a path's throughput pl
 // A ray in index space; t is the world distance from its origin, [t0, t1] its part in the box of
 // the visible leaves.
 struct TrackRay {
-  Vec3 org{}, d{};
+  Vec3 org{}, d{}, inv{};  // inv: 1 / d per axis
   double t0 = 0, t1 = 0;
 };
 
@@ -27,6 +27,7 @@ bool startTrack(const PathScene& s, const Vec3& from, const Vec3& dir, TrackRay&
   for (int a = 0; a < 3; ++a) {
     r.org[a] = (from[a] - s.origin[a]) / s.spacing[a];
     r.d[a] = dir[a] / s.spacing[a];
+    r.inv[a] = 1 / r.d[a];
   }
   // Only the part of the ray where something is visible: outside it no collision is drawn.
   return clipToBox(r.org, r.d, s.medium.visibleLo, s.medium.visibleHi, r.t0, r.t1) && fitsFloatRay(r.org, r.d, r.t1);
@@ -36,10 +37,20 @@ Vec3 pointAt(const TrackRay& r, double t) {
   return {r.org[0] + t * r.d[0], r.org[1] + t * r.d[1], r.org[2] + t * r.d[2]};
 }
 
+// The part [a, b] of the ray within the box [lo, hi], by the slabs (inverse direction `inv`;
+// an axis the ray runs along gives infinities or NaN there, which the comparisons drop).
+inline void slabs(const TrackRay& r, const Vec3& lo, const Vec3& hi, double& a, double& b) {
+  for (int k = 0; k < 3; ++k) {
+    const double u = (lo[k] - r.org[k]) * r.inv[k], v = (hi[k] - r.org[k]) * r.inv[k];
+    a = std::max(a, std::min(u, v));
+    b = std::min(b, std::max(u, v));
+  }
+}
+
 // Calls piece(a, b, majorant) for the parts [a, b) of the ray in the volume in one majorant region
-// each (the points whose nearest voxel lies in one region: a 3D walk over the regions' grid), in
-// order, with that region's majorant (0 where nothing shown is visible: no collision is drawn
-// there). Stops, returning false, when piece does.
+// each (the points whose nearest voxel lies in one region: a 3D walk over the regions' grid) and
+// in its box of visible cells, in order, with that region's majorant; not where it is 0 (nothing
+// shown is visible there: no collision is drawn). Stops, returning false, when piece does.
 template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& piece) {
   const double t0 = r.t0, t1 = r.t1;
   const BrickPool& pool = *s.medium.pool;
@@ -53,22 +64,30 @@ template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& p
     if (r.d[a] < 0 && c[a] > 0) return (double(kRegionSide * c[a]) - 0.5 - r.org[a]) / r.d[a];
     return double(INFINITY);
   };
-  auto majorant = [&]() {
+  // Region c's piece [from, to) clipped to its box, with its majorant; true if none is left.
+  auto visit = [&](double from, double to) {
     const int32_t leaf = pool.leafIndex[c[0] / kRegionsPerAxis +
                                         pool.leafDims[0] * (c[1] / kRegionsPerAxis + pool.leafDims[1] * (c[2] / kRegionsPerAxis))];
-    if (leaf < 0) return 0.0;
+    if (leaf < 0) return true;
     const int64_t i = c[0] % kRegionsPerAxis + kRegionsPerAxis * (c[1] % kRegionsPerAxis + kRegionsPerAxis * (c[2] % kRegionsPerAxis));
-    return double(s.medium.majorant[size_t(leaf) * kRegionsPerLeaf + size_t(i)]);
+    if (!(s.medium.litRegions[size_t(leaf)] >> i & 1)) return true;
+    const size_t region = size_t(leaf) * kRegionsPerLeaf + size_t(i);
+    Vec3 lo, hi;
+    regionBoxBounds(s.medium.regionBox[region], {kRegionSide * c[0], kRegionSide * c[1], kRegionSide * c[2]}, lo, hi);
+    double a = from, b = to;
+    slabs(r, lo, hi, a, b);
+    return !(b > a) || piece(a, b, double(s.medium.majorant[region]));
   };
   double t = t0;
+  std::array<double, 3> out{leave(0), leave(1), leave(2)};  // only the axis stepped along changes
   for (int64_t steps = n[0] + n[1] + n[2] + 3; steps-- > 0 && t < t1;) {
-    const std::array<double, 3> out{leave(0), leave(1), leave(2)};
     const int a = int(std::min_element(out.begin(), out.end()) - out.begin());
     const double end = std::min(out[a], t1);
-    if (end > t && !piece(t, end, majorant())) return false;
+    if (end > t && !visit(t, end)) return false;
     t = std::max(t, end);
     if (!(out[a] < t1)) break;
     c[a] += r.d[a] > 0 ? 1 : -1;
+    out[a] = leave(a);
   }
   return true;
 }

@@ -121,7 +121,8 @@ struct PointRead {
   std::array<float, 3> q{};
   float value = 0;
 };
-template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, const T* blocks) {
+// readPoint's leaf and q alone (value left 0), for a caller that may not need the value.
+inline PointRead locatePoint(const BrickPool& pool, const Vec3& p) {
   PointRead out;
   // The volume spans [-0.5, dims - 0.5]; a quarter voxel of slack for rounding keeps the block
   // reads in range (border >= 1). NaN fails too.
@@ -131,7 +132,15 @@ template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, con
   if (out.leaf < 0) return out;
   const std::array<int32_t, 3>& o = pool.leaves[out.leaf].origin;
   for (int a = 0; a < 3; ++a) out.q[a] = float(p[a] - double(o[a] - pool.border));
-  out.value = trilinear(blocks + int64_t(out.leaf) * pool.blockSize(), pool.blockSide(), out.q[0], out.q[1], out.q[2]);
+  return out;
+}
+// The value at a point locatePoint found in a leaf.
+template <class T> float pointValue(const BrickPool& pool, const PointRead& at, const T* blocks) {
+  return trilinear(blocks + int64_t(at.leaf) * pool.blockSize(), pool.blockSide(), at.q[0], at.q[1], at.q[2]);
+}
+template <class T> PointRead readPoint(const BrickPool& pool, const Vec3& p, const T* blocks) {
+  PointRead out = locatePoint(pool, p);
+  if (out.leaf >= 0) out.value = pointValue(pool, out, blocks);
   return out;
 }
 

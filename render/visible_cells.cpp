@@ -10,8 +10,6 @@ namespace topovol {
 
 namespace {
 
-constexpr int kVoxelCells = kCornerCells * kCornerCells * kCornerCells;
-
 // The range of the eight values of each of n^3 voxel cells, the first at block index `first` on
 // each axis, taken axis by axis over the block (numbered x fastest). Widened a little:
 // interpolation in float can round just past the corners' values.
@@ -58,14 +56,6 @@ template <class T> void voxelCellRanges(const BrickPool& pool, const T* block, b
             }
         lo[i] = l, hi[i] = h;
       }
-}
-
-void voxelCellRanges(const BrickPool& pool, size_t leaf, bool widened, std::array<float, kVoxelCells>& lo,
-                     std::array<float, kVoxelCells>& hi) {
-  if (pool.bytes8.empty())
-    voxelCellRanges(pool, pool.values.data() + int64_t(leaf) * pool.blockSize(), widened, lo, hi);
-  else
-    voxelCellRanges(pool, pool.bytes8.data() + int64_t(leaf) * pool.blockSize(), widened, lo, hi);
 }
 
 // Which voxel cells of a leaf a table can make visible, as rows along x: bit x of [z][y].
@@ -135,6 +125,14 @@ void dilate(std::vector<std::array<float, 2>>& grid, const std::array<int64_t, 3
 }
 
 }  // namespace
+
+void voxelCellRanges(const BrickPool& pool, size_t leaf, bool widened, std::array<float, kVoxelCells>& lo,
+                     std::array<float, kVoxelCells>& hi) {
+  if (pool.bytes8.empty())
+    voxelCellRanges(pool, pool.values.data() + int64_t(leaf) * pool.blockSize(), widened, lo, hi);
+  else
+    voxelCellRanges(pool, pool.bytes8.data() + int64_t(leaf) * pool.blockSize(), widened, lo, hi);
+}
 
 int stepReach(double stepVoxels) {
   // Two samples a step apart have nearest voxels ceil(step) + 1 apart at most on each axis.
@@ -206,6 +204,27 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ta
     }
   });
   return out;
+}
+
+void clearMixedLeafCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
+                         const std::vector<uint64_t>& uniformCorners, const std::vector<uint32_t>& tableOfSegment,
+                         const std::vector<TransferTable>& tables, std::vector<uint64_t>& voxelCellBits) {
+  tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
+    if (tableOfLeaf[c] != kMixedLeaf) return;
+    std::array<float, kVoxelCells> lo, hi;
+    voxelCellRanges(pool, c, false, lo, hi);
+    const uint32_t* labels = pool.cornerLabels.data() + c * kCornerBlockSize;
+    const uint64_t* uniform = uniformCorners.data() + c * kUniformWords;
+    uint64_t* bits = voxelCellBits.data() + c * kUniformWords;
+    for (int z = 0, i = 0; z < kCornerCells; ++z)
+      for (int y = 0; y < kCornerCells; ++y)
+        for (int x = 0; x < kCornerCells; ++x, ++i) {
+          if (!(uniform[i >> 6] >> (i & 63) & 1)) continue;  // (several tables)
+          const uint32_t t = tableOf(tableOfSegment, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
+          if (t == kNoTable || tables[t].transparentOver(lo[size_t(i)], hi[size_t(i)]))
+            bits[i >> 6] &= ~(uint64_t{1} << (i & 63));
+        }
+  });
 }
 
 void clipToVisibleCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,

@@ -13,6 +13,14 @@
 
 namespace topovol {
 
+constexpr int kVoxelCells = kCornerCells * kCornerCells * kCornerCells;  // a leaf's, as its bits number them
+
+// The range of each of a leaf's voxel cells' eight values, widened a little (interpolation in
+// float can round just past them); with `widened`, of the values of the 3^3 voxel cells around
+// each instead (the block's border must be 2).
+void voxelCellRanges(const BrickPool& pool, size_t leaf, bool widened, std::array<float, kVoxelCells>& lo,
+                     std::array<float, kVoxelCells>& hi);
+
 // Where samples can be visible, as the marcher and Embree need it.
 struct VisibleSpace {
   // Per leaf, kUniformWords words of bits over the kCornerCells^3 voxel cells a sample in it can
@@ -44,6 +52,14 @@ VisibleSpace visibleSpace(const BrickPool& pool, const std::vector<uint32_t>& ta
 void clipToVisibleCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
                         const std::vector<uint64_t>& voxelCellBits, std::vector<Box3>& hit,
                         std::vector<Box3>& leafSpan);
+
+// With exact boundaries, the bits of mixed leaves (which visibleSpace sets all) cleared where a
+// voxel cell takes one table (`uniformCorners`: uniformCornerCells's bits for `tableOfSegment`)
+// and that table is none or transparent over the cell's eight values. Cells that can take several
+// tables stay set.
+void clearMixedLeafCells(const BrickPool& pool, const std::vector<uint32_t>& tableOfLeaf,
+                         const std::vector<uint64_t>& uniformCorners, const std::vector<uint32_t>& tableOfSegment,
+                         const std::vector<TransferTable>& tables, std::vector<uint64_t>& voxelCellBits);
 
 // Per leaf, the range of the values a pre-integrated step of `stepVoxels` (along any axis at most)
 // ending at a sample in it runs through: both its samples read blocks of leaves within reach, so

@@ -1,6 +1,7 @@
 // The path tracer's majorants: each region's bounds the extinction at every point whose nearest
-// voxel lies in it, under both boundary rules, with some segments hidden; and regions of a leaf
-// that only hidden segments can reach have none, though the leaf holds a shown segment.
+// voxel lies in it, and its box holds every visible one, under both boundary rules, with some
+// segments hidden; regions of a leaf that only hidden segments can reach have none, though the leaf
+// holds a shown segment; and the voxel cells' bits change no point.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 
 #include "render/grids/segment_volume.h"
 #include "render/medium.h"
+#include "render/visible_cells.h"
 #include "tests/support/render_scenes.h"
 
 using namespace topovol;
@@ -59,7 +61,11 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
     m.hierarchy = exact ? &hierarchy : nullptr;
     m.uniformCorners = &uniform;
     m.tables = &tables;
-    m.majorant = regionMajorants(pool, tableOfSegment, tableOfLeaf, tables, m.hierarchy);
+    m.visibleCells = visibleSpace(pool, tableOfLeaf, {}, tables).voxelCellBits;
+    if (exact) clearMixedLeafCells(pool, tableOfLeaf, uniform, tableOfSegment, tables, m.visibleCells);
+    RegionBounds regions = regionBounds(pool, tableOfSegment, tableOfLeaf, tables, m.hierarchy, m.visibleCells);
+    m.majorant = std::move(regions.majorant);
+    m.regionBox = std::move(regions.box);
     REQUIRE(m.majorant.size() == pool.leaves.size() * kRegionsPerLeaf);
     // Regions with no majorant in leaves with one: what finer regions than leaves are for.
     int emptyInLit = 0, lit = 0;
@@ -75,11 +81,23 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
     auto uniformDraw = [&] {
       return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53);
     };
+    // The cells' bits skip reading points without changing what a point holds; in mixed leaves
+    // too with exact boundaries (clearMixedLeafCells), where some are clear.
+    Medium unskipped = m;
+    unskipped.visibleCells.clear();
+    int clearInMixed = 0;
+    if (exact)
+      for (size_t leaf = 0; leaf < pool.leaves.size(); ++leaf)
+        for (int i = 0; i < kVoxelCells; ++i) clearInMixed += !(m.visibleCells[leaf * kUniformWords + size_t(i >> 6)] >> (i & 63) & 1);
+    if (exact) CHECK(clearInMixed > 0);
     int visible = 0;
     for (int n = 0; n < 300000; ++n) {
       Vec3 p;
       for (int a = 0; a < 3; ++a) p[a] = -0.5 + uniformDraw() * double(v.dims[a]);
-      const MediumPoint at = mediumAt(m, p);
+      const MediumPoint at = mediumAt(m, p), read = mediumAt(unskipped, p);
+      if (at.sigma != read.sigma || at.table != read.table)
+        FAIL("a cell's bit changes the point at " << p[0] << ", " << p[1] << ", " << p[2] << ": " << at.sigma
+                                                  << " against " << read.sigma);
       if (!(at.sigma > 0)) continue;
       ++visible;
       const std::array<int64_t, 3> voxel = nearestVoxel(pool, p);
@@ -91,6 +109,14 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
       if (!(at.sigma <= majorant * (1 + 1e-6f)))
         FAIL("extinction " << at.sigma << " above its region's majorant " << majorant << " at " << p[0] << ", "
                            << p[1] << ", " << p[2]);
+      // Tracking runs only in the region's box: every visible point lies in it.
+      const uint32_t box = m.regionBox[size_t(leaf) * kRegionsPerLeaf + size_t(i)];
+      REQUIRE(box != kNoRegionBox);
+      Vec3 lo, hi;
+      regionBoxBounds(box, {voxel[0] / kRegionSide * kRegionSide, voxel[1] / kRegionSide * kRegionSide, voxel[2] / kRegionSide * kRegionSide}, lo, hi);
+      for (int a = 0; a < 3; ++a)
+        if (!(p[a] >= lo[a] && p[a] <= hi[a]))
+          FAIL("a visible point at " << p[0] << ", " << p[1] << ", " << p[2] << " outside its region's box on axis " << a);
     }
     INFO(visible << " visible points");
     CHECK(visible > 1000);
