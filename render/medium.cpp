@@ -125,4 +125,36 @@ RegionBounds regionBounds(const BrickPool& pool, const std::vector<uint32_t>& ta
   return out;
 }
 
+std::vector<uint8_t> regionDistances(const BrickPool& pool, const std::vector<float>& majorant) {
+  const std::array<int64_t, 3> n{pool.leafDims[0] * kRegionsPerAxis, pool.leafDims[1] * kRegionsPerAxis,
+                                 pool.leafDims[2] * kRegionsPerAxis};
+  std::vector<uint8_t> d(size_t(n[0] * n[1] * n[2]), uint8_t(kMostRegionDistance));
+  for (size_t region = 0; region < majorant.size(); ++region) {
+    if (!(majorant[region] > 0)) continue;
+    const std::array<int32_t, 3>& o = pool.leaves[region / kRegionsPerLeaf].origin;
+    const int i = int(region % kRegionsPerLeaf);
+    const int64_t x = o[0] / kRegionSide + i % kRegionsPerAxis, y = o[1] / kRegionSide + i / kRegionsPerAxis % kRegionsPerAxis,
+                  z = o[2] / kRegionSide + i / (kRegionsPerAxis * kRegionsPerAxis);
+    d[size_t(x + n[0] * (y + n[1] * z))] = 0;
+  }
+  // The Chebyshev distance axis by axis: after the pass along axis a, each holds the least over
+  // the regions of its line within reach of max(distance along a, their value).
+  for (int axis = 0; axis < 3; ++axis) {
+    const int64_t stride = axis == 0 ? 1 : axis == 1 ? n[0] : n[0] * n[1], length = n[axis];
+    const int64_t lines = int64_t(d.size()) / length;
+    tbb::parallel_for(int64_t{0}, lines, [&](int64_t line) {
+      const int64_t first = (line / stride) * stride * length + line % stride;
+      std::vector<uint8_t> in(static_cast<size_t>(length));
+      for (int64_t k = 0; k < length; ++k) in[size_t(k)] = d[size_t(first + k * stride)];
+      for (int64_t k = 0; k < length; ++k) {
+        int best = in[size_t(k)];
+        for (int64_t j = std::max<int64_t>(0, k - best + 1); j < std::min(length, k + best); ++j)
+          best = std::min(best, std::max(int(std::abs(j - k)), int(in[size_t(j)])));
+        d[size_t(first + k * stride)] = uint8_t(best);
+      }
+    });
+  }
+  return d;
+}
+
 }  // namespace topovol

@@ -45,6 +45,8 @@ struct Medium {
   // Per region, the box of its points in visible cells (regionBounds): tracking runs only there.
   std::vector<uint32_t> regionBox;
   std::vector<uint8_t> litRegions;  // per leaf, bit i set where region i has a majorant > 0
+  // Over the volume's grid of regions (leafDims * kRegionsPerAxis, x fastest), regionDistances.
+  std::vector<uint8_t> regionDistance;
   // Index space: the box of the points whose nearest voxel lies in a region of majorant > 0, within
   // the volume's box (outside it nothing is visible); empty (lo > hi) if there is none.
   Vec3 visibleLo{0, 0, 0}, visibleHi{-1, -1, -1};
@@ -54,6 +56,13 @@ struct Medium {
 // of the voxel cells 0..kRegionSide its points can lie in (cell k between its low voxel + k - 1
 // and + k) that is visible; kNoRegionBox where none is (its majorant is then 0).
 constexpr uint32_t kNoRegionBox = UINT32_MAX;
+// Per region of the volume's grid of regions (x fastest), how many regions away along some axis
+// the nearest with a majorant > 0 is (its Chebyshev distance; 0: it has one itself), at most
+// kMostRegionDistance: a walk in a region at distance k >= 2 skips the empty cube of the regions
+// within k - 1 of it.
+constexpr int kMostRegionDistance = 8;
+std::vector<uint8_t> regionDistances(const BrickPool& pool, const std::vector<float>& majorant);
+
 // The box in index space of a region whose low voxel is `first`: the cells' boxes, within the
 // points whose nearest voxel lies in the region.
 inline void regionBoxBounds(uint32_t box, const std::array<int64_t, 3>& first, Vec3& lo, Vec3& hi) {

@@ -61,6 +61,7 @@ Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunct
   m.litRegions.assign(m.pool->leaves.size(), 0);
   for (size_t region = 0; region < m.majorant.size(); ++region)
     if (m.majorant[region] > 0) m.litRegions[region / kRegionsPerLeaf] |= uint8_t(1u << (region % kRegionsPerLeaf));
+  m.regionDistance = regionDistances(*m.pool, m.majorant);
   visibleBox(m);
   return m;
 }

@@ -78,9 +78,35 @@ template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& p
     slabs(r, lo, hi, a, b);
     return !(b > a) || piece(a, b, double(s.medium.majorant[region]));
   };
+  // From region c at distance k >= 2 from any with a majorant: to the region past the cube of
+  // those within k - 1 of c, where the ray leaves it (the others' axes at the point it leaves,
+  // kept in the cube against rounding). False if that is past the walk's end or the grid.
+  auto skip = [&](int k, double& t) {
+    double exit = INFINITY;
+    int axis = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (r.d[a] == 0) continue;
+      const double face = double(kRegionSide * (r.d[a] > 0 ? c[a] + k : c[a] - k + 1)) - 0.5;
+      const double leaves = (face - r.org[a]) * r.inv[a];
+      if (leaves < exit) exit = leaves, axis = a;
+    }
+    if (!(exit < t1)) return false;
+    t = std::max(t, exit);
+    const Vec3 at = pointAt(r, t);
+    for (int a = 0; a < 3; ++a)
+      if (a != axis) c[a] = std::clamp(int64_t(std::floor((at[a] + 0.5) / kRegionSide)), std::max(c[a] - k + 1, int64_t{0}),
+                                       std::min(c[a] + k - 1, n[a] - 1));
+    c[axis] += r.d[axis] > 0 ? k : -k;
+    return c[axis] >= 0 && c[axis] < n[axis];
+  };
   double t = t0;
   std::array<double, 3> out{leave(0), leave(1), leave(2)};  // only the axis stepped along changes
   for (int64_t steps = n[0] + n[1] + n[2] + 3; steps-- > 0 && t < t1;) {
+    if (const int k = s.medium.regionDistance[size_t(c[0] + n[0] * (c[1] + n[1] * c[2]))]; k >= 2) {
+      if (!skip(k, t)) break;
+      out = {leave(0), leave(1), leave(2)};
+      continue;
+    }
     const int a = int(std::min_element(out.begin(), out.end()) - out.begin());
     const double end = std::min(out[a], t1);
     if (end > t && !visit(t, end)) return false;

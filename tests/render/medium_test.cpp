@@ -81,6 +81,32 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
     auto uniformDraw = [&] {
       return double((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / double(1ull << 53);
     };
+    // Each region's distance to the nearest with a majorant, against a search of them all.
+    const std::vector<uint8_t> distance = regionDistances(pool, m.majorant);
+    const std::array<int64_t, 3> grid{pool.leafDims[0] * kRegionsPerAxis, pool.leafDims[1] * kRegionsPerAxis,
+                                   pool.leafDims[2] * kRegionsPerAxis};
+    std::vector<std::array<int64_t, 3>> withMajorant;
+    for (size_t region = 0; region < m.majorant.size(); ++region)
+      if (m.majorant[region] > 0) {
+        const std::array<int32_t, 3>& o = pool.leaves[region / kRegionsPerLeaf].origin;
+        const int64_t i = int64_t(region % kRegionsPerLeaf);
+        withMajorant.push_back({o[0] / kRegionSide + i % kRegionsPerAxis, o[1] / kRegionSide + i / kRegionsPerAxis % kRegionsPerAxis,
+                                o[2] / kRegionSide + i / (kRegionsPerAxis * kRegionsPerAxis)});
+      }
+    REQUIRE(distance.size() == size_t(grid[0] * grid[1] * grid[2]));
+    std::array<int, kMostRegionDistance + 1> seen{};
+    for (int64_t z = 0; z < grid[2]; ++z)
+      for (int64_t y = 0; y < grid[1]; ++y)
+        for (int64_t x = 0; x < grid[0]; ++x) {
+          int64_t nearest = kMostRegionDistance;
+          for (const auto& w : withMajorant)
+            nearest = std::min(nearest, std::max({std::abs(w[0] - x), std::abs(w[1] - y), std::abs(w[2] - z)}));
+          const int got = distance[size_t(x + grid[0] * (y + grid[1] * z))];
+          ++seen[size_t(got)];
+          if (got != nearest) FAIL("region " << x << ", " << y << ", " << z << ": distance " << got << ", not " << nearest);
+        }
+    CHECK(seen[0] > 0);
+    CHECK(seen[2] + seen[3] > 0);  // (regions a walk skips from)
     // The cells' bits skip reading points without changing what a point holds; in mixed leaves
     // too with exact boundaries (clearMixedLeafCells), where some are clear.
     Medium unskipped = m;

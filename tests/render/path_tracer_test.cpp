@@ -111,6 +111,27 @@ TEST_CASE("delta tracking: light through a homogeneous box is exp(-sigma d), thr
     }
 }
 
+TEST_CASE("delta tracking skips the empty regions between two slabs, and only them", "[render][path]") {
+  // Two slabs of the ramp, at x < 2 and 16.5 < x < 19, seen along x, in regions 0 and 4 of the
+  // six along x: from region 2, two from both, a walk skips regions 1 to 3, and must not skip 4.
+  const Volume v = rampAlongX();
+  TransferFunction tf;
+  tf.opacity = {{0, 0.06}, {1, 0.06}, {2, 0}, {16.5, 0}, {17, 0.3}, {18.5, 0.3}, {19, 0}, {kSide - 1.0, 0}};
+  tf.color = flat(0, 0).color;
+  Scene s = dark(v, tf);
+  s.render.background = {1, 1, 1};
+  for (const Camera& camera : {Camera{{-40, 11.5, 13}, {11.5, 11.5, 11.5}, {0, 0, 1}, 40},
+                               Camera{{60, -8, 30}, {11.5, 11.5, 11.5}, {0, 0, 1}, 40}}) {
+    s.camera = camera;
+    const Agreement a = agreement(v, s, 48, [&](const Vec3& dir, const Vec3& eye) {
+      return 3 * (1 - integrate(tf, eye, dir, fieldAt, 1, kSteps).alpha);
+    });
+    INFO("eye " << camera.eye[0] << ": " << a.mean << " against " << a.expected << " +- " << a.standardError);
+    CHECK(a.within(4));
+    CHECK(a.standardError < 0.01 * a.expected);
+  }
+}
+
 TEST_CASE("ratio tracking: single scattering of the sun in a homogeneous cube", "[render][path]") {
   const Volume v = rampAlongX();
   const double alpha = 0.06, sigma = -std::log(1 - alpha);  // per voxel; world = index here
