@@ -240,6 +240,20 @@ int64_t marchSpans(const MarchScene& scene, RayState& r, const std::vector<std::
         ++samples;
         continue;
       }
+      // With exact boundaries likewise a sample in a mixed leaf's voxel cell of one table that
+      // cannot be visible (clearMixedLeafCells), where the step stays in that table.
+      if constexpr (exact && !integrated) {
+        if (visible && tableOfLeaf == kMixedLeaf &&
+            !mayBeVisible(visible + int64_t(leaf) * kUniformWords, pool.border, q[0], q[1], q[2])) {
+          const uint32_t cellTable =
+              tableOf(*scene.tableOfSegment, firstCornerSegment(pool, uint32_t(leaf), cellPosition(pool, q).corner));
+          if (r.last.k == r.k - 1 && r.last.table == cellTable) {
+            r.last.set(r.k, cellTable, NAN, q, leaf, kSegmentNotRead);
+            samples += cellTable != kNoTable;
+            continue;
+          }
+        }
+      }
       const float value = trilinear(block, side, q[0], q[1], q[2]);
       uint32_t table = tableOfLeaf, segment = kSegmentNotRead;
       if (table == kMixedLeaf) {  // (kNoTable passes through: only the split can draw)

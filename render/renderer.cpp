@@ -311,6 +311,8 @@ void Renderer::State::useTables(SceneTables& t, bool exactRule, bool preintegrat
                            voxelBoxes ? t.tableOfBrick : std::vector<uint32_t>{}, tables, widened);
   if (newVoxelCellBits) {
     visibleCells = std::move(visible.voxelCellBits);
+    if (exact && !preintegrated)
+      clearMixedLeafCells(pool, tableOfLeaf, uniformCorners, tableOfSegment, tables, visibleCells);
     widenedBits = widened;
     visibleFor.clear();
     for (const TransferFunction* tf : t.functions) visibleFor.push_back(*tf);

@@ -164,6 +164,13 @@ inline CellPosition cellPosition(const BrickPool& pool, const std::array<float, 
   return out;
 }
 
+// The segment of corner 0 of voxel cell `corner` of a leaf (its index per axis in the corner-label
+// block): where the cell is uniform (uniformCornerCells), it stands for the cell's one table.
+inline uint32_t firstCornerSegment(const BrickPool& pool, uint32_t leaf, const std::array<int, 3>& corner) {
+  return pool.cornerLabels[size_t(leaf) * kCornerBlockSize + size_t(corner[0]) +
+                           size_t(kCornerBlockSide) * (size_t(corner[1]) + size_t(kCornerBlockSide) * size_t(corner[2]))];
+}
+
 // Makes `rule` that of the cell at `at` in `leaf` (`block` its value block; `uniform` the leaves' bits from
 // uniformCornerCells: where set, any corner's segment stands for the cell's one table).
 template <class T> void makeCellRule(const BrickPool& pool, const SegmentHierarchy& h, const uint64_t* uniform,
@@ -177,7 +184,7 @@ template <class T> void makeCellRule(const BrickPool& pool, const SegmentHierarc
                   kCornerBlockSide * ((c[1] + ((k >> 1) & 1)) + kCornerBlockSide * (c[2] + (k >> 2)))];
   };
   rule.kind = CellRule::Kind::One;
-  rule.segment = label(0);
+  rule.segment = firstCornerSegment(pool, leaf, c);
   if ((uniform[size_t(leaf) * kUniformWords + size_t(at.cell >> 6)] >> (at.cell & 63)) & 1) return;  // any will do
   for (int k = 0; k < 8; ++k) rule.labels[k] = label(k);
   // Corners of two segments, one the other's parent (most other cells): the node they share decides.

@@ -213,14 +213,13 @@ void clearMixedLeafCells(const BrickPool& pool, const std::vector<uint32_t>& tab
     if (tableOfLeaf[c] != kMixedLeaf) return;
     std::array<float, kVoxelCells> lo, hi;
     voxelCellRanges(pool, c, false, lo, hi);
-    const uint32_t* labels = pool.cornerLabels.data() + c * kCornerBlockSize;
     const uint64_t* uniform = uniformCorners.data() + c * kUniformWords;
     uint64_t* bits = voxelCellBits.data() + c * kUniformWords;
     for (int z = 0, i = 0; z < kCornerCells; ++z)
       for (int y = 0; y < kCornerCells; ++y)
         for (int x = 0; x < kCornerCells; ++x, ++i) {
           if (!(uniform[i >> 6] >> (i & 63) & 1)) continue;  // (several tables)
-          const uint32_t t = tableOf(tableOfSegment, labels[x + kCornerBlockSide * (y + kCornerBlockSide * z)]);
+          const uint32_t t = tableOf(tableOfSegment, firstCornerSegment(pool, uint32_t(c), {x, y, z}));
           if (t == kNoTable || tables[t].transparentOver(lo[size_t(i)], hi[size_t(i)]))
             bits[i >> 6] &= ~(uint64_t{1} << (i & 63));
         }
