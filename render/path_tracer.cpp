@@ -50,7 +50,9 @@ inline void slabs(const TrackRay& r, const Vec3& lo, const Vec3& hi, double& a, 
 // Calls piece(a, b, majorant) for the parts [a, b) of the ray in the volume in one majorant region
 // each (the points whose nearest voxel lies in one region: a 3D walk over the regions' grid) and
 // in its box of visible cells, in order, with that region's majorant; not where it is 0 (nothing
-// shown is visible there: no collision is drawn). Stops, returning false, when piece does.
+// shown is visible there: no collision is drawn). From a region at distance k >= 2 from any with
+// a majorant (regionDistances) it jumps past the empty cube around it. Stops, returning false,
+// when piece does.
 template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& piece) {
   const double t0 = r.t0, t1 = r.t1;
   const BrickPool& pool = *s.medium.pool;
@@ -64,7 +66,8 @@ template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& p
     if (r.d[a] < 0 && c[a] > 0) return (double(kRegionSide * c[a]) - 0.5 - r.org[a]) / r.d[a];
     return double(INFINITY);
   };
-  // Region c's piece [from, to) clipped to its box, with its majorant; true if none is left.
+  // Region c's piece [from, to), clipped to its box, to piece with its majorant; false if piece
+  // stops the walk.
   auto visit = [&](double from, double to) {
     const int32_t leaf = pool.leafIndex[c[0] / kRegionsPerAxis +
                                         pool.leafDims[0] * (c[1] / kRegionsPerAxis + pool.leafDims[1] * (c[2] / kRegionsPerAxis))];
