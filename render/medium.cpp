@@ -89,10 +89,10 @@ RegionBounds regionBounds(const BrickPool& pool, const std::vector<uint32_t>& ta
   out.box.assign(out.majorant.size(), kNoRegionBox);
   tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t leaf) {
     const uint32_t one = tableOfLeaf[leaf];
-    if (one == kNoTable) return;
+    const uint64_t* bits = visibleCells.data() + leaf * kUniformWords;
+    if (one == kNoTable || std::all_of(bits, bits + kUniformWords, [](uint64_t w) { return w == 0; })) return;
     std::array<float, kVoxelCells> cellLo, cellHi;
     voxelCellRanges(pool, leaf, false, cellLo, cellHi);
-    const uint64_t* bits = visibleCells.data() + leaf * kUniformWords;
     std::vector<uint32_t> segments, candidates{one};
     for (int i = 0; i < kRegionsPerLeaf; ++i) {
       const std::array<int, 3> r{kRegionSide * (i % kRegionsPerAxis), kRegionSide * (i / kRegionsPerAxis % kRegionsPerAxis),

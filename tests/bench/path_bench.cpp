@@ -1,8 +1,9 @@
 // Path tracer benchmark: bonsai and tooth in path mode (scenes/*_path.json) at their image size.
 // Ours: the time a pass (median), the noise after k passes (RMSE against the mean of the run's
 // later passes, corrected for that reference's own noise), the passes and time to reach a target
-// RMSE, and a pass with only one small segment shown against all. In the same run, Blender's
-// Cycles (CPU, every core) on the scene's export, same camera and lights: its time a sample (from
+// RMSE, a pass with only one small segment shown against all, and the time a new transfer
+// function takes (the medium and the Embree scene remade, as in the window). In the same run,
+// Blender's Cycles (CPU, every core) on the scene's export, same camera and lights: its time a sample (from
 // two runs' reported render times) and its noise at N samples against its own render at 4N with
 // another seed, so the same target's time. With --plot DIR: per scene the noise (as PSNR) by time,
 // ours after 1, 2, 4, ... passes and Cycles' at 1, 2, 4, ... samples (from its noise at N falling
@@ -61,6 +62,7 @@ struct NoisePoint {
 
 struct Ours {
   double msPerPass = 0, smallMsPerPass = 0, rmseAt16 = 0;
+  double newFunctionMs = 0;  // a transfer function edited in the window: the medium and bricks remade
   std::vector<NoisePoint> noise;  // after 1, 2, 4, ... passes
 };
 
@@ -91,6 +93,15 @@ Ours ours(const Options& o, const Scene& scene, const SceneData& data) {
       out.noise.push_back({k * out.msPerPass, rmse});
       if (k == 1 || k == 4 || k == 16 || k == 64) std::printf("  ours   %3d passes: RMSE %.4f (%.0f ms)\n", k, rmse, k * out.msPerPass);
     }
+    std::vector<double> change;
+    for (int k = 1; k <= 5; ++k) {
+      Scene edited = scene;
+      for (OpacityPoint& p : edited.defaultTransferFunction.opacity) p.opacity *= 1 - 0.01 * k;
+      const auto t0 = Clock::now();
+      r.setScene(edited);
+      change.push_back(1e3 * since(t0));
+    }
+    out.newFunctionMs = median(change);
   }
   Scene small = scene;
   const uint32_t keep = smallSegment(data.segmentation, data.volume.voxelCount());
@@ -149,8 +160,10 @@ void benchScene(const Options& o, const std::string& name) {
   const Ours us = ours(o, scene, data);
   const double ourPasses = samplesFor(us.rmseAt16, 16, o.target);
   const double ourSeconds = ourPasses * us.msPerPass / 1e3;
-  std::printf("  ours   %.1f ms a pass; RMSE %.3f in %.0f passes, %.1f s; one small segment %.1f ms a pass (%.1fx cheaper)\n",
-              us.msPerPass, o.target, ourPasses, ourSeconds, us.smallMsPerPass, us.msPerPass / us.smallMsPerPass);
+  std::printf("  ours   %.1f ms a pass; RMSE %.3f in %.0f passes, %.1f s; one small segment %.1f ms a pass (%.1fx cheaper); "
+              "a new transfer function %.0f ms\n",
+              us.msPerPass, o.target, ourPasses, ourSeconds, us.smallMsPerPass, us.msPerPass / us.smallMsPerPass,
+              us.newFunctionMs);
   if (!o.cycles) return writeNoisePlot(o, name, scene, us.noise, {});
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string vdb = dir + "/topovol_path_bench.vdb";
