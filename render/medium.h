@@ -47,8 +47,8 @@ struct Medium {
   std::vector<uint8_t> litRegions;  // per leaf, bit i set where region i has a majorant > 0
   // Over the volume's grid of regions (leafDims * kRegionsPerAxis, x fastest), regionDistances.
   std::vector<uint8_t> regionDistance;
-  // Index space: the box of the points whose nearest voxel lies in a region of majorant > 0, within
-  // the volume's box (outside it nothing is visible); empty (lo > hi) if there is none.
+  // Index space: the box around the regions' boxes (regionBox), within the volume's box (outside
+  // it nothing is visible); empty (lo > hi) if there is none.
   Vec3 visibleLo{0, 0, 0}, visibleHi{-1, -1, -1};
 };
 

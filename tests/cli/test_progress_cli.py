@@ -52,7 +52,12 @@ class ProgressTest(CliCase):
             "-o", self.volume, check=0)
 
     def test_analyze_shows_stages_and_sweep_percentage_on_a_terminal(self):
-        status, shown = run_on_terminal(["analyze", self.volume, "--pairs", self.path("p.csv")])
+        # Big enough that the sweeps outlast the line's first 300 ms on a quiet host (at 128^3 the
+        # load, sort and sweeps were over before it).
+        volume = self.path("g_192x192x192_float32.raw")
+        run("generate", "gaussians", "--size", 192, "--type", "float32", "--count", 32, "--noise", 0.002,
+            "-o", volume, check=0)
+        status, shown = run_on_terminal(["analyze", volume, "--pairs", self.path("p.csv")])
         self.assertEqual(status, 0, shown)
         self.assertIn("topovol analyze: join and split sweeps", shown)
         self.assertRegex(shown, r"sweeps +\d+ %")
