@@ -95,8 +95,7 @@ RegionBounds regionBounds(const BrickPool& pool, const std::vector<uint32_t>& ta
     voxelCellRanges(pool, leaf, false, cellLo, cellHi);
     std::vector<uint32_t> segments, candidates{one};
     for (int i = 0; i < kRegionsPerLeaf; ++i) {
-      const std::array<int, 3> r{kRegionSide * (i % kRegionsPerAxis), kRegionSide * (i / kRegionsPerAxis % kRegionsPerAxis),
-                                 kRegionSide * (i / (kRegionsPerAxis * kRegionsPerAxis))};
+      const std::array<int, 3> r = regionOffset(i);
       // The visible ones of the cells its points can lie in (r + 0 .. r + kRegionSide per axis):
       // their box, and the range of their values.
       std::array<int, 3> lo{kRegionSide, kRegionSide, kRegionSide}, hi{-1, -1, -1};
@@ -126,16 +125,13 @@ RegionBounds regionBounds(const BrickPool& pool, const std::vector<uint32_t>& ta
 }
 
 std::vector<uint8_t> regionDistances(const BrickPool& pool, const std::vector<float>& majorant) {
-  const std::array<int64_t, 3> n{pool.leafDims[0] * kRegionsPerAxis, pool.leafDims[1] * kRegionsPerAxis,
-                                 pool.leafDims[2] * kRegionsPerAxis};
+  const std::array<int64_t, 3> n = regionGrid(pool);
   std::vector<uint8_t> d(size_t(n[0] * n[1] * n[2]), uint8_t(kMostRegionDistance));
   for (size_t region = 0; region < majorant.size(); ++region) {
     if (!(majorant[region] > 0)) continue;
     const std::array<int32_t, 3>& o = pool.leaves[region / kRegionsPerLeaf].origin;
-    const int i = int(region % kRegionsPerLeaf);
-    const int64_t x = o[0] / kRegionSide + i % kRegionsPerAxis, y = o[1] / kRegionSide + i / kRegionsPerAxis % kRegionsPerAxis,
-                  z = o[2] / kRegionSide + i / (kRegionsPerAxis * kRegionsPerAxis);
-    d[size_t(x + n[0] * (y + n[1] * z))] = 0;
+    const std::array<int, 3> r = regionOffset(int(region % kRegionsPerLeaf));
+    d[size_t((o[0] + r[0]) / kRegionSide + n[0] * ((o[1] + r[1]) / kRegionSide + n[1] * ((o[2] + r[2]) / kRegionSide)))] = 0;
   }
   // The Chebyshev distance axis by axis: after the pass along axis a, each holds the least over
   // the regions of its line within reach of max(distance along a, their value).

@@ -27,7 +27,15 @@ float extinctionPerVoxel(float alpha);
 // collisions.
 constexpr int kRegionSide = 4, kRegionsPerAxis = kBrickSide / kRegionSide;
 constexpr int kRegionsPerLeaf = kRegionsPerAxis * kRegionsPerAxis * kRegionsPerAxis;
-static_assert(kRegionsPerLeaf <= 8, "Medium::litRegions holds a leaf's regions in a byte");
+// Region i of a leaf: its low voxel's offset in the leaf.
+inline std::array<int, 3> regionOffset(int i) {
+  return {kRegionSide * (i % kRegionsPerAxis), kRegionSide * (i / kRegionsPerAxis % kRegionsPerAxis),
+          kRegionSide * (i / (kRegionsPerAxis * kRegionsPerAxis))};
+}
+// The volume's grid of regions: regions per axis.
+inline std::array<int64_t, 3> regionGrid(const BrickPool& pool) {
+  return {pool.leafDims[0] * kRegionsPerAxis, pool.leafDims[1] * kRegionsPerAxis, pool.leafDims[2] * kRegionsPerAxis};
+}
 
 struct Medium {
   const BrickPool* pool = nullptr;
@@ -44,8 +52,8 @@ struct Medium {
   std::vector<uint64_t> visibleCells;
   // Per region, the box of its points in visible cells (regionBounds): tracking runs only there.
   std::vector<uint32_t> regionBox;
-  std::vector<uint8_t> litRegions;  // per leaf, bit i set where region i has a majorant > 0
-  // Over the volume's grid of regions (leafDims * kRegionsPerAxis, x fastest), regionDistances.
+  // Over the volume's grid of regions (regionGrid, x fastest), regionDistances: 0 where a region
+  // has a majorant > 0.
   std::vector<uint8_t> regionDistance;
   // Index space: the box around the regions' boxes (regionBox), within the volume's box (outside
   // it nothing is visible); empty (lo > hi) if there is none.

@@ -17,15 +17,10 @@ void visibleBox(Medium& m) {
   m.visibleHi = {-INFINITY, -INFINITY, -INFINITY};
   for (size_t region = 0; region < m.regionBox.size(); ++region) {
     if (m.regionBox[region] == kNoRegionBox) continue;
-    const size_t i = region % kRegionsPerLeaf;
-    const std::array<size_t, 3> r{i % kRegionsPerAxis, i / kRegionsPerAxis % kRegionsPerAxis,
-                                  i / (kRegionsPerAxis * kRegionsPerAxis)};
-    const std::array<int32_t, 3>& origin = pool.leaves[region / kRegionsPerLeaf].origin;
+    const std::array<int, 3> r = regionOffset(int(region % kRegionsPerLeaf));
+    const std::array<int32_t, 3>& o = pool.leaves[region / kRegionsPerLeaf].origin;
     Vec3 lo, hi;
-    regionBoxBounds(m.regionBox[region],
-                    {origin[0] + int64_t(kRegionSide * r[0]), origin[1] + int64_t(kRegionSide * r[1]),
-                     origin[2] + int64_t(kRegionSide * r[2])},
-                    lo, hi);
+    regionBoxBounds(m.regionBox[region], {o[0] + r[0], o[1] + r[1], o[2] + r[2]}, lo, hi);
     for (int a = 0; a < 3; ++a) {
       m.visibleLo[a] = std::min(m.visibleLo[a], std::max(lo[a], -0.5));
       m.visibleHi[a] = std::max(m.visibleHi[a], std::min(hi[a], double(pool.dims[a]) - 0.5));
@@ -58,9 +53,6 @@ Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunct
   m.majorant = std::move(regions.majorant);
   m.regionBox = std::move(regions.box);
   for (float& x : m.majorant) x = float(x * m.perWorldUnit);
-  m.litRegions.assign(m.pool->leaves.size(), 0);
-  for (size_t region = 0; region < m.majorant.size(); ++region)
-    if (m.majorant[region] > 0) m.litRegions[region / kRegionsPerLeaf] |= uint8_t(1u << (region % kRegionsPerLeaf));
   m.regionDistance = regionDistances(*m.pool, m.majorant);
   visibleBox(m);
   return m;

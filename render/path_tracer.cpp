@@ -56,8 +56,7 @@ inline void slabs(const TrackRay& r, const Vec3& lo, const Vec3& hi, double& a, 
 template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& piece) {
   const double t0 = r.t0, t1 = r.t1;
   const BrickPool& pool = *s.medium.pool;
-  const std::array<int64_t, 3> n{pool.leafDims[0] * kRegionsPerAxis, pool.leafDims[1] * kRegionsPerAxis,
-                                 pool.leafDims[2] * kRegionsPerAxis};
+  const std::array<int64_t, 3> n = regionGrid(pool);
   const Vec3 p = pointAt(r, t0);
   std::array<int64_t, 3> c;
   for (int a = 0; a < 3; ++a) c[a] = std::clamp(int64_t(std::floor((p[a] + 0.5) / kRegionSide)), int64_t{0}, n[a] - 1);
@@ -66,14 +65,12 @@ template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& p
     if (r.d[a] < 0 && c[a] > 0) return (double(kRegionSide * c[a]) - 0.5 - r.org[a]) / r.d[a];
     return double(INFINITY);
   };
-  // Region c's piece [from, to), clipped to its box, to piece with its majorant; false if piece
-  // stops the walk.
+  // Region c's piece [from, to), clipped to its box, to piece with its majorant (c has one, so its
+  // leaf is in the pool); false if piece stops the walk.
   auto visit = [&](double from, double to) {
     const int32_t leaf = pool.leafIndex[c[0] / kRegionsPerAxis +
                                         pool.leafDims[0] * (c[1] / kRegionsPerAxis + pool.leafDims[1] * (c[2] / kRegionsPerAxis))];
-    if (leaf < 0) return true;
     const int64_t i = c[0] % kRegionsPerAxis + kRegionsPerAxis * (c[1] % kRegionsPerAxis + kRegionsPerAxis * (c[2] % kRegionsPerAxis));
-    if (!(s.medium.litRegions[size_t(leaf)] >> i & 1)) return true;
     const size_t region = size_t(leaf) * kRegionsPerLeaf + size_t(i);
     Vec3 lo, hi;
     regionBoxBounds(s.medium.regionBox[region], {kRegionSide * c[0], kRegionSide * c[1], kRegionSide * c[2]}, lo, hi);
@@ -105,14 +102,15 @@ template <class F> bool walkRegions(const PathScene& s, const TrackRay& r, F&& p
   double t = t0;
   std::array<double, 3> out{leave(0), leave(1), leave(2)};  // only the axis stepped along changes
   for (int64_t steps = n[0] + n[1] + n[2] + 3; steps-- > 0 && t < t1;) {
-    if (const int k = s.medium.regionDistance[size_t(c[0] + n[0] * (c[1] + n[1] * c[2]))]; k >= 2) {
+    const int k = s.medium.regionDistance[size_t(c[0] + n[0] * (c[1] + n[1] * c[2]))];
+    if (k >= 2) {
       if (!skip(k, t)) break;
       out = {leave(0), leave(1), leave(2)};
       continue;
     }
     const int a = int(std::min_element(out.begin(), out.end()) - out.begin());
     const double end = std::min(out[a], t1);
-    if (end > t && !visit(t, end)) return false;
+    if (k == 0 && end > t && !visit(t, end)) return false;
     t = std::max(t, end);
     if (!(out[a] < t1)) break;
     c[a] += r.d[a] > 0 ? 1 : -1;

@@ -83,8 +83,7 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
     };
     // Each region's distance to the nearest with a majorant, against a search of them all.
     const std::vector<uint8_t> distance = regionDistances(pool, m.majorant);
-    const std::array<int64_t, 3> grid{pool.leafDims[0] * kRegionsPerAxis, pool.leafDims[1] * kRegionsPerAxis,
-                                   pool.leafDims[2] * kRegionsPerAxis};
+    const std::array<int64_t, 3> grid = regionGrid(pool);
     std::vector<std::array<int64_t, 3>> withMajorant;
     for (size_t region = 0; region < m.majorant.size(); ++region)
       if (m.majorant[region] > 0) {
