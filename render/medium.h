@@ -46,11 +46,11 @@ struct Medium {
   const std::vector<TransferTable>* tables = nullptr;     // opacity per voxel (step ratio 1)
   std::vector<float> g, emission;                         // per table (TransferFunction::g, emission)
   double perWorldUnit = 1;    // extinction per world unit over extinctionPerVoxel: density scale / voxel length
-  std::vector<float> majorant;  // per region, per world unit (regionBounds)
-  // VisibleSpace::voxelCellBits for `tables` (with exact boundaries, mixed leaves' too:
-  // clearMixedLeafCells): a point in a clear cell has no extinction, its value unread. Empty: none.
+  std::vector<float> majorant;  // per region, per world unit (mediumBounds)
+  // Per leaf, kUniformWords words of bits over its voxel cells (mediumBounds): a point in a clear
+  // cell has no extinction, its value unread. Empty: every cell may be visible.
   std::vector<uint64_t> visibleCells;
-  // Per region, the box of its points in visible cells (regionBounds): tracking runs only there.
+  // Per region, the box of its points in visible cells (mediumBounds): tracking runs only there.
   std::vector<uint32_t> regionBox;
   // Over the volume's grid of regions (regionGrid, x fastest), regionDistances: 0 where a region
   // has a majorant > 0.
@@ -91,20 +91,24 @@ struct MediumPoint {
 // At index-space point p.
 MediumPoint mediumAt(const Medium& medium, const Vec3& p);
 
-// Per region, the most extinction per voxel (extinctionPerVoxel) a point whose nearest voxel lies
-// in it can take, and the box of such points in visible cells (`visibleCells`, as
-// Medium::visibleCells): over the range of the values at the corners of those cells (every value
-// interpolated there lies in it), the greatest opacity of the tables its points can take: its
-// leaf's one table, or with the nearest-voxel rule its voxels' tables, or with exact boundaries
-// (`hierarchy`; its rule picks a segment on the tree path between two corners' segments) the
-// tables of the segments on the paths between its cells' corners'. 0 and kNoRegionBox where no
-// cell is visible or the tables are transparent over the range.
-struct RegionBounds {
+// What tracking needs to know of each leaf, in one pass over its voxel cells. A point of a voxel
+// cell has its value in the range of the cell's eight, and takes a table the scene's rule allows
+// there: the leaf's one table; with the nearest-voxel rule a corner's; with exact boundaries
+// (`hierarchy`, `uniformCorners` from uniformCornerCells) the cell's one table where it is
+// uniform, the child's above (or below) the node where the corners hold a segment and its parent
+// and the parent's on the other side, else a table of the segments on the tree paths between its
+// corners'. `visibleCells` (as Medium's): set where one of those tables is not transparent over
+// the values it can have there. Per region, `majorant`: the most extinction per voxel
+// (extinctionPerVoxel) of its points, the greatest opacity of each such table over the values it
+// can have in the region's visible cells; `box`: the box of those cells (0 and kNoRegionBox where
+// there are none).
+struct MediumBounds {
+  std::vector<uint64_t> visibleCells;
   std::vector<float> majorant;
   std::vector<uint32_t> box;
 };
-RegionBounds regionBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
+MediumBounds mediumBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegment,
                           const std::vector<uint32_t>& tableOfLeaf, const std::vector<TransferTable>& tables,
-                          const SegmentHierarchy* hierarchy, const std::vector<uint64_t>& visibleCells);
+                          const SegmentHierarchy* hierarchy, const std::vector<uint64_t>* uniformCorners);
 
 }  // namespace topovol

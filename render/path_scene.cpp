@@ -4,7 +4,6 @@
 
 #include "render/path_sampling.h"
 #include "render/path_tracer.h"
-#include "render/visible_cells.h"
 
 namespace topovol {
 
@@ -46,12 +45,10 @@ Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunct
   m.uniformCorners = march.uniformCorners;
   m.tables = &tables;
   m.perWorldUnit = perWorldUnit;
-  m.visibleCells = visibleSpace(*m.pool, *m.tableOfLeaf, {}, tables).voxelCellBits;
-  if (m.hierarchy)
-    clearMixedLeafCells(*m.pool, *m.tableOfLeaf, *m.uniformCorners, *m.tableOfSegment, tables, m.visibleCells);
-  RegionBounds regions = regionBounds(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy, m.visibleCells);
-  m.majorant = std::move(regions.majorant);
-  m.regionBox = std::move(regions.box);
+  MediumBounds bounds = mediumBounds(*m.pool, *m.tableOfSegment, *m.tableOfLeaf, tables, m.hierarchy, m.uniformCorners);
+  m.visibleCells = std::move(bounds.visibleCells);
+  m.majorant = std::move(bounds.majorant);
+  m.regionBox = std::move(bounds.box);
   for (float& x : m.majorant) x = float(x * m.perWorldUnit);
   m.regionDistance = regionDistances(*m.pool, m.majorant);
   visibleBox(m);

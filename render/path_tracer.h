@@ -56,7 +56,7 @@ std::array<float, 3> tracePath(const PathScene& scene, const Vec3& eye, const Ve
 // The medium over what the marcher reads (`march`: the pool, the boundary rule, the leaves'
 // tables), with tables for `functions` (by table index, as march.tables) over the values
 // [lo, hi] made into `tables`, which it points at; extinction per world unit = perWorldUnit times
-// extinctionPerVoxel. Majorants: regionBounds, scaled so. Its cost is a pass over the leaves, so
+// extinctionPerVoxel. Majorants: mediumBounds, scaled so. Its cost is a pass over the leaves, so
 // the renderer remakes it only when the transfer functions, segments or density change.
 Medium pathMedium(const MarchScene& march, const std::vector<const TransferFunction*>& functions, double lo,
                   double hi, double perWorldUnit, std::vector<TransferTable>& tables);

@@ -1,7 +1,8 @@
 // The path tracer's majorants: each region's bounds the extinction at every point whose nearest
 // voxel lies in it, and its box holds every visible one, under both boundary rules, with some
 // segments hidden; regions of a leaf that only hidden segments can reach have none, though the leaf
-// holds a shown segment; and the voxel cells' bits change no point.
+// holds a shown segment; and the voxel cells' bits change no point, also either side of a node
+// where a shown segment rises from a hidden one.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -27,24 +28,34 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
   REQUIRE(segments > 8);
   const SegmentHierarchy hierarchy = segmentHierarchy(seg.segmentation);
   const auto range = valueRange(v);
-  // Narrow tents at two of the field's quantiles, whose greatest opacity over a range depends on
-  // every value in it.
-  std::vector<float> sorted(v.data<float>(), v.data<float>() + v.voxelCount());
-  std::sort(sorted.begin(), sorted.end());
-  auto tent = [&](double quantile) {
-    TransferFunction tf = ramp(range[0], range[1], 1);
-    const double width = 0.02 * (range[1] - range[0]), peak = sorted[size_t(quantile * double(sorted.size()))];
-    tf.opacity = {{peak - width, 0}, {peak, 1}, {peak + width, 0}};
-    return TransferTable(tf, range[0], range[1], 1);
-  };
-  const std::vector<TransferTable> tables{tent(0.6), tent(0.95)};
   // Shown: the thin segments (under 8 voxels, some with none: the exact rule gives them to points
   // between voxels of their neighbours in the tree) and two in three others, alternating between
-  // the two tables.
+  // two tables.
   std::vector<int64_t> voxels(segments, 0);
   for (const uint32_t s : seg.segmentation.voxelSegment) ++voxels[s];
   std::vector<uint32_t> tableOfSegment(segments);
   for (uint32_t s = 0; s < segments; ++s) tableOfSegment[s] = voxels[s] < 8 || s % 3 != 0 ? s % 2 : kNoTable;
+  // Narrow tents, whose greatest opacity over a range depends on every value in it: one at a
+  // quantile of the field, one just above the node where the largest shown segment of the other
+  // table rises from a hidden parent, so that next to that node only points above it can be seen.
+  uint32_t above = kNoSegment;
+  for (uint32_t s = 0; s < segments; ++s) {
+    const uint32_t parent = hierarchy.parent[s];
+    if (tableOfSegment[s] == 1 && parent != kNoParent && tableOfSegment[parent] == kNoTable &&
+        hierarchy.range[s][0] >= hierarchy.saddle[s] && (above == kNoSegment || voxels[s] > voxels[above]))
+      above = s;
+  }
+  REQUIRE(above != kNoSegment);
+  std::vector<float> sorted(v.data<float>(), v.data<float>() + v.voxelCount());
+  std::sort(sorted.begin(), sorted.end());
+  const double width = 0.02 * (range[1] - range[0]);
+  auto tent = [&](double from) {
+    TransferFunction tf = ramp(range[0], range[1], 1);
+    tf.opacity = {{from, 0}, {from + width, 1}, {from + 2 * width, 0}};
+    return TransferTable(tf, range[0], range[1], 1);
+  };
+  const std::vector<TransferTable> tables{tent(sorted[size_t(0.6 * double(sorted.size()))] - width),
+                                          tent(hierarchy.saddle[above] + 0.1 * width)};
   std::vector<char> shown(segments);
   for (uint32_t s = 0; s < segments; ++s) shown[s] = tableOfSegment[s] != kNoTable;
   for (const bool exact : {false, true}) {
@@ -61,11 +72,10 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
     m.hierarchy = exact ? &hierarchy : nullptr;
     m.uniformCorners = &uniform;
     m.tables = &tables;
-    m.visibleCells = visibleSpace(pool, tableOfLeaf, {}, tables).voxelCellBits;
-    if (exact) clearMixedLeafCells(pool, tableOfLeaf, uniform, tableOfSegment, tables, m.visibleCells);
-    RegionBounds regions = regionBounds(pool, tableOfSegment, tableOfLeaf, tables, m.hierarchy, m.visibleCells);
-    m.majorant = std::move(regions.majorant);
-    m.regionBox = std::move(regions.box);
+    MediumBounds bounds = mediumBounds(pool, tableOfSegment, tableOfLeaf, tables, m.hierarchy, &uniform);
+    m.visibleCells = std::move(bounds.visibleCells);
+    m.majorant = std::move(bounds.majorant);
+    m.regionBox = std::move(bounds.box);
     REQUIRE(m.majorant.size() == pool.leaves.size() * kRegionsPerLeaf);
     // Regions with no majorant in leaves with one: what finer regions than leaves are for.
     int emptyInLit = 0, lit = 0;
@@ -106,24 +116,34 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
         }
     CHECK(seen[0] > 0);
     CHECK(seen[2] + seen[3] > 0);  // (regions a walk skips from)
-    // The cells' bits skip reading points without changing what a point holds; in mixed leaves
-    // too with exact boundaries (clearMixedLeafCells), where some are clear.
+    // The cells' bits skip reading points without changing what a point holds, in cells of one
+    // table and, with exact boundaries, in cells whose corners hold a segment and its parent,
+    // clear where the side of their node a shown one takes is transparent (mediumBounds).
     Medium unskipped = m;
     unskipped.visibleCells.clear();
-    int clearInMixed = 0;
-    if (exact)
-      for (size_t leaf = 0; leaf < pool.leaves.size(); ++leaf)
-        for (int i = 0; i < kVoxelCells; ++i) clearInMixed += !(m.visibleCells[leaf * kUniformWords + size_t(i >> 6)] >> (i & 63) & 1);
-    if (exact) CHECK(clearInMixed > 0);
+    int clear = 0, clearAtNode = 0;
+    std::vector<Box3> nodeCells;  // cells whose corners hold a segment and its parent of another table
+    for (size_t leaf = 0; leaf < pool.leaves.size(); ++leaf)
+      for (int i = 0; i < kVoxelCells; ++i) {
+        clear += !(m.visibleCells[leaf * kUniformWords + size_t(i >> 6)] >> (i & 63) & 1);
+        if (!exact) continue;
+        const std::array<int, 3> corner{i % kCornerCells, i / kCornerCells % kCornerCells, i / (kCornerCells * kCornerCells)};
+        CellPosition at{i, corner, {corner[0] + pool.border - 1, corner[1] + pool.border - 1, corner[2] + pool.border - 1}, {}};
+        CellRule rule;
+        makeCellRule(pool, hierarchy, uniform.data(), uint32_t(leaf), pool.values.data() + leaf * size_t(pool.blockSize()), at, rule);
+        if (rule.kind != CellRule::Kind::Node || tableOfSegment[rule.segment] == tableOfSegment[rule.other]) continue;
+        nodeCells.push_back(cornerCellBox(pool.leaves[leaf].origin, corner[0], corner[1], corner[2]));
+        clearAtNode += !(m.visibleCells[leaf * kUniformWords + size_t(i >> 6)] >> (i & 63) & 1);
+      }
+    CHECK(clear > 0);
+    if (exact) CHECK(clearAtNode > 0);
     int visible = 0;
-    for (int n = 0; n < 300000; ++n) {
-      Vec3 p;
-      for (int a = 0; a < 3; ++a) p[a] = -0.5 + uniformDraw() * double(v.dims[a]);
+    auto check = [&](const Vec3& p) {
       const MediumPoint at = mediumAt(m, p), read = mediumAt(unskipped, p);
       if (at.sigma != read.sigma || at.table != read.table)
         FAIL("a cell's bit changes the point at " << p[0] << ", " << p[1] << ", " << p[2] << ": " << at.sigma
                                                   << " against " << read.sigma);
-      if (!(at.sigma > 0)) continue;
+      if (!(at.sigma > 0)) return;
       ++visible;
       const std::array<int64_t, 3> voxel = nearestVoxel(pool, p);
       const int32_t leaf = leafOf(pool, voxel);
@@ -142,7 +162,21 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
       for (int a = 0; a < 3; ++a)
         if (!(p[a] >= lo[a] && p[a] <= hi[a]))
           FAIL("a visible point at " << p[0] << ", " << p[1] << ", " << p[2] << " outside its region's box on axis " << a);
+    };
+    for (int n = 0; n < 300000; ++n) {
+      Vec3 p;
+      for (int a = 0; a < 3; ++a) p[a] = -0.5 + uniformDraw() * double(v.dims[a]);
+      check(p);
     }
+    // And points in cells at a node, either side of its isosurface.
+    INFO(nodeCells.size() << " cells at a node");
+    for (size_t c = 0; c < nodeCells.size(); c += 1 + nodeCells.size() / 4000)
+      for (int n = 0; n < 64; ++n) {
+        Vec3 p;
+        for (int a = 0; a < 3; ++a)
+          p[a] = std::clamp(double(nodeCells[c].lo[a]) + uniformDraw(), -0.5, double(v.dims[a]) - 0.5);
+        check(p);
+      }
     INFO(visible << " visible points");
     CHECK(visible > 1000);
   }
