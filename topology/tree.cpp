@@ -7,44 +7,59 @@
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
-#include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace topovol {
 
 namespace {
 
-// Per-arc voxel statistics, z-slabs in parallel (min, max and counts do not depend on the order).
-template <class T> void computeArcStats(Tree& tree, const T* values, const Dims& d) {
-  using Stats = std::vector<RegionStats>;
-  tbb::combinable<Stats> partial([&] { return Stats(tree.arcs.size()); });
-  {
-    tbb::parallel_for(tbb::blocked_range<int32_t>(0, static_cast<int32_t>(d[2])), [&](const auto& zs) {
-      Stats& stats = partial.local();
-      for (int32_t z = zs.begin(); z < zs.end(); ++z) {
-        int64_t v = z * d[0] * d[1];
-        for (int32_t y = 0; y < d[1]; ++y)
-          for (int32_t x = 0; x < d[0]; ++x, ++v) {
-            RegionStats& s = stats[tree.vertexArc[v]];
-            const double value = static_cast<double>(values[v]);
-            const std::array<int32_t, 3> p{x, y, z};
-            if (s.voxelCount++ == 0) {
-              s.valueMin = s.valueMax = value;
-              s.bboxMin = s.bboxMax = p;
-              continue;
-            }
-            s.valueMin = std::min(s.valueMin, value);
-            s.valueMax = std::max(s.valueMax, value);
-            for (int a = 0; a < 3; ++a) {
-              s.bboxMin[a] = std::min(s.bboxMin[a], p[a]);
-              s.bboxMax[a] = std::max(s.bboxMax[a], p[a]);
-            }
-          }
+// Adds the voxels of layers [z0, z1) to their arcs' statistics, statsOf(arc).
+template <class T, class StatsOf>
+void addLayerStats(const Tree& tree, const T* values, const Dims& d, int32_t z0, int32_t z1, StatsOf&& statsOf) {
+  for (int32_t z = z0; z < z1; ++z) {
+    int64_t v = z * d[0] * d[1];
+    for (int32_t y = 0; y < d[1]; ++y)
+      for (int32_t x = 0; x < d[0]; ++x, ++v) {
+        RegionStats& s = statsOf(tree.vertexArc[v]);
+        const double value = static_cast<double>(values[v]);
+        const std::array<int32_t, 3> p{x, y, z};
+        if (s.voxelCount++ == 0) {
+          s.valueMin = s.valueMax = value;
+          s.bboxMin = s.bboxMax = p;
+          continue;
+        }
+        s.valueMin = std::min(s.valueMin, value);
+        s.valueMax = std::max(s.valueMax, value);
+        for (int a = 0; a < 3; ++a) {
+          s.bboxMin[a] = std::min(s.bboxMin[a], p[a]);
+          s.bboxMax[a] = std::max(s.bboxMax[a], p[a]);
+        }
       }
-    });
   }
-  partial.combine_each([&](const Stats& stats) {
-    for (std::size_t a = 0; a < stats.size(); ++a) tree.arcs[a].stats.add(stats[a]);
+}
+
+// The most bytes a voxel the copies of the arcs' statistics may take: a noisy field has an arc
+// every ten voxels or so, and a copy for each of 64 threads would take 300 bytes a voxel.
+constexpr double kStatsCopyBytesPerVoxel = 4;
+
+// Per-arc voxel statistics, z-chunks in parallel, the first into the arcs and each other into a
+// copy added after (min, max and counts do not depend on the order): a chunk a thread, but only as
+// many copies as kStatsCopyBytesPerVoxel allows.
+template <class T> void computeArcStats(Tree& tree, const T* values, const Dims& d) {
+  const double voxels = double(d[0]) * double(d[1]) * double(d[2]);
+  const double allowed = kStatsCopyBytesPerVoxel * voxels / (double(sizeof(RegionStats)) * double(tree.arcs.size()));
+  const int chunks = int(std::min({std::floor(allowed) + 1, double(tbb::this_task_arena::max_concurrency()), double(d[2])}));
+  std::vector<std::vector<RegionStats>> copies(size_t(chunks - 1));
+  tbb::parallel_for(0, chunks, [&](int c) {
+    const auto z0 = int32_t(d[2] * c / chunks), z1 = int32_t(d[2] * (c + 1) / chunks);
+    if (c == 0) return addLayerStats(tree, values, d, z0, z1, [&](int32_t a) -> RegionStats& { return tree.arcs[a].stats; });
+    std::vector<RegionStats>& mine = copies[size_t(c - 1)];
+    mine.resize(tree.arcs.size());
+    addLayerStats(tree, values, d, z0, z1, [&](int32_t a) -> RegionStats& { return mine[size_t(a)]; });
+  });
+  tbb::parallel_for(size_t{0}, tree.arcs.size(), [&](size_t a) {
+    for (const auto& copy : copies) tree.arcs[a].stats.add(copy[a]);
   });
 }
 

@@ -130,19 +130,27 @@ inline void checkTree(const Volume& volume, const Tree& tree, MeshConvention con
     if (k > 0) CHECK(tree.nodes[k - 1].value <= tree.nodes[k].value);
     CHECK(std::isfinite(tree.nodes[k].value));
   }
-  std::vector<int64_t> count(tree.arcs.size(), 0);
+  // Each arc's statistics, voxel by voxel.
+  std::vector<RegionStats> stats(tree.arcs.size());
   for (int64_t v = 0; v < n; ++v) {
     const int32_t a = tree.vertexArc[v];
     REQUIRE(a >= 0);
     REQUIRE(a < static_cast<int32_t>(tree.arcs.size()));
-    ++count[a];
     const double value = volume.valueAt(v);
     CHECK(value >= tree.nodes[tree.arcs[a].lowerNode].value);
     CHECK(value <= tree.nodes[tree.arcs[a].upperNode].value);
+    const Dims& d = volume.dims;
+    const std::array<int32_t, 3> p{int32_t(v % d[0]), int32_t(v / d[0] % d[1]), int32_t(v / (d[0] * d[1]))};
+    stats[a].add({1, value, value, p, p});
   }
+  int wrongStats = 0;
   for (std::size_t a = 0; a < tree.arcs.size(); ++a) {
-    CHECK(count[a] == tree.arcs[a].stats.voxelCount);
+    const RegionStats &want = stats[a], &got = tree.arcs[a].stats;
+    wrongStats += got.voxelCount != want.voxelCount ||
+                  (want.voxelCount > 0 && (got.valueMin != want.valueMin || got.valueMax != want.valueMax ||
+                                           got.bboxMin != want.bboxMin || got.bboxMax != want.bboxMax));
   }
+  CHECK(wrongStats == 0);
   if (tree.type != TreeType::Contour)
     checkSubtreesConnected(volume.dims, tree.type, tree.vertexArc, arcEnds(tree), convention);
 }

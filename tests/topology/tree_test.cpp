@@ -4,6 +4,8 @@
 
 #include <map>
 
+#include <tbb/task_arena.h>
+
 #include "tests/support/test_volumes.h"
 #include "tests/support/tree_checks.h"
 #include "topology/input/generate.h"
@@ -138,6 +140,24 @@ TEST_CASE("random volumes with many ties keep every invariant", "[topology]") {
     CHECK(static_cast<int>(join.pairs.size()) + 1 == typeCounts(join.tree)[NodeType::Minimum]);
     CHECK(static_cast<int>(split.pairs.size()) + 1 == typeCounts(split.tree)[NodeType::Maximum]);
     CHECK(contour.pairs.size() == join.pairs.size() + split.pairs.size() + 1);
+  }
+}
+
+TEST_CASE("arc statistics are every voxel's, for any thread count, with few arcs or many", "[topology]") {
+  GenerateRecipe few, many;  // (each thread's chunk with a copy of them all; one chunk, the copies too many)
+  few.name = "gaussians";
+  few.dims = many.dims = {64, 48, 40};
+  many.name = "noise";
+  many.levels = 256;
+  few.seed = many.seed = 5;
+  for (const GenerateRecipe& r : {few, many}) {
+    const Volume v = generateVolume(r);
+    for (const int threads : {1, 2, 3, 7}) {
+      INFO(r.name << ", " << threads << " threads");
+      const Topology t = tbb::task_arena(threads).execute([&] { return computeTopology(v, TreeType::Contour); });
+      CHECK((r.name == "noise" ? t.tree.arcs.size() > 8192 : t.tree.arcs.size() < 1000));
+      checkTree(v, t.tree);
+    }
   }
 }
 
