@@ -21,7 +21,7 @@ function(room_tests name library)
   catch_discover_tests(${name}_tests EXTRA_ARGS -w NoTests)
 endfunction()
 
-room_tests(base topovol_base base/atomic_file_test.cpp base/progress_test.cpp)
+room_tests(base topovol_base base/atomic_file_test.cpp base/large_vector_test.cpp base/progress_test.cpp)
 room_tests(input topovol_input input/file_pieces_test.cpp input/raw_io_test.cpp input/vdb_header_test.cpp input/vdb_volume_test.cpp)
 target_link_libraries(input_tests PRIVATE OpenVDB::openvdb)  # to write the files it reads
 room_tests(topology topovol_topology

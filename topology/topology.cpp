@@ -8,6 +8,7 @@
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
+#include "topology/base/large_vector.h"
 #include "topology/contour_tree.h"
 #include "topology/interpolant_mesh.h"
 #include "topology/merge_tree.h"
@@ -15,6 +16,10 @@
 namespace topovol {
 
 namespace {
+// Free per-voxel blocks kept between stages: each later stage reuses a few arrays of the sizes
+// the sweeps and the merge freed; more would only stay resident.
+constexpr std::size_t kKeptBlocksOfASize = 1;
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -57,6 +62,7 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
     progress.begin("merging the join and split trees");
     ContourTreeArcs contour = merge(std::move(join), std::move(split));
     t.times.merge = secondsSince(start);
+    trimCachedBlocks(kKeptBlocksOfASize);
     progress.begin("building the arcs");
     start = Clock::now();
     t.tree = build(std::move(contour.vertexArc), contour.arcs);
@@ -66,6 +72,7 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
     t.tree = build(std::move(tree.vertexArc), tree.arcs);
   }
   t.times.build = secondsSince(start);
+  trimCachedBlocks(kKeptBlocksOfASize);
 }
 
 }  // namespace
@@ -128,6 +135,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
   start = Clock::now();
   t.pruning = pruningSequence(t.tree);
   t.times.pruning = secondsSince(start);
+  trimCachedBlocks(kKeptBlocksOfASize);
   return t;
 }
 

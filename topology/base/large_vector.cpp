@@ -50,6 +50,19 @@ void freeLargeBlock(void* block, std::size_t bytes) {
   c.free.emplace(rounded(bytes), block);
 }
 
+void trimCachedBlocks(std::size_t keepOfASize) {
+  BlockCache& c = cache();
+  std::lock_guard lock(c.mutex);
+  for (auto it = c.free.begin(); it != c.free.end();) {
+    if (c.free.count(it->first) > keepOfASize) {
+      std::free(it->second);
+      it = c.free.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void releaseCachedBlocks() {
   BlockCache& c = cache();
   std::lock_guard lock(c.mutex);

@@ -17,6 +17,9 @@ void* allocateLargeBlock(std::size_t bytes);
 void freeLargeBlock(void* block, std::size_t bytes);
 // Returns every cached free block to the system; call after a pipeline's last stage.
 void releaseCachedBlocks();
+// Returns the cached free blocks to the system but `keepOfASize` of each size: between stages of
+// a pipeline, where the next reuses a few arrays and every block kept is resident memory.
+void trimCachedBlocks(std::size_t keepOfASize);
 
 template <class T> struct HugePageAllocator {
   using value_type = T;
