@@ -103,7 +103,8 @@ void leafBounds(const BrickPool& pool, const std::vector<uint32_t>& tableOfSegme
         if (one != kMixedLeaf)
           add(one, lo, hi);
         else
-          mixedCellTables(pool, tableOfSegment, h, uniform, leaf, block, {x, y, z}, lo, hi, tables.size(), segments, add);
+          mixedCellTables(pool, tableOfSegment, h, uniform, leaf, block, {x, y, z}, lo, hi, tables.size(), segments,
+                          add);
         if (first[size_t(i)] != visible.size()) bits[i >> 6] |= uint64_t{1} << (i & 63);
       }
   first[kVoxelCells] = uint32_t(visible.size());

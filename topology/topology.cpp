@@ -8,7 +8,7 @@
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
-#include "topology/base/large_vector.h"
+#include "topology/base/base.h"
 #include "topology/contour_tree.h"
 #include "topology/interpolant_mesh.h"
 #include "topology/merge_tree.h"

@@ -49,11 +49,13 @@ constexpr double kStatsCopyBytesPerVoxel = 4;
 template <class T> void computeArcStats(Tree& tree, const T* values, const Dims& d) {
   const double voxels = double(d[0]) * double(d[1]) * double(d[2]);
   const double allowed = kStatsCopyBytesPerVoxel * voxels / (double(sizeof(RegionStats)) * double(tree.arcs.size()));
-  const int chunks = int(std::min({std::floor(allowed) + 1, double(tbb::this_task_arena::max_concurrency()), double(d[2])}));
+  const double threads = tbb::this_task_arena::max_concurrency();
+  const int chunks = int(std::min({std::floor(allowed) + 1, threads, double(d[2])}));
   std::vector<std::vector<RegionStats>> copies(size_t(chunks - 1));
   tbb::parallel_for(0, chunks, [&](int c) {
     const auto z0 = int32_t(d[2] * c / chunks), z1 = int32_t(d[2] * (c + 1) / chunks);
-    if (c == 0) return addLayerStats(tree, values, d, z0, z1, [&](int32_t a) -> RegionStats& { return tree.arcs[a].stats; });
+    if (c == 0)
+      return addLayerStats(tree, values, d, z0, z1, [&](int32_t a) -> RegionStats& { return tree.arcs[a].stats; });
     std::vector<RegionStats>& mine = copies[size_t(c - 1)];
     mine.resize(tree.arcs.size());
     addLayerStats(tree, values, d, z0, z1, [&](int32_t a) -> RegionStats& { return mine[size_t(a)]; });
