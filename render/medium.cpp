@@ -62,12 +62,8 @@ void mixedCellTables(const BrickPool& pool, const std::vector<uint32_t>& tableOf
     }
     return;
   }
-  CellPosition at;
-  at.corner = cell;
-  for (int a = 0; a < 3; ++a) at.at[a] = cell[a] + pool.border - 1;
-  at.cell = cell[0] + kCornerCells * (cell[1] + kCornerCells * cell[2]);
   CellRule rule;
-  makeCellRule(pool, *h, uniform, uint32_t(leaf), block, at, rule);
+  makeCellRule(pool, *h, uniform, uint32_t(leaf), block, cornerCellPosition(pool, cell), rule);
   if (rule.kind == CellRule::Kind::One) return add(tableOf(tableOfSegment, rule.segment), lo, hi);
   if (rule.kind == CellRule::Kind::Node) {  // the child above its node, or below it
     const float node = rule.node;

@@ -164,6 +164,13 @@ inline CellPosition cellPosition(const BrickPool& pool, const std::array<float, 
   return out;
 }
 
+// Voxel cell `corner` of a leaf (its index per axis) as cellPosition gives it (u left at 0).
+inline CellPosition cornerCellPosition(const BrickPool& pool, const std::array<int, 3>& corner) {
+  const int first = pool.border - 1;  // the block index of voxel cell 0
+  return {corner[0] + kCornerCells * (corner[1] + kCornerCells * corner[2]), corner,
+          {corner[0] + first, corner[1] + first, corner[2] + first}, {0, 0, 0}};
+}
+
 // The segment of corner 0 of voxel cell `corner` of a leaf (its index per axis in the corner-label
 // block): where the cell is uniform (uniformCornerCells), it stands for the cell's one table.
 inline uint32_t firstCornerSegment(const BrickPool& pool, uint32_t leaf, const std::array<int, 3>& corner) {

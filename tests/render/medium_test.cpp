@@ -128,9 +128,9 @@ TEST_CASE("a region's majorant bounds the extinction wherever its points' neares
         clear += !(m.visibleCells[leaf * kUniformWords + size_t(i >> 6)] >> (i & 63) & 1);
         if (!exact) continue;
         const std::array<int, 3> corner{i % kCornerCells, i / kCornerCells % kCornerCells, i / (kCornerCells * kCornerCells)};
-        CellPosition at{i, corner, {corner[0] + pool.border - 1, corner[1] + pool.border - 1, corner[2] + pool.border - 1}, {}};
         CellRule rule;
-        makeCellRule(pool, hierarchy, uniform.data(), uint32_t(leaf), pool.values.data() + leaf * size_t(pool.blockSize()), at, rule);
+        makeCellRule(pool, hierarchy, uniform.data(), uint32_t(leaf), pool.values.data() + leaf * size_t(pool.blockSize()),
+                     cornerCellPosition(pool, corner), rule);
         if (rule.kind != CellRule::Kind::Node || tableOfSegment[rule.segment] == tableOfSegment[rule.other]) continue;
         nodeCells.push_back(cornerCellBox(pool.leaves[leaf].origin, corner[0], corner[1], corner[2]));
         clearAtNode += !(m.visibleCells[leaf * kUniformWords + size_t(i >> 6)] >> (i & 63) & 1);
