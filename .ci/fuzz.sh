@@ -3,17 +3,18 @@
 # under AddressSanitizer and UndefinedBehaviorSanitizer in build-fuzz/, seeds each from the bundled
 # scenes, the shared volumes' names and small files made here, and runs each for SECONDS (default
 # 60) or, with RUNS, for that many executions. A finding is written to build-fuzz/findings/ and
-# makes the script fail. Installs clang-14 and its runtime if missing.
+# makes the script fail. Installs clang-14 and its runtime, and the NRRD, NIfTI and DICOM tools that
+# make those harnesses' seeds, if missing.
 #
-# Usage: bash .ci/fuzz.sh [SECONDS] [RUNS] [HARNESS ...]   (default: all five)
+# Usage: bash .ci/fuzz.sh [SECONDS] [RUNS] [HARNESS ...]   (default: all eight)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 runs=${2:-}
 harnesses=("${@:3}")
-((${#harnesses[@]})) || harnesses=(raw_name raw_reader vdb scene script)
+((${#harnesses[@]})) || harnesses=(raw_name raw_reader vdb nrrd nifti dicom scene script)
 missing=()
-for p in clang-14 libclang-rt-14-dev; do dpkg -s "$p" > /dev/null 2>&1 || missing+=("$p"); done
+for p in clang-14 libclang-rt-14-dev teem-apps nifti-bin libgdcm-tools; do dpkg -s "$p" > /dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
   ${SUDO:-$( ((EUID)) && echo sudo)} apt-get install -y --no-install-recommends "${missing[@]}"
 fi
@@ -22,7 +23,7 @@ CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DTOPOVOL_FUZZ=ON -DTOPOVOL_FUZ
 cmake --build build-fuzz -j2
 
 seeds=build-fuzz/seeds
-rm -rf "$seeds" && mkdir -p "$seeds"/{raw_name,raw_reader,vdb,scene,script} build-fuzz/findings
+rm -rf "$seeds" && mkdir -p "$seeds"/{raw_name,raw_reader,vdb,nrrd,nifti,dicom,scene,script} build-fuzz/findings
 for f in ../shared/data/*.raw; do basename "$f" > "$seeds/raw_name/$(basename "$f")"; done
 printf '\x02\x02\x02\x00abcdefgh' > "$seeds/raw_reader/bytes"
 printf '\x01\x02\x00\x06\x00\x00\x80\x3f\x00\x00\x00\x40' > "$seeds/raw_reader/floats"
@@ -37,6 +38,20 @@ vdb.write(sys.argv[1] + "/two.vdb", grids=[one, two])
 vdb.write(sys.argv[1] + "/one.vdb", grids=[one])
 PY
 cp tests/fuzz/regressions/*.vdb "$seeds/vdb/"
+cp tests/fuzz/regressions/*.nrrd "$seeds/nrrd/"
+# NRRD seeds by teem's unu (raw, gzip and ascii encodings, a 2-byte type), NIfTI by nifti_tool
+# (single file, gzip, float), DICOM by gdcmimg (8-bit, 12 of 16 bits stored, three frames).
+head -c 60 ../shared/data/nucleon_41x41x41_uint8.raw > "$seeds/values"
+for enc in raw gzip ascii; do
+  teem-unu make -i "$seeds/values" -t uchar -s 5 4 3 -sp 1 2 0.5 2> /dev/null | teem-unu save -f nrrd -e $enc -o "$seeds/nrrd/$enc.nrrd"
+done
+teem-unu make -i "$seeds/values" -t uchar -s 5 4 3 2> /dev/null | teem-unu convert -t short | teem-unu save -f nrrd -en big -o "$seeds/nrrd/big.nrrd"
+nifti_tool -make_im -prefix "$seeds/nifti/one.nii" -new_dim 3 5 4 3 0 0 0 0 -new_datatype 2 > /dev/null
+nifti_tool -make_im -prefix "$seeds/nifti/one.nii.gz" -new_dim 3 5 4 3 0 0 0 0 -new_datatype 16 > /dev/null
+gdcmimg -i "$seeds/values" -o "$seeds/dicom/one.dcm" --size 5,4,3 --depth 8
+head -c 40 ../shared/data/nucleon_41x41x41_uint8.raw > "$seeds/values"
+gdcmimg -i "$seeds/values" -o "$seeds/dicom/ct.dcm" --size 5,4 --depth 16 --pf 16,12,11 -C 1.2.840.10008.5.1.4.1.1.2
+rm "$seeds/values"
 
 # OpenVDB leaks the nodes it had read when a grid's data turns out corrupt (not ours to fix): leaks
 # are not findings, per input or at exit. Every other sanitizer report, a crash, a 20 s input or

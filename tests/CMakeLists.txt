@@ -22,8 +22,11 @@ function(room_tests name library)
 endfunction()
 
 room_tests(base topovol_base base/atomic_file_test.cpp base/large_vector_test.cpp base/progress_test.cpp)
-room_tests(input topovol_input input/file_pieces_test.cpp input/raw_io_test.cpp input/vdb_header_test.cpp input/vdb_volume_test.cpp)
-target_link_libraries(input_tests PRIVATE OpenVDB::openvdb)  # to write the files it reads
+room_tests(input topovol_input input/dicom_volume_test.cpp input/file_pieces_test.cpp input/nifti_volume_test.cpp input/nrrd_volume_test.cpp
+  input/raw_io_test.cpp input/vdb_header_test.cpp input/vdb_volume_test.cpp)
+# To write the files it reads, with each format's own library.
+target_include_directories(input_tests PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI2_INCLUDE_DIR} ${GDCM_INCLUDE_DIRS})
+target_link_libraries(input_tests PRIVATE OpenVDB::openvdb ${TEEM_LIBRARY} ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} gdcmMSFF)
 room_tests(topology topovol_topology
   topology/interpolant_mesh_test.cpp
   topology/merge_tree_slabs_test.cpp
@@ -63,6 +66,8 @@ set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (se
 set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 
 add_test(NAME cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:topovol>)
+add_test(NAME formats COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_formats.py $<TARGET_FILE:topovol>
+                               ${TOPOVOL_SHARED_DIR}/data)
 add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:topovol>
                                  ${PROJECT_SOURCE_DIR}/scenes ${TOPOVOL_SHARED_DIR}/data)
 

@@ -6,8 +6,7 @@
 #include <string>
 
 #include "tests/fuzz/fuzz_input.h"
-#include "topology/input/input.h"
-#include "topology/topology.h"
+#include "tests/fuzz/fuzz_volume.h"
 
 // A corrupt chunk length inside a grid's compressed data makes OpenVDB ask `new` for exabytes: the
 // release build gets bad_alloc and reports the file, but AddressSanitizer's `new` aborts and
@@ -33,20 +32,12 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
-// The harness runs on a machine of 64 MiB: a well-formed grid in a box of more than about a
-// million voxels is refused by the memory check, instead of densified (the corpus grows into such
-// grids, and at 10 M voxels each they slowed the run to a few hundred inputs a second).
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("TOPOVOL_MEMORY_LIMIT", std::to_string(std::size_t{64} << 20).c_str(), 0);
+  topovol::fuzz::limitMemory();
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  try {
-    topovol::VolumeFileOptions options;
-    options.work = {topovol::topologyBytesPerVoxel(topovol::MeshConvention::Freudenthal), "its tree"};  // as analyze loads it
-    topovol::loadVolumeFile(topovol::fuzz::asFile("f.vdb", data, size), options);
-  } catch (const topovol::InputError&) {
-  }
+  topovol::fuzz::loadAsAnalyze(topovol::fuzz::asFile("f.vdb", data, size));
   return 0;
 }

@@ -1,4 +1,5 @@
-// Opening a volume file of any kind TopoVol reads: raw (Open SciVis names) or OpenVDB.
+// Opening a volume file of any kind TopoVol reads: raw (Open SciVis names), OpenVDB, NRRD, NIfTI or
+// DICOM (a file, or a folder holding a series).
 #pragma once
 
 #include <optional>
@@ -14,7 +15,8 @@ struct VolumeFileOptions {
   WorkAfterLoad work;               // counted in the memory check before the volume is read
 };
 
-// Reads `path` by its extension (.vdb, else raw). Throws InputError naming the file.
+// Reads `path` by its extension (.vdb; .nrrd, .nhdr; .nii, .nii.gz, .hdr, .img; .dcm, .dicom or a
+// folder; else raw). Throws InputError naming the file.
 Volume loadVolumeFile(const std::string& path, const VolumeFileOptions& options = {});
 
 }  // namespace topovol
