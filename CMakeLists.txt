@@ -21,6 +21,10 @@ set(CMAKE_FIND_PACKAGE_PREFER_CONFIG ON)
 set(CMAKE_FIND_PACKAGE_TARGETS_GLOBAL ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+# Every library also goes into the Python module (a shared object): position-independent code,
+# without the interposition that would keep the compiler from inlining across a library's functions.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 # -DTOPOVOL_FUZZ=ON with clang++-14: every library instrumented for libFuzzer and the sanitizers of
 # TOPOVOL_FUZZ_SANITIZERS, and the harnesses in tests/fuzz/ (.ci/fuzz.sh runs them).
@@ -75,6 +79,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender, python3-openvdb")  # the Blender script reads the view with it
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy")  # the Python module (import topovol)
 include(CPack)
 
 include(CTest)

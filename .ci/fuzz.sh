@@ -41,17 +41,17 @@ cp tests/fuzz/regressions/*.vdb "$seeds/vdb/"
 cp tests/fuzz/regressions/*.nrrd "$seeds/nrrd/"
 # NRRD seeds by teem's unu (raw, gzip and ascii encodings, a 2-byte type), NIfTI by nifti_tool
 # (single file, gzip, float), DICOM by gdcmimg (8-bit, 12 of 16 bits stored, three frames).
-head -c 60 ../shared/data/nucleon_41x41x41_uint8.raw > "$seeds/values"
+head -c 60 ../shared/data/nucleon_41x41x41_uint8.raw > "$seeds/values.raw"
 for enc in raw gzip ascii; do
-  teem-unu make -i "$seeds/values" -t uchar -s 5 4 3 -sp 1 2 0.5 2> /dev/null | teem-unu save -f nrrd -e $enc -o "$seeds/nrrd/$enc.nrrd"
+  teem-unu make -i "$seeds/values.raw" -t uchar -s 5 4 3 -sp 1 2 0.5 2> /dev/null | teem-unu save -f nrrd -e $enc -o "$seeds/nrrd/$enc.nrrd"
 done
-teem-unu make -i "$seeds/values" -t uchar -s 5 4 3 2> /dev/null | teem-unu convert -t short | teem-unu save -f nrrd -en big -o "$seeds/nrrd/big.nrrd"
+teem-unu make -i "$seeds/values.raw" -t uchar -s 5 4 3 2> /dev/null | teem-unu convert -t short | teem-unu save -f nrrd -en big -o "$seeds/nrrd/big.nrrd"
 nifti_tool -make_im -prefix "$seeds/nifti/one.nii" -new_dim 3 5 4 3 0 0 0 0 -new_datatype 2 > /dev/null
 nifti_tool -make_im -prefix "$seeds/nifti/one.nii.gz" -new_dim 3 5 4 3 0 0 0 0 -new_datatype 16 > /dev/null
-gdcmimg -i "$seeds/values" -o "$seeds/dicom/one.dcm" --size 5,4,3 --depth 8
-head -c 40 ../shared/data/nucleon_41x41x41_uint8.raw > "$seeds/values"
-gdcmimg -i "$seeds/values" -o "$seeds/dicom/ct.dcm" --size 5,4 --depth 16 --pf 16,12,11 -C 1.2.840.10008.5.1.4.1.1.2
-rm "$seeds/values"
+gdcmimg -i "$seeds/values.raw" -o "$seeds/dicom/one.dcm" --size 5,4,3 --depth 8
+head -c 40 ../shared/data/nucleon_41x41x41_uint8.raw > "$seeds/values.raw"
+gdcmimg -i "$seeds/values.raw" -o "$seeds/dicom/ct.dcm" --size 5,4 --depth 16 --pf 16,12,11 -C 1.2.840.10008.5.1.4.1.1.2
+rm "$seeds/values.raw"
 
 # OpenVDB leaks the nodes it had read when a grid's data turns out corrupt (not ours to fix): leaks
 # are not findings, per input or at exit. Every other sanitizer report, a crash, a 20 s input or

@@ -66,6 +66,11 @@ set(PYTHON /usr/bin/python3)  # Debian's, which has gudhi, openvdb and numpy (se
 set(TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 
 add_test(NAME cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:topovol>)
+if(TARGET topovol_python)
+  add_test(NAME python COMMAND ${PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TOPOVOL_CLI=$<TARGET_FILE:topovol>;TOPOVOL_SHARED=${TOPOVOL_SHARED_DIR}")
+endif()
 add_test(NAME formats COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_formats.py $<TARGET_FILE:topovol>
                                ${TOPOVOL_SHARED_DIR}/data)
 add_test(NAME render_cli COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:topovol>
@@ -235,9 +240,10 @@ set(check_packages ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_packages.py
                    ${PROJECT_SOURCE_DIR}/.ci/packages.sh)
 add_test(NAME package_coverage COMMAND ${check_packages})
 # The check fails, naming the file, when a package configure needs is left out of the list.
-add_test(NAME package_coverage_without_zlib COMMAND ${check_packages} --without zlib1g-dev)
+# (zlib1g-dev showed it until NIfTI's and Python's -dev packages came to depend on it.)
+add_test(NAME package_coverage_without_teem COMMAND ${check_packages} --without libteem-dev)
 add_test(NAME package_coverage_without_oiio_tools COMMAND ${check_packages} --without openimageio-tools)
-set_tests_properties(package_coverage_without_zlib PROPERTIES
-                     PASS_REGULAR_EXPRESSION "/libz\\.so: from zlib1g-dev, which the set-up does not install")
+set_tests_properties(package_coverage_without_teem PROPERTIES
+                     PASS_REGULAR_EXPRESSION "/usr/lib/libteem\\.so: from libteem-dev, which the set-up does not install")
 set_tests_properties(package_coverage_without_oiio_tools PROPERTIES
                      PASS_REGULAR_EXPRESSION "/usr/bin/iconvert: from openimageio-tools, which the set-up does not install")

@@ -138,6 +138,11 @@ std::vector<std::string> dataSearchPath(const std::string& option);
 // wrong type or an out-of-range value, and a volume file found nowhere (saying where it looked).
 Scene loadScene(const std::string& path, const std::vector<std::string>& dataDirs = {});
 
+// A scene from JSON text (a script's or the Python module's), as loadScene reads a file; `name`
+// stands for the file in messages, and relative paths are resolved against the working folder,
+// then `dataDirs`.
+Scene parseScene(const std::string& text, const std::string& name, const std::vector<std::string>& dataDirs = {});
+
 // A scene for a volume file alone (`topovol view VOLUME`, `topovol render VOLUME`): its contour
 // tree at the suggested threshold, everything shown, and no transfer function or camera yet
 // (completeScene fills them in). Throws InputError if the file does not exist.

@@ -282,6 +282,16 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& dataDir
   return readScene(doc, path, dataDirs);
 }
 
+Scene parseScene(const std::string& text, const std::string& name, const std::vector<std::string>& dataDirs) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    throw InputError(name + ": not valid JSON: " + e.what());
+  }
+  return readScene(doc, name, dataDirs);
+}
+
 namespace {
 
 // A file's path as a saved scene names it (the volume, the sky map): relative to the scene's

@@ -57,6 +57,15 @@ def main():
                 raise SystemExit(f"the installed binary holds the path {path}")
         if main_job(binary, tempfile.mkdtemp(dir=tmp)) != expected:
             raise SystemExit("the installed tree renders another image than the build tree")
+        # The Python module from the moved tree, out of the build's reach (only if it was built).
+        if os.path.isdir(os.path.join(build, "python", "topovol")):
+            site = os.path.join(moved, "lib", "python3", "dist-packages")
+            code = ("import numpy, topovol; t = topovol.analyze(numpy.arange(24, dtype=numpy.uint8).reshape(2, 3, 4));"
+                    "print(topovol.__file__, len(t.pairs))")
+            out = subprocess.run(["/usr/bin/python3", "-c", code], cwd=tmp, env={"PYTHONPATH": site},
+                                 capture_output=True, text=True)
+            if out.returncode != 0 or not out.stdout.startswith(site):
+                raise SystemExit(f"the installed Python module does not import from {site}:\n{out.stderr}")
         print("installed tree: main job ran, image identical to the build tree's")
 
         # 2. The Debian package.
@@ -72,7 +81,9 @@ def main():
                 raise SystemExit(f"the package's dependencies lack {want}: {depends}")
         listing = run("dpkg-deb", "-c", deb)
         for want in ("./usr/bin/topovol", "./usr/share/topovol/scenes/default.json",
-                     "./usr/share/topovol/blender/render_vdb.py"):
+                     "./usr/share/topovol/blender/render_vdb.py",
+                     *(["./usr/lib/python3/dist-packages/topovol/__init__.py"]
+                       if os.path.isdir(os.path.join(build, "python", "topovol")) else [])):
             if want not in listing:
                 raise SystemExit(f"the package lacks {want}")
         root = os.path.join(tmp, "root")
