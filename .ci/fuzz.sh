@@ -39,6 +39,7 @@ vdb.write(sys.argv[1] + "/one.vdb", grids=[one])
 PY
 cp tests/fuzz/regressions/*.vdb "$seeds/vdb/"
 cp tests/fuzz/regressions/*.nrrd "$seeds/nrrd/"
+cp tests/fuzz/regressions/*.dcm "$seeds/dicom/"
 # NRRD seeds by teem's unu (raw, gzip and ascii encodings, a 2-byte type), NIfTI by nifti_tool
 # (single file, gzip, float), DICOM by gdcmimg (8-bit, 12 of 16 bits stored, three frames).
 head -c 60 ../shared/data/nucleon_41x41x41_uint8.raw > "$seeds/values.raw"

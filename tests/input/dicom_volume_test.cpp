@@ -186,3 +186,17 @@ TEST_CASE("bad DICOM series are refused naming the slice", "[input]") {
   std::filesystem::create_directories(dir.path / "empty");
   refused("empty", "holds no DICOM slices");
 }
+
+// Files the fuzzer made on which Debian's GDCM aborts (its assertions: "Should not happen",
+// "is.good()") or asks for gigabytes: the reader runs GDCM in a child process, so each is refused.
+TEST_CASE("DICOM files that stop GDCM are refused, not a crash", "[input]") {
+  const std::filesystem::path regressions = std::filesystem::path(TOPOVOL_SOURCE_DIR) / "tests/fuzz/regressions";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(regressions)) {
+    if (entry.path().extension() != ".dcm") continue;
+    INFO(entry.path());
+    CHECK_THROWS_WITH(readDicomVolume(entry.path().string()), Catch::Contains(entry.path().string()));
+    ++files;
+  }
+  CHECK(files >= 10);
+}

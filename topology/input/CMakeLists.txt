@@ -3,6 +3,7 @@
 # vdb_volume.cpp and openvdb_chunks.cpp, teem's in nrrd_volume.cpp, nifti2_io's in
 # nifti_volume.cpp, GDCM's in dicom_volume.cpp).
 add_library(topovol_input STATIC
+  child_process.cpp
   file_pieces.cpp
   dicom_volume.cpp
   generate.cpp

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "topology/base/base.h"
+#include "topology/input/child_process.h"
 #include "topology/input/raw_io.h"
 
 namespace topovol {
@@ -202,8 +205,8 @@ template <class T> double storedValue(const T* pixels, std::size_t i, int bitsSt
   return double(pixels[i]);
 }
 
-// Decodes `h`'s pixels (GDCM decompresses) into `volume` from voxel `offset` on, rescaled.
-void readPixels(const SliceHeader& h, const std::string& what, Volume& volume, int64_t offset) {
+// Decodes `h`'s pixels (GDCM decompresses): the stored values, as the file holds them.
+std::string decodePixels(const SliceHeader& h, const std::string& what) {
   gdcm::ImageReader reader;
   reader.SetFileName(h.file.c_str());
   // GDCM reads a file cut inside its pixel data as a whole one, only warning "Incomplete Pixel
@@ -218,13 +221,19 @@ void readPixels(const SliceHeader& h, const std::string& what, Volume& volume, i
   if (warnings.str().find("Incomplete Pixel Data") != std::string::npos)
     throw InputError(what + ": the pixel data are truncated");
   const gdcm::Image& image = reader.GetImage();
-  const std::size_t count = std::size_t(h.columns) * h.rows * h.frames, bytes = count * scalarTypeSize(h.stored);
+  const std::size_t bytes = std::size_t(h.columns) * h.rows * h.frames * scalarTypeSize(h.stored);
   if (image.GetBufferLength() != bytes)
     throw InputError(what + ": the pixel data hold " + std::to_string(image.GetBufferLength()) + " bytes where " +
                      std::to_string(bytes) + " were expected");
-  std::vector<char> buffer(bytes);
+  std::string buffer(bytes, '\0');
   if (!image.GetBuffer(buffer.data()))
     throw InputError(what + ": the pixel data cannot be decoded (truncated or an unsupported compression)");
+  return buffer;
+}
+
+// Stores `h`'s decoded pixels into `volume` from voxel `offset` on, rescaled.
+void convertPixels(const SliceHeader& h, const std::string& buffer, Volume& volume, int64_t offset) {
+  const std::size_t count = buffer.size() / scalarTypeSize(h.stored);
   Volume stored;  // no voxels: only to dispatch on the stored type
   stored.type = h.stored;
   visitValues(stored, [&](const auto* typed) {
@@ -239,6 +248,80 @@ void readPixels(const SliceHeader& h, const std::string& what, Volume& volume, i
   });
 }
 
+// Every number of a header, for sending it from the reading process (see readIsolated).
+template <class F> void numbersOf(SliceHeader& h, F&& f) {
+  for (auto* u : {&h.columns, &h.rows, &h.frames}) f(*u);
+  f(h.stored), f(h.bitsStored), f(h.intercept), f(h.slope);
+  for (double& v : h.position) f(v);
+  for (double& v : h.spacing) f(v);
+  for (double& v : h.orientation) f(v);
+}
+
+// Runs `read(k)` for k < count in a child process (GDCM's assertions abort it on some corrupt
+// files, and a corrupt length can make it allocate gigabytes or loop) and `take(k, record)` here
+// on each result, a record at most `mostBytes`; the child may map 4 x `mostBytes` + 256 MiB more
+// than at its start and spend 60 s a file. An InputError in the child comes back as itself, a
+// child that dies as an InputError naming the file it was reading (`names[k]`).
+template <class Read, class Take> void readIsolated(std::size_t count, const std::vector<std::string>& names,
+                                                    std::size_t mostBytes, Read read, Take take) {
+  constexpr std::size_t kReaderBytes = std::size_t{256} << 20;
+  constexpr unsigned kSecondsPerFile = 60;
+  std::size_t received = 0;
+  const int signal = runInChild(
+      [&](const RecordPipe& out) {
+        limitChildMemory(4 * mostBytes + kReaderBytes);
+        for (std::size_t k = 0; k < count; ++k) {
+          restartChildTimer(kSecondsPerFile);
+          try {
+            const std::string record = read(k);
+            out.write("1", 1);
+            out.writeText(record);
+          } catch (const InputError& e) {
+            out.write("0", 1);
+            out.writeText(e.what());
+            return;
+          }
+        }
+      },
+      [&](const RecordPipe& in) {
+        char kind = 0;
+        std::string record;
+        constexpr std::size_t kMostMessage = 1 << 16;
+        for (; received < count && in.read(&kind, 1) && in.readText(record, std::max(mostBytes, kMostMessage));
+             ++received) {
+          if (kind != '1') throw InputError(record);
+          take(received, record);
+        }
+      });
+  if (received < count)
+    throw InputError(names[received] + ": GDCM stopped reading it (" +
+                     (signal == SIGABRT   ? "an assertion in the library"
+                      : signal == SIGALRM ? "over a minute"
+                      : signal            ? "signal " + std::to_string(signal)
+                                          : "out of memory") +
+                     "); the file is corrupt");
+}
+
+std::string headerRecord(SliceHeader h) {
+  std::string record = h.series + '\0';
+  numbersOf(h, [&](auto& v) { record.append(reinterpret_cast<const char*>(&v), sizeof v); });
+  return record;
+}
+
+SliceHeader headerFrom(const std::string& file, const std::string& record) {
+  SliceHeader h;
+  h.file = file;
+  const std::size_t end = record.find('\0');
+  h.series = record.substr(0, end);
+  std::size_t at = end + 1;
+  numbersOf(h, [&](auto& v) {
+    if (at + sizeof v > record.size()) throw std::logic_error("short header record");
+    std::memcpy(&v, record.data() + at, sizeof v);
+    at += sizeof v;
+  });
+  return h;
+}
+
 }  // namespace
 
 Volume readDicomVolume(const std::string& path, const WorkAfterLoad& work) {
@@ -247,19 +330,39 @@ Volume readDicomVolume(const std::string& path, const WorkAfterLoad& work) {
   gdcm::Trace::SetDebug(false);
   const bool folder = std::filesystem::is_directory(path);
   if (!folder) checkRegularFile(path, "DICOM file");
+  const std::vector<std::string> files = folder ? sliceFiles(path) : std::vector<std::string>{path};
+  std::vector<std::string> names;
+  for (const std::string& file : files)
+    names.push_back(folder ? path + ": " + std::filesystem::path(file).filename().string() : path);
   std::vector<SliceHeader> slices;
-  for (const std::string& file : folder ? sliceFiles(path) : std::vector<std::string>{path})
-    slices.push_back(readHeader(file, folder ? path + ": " + std::filesystem::path(file).filename().string() : path));
+  constexpr std::size_t kMostHeaderRecord = 1 << 16;
+  readIsolated(
+      files.size(), names, kMostHeaderRecord,
+      [&](std::size_t k) { return headerRecord(readHeader(files[k], names[k])); },
+      [&](std::size_t k, const std::string& record) { slices.push_back(headerFrom(files[k], record)); });
   const double step = folder ? orderSeries(slices, path) : (slices[0].spacing[2] > 0 ? slices[0].spacing[2] : 1.0);
   const SliceHeader& first = slices.front();
   const Dims dims{first.columns, first.rows, folder ? int64_t(slices.size()) : int64_t(first.frames)};
   const ScalarType type = keptType(slices);
-  Volume volume = makeVolume(dims, type, path, work);
+  // The decoded pixels of one file come as one record before they are converted: for a multi-frame
+  // file that is a copy of the whole volume in its stored type, counted with it.
+  const std::size_t storedBytes = std::size_t(first.columns) * first.rows * first.frames * scalarTypeSize(first.stored);
+  WorkAfterLoad withRecord = work;
+  withRecord.bytesPerVoxel += double(storedBytes) / double(first.columns * first.rows * std::max<int64_t>(1, dims[2]));
+  withRecord.what = work.what.empty() ? "a file's decoded pixels" : work.what + " and a file's decoded pixels";
+  Volume volume = makeVolume(dims, type, path, withRecord);
   volume.spacing = {first.spacing[0], first.spacing[1], step};
   volume.origin = first.position;
   const int64_t perSlice = int64_t(first.columns) * first.rows * first.frames;
-  for (std::size_t k = 0; k < slices.size(); ++k)
-    readPixels(slices[k], folder ? sliceName(path, slices[k]) : path, volume, int64_t(k) * perSlice);
+  std::vector<std::string> sorted;
+  for (const SliceHeader& h : slices) sorted.push_back(folder ? sliceName(path, h) : path);
+  readIsolated(
+      slices.size(), sorted, storedBytes, [&](std::size_t k) { return decodePixels(slices[k], sorted[k]); },
+      [&](std::size_t k, const std::string& record) {
+        if (record.size() != storedBytes)
+          throw InputError(sorted[k] + ": the pixel data differ in size from the header's");
+        convertPixels(slices[k], record, volume, int64_t(k) * perSlice);
+      });
   checkFiniteValues(volume, path);
   return volume;
 }
