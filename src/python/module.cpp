@@ -160,10 +160,13 @@ py::array_t<float> render(const std::string& text, const std::string& path, cons
 
 PYBIND11_MODULE(_native, m) {
   m.doc() = "TopoVol's library: volumes, their trees and segments, rendering and export";
-  py::register_exception<InputError>(m, "Error", PyExc_ValueError);
+  // Bad input: topovol.Error, a ValueError, with the command line's one-line message.
+  static py::exception<InputError> error(m, "Error", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(error.ptr(), shortMessage(e.what()).c_str());
     } catch (const Cancelled&) {
       PyErr_SetString(PyExc_KeyboardInterrupt, "cancelled");
     }

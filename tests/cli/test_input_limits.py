@@ -131,7 +131,10 @@ class InputLimits(CliCase):
         folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "regressions")
         for name in sorted(os.listdir(folder)):
             path = os.path.join(folder, name)
-            if "readable" in name:
+            if not name.endswith(".vdb"):  # NRRD and DICOM files (GDCM aborts on these in a child)
+                p = self.assert_refused(path, says=(path,), memory=768 * MIB,
+                                        env=dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(512 * MIB)))
+            elif "readable" in name:
                 p = limited("analyze", path)
                 self.assertEqual(p.returncode, 0, p.stderr)
                 self.assertIn("5x4x3 float32", p.stdout)

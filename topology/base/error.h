@@ -17,8 +17,9 @@ std::string shortNumber(double x);
 // A value in a message: up to 200 characters as it is, a longer one cut in the middle.
 std::string shortText(const std::string& text);
 
-// A message with every word (run of non-blanks) longer than 200 characters cut as shortText does:
-// a 50 MB path or value is not echoed whole.
+// A message with every word (run of non-blanks) longer than 200 characters cut as shortText does
+// (a 50 MB path or value is not echoed whole), on one printable line: line breaks become spaces,
+// control characters and bytes that are not UTF-8 (a corrupt file's, quoted) \xHH.
 std::string shortMessage(const std::string& message);
 
 }  // namespace topovol

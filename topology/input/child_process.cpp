@@ -54,7 +54,10 @@ void limitChildMemory(std::size_t extraBytes) {
   std::size_t pages = 0;
   std::ifstream("/proc/self/statm") >> pages;  // the address space's size, in pages
   const rlim_t cap = rlim_t(pages) * rlim_t(sysconf(_SC_PAGESIZE)) + rlim_t(extraBytes);
-  const rlimit limit{cap, cap};
+  rlimit limit{};
+  getrlimit(RLIMIT_AS, &limit);
+  if (limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur <= cap) return;  // only ever lowered
+  limit.rlim_cur = cap;
   setrlimit(RLIMIT_AS, &limit);
 }
 
