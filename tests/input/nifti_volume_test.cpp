@@ -15,28 +15,20 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/format_checks.h"
 #include "tests/support/temp_folder.h"
 #include "topology/input/volume_file.h"
 
 using namespace topovol;
+using namespace topovol::test;
 
 namespace {
 
-constexpr int64_t kX = 5, kY = 4, kZ = 3, kCount = kX * kY * kZ;
-
-template <class T> std::vector<T> testValues() {
-  std::vector<T> v(kCount);
-  for (int64_t i = 0; i < kCount; ++i) v[i] = T(i % 7 + 3 * (i / 7));
-  v[1] = std::numeric_limits<T>::lowest();
-  v[kCount - 2] = std::numeric_limits<T>::max();
-  return v;
-}
-
 struct NiftiWrite {
   int fileType = NIFTI_FTYPE_NIFTI1_1;
-  int frame = 2;  // 2: an sform (spacing 0.5, 2, 0.25; origin 10, -20, 30.5), 1: a qform, 0: pixdim only
+  int frame = 2;  // 2: an sform (kWrittenSpacing, kWrittenOrigin), 1: a qform, 0: pixdim only
   double slope = 0, intercept = 0;
-  int64_t dims[8] = {3, kX, kY, kZ, 1, 1, 1, 1};
+  int64_t dims[8] = {3, kFormatX, kFormatY, kFormatZ, 1, 1, 1, 1};
 };
 
 // Writes `values` with nifti_image_write to `path` (the extension picks .nii, .nii.gz or .hdr).
@@ -50,7 +42,8 @@ void writeNifti(const std::string& path, const std::vector<T>& values, int datat
   nim->pixdim[1] = nim->dx = 1.5, nim->pixdim[2] = nim->dy = 1, nim->pixdim[3] = nim->dz = 3;
   nim->qform_code = how.frame == 1 ? 1 : 0;
   nim->sform_code = how.frame == 2 ? 1 : 0;
-  const double sform[3][4] = {{0.5, 0, 0, 10}, {0, -2, 0, -20}, {0, 0, 0.25, 30.5}};
+  const auto &d = kWrittenSpacing, &o = kWrittenOrigin;  // (the y axis flipped: only its length is kept)
+  const double sform[3][4] = {{d[0], 0, 0, o[0]}, {0, -d[1], 0, o[1]}, {0, 0, d[2], o[2]}};
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c) nim->sto_xyz.m[r][c] = sform[r][c];
   nim->qoffset_x = 1, nim->qoffset_y = 2, nim->qoffset_z = 3, nim->qfac = 1;
@@ -72,8 +65,8 @@ void writeNifti(const std::string& path, const std::vector<T>& values, int datat
   nifti_image_free(nim);
 }
 
-template <class T> void checkRoundTrip(const topovol::test::TempFolder& dir, int datatype, ScalarType expected) {
-  const std::vector<T> values = testValues<T>();
+template <class T> void checkRoundTrip(const TempFolder& dir, int datatype, ScalarType expected) {
+  const std::vector<T> values = extremeValues<T>();
   struct Case {
     const char* name;
     int fileType;
@@ -87,19 +80,14 @@ template <class T> void checkRoundTrip(const topovol::test::TempFolder& dir, int
     how.fileType = c.fileType;
     writeNifti(path, values, datatype, how);
     const Volume v = loadVolumeFile(path);
-    CHECK(v.type == expected);
-    CHECK(v.dims == Dims{kX, kY, kZ});
-    CHECK(v.spacing == std::array<double, 3>{0.5, 2, 0.25});
-    CHECK(v.origin == std::array<double, 3>{10, -20, 30.5});
-    REQUIRE(v.bytes.size() == kCount * sizeof(T));
-    CHECK(std::equal(values.begin(), values.end(), v.data<T>()));
+    checkReadBack(v, values, expected);
   }
 }
 
 }  // namespace
 
 TEST_CASE("NIfTI files of every type and kind read back", "[input]") {
-  const topovol::test::TempFolder dir("nifti_types");
+  const TempFolder dir("nifti_types");
   checkRoundTrip<uint8_t>(dir, DT_UINT8, ScalarType::UInt8);
   checkRoundTrip<int8_t>(dir, DT_INT8, ScalarType::Int8);
   checkRoundTrip<uint16_t>(dir, DT_UINT16, ScalarType::UInt16);
@@ -111,16 +99,16 @@ TEST_CASE("NIfTI files of every type and kind read back", "[input]") {
 }
 
 TEST_CASE("NIfTI scaling is applied and the frame comes from sform, qform or pixdim", "[input]") {
-  const topovol::test::TempFolder dir("nifti_frame");
-  std::vector<int16_t> values(kCount);
-  for (int64_t i = 0; i < kCount; ++i) values[i] = int16_t(i - 30);
+  const TempFolder dir("nifti_frame");
+  std::vector<int16_t> values(kFormatCount);
+  for (int64_t i = 0; i < kFormatCount; ++i) values[i] = int16_t(i - 30);
   NiftiWrite how;
   how.slope = 0.5, how.intercept = -1000;
   writeNifti(dir.file("scaled.nii"), values, DT_INT16, how);
   const Volume scaled = readNiftiVolume(dir.file("scaled.nii"));
   REQUIRE(scaled.type == ScalarType::Float32);
-  for (int64_t i = 0; i < kCount; ++i) CHECK(scaled.data<float>()[i] == float(0.5 * (i - 30) - 1000));
-  std::vector<int32_t> wide(kCount, 2'000'000'001);
+  for (int64_t i = 0; i < kFormatCount; ++i) CHECK(scaled.data<float>()[i] == float(0.5 * (i - 30) - 1000));
+  std::vector<int32_t> wide(kFormatCount, 2'000'000'001);
   how.slope = 1, how.intercept = 1;
   writeNifti(dir.file("wide.nii"), wide, DT_INT32, how);
   const Volume w = readNiftiVolume(dir.file("wide.nii"));
@@ -140,11 +128,11 @@ TEST_CASE("NIfTI scaling is applied and the frame comes from sform, qform or pix
   CHECK(p.origin == std::array<double, 3>{0, 0, 0});
   how.dims[0] = 2, how.dims[3] = 1;
   writeNifti(dir.file("flat.nii"), values, DT_INT16, how);
-  CHECK(readNiftiVolume(dir.file("flat.nii")).dims == Dims{kX, kY, 1});
+  CHECK(readNiftiVolume(dir.file("flat.nii")).dims == Dims{kFormatX, kFormatY, 1});
 }
 
 TEST_CASE("bad NIfTI files are refused naming the file and the fault", "[input]") {
-  const topovol::test::TempFolder dir("nifti_bad");
+  const TempFolder dir("nifti_bad");
   auto refused = [&](const std::string& path, const std::string& says) {
     INFO(path);
     CHECK_THROWS_WITH(readNiftiVolume(path), Catch::Contains(path) && Catch::Contains(says));
@@ -155,7 +143,7 @@ TEST_CASE("bad NIfTI files are refused naming the file and the fault", "[input]"
   };
   refused(dir.write("empty.nii", ""), "not a readable NIfTI");
   refused(dir.write("text.nii", std::string(400, 'x')), "not a readable NIfTI");
-  const std::vector<float> values = testValues<float>();
+  const std::vector<float> values = extremeValues<float>();
   for (const char* name : {"whole.nii", "whole.nii.gz"}) {
     writeNifti(dir.file(name), values, DT_FLOAT32);
     const std::string bytes = bytesOf(dir.file(name));
@@ -165,9 +153,9 @@ TEST_CASE("bad NIfTI files are refused naming the file and the fault", "[input]"
   series.dims[0] = 4, series.dims[4] = 2;
   writeNifti(dir.file("series.nii"), values, DT_FLOAT32, series);
   refused(dir.file("series.nii"), "dim[4] is 2");
-  writeNifti(dir.file("rgb.nii"), std::vector<uint8_t>(3 * kCount), DT_RGB24);
+  writeNifti(dir.file("rgb.nii"), std::vector<uint8_t>(3 * kFormatCount), DT_RGB24);
   refused(dir.file("rgb.nii"), "RGB24");
-  writeNifti(dir.file("long.nii"), std::vector<int64_t>(kCount), DT_INT64);
+  writeNifti(dir.file("long.nii"), std::vector<int64_t>(kFormatCount), DT_INT64);
   refused(dir.file("long.nii"), "INT64");
   writeNifti(dir.file("nan.nii"), values, DT_FLOAT32);
   {  // the library writes a NaN as 0: set one in the file

@@ -14,23 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/format_checks.h"
 #include "tests/support/temp_folder.h"
 #include "topology/input/volume_file.h"
 
 using namespace topovol;
+using namespace topovol::test;
 
 namespace {
-
-constexpr std::size_t kX = 5, kY = 4, kZ = 3, kCount = kX * kY * kZ;
-
-// Values of T over the voxels: a ramp with the type's lowest and highest value at two voxels.
-template <class T> std::vector<T> testValues() {
-  std::vector<T> v(kCount);
-  for (std::size_t i = 0; i < kCount; ++i) v[i] = T(i % 7 + 3 * (i / 7));
-  v[1] = std::numeric_limits<T>::lowest();
-  v[kCount - 2] = std::numeric_limits<T>::max();
-  return v;
-}
 
 struct NrrdWrite {
   const NrrdEncoding* encoding = nrrdEncodingRaw;
@@ -38,17 +29,19 @@ struct NrrdWrite {
   bool space = true;  // space directions and origin, else per-axis spacings
 };
 
-// Writes `values` with teem's nrrdSave: directions (0.5,0,0) (0,0,0.25)... lengths 0.5, 2, 0.25.
+// Writes `values` with teem's nrrdSave, in space directions of kWrittenSpacing's lengths at
+// kWrittenOrigin, or with per-axis spacings 1.5, 1, 3.
 template <class T> void writeNrrd(const std::string& path, std::vector<T> values, int type, const NrrdWrite& how = {}) {
   Nrrd* n = nrrdNew();
-  REQUIRE(nrrdWrap_va(n, values.data(), type, 3, kX, kY, kZ) == 0);
+  REQUIRE(nrrdWrap_va(n, values.data(), type, 3, std::size_t(kFormatX), std::size_t(kFormatY), std::size_t(kFormatZ)) ==
+          0);
   if (how.space) {
     REQUIRE(nrrdSpaceSet(n, nrrdSpaceRightAnteriorSuperior) == 0);
-    const double directions[3][3] = {{0.5, 0, 0}, {0, 2, 0}, {0, 0, -0.25}};
+    const auto& d = kWrittenSpacing;  // (the third axis points down: only the length is kept)
+    const double directions[3][3] = {{d[0], 0, 0}, {0, d[1], 0}, {0, 0, -d[2]}};
     for (int a = 0; a < 3; ++a)
       for (int k = 0; k < 3; ++k) n->axis[a].spaceDirection[k] = directions[a][k];
-    const double origin[3] = {10, -20, 30.5};
-    REQUIRE(nrrdSpaceOriginSet(n, origin) == 0);
+    REQUIRE(nrrdSpaceOriginSet(n, kWrittenOrigin.data()) == 0);
   } else {
     const double spacings[3] = {1.5, 1, 3};
     nrrdAxisInfoSet_nva(n, nrrdAxisInfoSpacing, spacings);
@@ -64,8 +57,8 @@ template <class T> void writeNrrd(const std::string& path, std::vector<T> values
   REQUIRE(failed == 0);
 }
 
-template <class T> void checkRoundTrip(const topovol::test::TempFolder& dir, int nrrdType, ScalarType expected) {
-  const std::vector<T> values = testValues<T>();
+template <class T> void checkRoundTrip(const TempFolder& dir, int nrrdType, ScalarType expected) {
+  const std::vector<T> values = extremeValues<T>();
   struct Case {
     const char* name;
     NrrdWrite how;
@@ -82,19 +75,14 @@ template <class T> void checkRoundTrip(const topovol::test::TempFolder& dir, int
     const std::string path = dir.file(std::string(scalarTypeName(expected)) + "_" + c.name);
     writeNrrd(path, values, nrrdType, c.how);
     const Volume v = loadVolumeFile(path);
-    CHECK(v.type == expected);
-    CHECK(v.dims == Dims{kX, kY, kZ});
-    CHECK(v.spacing == std::array<double, 3>{0.5, 2, 0.25});
-    CHECK(v.origin == std::array<double, 3>{10, -20, 30.5});
-    REQUIRE(v.bytes.size() == kCount * sizeof(T));
-    CHECK(std::equal(values.begin(), values.end(), v.data<T>()));
+    checkReadBack(v, values, expected);
   }
 }
 
 }  // namespace
 
 TEST_CASE("NRRD files of every type and encoding read back", "[input]") {
-  const topovol::test::TempFolder dir("nrrd_types");
+  const TempFolder dir("nrrd_types");
   checkRoundTrip<uint8_t>(dir, nrrdTypeUChar, ScalarType::UInt8);
   checkRoundTrip<int8_t>(dir, nrrdTypeChar, ScalarType::Int8);
   checkRoundTrip<uint16_t>(dir, nrrdTypeUShort, ScalarType::UInt16);
@@ -106,9 +94,9 @@ TEST_CASE("NRRD files of every type and encoding read back", "[input]") {
 }
 
 TEST_CASE("NRRD spacings without space, and 2D files as one slice", "[input]") {
-  const topovol::test::TempFolder dir("nrrd_spacing");
+  const TempFolder dir("nrrd_spacing");
   const std::string path = dir.file("spacings.nrrd");
-  writeNrrd(path, testValues<float>(), nrrdTypeFloat, {nrrdEncodingRaw, airEndianLittle, false});
+  writeNrrd(path, extremeValues<float>(), nrrdTypeFloat, {nrrdEncodingRaw, airEndianLittle, false});
   const Volume v = readNrrdVolume(path);
   CHECK(v.spacing == std::array<double, 3>{1.5, 1, 3});
   CHECK(v.origin == std::array<double, 3>{0, 0, 0});
@@ -120,7 +108,7 @@ TEST_CASE("NRRD spacings without space, and 2D files as one slice", "[input]") {
 }
 
 TEST_CASE("NRRD data in numbered detached files", "[input]") {
-  const topovol::test::TempFolder dir("nrrd_numbered");
+  const TempFolder dir("nrrd_numbered");
   for (int z = 0; z < 3; ++z) dir.write("slice" + std::to_string(z) + ".raw", std::string(6, char('a' + z)));
   const std::string header = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 3 2 3\nencoding: raw\n";
   const Volume up = readNrrdVolume(dir.write("up.nhdr", header + "data file: slice%d.raw 0 2 1 2\n"));
@@ -132,7 +120,7 @@ TEST_CASE("NRRD data in numbered detached files", "[input]") {
 }
 
 TEST_CASE("bad NRRD files are refused naming the file and the fault", "[input]") {
-  const topovol::test::TempFolder dir("nrrd_bad");
+  const TempFolder dir("nrrd_bad");
   auto refused = [&](const std::string& path, const std::string& says) {
     INFO(path);
     CHECK_THROWS_WITH(readNrrdVolume(path), Catch::Contains(path) && Catch::Contains(says));
@@ -157,7 +145,7 @@ TEST_CASE("bad NRRD files are refused naming the file and the fault", "[input]")
   refused(dir.write("png.nrrd", "\x89PNG\r\n\x1a\n"), "png.nrrd");
   // A gzip stream cut short, and detached data that is missing or a FIFO (which would block).
   const std::string gz = dir.file("whole.nrrd");
-  writeNrrd(gz, testValues<double>(), nrrdTypeDouble, {nrrdEncodingGzip});
+  writeNrrd(gz, extremeValues<double>(), nrrdTypeDouble, {nrrdEncodingGzip});
   const std::string bytes = [&] {
     std::ifstream in(gz, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
