@@ -298,27 +298,27 @@ template <class Read, class Take> void readIsolated(std::size_t count, const std
                      (signal == SIGABRT   ? "an assertion in the library"
                       : signal == SIGALRM ? "over a minute"
                       : signal            ? "signal " + std::to_string(signal)
-                                          : "out of memory") +
+                                          : "its reader failed, out of memory or on an error of its own") +
                      "); the file is corrupt");
 }
 
+// A header as one record: its numbers, then the series UID (which may hold any byte).
 std::string headerRecord(SliceHeader h) {
-  std::string record = h.series + '\0';
+  std::string record;
   numbersOf(h, [&](auto& v) { record.append(reinterpret_cast<const char*>(&v), sizeof v); });
-  return record;
+  return record + h.series;
 }
 
 SliceHeader headerFrom(const std::string& file, const std::string& record) {
   SliceHeader h;
   h.file = file;
-  const std::size_t end = record.find('\0');
-  h.series = record.substr(0, end);
-  std::size_t at = end + 1;
+  std::size_t at = 0;
   numbersOf(h, [&](auto& v) {
     if (at + sizeof v > record.size()) throw std::logic_error("short header record");
     std::memcpy(&v, record.data() + at, sizeof v);
     at += sizeof v;
   });
+  h.series = record.substr(at);
   return h;
 }
 
