@@ -18,7 +18,7 @@ void applyOverrides(const RenderOptions& o, Scene& scene) {
   if (o.passes) scene.render.passes = *o.passes;
   if (o.width) scene.render.width = *o.width;
   if (o.height) scene.render.height = *o.height;
-  if (o.step) scene.render.step = *o.step;
+  if (o.step) scene.render.step = *o.step, scene.render.stepFromSpacing = false;
 }
 
 double median(std::vector<double> v) {

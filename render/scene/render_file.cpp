@@ -76,7 +76,10 @@ json skyJson(const PathSettings& p) {
 void readRender(ObjectReader o, RenderSettings& s) {
   s.mode = choice(o, "mode", kModes, s.mode);
   if (o.has("path")) readPath(o.object("path"), s.path);
-  s.step = o.number("step", s.step, 1e-6, 1e6);
+  if (o.has("step")) {
+    s.step = o.number("step", s.step, 1e-6, 1e6);
+    s.stepFromSpacing = false;
+  }
   s.passes = o.integer("passes", s.passes, 1, 1 << 16);
   s.shading = o.boolean("shading", s.shading);
   s.termination = o.number("termination", s.termination, 1e-3, 1);

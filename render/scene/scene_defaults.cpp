@@ -92,6 +92,11 @@ void completeScene(Scene& scene, const SceneData& d) {
     scene.relative = true;
     scene.suggestedPersistence = false;
   }
+  if (scene.render.stepFromSpacing) {
+    const auto& sp = d.volume.spacing;
+    scene.render.step = std::clamp(std::min({sp[0], sp[1], sp[2]}), 1e-6, 1e6);
+    scene.render.stepFromSpacing = false;
+  }
   if (scene.defaultTransferFunction.opacity.empty())
     scene.defaultTransferFunction = fittedTransferFunction(valueHistogram(d), range[0], range[1]);
   if (scene.camera) return;

@@ -1,5 +1,5 @@
 // What a scene may leave out, filled in from its data the same way for the window, `topovol render`
-// and `export`: the persistence threshold, the default transfer function and the camera.
+// and `export`: the persistence threshold, the step, the default transfer function and the camera.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,8 @@
 
 namespace topovol {
 
-// With suggestedPersistence, the threshold prepareScene chose, as a fraction of the value range; a
+// With suggestedPersistence, the threshold prepareScene chose, as a fraction of the value range;
+// with stepFromSpacing, the volume's finest spacing as the step; a
 // default transfer function fitted to the values' histogram if the scene has none; a camera framing
 // the voxels its transfer functions show (not hidden, opacity at least 0.01; all if none) if it has none.
 void completeScene(Scene& scene, const SceneData& data);

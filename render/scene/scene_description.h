@@ -87,7 +87,10 @@ struct RenderSettings {
   enum class Mode { March, Path } mode = Mode::March;
   PathSettings path;
   int width = 512, height = 512;
-  double step = 1.0;  // voxels
+  double step = 1.0;  // world units along the ray (voxels at spacing 1)
+  // Until completeScene: take the volume's finest spacing as the step (one sample a voxel along
+  // its finest axis). A scene file's or the command line's step clears it.
+  bool stepFromSpacing = true;
   int passes = 16;
   bool shading = false;
   double termination = 0.99;  // a ray stops once its opacity reaches this

@@ -67,6 +67,22 @@ TEST_CASE("a minimal scene takes the documented defaults", "[scene]") {
   CHECK(loadSceneVolume(s).voxelCount() == 512);
 }
 
+// A CT's voxels are often not cubes (0.5 x 0.5 x 2 mm): without a step of its own, a scene steps
+// once a voxel along the finest axis; a step given in the file or later stays.
+TEST_CASE("the step defaults to the volume's finest spacing", "[scene]") {
+  const std::string volume = R"("volume": {"generate": {"name": "phantom", "dims": [8, 8, 8]}, "spacing": [0.5, 0.75, 2]})";
+  Scene fine = parseScene("{" + volume + "}", "fine");
+  CHECK(fine.render.stepFromSpacing);
+  completeScene(fine, prepareScene(fine));
+  CHECK(fine.render.step == 0.5);
+  Scene given = parseScene("{" + volume + R"(, "render": {"step": 2}})", "given");
+  completeScene(given, prepareScene(given));
+  CHECK(given.render.step == 2);
+  Scene unit = parseScene(kMinimal, "unit");
+  completeScene(unit, prepareScene(unit));
+  CHECK(unit.render.step == 1);
+}
+
 TEST_CASE("volume paths resolve against the scene's folder, then the data path", "[scene]") {
   SceneDir dir;
   const std::string volume = (dir.path / "data" / "v_2x2x2_uint8.raw").string();
