@@ -148,7 +148,8 @@ Scene parseScene(const std::string& text, const std::string& name, const std::ve
 
 // A scene for a volume file alone (`topovol view VOLUME`, `topovol render VOLUME`): its contour
 // tree at the suggested threshold, everything shown, and no transfer function or camera yet
-// (completeScene fills them in). Throws InputError if the file does not exist.
+// (completeScene fills them in); `path` may be a folder holding a DICOM series. Throws InputError
+// if there is no such file or folder.
 Scene volumeScene(const std::string& path, const VolumeFileOptions& file = {});
 
 // A scene file (.json) as loadScene reads it, or a volume file alone as volumeScene makes it (with

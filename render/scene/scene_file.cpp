@@ -376,7 +376,8 @@ std::string viewJson(const Scene& scene) {
 }
 
 Scene volumeScene(const std::string& path, const VolumeFileOptions& file) {
-  if (!fs::is_regular_file(path)) throw InputError(path + ": no such volume file");
+  // (a folder: a DICOM series)
+  if (!fs::is_regular_file(path) && !fs::is_directory(path)) throw InputError(path + ": no such volume file");
   Scene s;
   s.file = path;
   s.volume.path = fs::absolute(path).string();  // a saved session finds it from anywhere

@@ -195,6 +195,9 @@ class Formats(CliCase):
             run("render", scene, "-o", self.path(name + ".png"), check=0)
             images[name] = read_bytes(self.path(name + ".png"))
         self.assertEqual(images["dicom"], images["raw"])
+        # The folder alone, as `render` and `view` take a volume file: the series at its suggested threshold.
+        run("render", self.path("plain"), "-o", self.path("alone.png"), "--width", "64", "--height", "48", check=0)
+        self.assertGreater(os.path.getsize(self.path("alone.png")), 0)
         # A slice missing: refused naming the slice after the gap, nothing written.
         slices = sorted(os.listdir(self.path("plain")))
         positions = {}
