@@ -248,7 +248,7 @@ std::vector<int64_t> segmentHistograms(const Volume& volume, const Segmentation&
   visitValues(volume, [&](const auto* values) {
     for (int64_t v = 0, n = volume.voxelCount(); v < n; ++v) {
       const double at = (static_cast<double>(values[v]) / 2 - lo / 2) * scale;
-      const int bin = at >= bins ? bins - 1 : std::max(0, static_cast<int>(at));
+      const int bin = at >= bins ? bins - 1 : at > 0 ? static_cast<int>(at) : 0;  // NaN: the first
       ++counts[static_cast<std::size_t>(s.voxelSegment[v]) * bins + bin];
     }
   });
