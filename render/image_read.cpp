@@ -1,4 +1,5 @@
 // Reading linear images (EXR) through OpenImageIO: rendered images to compare, environment maps.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -24,11 +25,12 @@ Image readLinearImage(const std::string& path) {
     throw InputError(path + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                      " pixels, more than an image can have here (" + std::to_string(kMostImagePixels) + ")");
   const int channels = spec.nchannels >= 3 ? 3 : 1;
-  checkMemory(double(pixels) * (3 + channels) * sizeof(float), path, "its pixels");
+  checkMemory(double(pixels) * (4 + channels) * sizeof(float), path, "its pixels");
   std::vector<float> read(size_t(pixels) * size_t(channels));
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, read.data()))
     throw InputError(path + ": cannot read the EXR file (" + shortMessage(in->geterror()) + ")");
   Image out(spec.width, spec.height);
+  std::fill(out.alpha.begin(), out.alpha.end(), 1.0f);  // what a file holds is opaque
   for (size_t p = 0; p < size_t(pixels); ++p)
     for (int c = 0; c < 3; ++c) out.rgb[3 * p + size_t(c)] = read[p * size_t(channels) + size_t(channels == 3 ? c : 0)];
   return out;

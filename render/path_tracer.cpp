@@ -190,7 +190,7 @@ double transmittance(const PathScene& s, const Vec3& from, const Vec3& dir, Path
 
 }  // namespace
 
-std::array<float, 3> tracePath(const PathScene& s, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
+std::array<float, 4> tracePath(const PathScene& s, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
                                PathScratch& scratch) {
   const PathLights& lights = s.lights;
   const Sky sky{lights.skyTop, lights.skyBottom, lights.skyMap, lights.skyStrength, lights.cosSkyTurn, lights.sinSkyTurn};
@@ -201,6 +201,7 @@ std::array<float, 3> tracePath(const PathScene& s, const Vec3& eye, const Vec3& 
   };
   int64_t budget = kMostCollisions;
   Vec3 from = eye, d = dir;
+  float met = 1;
   for (int bounce = 0;; ++bounce) {
     TrackRay r;
     const Flight f = startTrack(s, from, d, r) ? freeFlight(s, r, rng, scratch, budget) : Flight{};
@@ -209,6 +210,7 @@ std::array<float, 3> tracePath(const PathScene& s, const Vec3& eye, const Vec3& 
       break;
     }
     if (f.end == Flight::End::Escaped) {
+      if (bounce == 0) met = 0;
       gather(bounce == 0 && !lights.skyVisible ? lights.background : sky(d), 1);
       break;
     }
@@ -236,7 +238,7 @@ std::array<float, 3> tracePath(const PathScene& s, const Vec3& eye, const Vec3& 
     }
     d = w;
   }
-  return {float(radiance[0]), float(radiance[1]), float(radiance[2])};
+  return {float(radiance[0]), float(radiance[1]), float(radiance[2]), met};
 }
 
 }  // namespace topovol

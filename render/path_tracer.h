@@ -48,9 +48,10 @@ struct PathScratch {
 // stops and adds nothing more; PathScratch::capped counts them.
 constexpr int64_t kMostCollisions = int64_t{1} << 20;
 
-// The radiance (linear RGB) one path from `eye` along unit `dir` (world) brings back: the sample
+// The radiance (linear RGB) one path from `eye` along unit `dir` (world) brings back, and 1 if its
+// first flight met the medium (else 0: the mean over passes is the eye ray's opacity): the sample
 // of pixel `pixel` in pass `pass` (from 1), whose random numbers are a hash of both.
-std::array<float, 3> tracePath(const PathScene& scene, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
+std::array<float, 4> tracePath(const PathScene& scene, const Vec3& eye, const Vec3& dir, uint64_t pixel, int pass,
                                PathScratch& scratch);
 
 // The medium over what the marcher reads (`march`: the pool, the boundary rule, the leaves'

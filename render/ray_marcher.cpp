@@ -387,13 +387,15 @@ template <class T> uint32_t visibleSegment(const MarchScene& scene, const RaySta
 }  // namespace
 
 void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, const double* offsets, int count,
-                 std::array<float, 3>* colors, MarchScratch& scratch) {
+                 std::array<float, 4>* colors, MarchScratch& scratch) {
   const MarchSettings& s = scene.settings;
   std::array<RayState, kPacketSize> rays;
   for (int i = 0; i < count; ++i) rays[i] = startRay(scene, eye, dirs[i], offsets[i]);
   marchRays(scene, rays.data(), count, scratch);
-  for (int i = 0; i < count; ++i)
+  for (int i = 0; i < count; ++i) {
     for (int c = 0; c < 3; ++c) colors[i][c] = rays[i].color[c] + (1 - rays[i].alpha) * s.background[c];
+    colors[i][3] = rays[i].alpha;
+  }
 }
 
 std::optional<uint32_t> firstVisibleSegment(const MarchScene& scene, const Vec3& eye, const Vec3& dir, double offset) {

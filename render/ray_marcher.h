@@ -61,12 +61,12 @@ struct MarchScratch {
   int chunksSinceCollected = 0, wholeChunks = 0;
 };
 
-// The colours (linear RGB, composited over the background) of `count` (<= kPacketSize) rays from
+// The colours (linear RGB, composited over the background) and opacities of `count` (<= kPacketSize) rays from
 // `eye` (world) along the unit vectors `dirs`; `offsets` in [0, 1) shift each ray's sample
 // positions by a fraction of a step. The rays are traced as one packet, best for neighbouring
 // pixels; each colour is what that ray alone would give.
 void marchPacket(const MarchScene& scene, const Vec3& eye, const Vec3* dirs, const double* offsets, int count,
-                 std::array<float, 3>* colors, MarchScratch& scratch);
+                 std::array<float, 4>* colors, MarchScratch& scratch);
 
 // The segment whose sample (with exact boundaries: whose part of a step) is the first along the
 // ray to add opacity: what a click on the ray's pixel picks. Nothing if the ray adds none. Marches

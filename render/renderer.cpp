@@ -408,9 +408,10 @@ void Renderer::State::setImageSize(int w, int h) {
     preview = Image((w + previewFactor - 1) / previewFactor, (h + previewFactor - 1) / previewFactor);
   } else {
     std::fill(sum.rgb.begin(), sum.rgb.end(), 0.0f);  // `pass` and `preview` are written whole
+    std::fill(sum.alpha.begin(), sum.alpha.end(), 0.0f);
   }
   passes = 0;
-  memory.frame = int64_t((sum.rgb.size() + pass.rgb.size() + preview.rgb.size()) * sizeof(float));
+  memory.frame = int64_t((sum.rgb.size() + pass.rgb.size() + preview.rgb.size()) * sizeof(float) * 4 / 3);
 }
 
 PassStats Renderer::renderPreview() {
@@ -421,7 +422,7 @@ PassStats Renderer::renderPreview() {
       st.preview.width, st.preview.height, nullptr, [&](const Pixels& pixels, int n, MarchScratch& scratch) {
         std::array<Vec3, kPacketSize> dirs;
         std::array<double, kPacketSize> offsets;
-        std::array<std::array<float, 3>, kPacketSize> colors;
+        std::array<std::array<float, 4>, kPacketSize> colors;
         for (int i = 0; i < n; ++i) {
           const double px = std::min((pixels[i][0] + 0.5) * st.previewFactor, double(st.width));
           const double py = std::min((pixels[i][1] + 0.5) * st.previewFactor, double(st.height));
@@ -429,8 +430,7 @@ PassStats Renderer::renderPreview() {
           offsets[i] = 0.5;
         }
         marchPacket(st.previewMarch, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
-        for (int i = 0; i < n; ++i)
-          std::copy(colors[i].begin(), colors[i].end(), st.preview.pixel(pixels[i][0], pixels[i][1]));
+        for (int i = 0; i < n; ++i) st.preview.set(pixels[i][0], pixels[i][1], colors[i]);
       });
   stats.seconds = secondsSince(start);
   return stats;
@@ -445,29 +445,27 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
   auto march = [&](const Pixels& pixels, int n, MarchScratch& scratch) {
     std::array<Vec3, kPacketSize> dirs;
     std::array<double, kPacketSize> offsets;
-    std::array<std::array<float, 3>, kPacketSize> colors;
+    std::array<std::array<float, 4>, kPacketSize> colors;
     for (int i = 0; i < n; ++i) {
       const PixelRay ray = pixelRay(camera, st.width, pixels[i][0], pixels[i][1], pass);
       dirs[i] = ray.direction;
       offsets[i] = ray.offset;
     }
     marchPacket(st.march, camera.eye(), dirs.data(), offsets.data(), n, colors.data(), scratch);
-    for (int i = 0; i < n; ++i)
-      std::copy(colors[i].begin(), colors[i].end(), st.pass.pixel(pixels[i][0], pixels[i][1]));
+    for (int i = 0; i < n; ++i) st.pass.set(pixels[i][0], pixels[i][1], colors[i]);
   };
   auto trace = [&](const Pixels& pixels, int n, PathScratch& scratch) {
     for (int i = 0; i < n; ++i) {
       const auto [x, y] = pixels[i];
       const PixelRay ray = pixelRay(camera, st.width, x, y, pass);
-      const std::array<float, 3> c =
-          tracePath(st.path, camera.eye(), ray.direction, pixelIndex(st.width, x, y), pass, scratch);
-      std::copy(c.begin(), c.end(), st.pass.pixel(x, y));
+      st.pass.set(x, y, tracePath(st.path, camera.eye(), ray.direction, pixelIndex(st.width, x, y), pass, scratch));
     }
   };
   PassStats stats = st.pathMode ? forEachPacket<PathScratch>(st.width, st.height, cancel, trace)
                                 : forEachPacket<MarchScratch>(st.width, st.height, cancel, march);
   if (!stats.cancelled) {
     for (size_t i = 0; i < st.sum.rgb.size(); ++i) st.sum.rgb[i] += st.pass.rgb[i];
+    for (size_t i = 0; i < st.sum.alpha.size(); ++i) st.sum.alpha[i] += st.pass.alpha[i];
     st.passes = pass;
   }
   stats.seconds = secondsSince(start);
@@ -486,8 +484,10 @@ int Renderer::passes() const { return state_->passes; }
 Image Renderer::image() const {
   const State& st = *state_;
   Image out = st.sum;
-  if (st.passes > 0)
+  if (st.passes > 0) {
     for (float& v : out.rgb) v /= float(st.passes);
+    for (float& v : out.alpha) v /= float(st.passes);
+  }
   return out;
 }
 

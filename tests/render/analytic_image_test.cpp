@@ -6,7 +6,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <tuple>
 
 #include "render/pixel_ray.h"
 #include "render/scene/camera.h"
@@ -29,10 +31,19 @@ Scene rampScene(const Volume& v, double step, bool shading) {
   return s;
 }
 
+// The pixel's colour (N = 3) or opacity (N = 1).
+template <size_t N> std::array<double, N> channels(const Image& image, int x, int y) {
+  std::array<double, N> out;
+  if constexpr (N == 1) out[0] = image.alpha[size_t(y) * image.width + x];
+  else for (size_t k = 0; k < N; ++k) out[k] = image.pixel(x, y)[k];
+  return out;
+}
+
 // The largest and the mean difference, over pixels and channels, between `passes` passes of the
-// scene and the mean of `expected(ray)` over the same rays.
+// scene and the mean of `expected(ray)` over the same rays: colours, or opacities if it returns one.
 template <class F>
 std::pair<double, double> difference(const Volume& v, const Scene& s, int passes, F&& expected, double litShare = 1.0 / 3) {
+  constexpr size_t N = std::tuple_size_v<decltype(expected(Vec3{}, Vec3{}))>;
   const Segmented seg = segment(v, s);
   Renderer r(v, seg.segmentation, s);
   for (int p = 0; p < passes; ++p) r.renderPass();
@@ -42,19 +53,22 @@ std::pair<double, double> difference(const Volume& v, const Scene& s, int passes
   int lit = 0;
   for (int y = 0; y < s.render.height; ++y)
     for (int x = 0; x < s.render.width; ++x) {
-      std::array<double, 3> mean{0, 0, 0};
+      std::array<double, N> mean{};
       for (int p = 1; p <= passes; ++p) {
-        const std::array<double, 3> c = expected(pixelRay(camera, s.render.width, x, y, p).direction, camera.eye());
-        for (int k = 0; k < 3; ++k) mean[k] += c[k] / passes;
+        const std::array<double, N> c = expected(pixelRay(camera, s.render.width, x, y, p).direction, camera.eye());
+        for (size_t k = 0; k < N; ++k) mean[k] += c[k] / passes;
       }
-      lit += mean[0] + mean[1] + mean[2] > 0.05;
-      for (int k = 0; k < 3; ++k) {
-        const double d = std::abs(double(image.rgb[3 * (y * s.render.width + x) + k]) - mean[k]);
+      double total = 0;
+      for (double m : mean) total += m;
+      lit += total > 0.05;
+      const std::array<double, N> pixel = channels<N>(image, x, y);
+      for (size_t k = 0; k < N; ++k) {
+        const double d = std::abs(pixel[k] - mean[k]);
         largest = std::max(largest, d), sum += d;
       }
     }
   REQUIRE(lit > litShare * s.render.width * s.render.height);  // the cube fills much of the view
-  return {largest, sum / (3.0 * s.render.width * s.render.height)};
+  return {largest, sum / (double(N) * s.render.width * s.render.height)};
 }
 
 // The opacity one step adds at most: the largest error a step's placement along a ray can make.
@@ -77,6 +91,19 @@ TEST_CASE("a pixel is the emission-absorption integral along its ray", "[render]
     CHECK(mean <= 0.25 * oneStep(step));
     CHECK(mean < previousMean);  // converging as the step shrinks
     previousMean = mean;
+  }
+}
+
+TEST_CASE("a pixel's opacity is the integral's, shaded or not, and 0 off the volume", "[render]") {
+  const Volume v = rampAlongX();
+  for (bool shading : {false, true}) {
+    const Scene s = rampScene(v, 0.25, shading);
+    const auto [largest, mean] = difference(v, s, 4, [&](const Vec3& dir, const Vec3& eye) {
+      return std::array<double, 1>{integrate(s.defaultTransferFunction, eye, dir, fieldAt).alpha};
+    });
+    INFO((shading ? "shaded" : "unshaded") << ": largest " << largest << ", mean " << mean);
+    CHECK(largest <= 2 * oneStep(0.25));
+    CHECK(mean <= 0.25 * oneStep(0.25));
   }
 }
 

@@ -111,6 +111,25 @@ TEST_CASE("delta tracking: light through a homogeneous box is exp(-sigma d), thr
     }
 }
 
+TEST_CASE("a pixel's opacity is the share of its paths that met the medium", "[render][path]") {
+  // A black medium before a white background: a path brings back white exactly when it escapes,
+  // so the opacity is one minus the red channel; the escapes are checked against exp(-sigma d) above.
+  const Volume v = rampAlongX();
+  TransferFunction tf = ramp(0, kSide - 1, 0.08);
+  tf.color = flat(0, 0).color;
+  Scene s = dark(v, tf);
+  s.render.background = {1, 1, 1};
+  const Image image = render(v, s, 8);
+  int partial = 0, clear = 0;
+  for (size_t i = 0; i < image.alpha.size(); ++i) {
+    CHECK(image.alpha[i] == Approx(1 - image.rgb[3 * i]).margin(1e-6));
+    partial += image.alpha[i] > 0 && image.alpha[i] < 1;
+    clear += image.alpha[i] == 0;
+  }
+  CHECK(partial > 50);
+  CHECK(clear > 50);
+}
+
 TEST_CASE("delta tracking skips the empty regions between two slabs, and only them", "[render][path]") {
   // Two slabs of the ramp, at x < 2 and 16.5 < x < 19, seen along x, in regions 0 and 4 of the
   // six along x: from region 2, two from both, a walk skips regions 1 to 3, and must not skip 4.
