@@ -7,7 +7,7 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
-#include <cstring>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -79,22 +79,30 @@ py::array_t<Out> ownedArray(LargeVector<T>&& values, const std::vector<py::ssize
   return py::array_t<Out>(shape, reinterpret_cast<const Out*>(owner->data()), free);
 }
 
-// A volume from a C-ordered (z, y, x) buffer of `type`, copied (the memory check counts the tree).
+// A view of a C-ordered (z, y, x), aligned buffer of `type` (topovol.analyze makes one); the memory
+// check counts the tree.
 Volume volumeFromBuffer(const py::buffer& buffer, const Dims& dims, const std::string& typeName, MeshConvention mesh) {
   ScalarType type;
   if (!parseScalarType(typeName, type)) throw InputError("array: dtype " + typeName + " is not one TopoVol keeps");
   const py::buffer_info info = buffer.request();
-  Volume v = makeVolume(dims, type, "array", {topologyBytesPerVoxel(mesh), "its tree"});
-  if (std::size_t(info.size * info.itemsize) != v.bytes.size())
-    throw InputError("array: " + std::to_string(info.size * info.itemsize) + " bytes for " +
-                     std::to_string(v.bytes.size()));
-  std::memcpy(v.bytes.data(), info.ptr, v.bytes.size());
+  Volume v = volumeView(dims, type, static_cast<const std::byte*>(info.ptr), "array", {topologyBytesPerVoxel(mesh), "its tree"});
+  // C order, where a stride matters (NumPy lets an axis of size 1 have any).
+  const std::array<int64_t, 3> shape{dims[2], dims[1], dims[0]};
+  auto stride = py::ssize_t(scalarTypeSize(type));
+  bool ordered = info.itemsize == stride && info.ndim == 3;
+  for (int axis = 2; ordered && axis >= 0; --axis) {
+    ordered = info.shape[axis] == shape[axis] && (shape[axis] == 1 || info.strides[axis] == stride);
+    stride *= py::ssize_t(shape[axis]);
+  }
+  if (!ordered || reinterpret_cast<std::uintptr_t>(info.ptr) % std::uintptr_t(info.itemsize) != 0)
+    throw InputError("array: not a C-ordered, aligned (z, y, x) array of " + typeName);
   checkFiniteValues(v, "array");
   return v;
 }
 
 // The tree of one volume; simplify() segments it at a threshold.
 struct Analysis {
+  py::object array;  // the one `volume` views
   std::shared_ptr<const Volume> volume;
   std::shared_ptr<const Topology> topology;
 
@@ -151,9 +159,13 @@ py::array_t<float> render(const std::string& text, const std::string& path, cons
     }
     return renderer.image();
   });
-  auto* owner = new std::vector<float>(std::move(image.rgb));
-  py::capsule free(owner, [](void* p) { delete static_cast<std::vector<float>*>(p); });
-  return py::array_t<float>({py::ssize_t(image.height), py::ssize_t(image.width), py::ssize_t(3)}, owner->data(), free);
+  py::array_t<float> out({py::ssize_t(image.height), py::ssize_t(image.width), py::ssize_t(4)});
+  float* rgba = out.mutable_data();
+  for (size_t p = 0; p < image.alpha.size(); ++p) {
+    std::copy_n(image.rgb.data() + 3 * p, 3, rgba + 4 * p);
+    rgba[4 * p + 3] = image.alpha[p];
+  }
+  return out;
 }
 
 }  // namespace
@@ -218,7 +230,7 @@ PYBIND11_MODULE(_native, m) {
     const auto limit = threadLimit(threads);
     Topology topology = runInterruptible(
         [&](Progress& progress) { return computeTopology(*volume, treeType, meshConvention, progress); });
-    return Analysis{volume, std::make_shared<const Topology>(std::move(topology))};
+    return Analysis{buffer, volume, std::make_shared<const Topology>(std::move(topology))};
   });
 
   m.def("render", &render);

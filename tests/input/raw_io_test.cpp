@@ -2,10 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <vector>
 
 #include "tests/support/temp_folder.h"
 #include "topology/input/raw_io.h"
@@ -59,6 +61,26 @@ TEST_CASE("every value type reads back in its own type", "[input]") {
     CHECK(back.bytes.size() == 12 * scalarTypeSize(type));
     CHECK(back.bytes == v.bytes);
   }
+}
+
+TEST_CASE("a view reads its caller's values, counts no memory for them, and writes as its copy would", "[input]") {
+  TempDir dir;
+  const std::vector<float> values{1, 2, 3, 4, 5, 6};
+  const auto* bytes = reinterpret_cast<const std::byte*>(values.data());
+  const Volume view = volumeView({3, 2, 1}, ScalarType::Float32, bytes, "array");
+  CHECK(view.bytes.empty());
+  CHECK(view.values() == bytes);
+  CHECK(view.valueAt(4) == 5);
+  const std::string path = dir.file(openSciVisName("view", {view.dims, view.type}));
+  writeRawVolume(view, path);
+  const Volume back = readRawVolume(path);
+  CHECK(std::equal(back.data<float>(), back.data<float>() + 6, values.begin()));
+  CHECK_THROWS_WITH(volumeView({3, 0, 1}, ScalarType::Float32, bytes, "array"), Catch::Contains("array"));
+  // Only the work is counted: 2^31-1 voxels of a view, with nothing to do, pass the check...
+  CHECK_NOTHROW(volumeView({1 << 30, 1, 1}, ScalarType::Float64, bytes, "array"));
+  // ...and a tree of a terabyte for them does not.
+  CHECK_THROWS_WITH(volumeView({1 << 30, 1, 1}, ScalarType::Float64, bytes, "array", {1024, "its tree"}),
+                    Catch::Contains("its tree"));
 }
 
 TEST_CASE("bad raw files are named with what is wrong", "[input]") {

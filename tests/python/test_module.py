@@ -86,6 +86,34 @@ def test_array_orders_and_types():
     assert one.pairs.tolist() == [(0, 0, 7.0, 7.0, "global")]  # as `analyze` writes for a 1x1x1 file
 
 
+def test_arrays_are_used_in_place_when_they_can_be(tmp_path):
+    path = os.path.join(DATA, "fuel_64x64x64_uint8.raw")
+    expected = topovol.analyze(topovol.load(path)).simplify(0.05, relative=True)
+    # A read-only map of the file: analyzed in place, and kept (one more reference) while the
+    # analysis lives, dropped after.
+    mapped = np.memmap(path, np.uint8, mode="r", shape=(64, 64, 64))
+    before = sys.getrefcount(mapped)
+    t = topovol.analyze(mapped)
+    assert sys.getrefcount(mapped) == before + 1
+    assert np.array_equal(t.simplify(0.05, relative=True).segments, expected.segments)
+    del t
+    assert sys.getrefcount(mapped) == before
+    fortran = np.array(np.asarray(mapped).T, order="F")  # its own memory, viewed as its (z, y, x) transpose
+    before = sys.getrefcount(fortran)
+    t = topovol.analyze(fortran)
+    assert np.array_equal(t.simplify(0.05, relative=True).segments, expected.segments.T)
+    assert sys.getrefcount(fortran) == before + 1  # the transposed view, which keeps the array
+    # Misaligned uint16 values (an odd offset in a buffer) are copied, then analyzed alike.
+    raw = np.zeros(2 * 64 ** 3 + 1, np.uint8)
+    misaligned = np.frombuffer(raw.data, np.uint16, 64 ** 3, offset=1).reshape(64, 64, 64)
+    misaligned[...] = np.asarray(mapped)
+    assert not misaligned.flags.aligned
+    before = sys.getrefcount(misaligned)
+    t = topovol.analyze(misaligned)
+    assert sys.getrefcount(misaligned) == before  # the copy is kept, not the array
+    assert np.array_equal(t.simplify(0.05, relative=True).segments, expected.segments)
+
+
 def test_bad_input_raises_the_command_lines_messages(tmp_path):
     for bad, says in ((np.zeros((2, 2, 2), np.int64), "int64"), (np.zeros((2, 2), np.uint8), "3 are needed"),
                       (np.zeros((2, 2, 2), np.complex64), "complex64"), (np.zeros((2, 2, 2), bool), "bool")):
@@ -111,7 +139,7 @@ def test_render_and_export_match_the_command_line(tmp_path):
     scene_file = os.path.join(ROOT, "scenes", "nucleon.json")
     scene = json.loads(read(scene_file))
     image = topovol.render(scene, width=48, height=40, passes=2, data=DATA)
-    assert image.shape == (40, 48, 3) and image.dtype == np.float32
+    assert image.shape == (40, 48, 4) and image.dtype == np.float32
     exr = str(tmp_path / "n.exr")
     subprocess.run([CLI, "render", scene_file, "-o", exr, "--width", "48", "--height", "40", "--passes", "2",
                     "--data", DATA], check=True, capture_output=True)
@@ -119,8 +147,18 @@ def test_render_and_export_match_the_command_line(tmp_path):
     pixels = [list(map(float, m.group(1).split())) for m in re.finditer(r"\): (.*)", dump)]
     theirs = np.array(pixels, np.float32).reshape(40, 48, -1)[:, :, :3]
     # The same renderer: equal to the 6 digits oiiotool prints (the 1-thread image below bit for bit).
-    assert np.allclose(image, theirs, rtol=1e-5, atol=1e-8)
+    assert np.allclose(image[:, :, :3], theirs, rtol=1e-5, atol=1e-8)
     assert np.array_equal(topovol.render(scene_file, width=48, height=40, passes=2, data=DATA, threads=1), image)
+    # Alpha is the opacity the colour is composited with: over black and white backgrounds the
+    # colours differ by exactly 1 - alpha.
+    over = {}
+    for grey in (0, 1):
+        scene["render"]["background"] = [grey] * 3
+        over[grey] = topovol.render(scene, width=48, height=40, passes=2, data=DATA)
+    alpha = over[0][:, :, 3]
+    assert np.array_equal(alpha, over[1][:, :, 3]) and np.array_equal(alpha, image[:, :, 3])
+    assert np.allclose(over[1][:, :, :3] - over[0][:, :, :3], (1 - alpha)[:, :, None], atol=1e-6)
+    assert alpha.min() == 0 and 0.5 < alpha.max() <= 1 and ((alpha > 0) & (alpha < 1)).any()
     out = tmp_path / "n.vdb"
     topovol.export(scene, out, data=DATA)
     cli_vdb = tmp_path / "cli.vdb"

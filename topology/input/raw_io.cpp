@@ -81,7 +81,8 @@ void checkFiniteValues(const Volume& volume, const std::string& what) {
 
 void writeRawVolume(const Volume& volume, const std::string& path) {
   writeFileAtomically(path, [&](std::ostream& out) {
-    out.write(reinterpret_cast<const char*>(volume.bytes.data()), static_cast<std::streamsize>(volume.bytes.size()));
+    const auto size = static_cast<std::streamsize>(volume.voxelCount() * int64_t(scalarTypeSize(volume.type)));
+    out.write(reinterpret_cast<const char*>(volume.values()), size);
   });
 }
 

@@ -69,15 +69,35 @@ void checkRegularFile(const std::string& path, const std::string& kind) {
     throw InputError(path + ": is not a regular file (a FIFO or a device?), not " + article + kind);
 }
 
-Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what, const WorkAfterLoad& work) {
+namespace {
+
+// A volume of `dims` and `type` without values, once the memory for `valueBytes` a voxel and `work`
+// is found available.
+Volume emptyVolume(const Dims& dims, ScalarType type, double valueBytes, const std::string& what,
+                   const WorkAfterLoad& work) {
   checkDims(dims, what);
-  checkMemory(double(dims[0]) * double(dims[1]) * double(dims[2]) * (double(scalarTypeSize(type)) + work.bytesPerVoxel),
-              what, work.bytesPerVoxel > 0 ? "the volume and " + work.what : "the volume");
+  std::string how = valueBytes > 0 ? "the volume" : work.what;
+  if (valueBytes > 0 && work.bytesPerVoxel > 0) how += " and " + work.what;
+  checkMemory(double(dims[0]) * double(dims[1]) * double(dims[2]) * (valueBytes + work.bytesPerVoxel), what, how);
   Volume v;
   v.dims = dims;
   v.type = type;
   v.source = what;
+  return v;
+}
+
+}  // namespace
+
+Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what, const WorkAfterLoad& work) {
+  Volume v = emptyVolume(dims, type, double(scalarTypeSize(type)), what, work);
   v.bytes.resize(static_cast<std::size_t>(v.voxelCount()) * scalarTypeSize(type));
+  return v;
+}
+
+Volume volumeView(const Dims& dims, ScalarType type, const std::byte* values, const std::string& what,
+                  const WorkAfterLoad& work) {
+  Volume v = emptyVolume(dims, type, 0, what, work);
+  v.view = values;
   return v;
 }
 

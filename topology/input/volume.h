@@ -33,13 +33,15 @@ struct Volume {
   ScalarType type = ScalarType::UInt8;
   std::array<double, 3> spacing{1.0, 1.0, 1.0};
   std::array<double, 3> origin{0.0, 0.0, 0.0};
-  LargeVector<std::byte> bytes;  // x fastest, little endian in memory order of the host
-  std::string source;            // file or recipe it came from, for messages
+  LargeVector<std::byte> bytes;      // x fastest, in the host's byte order; empty for a view
+  const std::byte* view = nullptr;   // a view's values (volumeView), owned by its caller
+  std::string source;                // file or recipe it came from, for messages
 
   int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
   double valueAt(int64_t index) const;
-  template <class T> const T* data() const { return reinterpret_cast<const T*>(bytes.data()); }
-  template <class T> T* data() { return reinterpret_cast<T*>(bytes.data()); }
+  const std::byte* values() const { return view ? view : bytes.data(); }
+  template <class T> const T* data() const { return reinterpret_cast<const T*>(values()); }
+  template <class T> T* data() { return reinterpret_cast<T*>(bytes.data()); }  // to fill an owned volume
 };
 
 // What a caller will allocate per voxel once a volume is made (its tree, say): the memory check
@@ -52,6 +54,11 @@ struct WorkAfterLoad {
 // Allocates a zero-filled volume after checking the dimensions and that the memory is available
 // for it and `work` (throws InputError naming `what`).
 Volume makeVolume(const Dims& dims, ScalarType type, const std::string& what, const WorkAfterLoad& work = {});
+
+// A volume over `values`, which it does not own (no copy): they must be aligned for `type`, stay
+// unchanged and outlive it and its copies. Checks the dimensions and the memory for `work` alone.
+Volume volumeView(const Dims& dims, ScalarType type, const std::byte* values, const std::string& what,
+                  const WorkAfterLoad& work = {});
 
 // Checks that each dimension is >= 1 and their product fits vertex ids; throws InputError.
 void checkDims(const Dims& dims, const std::string& what);

@@ -96,20 +96,19 @@ class Analysis:
 
 def analyze(array, tree="contour", mesh="freudenthal", threads=None):
     """The join, split or contour tree of a 3D array of one of the eight value types. A C-ordered
-    array is indexed (z, y, x), a Fortran-ordered one (x, y, z); other arrays are copied to C order."""
+    array is indexed (z, y, x), a Fortran-ordered one (x, y, z). Either, aligned and in the host's
+    byte order, is used in place (the analysis keeps it: change it and simplify() sees the change);
+    any other array is copied to C order first."""
     a = np.asarray(array)
     if a.ndim != 3:
         raise Error(f"array: {a.ndim} dimensions where 3 are needed")
     native_dtype = a.dtype.newbyteorder("=")
     if native_dtype not in _TYPES:
         raise Error(f"array: dtype {a.dtype} is not one TopoVol keeps ({', '.join(_TYPES.values())})")
-    if a.dtype != native_dtype:
-        a = a.astype(native_dtype)
     fortran = a.flags.f_contiguous and not a.flags.c_contiguous
     if fortran:
         a = a.T  # a C-ordered (z, y, x) view of the same memory
-    elif not a.flags.c_contiguous:
-        a = np.ascontiguousarray(a)
+    a = np.require(a, native_dtype, ["C_CONTIGUOUS", "ALIGNED"])  # a copy only if it is not so
     z, y, x = a.shape
     return Analysis(_native.analyze(a, [x, y, z], _TYPES[native_dtype], tree, mesh, threads), fortran)
 
@@ -124,7 +123,9 @@ def _scene_args(scene, data):
 
 def render(scene, width=None, height=None, passes=None, data=None, threads=None):
     """The scene (a dict as in a scene file, or the path of one, or of a volume) rendered to a
-    float32 (height, width, 3) array of linear RGB over the scene's background."""
+    float32 (height, width, 4) array: linear RGB composited over the scene's background, and the
+    opacity each pixel's rays gathered (0 where only the background shows; with a black
+    background the RGB is premultiplied by it)."""
     return _native.render(*_scene_args(scene, data), width, height, passes, threads)
 
 
