@@ -3,9 +3,6 @@
 // runs. Then each sweep alone (a join or split tree, in slabs on every thread). A std::stable_sort of the same vertices is timed in the same run as a baseline for the sort.
 // With --mesh both, each volume's trees on TTK's triangulation and on the trilinear interpolant's
 // mesh are timed in alternation, run by run, so that the two are compared under the same load.
-//
-// usage: topology_bench [--data DIR] [--runs N] [--sizes 128,256,384] [--only NAME]
-//                       [--mesh freudenthal|trilinear|both]
 #include <malloc.h>
 #include <algorithm>
 #include <chrono>
@@ -126,6 +123,10 @@ void report(const std::string& name, int64_t voxels, int threads, MeshConvention
   std::fflush(stdout);
 }
 
+constexpr const char* kUsage =
+    "usage: topology_bench [--data DIR] [--runs N] [--sizes 128,256,384] [--only NAME]\n"
+    "                      [--mesh freudenthal|trilinear|both]\n";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,8 +134,17 @@ int main(int argc, char** argv) {
   int runs = 3;
   std::vector<int> sizes{128, 256, 384};
   std::vector<MeshConvention> meshes{MeshConvention::Freudenthal};
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i], value = argv[i + 1];
+  for (int i = 1; i < argc; i += 2) {
+    const std::string key = argv[i];
+    if (key == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (i + 1 == argc) {
+      std::fprintf(stderr, "%s needs a value\n%s", key.c_str(), kUsage);
+      return 2;
+    }
+    const std::string value = argv[i + 1];
     if (key == "--data")
       data = value;
     else if (key == "--runs")
@@ -157,7 +167,7 @@ int main(int argc, char** argv) {
         p = q == std::string::npos ? value.size() : q + 1;
       }
     } else {
-      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+      std::fprintf(stderr, "unknown option %s\n%s", key.c_str(), kUsage);
       return 2;
     }
   }
