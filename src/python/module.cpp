@@ -85,7 +85,8 @@ Volume volumeFromBuffer(const py::buffer& buffer, const Dims& dims, const std::s
   ScalarType type;
   if (!parseScalarType(typeName, type)) throw InputError("array: dtype " + typeName + " is not one TopoVol keeps");
   const py::buffer_info info = buffer.request();
-  Volume v = volumeView(dims, type, static_cast<const std::byte*>(info.ptr), "array", {topologyBytesPerVoxel(mesh), "its tree"});
+  Volume v = volumeView(dims, type, static_cast<const std::byte*>(info.ptr), "array",
+                        {topologyBytesPerVoxel(mesh), "its tree"});
   // C order, where a stride matters (NumPy lets an axis of size 1 have any).
   const std::array<int64_t, 3> shape{dims[2], dims[1], dims[0]};
   auto stride = py::ssize_t(scalarTypeSize(type));

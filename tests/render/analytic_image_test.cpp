@@ -34,8 +34,11 @@ Scene rampScene(const Volume& v, double step, bool shading) {
 // The pixel's colour (N = 3) or opacity (N = 1).
 template <size_t N> std::array<double, N> channels(const Image& image, int x, int y) {
   std::array<double, N> out;
-  if constexpr (N == 1) out[0] = image.alpha[size_t(y) * image.width + x];
-  else for (size_t k = 0; k < N; ++k) out[k] = image.pixel(x, y)[k];
+  if constexpr (N == 1) {
+    out[0] = image.alpha[size_t(y) * image.width + x];
+  } else {
+    for (size_t k = 0; k < N; ++k) out[k] = image.pixel(x, y)[k];
+  }
   return out;
 }
 

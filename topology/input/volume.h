@@ -33,9 +33,9 @@ struct Volume {
   ScalarType type = ScalarType::UInt8;
   std::array<double, 3> spacing{1.0, 1.0, 1.0};
   std::array<double, 3> origin{0.0, 0.0, 0.0};
-  LargeVector<std::byte> bytes;      // x fastest, in the host's byte order; empty for a view
-  const std::byte* view = nullptr;   // a view's values (volumeView), owned by its caller
-  std::string source;                // file or recipe it came from, for messages
+  LargeVector<std::byte> bytes;     // x fastest, in the host's byte order; empty for a view
+  const std::byte* view = nullptr;  // a view's values (volumeView), owned by its caller
+  std::string source;               // file or recipe it came from, for messages
 
   int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
   double valueAt(int64_t index) const;
