@@ -22,7 +22,7 @@ function(room_tests name library)
 endfunction()
 
 room_tests(base topovol_base base/atomic_file_test.cpp base/error_test.cpp base/large_vector_test.cpp base/progress_test.cpp)
-room_tests(input topovol_input input/dicom_volume_test.cpp input/file_pieces_test.cpp input/nifti_volume_test.cpp input/nrrd_volume_test.cpp
+room_tests(input topovol_input input/child_process_test.cpp input/dicom_volume_test.cpp input/file_pieces_test.cpp input/nifti_volume_test.cpp input/nrrd_volume_test.cpp
   input/raw_io_test.cpp input/vdb_header_test.cpp input/vdb_volume_test.cpp)
 # To write the files it reads, with each format's own library.
 target_include_directories(input_tests PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI2_INCLUDE_DIR} ${GDCM_INCLUDE_DIRS})

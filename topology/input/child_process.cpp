@@ -73,6 +73,9 @@ int runInChild(const std::function<void(const RecordPipe&)>& child,
     throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   }
   if (pid == 0) {
+    // The faults the child exists to contain end it, as the parent expects: not the handlers an
+    // instrumented build installs (libFuzzer's would write each as its own crash).
+    for (const int fault : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGALRM}) signal(fault, SIG_DFL);
     close(ends[0]);
     const int null = open("/dev/null", O_WRONLY);
     if (null >= 0) dup2(null, STDERR_FILENO);

@@ -20,7 +20,7 @@ struct RecordPipe {
 };
 
 // Forks: the child runs `child(pipe)` with its standard error closed (a library's messages are
-// not TopoVol's) and exits; the parent runs `parent(pipe)` on the records as they come, then
+// not TopoVol's) and the default action for fault signals (an abort ends it), and exits; the parent runs `parent(pipe)` on the records as they come, then
 // waits for the child. Returns 0 if the child exited normally, else the signal that ended it. An
 // exception from `parent` ends the child and is rethrown.
 int runInChild(const std::function<void(const RecordPipe&)>& child,
