@@ -20,6 +20,7 @@ struct Image {
   Image(int w, int h) : width(w), height(h), rgb(size_t(w) * h * 3, 0.0f), alpha(size_t(w) * h, 0.0f) {}
   float* pixel(int x, int y) { return rgb.data() + (size_t(y) * width + x) * 3; }
   const float* pixel(int x, int y) const { return rgb.data() + (size_t(y) * width + x) * 3; }
+  std::size_t bytes() const { return (rgb.size() + alpha.size()) * sizeof(float); }
   // Sets pixel (x, y) from a colour and its opacity.
   void set(int x, int y, const std::array<float, 4>& rgba) {
     std::copy(rgba.begin(), rgba.begin() + 3, pixel(x, y));

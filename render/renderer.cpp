@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <utility>
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
@@ -407,11 +408,11 @@ void Renderer::State::setImageSize(int w, int h) {
     pass = Image(w, h);
     preview = Image((w + previewFactor - 1) / previewFactor, (h + previewFactor - 1) / previewFactor);
   } else {
-    std::fill(sum.rgb.begin(), sum.rgb.end(), 0.0f);  // `pass` and `preview` are written whole
-    std::fill(sum.alpha.begin(), sum.alpha.end(), 0.0f);
+    for (auto* channels : {&sum.rgb, &sum.alpha})  // `pass` and `preview` are written whole
+      std::fill(channels->begin(), channels->end(), 0.0f);
   }
   passes = 0;
-  memory.frame = int64_t((sum.rgb.size() + pass.rgb.size() + preview.rgb.size()) * sizeof(float) * 4 / 3);
+  memory.frame = int64_t(sum.bytes() + pass.bytes() + preview.bytes());
 }
 
 PassStats Renderer::renderPreview() {
@@ -464,8 +465,8 @@ PassStats Renderer::renderPass(const std::atomic<bool>* cancel) {
   PassStats stats = st.pathMode ? forEachPacket<PathScratch>(st.width, st.height, cancel, trace)
                                 : forEachPacket<MarchScratch>(st.width, st.height, cancel, march);
   if (!stats.cancelled) {
-    for (size_t i = 0; i < st.sum.rgb.size(); ++i) st.sum.rgb[i] += st.pass.rgb[i];
-    for (size_t i = 0; i < st.sum.alpha.size(); ++i) st.sum.alpha[i] += st.pass.alpha[i];
+    for (auto [sum, add] : {std::pair{&st.sum.rgb, &st.pass.rgb}, std::pair{&st.sum.alpha, &st.pass.alpha}})
+      for (size_t i = 0; i < sum->size(); ++i) (*sum)[i] += (*add)[i];
     st.passes = pass;
   }
   stats.seconds = secondsSince(start);
@@ -484,10 +485,9 @@ int Renderer::passes() const { return state_->passes; }
 Image Renderer::image() const {
   const State& st = *state_;
   Image out = st.sum;
-  if (st.passes > 0) {
-    for (float& v : out.rgb) v /= float(st.passes);
-    for (float& v : out.alpha) v /= float(st.passes);
-  }
+  if (st.passes > 0)
+    for (auto* channels : {&out.rgb, &out.alpha})
+      for (float& v : *channels) v /= float(st.passes);
   return out;
 }
 
