@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <numeric>
 
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
@@ -195,15 +194,27 @@ template <class T, bool Upwards> class SlabSweep {
   }
 
   // Every vertex: from the last kept vertex at or before it on its slab arc (which chainSlab left
-  // in vertexArc), the arc on the way up the reduced tree that holds it.
+  // in vertexArc), the arc on the way up the reduced tree that holds it. A slab's vertices come in
+  // sweep order, so an arc that ends before one of them ends before all later ones: the way up
+  // skips such arcs by pointers shortened as in a union-find (path halving), one set a slab.
   void assignArcs() {
-    int32_t* arcOf = out_.vertexArc.data();
-    tbb::parallel_for(tbb::blocked_range<int64_t>(0, volume_.voxelCount(), 1 << 14), [&](const auto& range) {
-      for (int64_t v = range.begin(); v < range.end(); ++v) {
-        int32_t arc = reducedArcOf_[arcOf[v]];
-        while (beforeVertex(reducedVertex_[reducedArcs_[arc][1]], int32_t(v))) arc = reducedArcOf_[reducedArcs_[arc][1]];
-        arcOf[v] = arc;
-      }
+    tbb::parallel_for(0, int(slabs_.size()), [&](int s) {
+      const Slab& slab = slabs_[s];
+      int32_t* arcOf = out_.vertexArc.data() + slab.base;
+      // Per arc, an arc above it with only ended arcs between: at first, the arc above it.
+      std::vector<int32_t> skip(reducedArcs_.size());
+      for (std::size_t a = 0; a < skip.size(); ++a) skip[a] = reducedArcOf_[reducedArcs_[a][1]];
+      forEachInSlabOrder(slab, [&](int32_t local) {
+        const auto v = int32_t(slab.base + local);
+        auto ended = [&](int32_t arc) { return beforeVertex(reducedVertex_[reducedArcs_[arc][1]], v); };
+        int32_t arc = reducedArcOf_[arcOf[local]];
+        while (ended(arc)) {
+          const int32_t up = skip[arc];
+          if (ended(up)) skip[arc] = skip[up];
+          arc = up;
+        }
+        arcOf[local] = arc;
+      });
     });
   }
 
