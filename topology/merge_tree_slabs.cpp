@@ -11,7 +11,6 @@
 #include <numeric>
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include "topology/merge_sweep.h"
 
@@ -26,12 +25,23 @@ struct Slab {
   int64_t z0 = 0, z1 = 0, base = 0, count = 0, layer = 0;
   int32_t keptBase = 0;
   std::vector<int32_t> kept;                 // local ids, ascending
+  std::vector<int32_t> keptFrom;             // per block of kBlock local ids, its first kept index
+  std::vector<int32_t> inSweepOrder;         // its kept vertices' reduced ids, in sweep order
   std::vector<std::array<int32_t, 2>> arcs;  // its own tree's arcs, {first, last} in sweep order
   bool onFace(int32_t local) const { return local < layer || local >= count - layer; }
   int32_t reducedOf(int32_t local) const {
     if (local < layer) return keptBase + local;
     if (local >= count - layer) return keptBase + int32_t(kept.size() - (count - local));
-    return keptBase + int32_t(std::lower_bound(kept.begin(), kept.end(), local) - kept.begin());
+    const auto from = kept.begin() + keptFrom[local / kBlock], to = kept.begin() + keptFrom[local / kBlock + 1];
+    return keptBase + int32_t(std::lower_bound(from, to, local) - kept.begin());
+  }
+  // The kept vertices are looked up in blocks: a search over all of them would miss the cache at
+  // every step.
+  static constexpr int32_t kBlock = 256;
+  void indexKept() {
+    keptFrom.assign(count / kBlock + 2, int32_t(kept.size()));
+    for (int32_t i = int32_t(kept.size()) - 1; i >= 0; --i) keptFrom[kept[i] / kBlock] = i;
+    for (std::size_t b = keptFrom.size() - 1; b-- > 0;) keptFrom[b] = std::min(keptFrom[b], keptFrom[b + 1]);
   }
   bool isRoot(int32_t local, int32_t arc) const { return arcs.empty() || arcs[arc][1] == local; }
 };
@@ -137,10 +147,12 @@ template <class T, bool Upwards> class SlabSweep {
     for (int64_t v = std::max(slab.layer, slab.count - slab.layer); v < slab.count; ++v) kept.push_back(int32_t(v));
     std::sort(kept.begin(), kept.end());
     kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+    slab.indexKept();
   }
 
   // In the slab's sweep order: joins each kept vertex to the next kept vertex on the slab's tree,
-  // and replaces each vertex's slab arc with the last kept vertex at or before it on that arc.
+  // replaces each vertex's slab arc with the last kept vertex at or before it on that arc, and
+  // lists the kept vertices in that order.
   void chainSlab(Slab& slab) {
     int32_t* arcOf = out_.vertexArc.data() + slab.base;
     for (std::size_t i = 0; i < slab.kept.size(); ++i) reducedVertex_[slab.keptBase + i] = int32_t(slab.base + slab.kept[i]);
@@ -149,11 +161,13 @@ template <class T, bool Upwards> class SlabSweep {
       const int32_t arc = arcOf[local];
       if (slab.isRoot(local, arc)) {
         arcOf[local] = slab.reducedOf(local);
+        slab.inSweepOrder.push_back(arcOf[local]);
         return;
       }
       const bool starts = slab.arcs[arc][0] == local;  // a leaf or saddle: its arc's first vertex
       if (starts || slab.onFace(local)) {
         const int32_t self = slab.reducedOf(local);
+        slab.inSweepOrder.push_back(self);
         if (!starts) next_[lastKept[arc]] = self;
         lastKept[arc] = self;
       }
@@ -175,11 +189,9 @@ template <class T, bool Upwards> class SlabSweep {
     for (int32_t a = 0; a < k; ++a)
       if (next_[a] >= 0) chained_[fill[next_[a]]++] = a;
     next_ = {};
-    std::vector<int32_t> sorted(k);
-    std::iota(sorted.begin(), sorted.end(), 0);
-    tbb::parallel_sort(sorted.begin(), sorted.end(), [&](int32_t a, int32_t b) { return precedes(a, b); });
+    const std::vector<int32_t> sorted = mergeSweepOrders();
     auto inOrder = [&](auto&& visit) {
-      for (int32_t i = 0; i < k; ++i) visit(sorted[Upwards ? i : k - 1 - i]);
+      for (int32_t a : sorted) visit(a);
     };
     reducedArcOf_.resize(k);
     SweptTree tree = sweepGraph<Upwards>(*this, inOrder, reducedArcOf_.data(), noProgress());
@@ -191,6 +203,28 @@ template <class T, bool Upwards> class SlabSweep {
       p.birthVertex = reducedVertex_[p.birthVertex];
       p.deathVertex = reducedVertex_[p.deathVertex];
     }
+  }
+
+  // All kept vertices in sweep order, from the slabs' lists merged pairwise.
+  std::vector<int32_t> mergeSweepOrders() {
+    std::vector<std::vector<int32_t>> lists;
+    for (Slab& slab : slabs_) lists.push_back(std::move(slab.inSweepOrder));
+    auto sweptBefore = [this](int32_t a, int32_t b) { return before(a, b); };
+    while (lists.size() > 1) {
+      std::vector<std::vector<int32_t>> merged((lists.size() + 1) / 2);
+      tbb::parallel_for(std::size_t(0), merged.size(), [&](std::size_t i) {
+        if (2 * i + 1 == lists.size()) {
+          merged[i] = std::move(lists[2 * i]);
+          return;
+        }
+        const auto& a = lists[2 * i];
+        const auto& b = lists[2 * i + 1];
+        merged[i].resize(a.size() + b.size());
+        std::merge(a.begin(), a.end(), b.begin(), b.end(), merged[i].begin(), sweptBefore);
+      });
+      lists = std::move(merged);
+    }
+    return std::move(lists.front());
   }
 
   // Every vertex: from the last kept vertex at or before it on its slab arc (which chainSlab left
