@@ -57,6 +57,7 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
 
   t.pairs = std::move(join.pairs);
   t.pairs.insert(t.pairs.end(), split.pairs.begin(), split.pairs.end());
+  trimCachedBlocks(kKeptBlocksOfASize);  // the sweeps' union-find arrays
   auto start = Clock::now();
   if (t.type == TreeType::Contour) {
     progress.begin("merging the join and split trees");
@@ -111,6 +112,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
           return buildTree(type, std::move(arcOf), arcs, vo, volume);
         });
+    vo = {};  // the tree holds each node's place in the order
   } else {
     progress.begin("finding the interpolant's saddles");
     start = Clock::now();
