@@ -188,39 +188,59 @@ PruningSequence pruningSequence(const Tree& tree) {
   return h;
 }
 
-Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& h, double threshold, bool perVoxel) {
-  Segmentation s;
-  s.threshold = threshold;
-  const auto arcCount = static_cast<int32_t>(h.arcEnds.size());
-  // The events below the threshold are a prefix, since keys never decrease.
+namespace {
+
+// What each arc lives on as at threshold t. The events below t are a prefix, since keys never
+// decrease; each arc is absorbed once at most, into an arc that lives longer: walking the events
+// backwards, an arc absorbed by an applied event lives on as whatever its absorber lives on as.
+LargeVector<int32_t> liveArcs(const PruningSequence& h, double threshold) {
   const auto applied =
       static_cast<int32_t>(std::lower_bound(h.events.begin(), h.events.end(), threshold,
                                             [](const PruningEvent& e, double t) { return e.key < t; }) -
                            h.events.begin());
-  // Each arc is absorbed once at most, into an arc that lives longer: walking the events backwards,
-  // an arc absorbed by an applied event lives on as whatever its absorber lives on as.
-  LargeVector<int32_t> liveAs(arcCount);
+  LargeVector<int32_t> liveAs(h.arcEnds.size());
   std::iota(liveAs.begin(), liveAs.end(), 0);
   for (int32_t e = applied - 1; e >= 0; --e) liveAs[h.events[e].absorbed] = liveAs[h.events[e].into];
-  auto find = [&](int32_t a) { return liveAs[a]; };
+  return liveAs;
+}
 
-  // Segments are the arcs alive after the applied events, numbered in the order of their first
-  // tree arc (so at threshold 0 segment k is arc k).
-  LargeVector<int32_t> segmentOf(arcCount, -1);
-  s.segments.reserve(h.treeArcCount);
+// The segment of each live arc that some tree arc lives on as, numbered in the order of its first
+// tree arc (so at threshold 0 segment k is arc k); -1 for the others. Returns the segment count.
+int32_t numberSegments(const PruningSequence& h, const LargeVector<int32_t>& liveAs, LargeVector<int32_t>& segmentOf) {
+  segmentOf.assign(h.arcEnds.size(), -1);
+  int32_t count = 0;
+  for (int32_t a = 0; a < h.treeArcCount; ++a)
+    if (segmentOf[liveAs[a]] < 0) segmentOf[liveAs[a]] = count++;
+  return count;
+}
+
+}  // namespace
+
+int32_t segmentCount(const PruningSequence& pruning, double threshold) {
+  LargeVector<int32_t> segmentOf;
+  return numberSegments(pruning, liveArcs(pruning, threshold), segmentOf);
+}
+
+Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& h, double threshold, bool perVoxel) {
+  Segmentation s;
+  s.threshold = threshold;
+  const LargeVector<int32_t> liveAs = liveArcs(h, threshold);
+  LargeVector<int32_t> segmentOf;
+  s.segments.resize(numberSegments(h, liveAs, segmentOf));
   LargeVector<uint8_t> up(tree.nodes.size(), 0), down(tree.nodes.size(), 0);
   s.arcSegment.resize(h.treeArcCount);
   for (int32_t a = 0; a < h.treeArcCount; ++a) {
-    const int32_t live = find(a);
-    if (segmentOf[live] < 0) {
-      segmentOf[live] = static_cast<int32_t>(s.segments.size());
+    const int32_t live = liveAs[a];
+    Segment& seg = s.segments[segmentOf[live]];
+    if (seg.lowerNode < 0) {  // the segment's first tree arc
       const auto& [lower, upper] = h.arcEnds[live];
-      s.segments.push_back({lower, upper, NodeType::Minimum, NodeType::Maximum, {}});
+      seg.lowerNode = lower;
+      seg.upperNode = upper;
       ++up[lower];
       ++down[upper];
     }
     s.arcSegment[a] = segmentOf[live];
-    s.segments[s.arcSegment[a]].stats.add(tree.arcs[a].stats);
+    seg.stats.add(tree.arcs[a].stats);
   }
   // Node types in the simplified tree.
   auto typeOf = [&](int32_t node) { return classifyNode(down[node], up[node]); };

@@ -56,6 +56,10 @@ struct Segmentation {
 Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& pruning, double threshold,
                                 bool perVoxel = true);
 
+// How many segments threshold t leaves: segmentAtThreshold(...).segments.size(), in O(a) time and
+// 8 bytes an arc.
+int32_t segmentCount(const PruningSequence& pruning, double threshold);
+
 // Histograms of the voxel values per segment: `bins` bins over [lo, hi], segment-major.
 std::vector<int64_t> segmentHistograms(const Volume& volume, const Segmentation& segmentation, int bins, double lo,
                                        double hi);

@@ -52,7 +52,7 @@ double floorOf(const Topology& t) {
 }  // namespace
 
 size_t segmentCountAt(const Topology& topology, double threshold) {
-  return segmentAtThreshold(topology.tree, topology.pruning, threshold, false).segments.size();
+  return size_t(segmentCount(topology.pruning, threshold));
 }
 
 double suggestedThreshold(const Topology& topology) {

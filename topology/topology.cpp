@@ -63,7 +63,7 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
     progress.begin("merging the join and split trees");
     ContourTreeArcs contour = merge(std::move(join), std::move(split));
     t.times.merge = secondsSince(start);
-    trimCachedBlocks(kKeptBlocksOfASize);
+    releaseCachedBlocks();  // the arcs need a byte a voxel: fresh pages cost less than a kept block
     progress.begin("building the arcs");
     start = Clock::now();
     t.tree = build(std::move(contour.vertexArc), contour.arcs);
@@ -113,6 +113,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
           return buildTree(type, std::move(arcOf), arcs, vo, volume);
         });
     vo = {};  // the tree holds each node's place in the order
+    releaseCachedBlocks();  // what follows needs no per-voxel array but the segmentation's
   } else {
     progress.begin("finding the interpolant's saddles");
     start = Clock::now();

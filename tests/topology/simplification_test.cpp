@@ -96,6 +96,7 @@ TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree seg
         const Segmentation again = segmentAtThreshold(t.tree, t.pruning, f * range, false);
         CHECK(again.arcSegment == s.arcSegment);
         CHECK(again.voxelSegment.empty());
+        CHECK(segmentCount(t.pruning, f * range) == int32_t(s.segments.size()));
       }
     }
   }
