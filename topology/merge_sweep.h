@@ -16,19 +16,18 @@
 
 namespace topovol::sweep {
 
-// Union-find by rank over the swept elements. A root's slot holds -(top + 1), where top is the
-// component's most recently swept element: its current top in the augmented tree.
+// Union-find over the swept elements, linked by a fixed pseudo-random priority of each element
+// (randomized linking by index: Goel, Khanna, Larkin and Tarjan 2014), which needs no rank array.
+// A root's slot holds -(top + 1), where top is the component's most recently swept element: its
+// current top in the augmented tree.
 class ComponentForest {
  public:
-  explicit ComponentForest(int32_t n) : up_(n), rank_(n) {}
-  void start(int32_t v) {
-    up_[v] = -(v + 1);
-    rank_[v] = 0;
-  }
+  explicit ComponentForest(int32_t n) : up_(n) {}
+  void start(int32_t v) { up_[v] = -(v + 1); }
   int32_t find(int32_t x) {
     while (up_[x] >= 0) {
       const int32_t next = up_[x];
-      if (up_[next] >= 0) up_[x] = up_[next];  // path halving
+      if (up_[next] >= 0) up_[x] = up_[next];  // path splitting
       x = next;
     }
     return x;
@@ -37,15 +36,21 @@ class ComponentForest {
   void setTop(int32_t root, int32_t v) { up_[root] = -(v + 1); }
   // Joins two roots; returns the new root (its top is to be set by the caller).
   int32_t unite(int32_t a, int32_t b) {
-    if (rank_[a] < rank_[b]) std::swap(a, b);
-    if (rank_[a] == rank_[b]) ++rank_[a];
+    if (priority(a) < priority(b)) std::swap(a, b);
     up_[b] = a;
     return a;
   }
 
  private:
+  static uint32_t priority(int32_t x) {  // a bijective integer hash (a MurmurHash3 finalizer)
+    uint32_t h = uint32_t(x);
+    h ^= h >> 16;
+    h *= 0x85ebca6bu;
+    h ^= h >> 13;
+    h *= 0xc2b2ae35u;
+    return h ^ (h >> 16);
+  }
   LargeVector<int32_t> up_;
-  LargeVector<uint8_t> rank_;
 };
 
 // TTK's triangulation of a grid (or of a slab of one, given its first value): vertices compare

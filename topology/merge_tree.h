@@ -25,7 +25,7 @@ struct MergeTree {
 // `progress` by one unit a vertex. The grid is cut into `slabs` slabs along z (at most one a
 // layer; 0: slabCount(volume, 0)), swept side by side; the slabs' trees are then joined along
 // their faces. The result is the same for any slab and thread count (pairs sorted as sortPairs
-// sorts them). Cost: O(n * 14 * alpha(n)); memory 9 bytes a vertex while it runs.
+// sorts them). Cost: O(n * 14 * alpha(n)); memory 8 bytes a vertex while it runs.
 MergeTree sweepMergeTree(const Volume& volume, const VertexOrder& order, TreeType direction,
                          Progress& progress = noProgress(), int slabs = 0);
 
