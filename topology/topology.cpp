@@ -112,8 +112,10 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
           return buildTree(type, std::move(arcOf), arcs, vo, volume);
         });
-    vo = {};  // the tree holds each node's place in the order
-    releaseCachedBlocks();  // what follows needs no per-voxel array but the segmentation's
+    // The tree holds each node's place in the order; what follows needs no per-voxel array but
+    // the segmentation's.
+    vo = {};
+    releaseCachedBlocks();
   } else {
     progress.begin("finding the interpolant's saddles");
     start = Clock::now();
