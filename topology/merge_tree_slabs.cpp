@@ -189,9 +189,9 @@ template <class T, bool Upwards> class SlabSweep {
     for (int32_t a = 0; a < k; ++a)
       if (next_[a] >= 0) chained_[fill[next_[a]]++] = a;
     next_ = {};
-    const std::vector<int32_t> sorted = mergeSweepOrders();
+    const std::vector<int32_t> swept = mergeSweepOrders();
     auto inOrder = [&](auto&& visit) {
-      for (int32_t a : sorted) visit(a);
+      for (int32_t a : swept) visit(a);
     };
     reducedArcOf_.resize(k);
     SweptTree tree = sweepGraph<Upwards>(*this, inOrder, reducedArcOf_.data(), noProgress());
@@ -230,14 +230,15 @@ template <class T, bool Upwards> class SlabSweep {
   // Every vertex: from the last kept vertex at or before it on its slab arc (which chainSlab left
   // in vertexArc), the arc on the way up the reduced tree that holds it. A slab's vertices come in
   // sweep order, so an arc that ends before one of them ends before all later ones: the way up
-  // skips such arcs by pointers shortened as in a union-find (path halving), one set a slab.
+  // skips such arcs by pointers shortened as in a union-find (path splitting), one set a slab.
   void assignArcs() {
+    // Per arc, an arc above it with only ended arcs between: at first, the arc above it.
+    std::vector<int32_t> above(reducedArcs_.size());
+    for (std::size_t a = 0; a < above.size(); ++a) above[a] = reducedArcOf_[reducedArcs_[a][1]];
     tbb::parallel_for(0, int(slabs_.size()), [&](int s) {
       const Slab& slab = slabs_[s];
       int32_t* arcOf = out_.vertexArc.data() + slab.base;
-      // Per arc, an arc above it with only ended arcs between: at first, the arc above it.
-      std::vector<int32_t> skip(reducedArcs_.size());
-      for (std::size_t a = 0; a < skip.size(); ++a) skip[a] = reducedArcOf_[reducedArcs_[a][1]];
+      std::vector<int32_t> skip = above;
       forEachInSlabOrder(slab, [&](int32_t local) {
         const auto v = int32_t(slab.base + local);
         auto ended = [&](int32_t arc) { return beforeVertex(reducedVertex_[reducedArcs_[arc][1]], v); };
