@@ -16,14 +16,19 @@
 
 namespace topovol::sweep {
 
-// Union-find over the swept elements, linked by a fixed pseudo-random priority of each element
-// (randomized linking by index: Goel, Khanna, Larkin and Tarjan 2014), which needs no rank array.
-// A root's slot holds -(top + 1), where top is the component's most recently swept element: its
-// current top in the augmented tree.
-class ComponentForest {
+// Union-find over a sweep's arcs: a component of the swept elements is the set of arcs swept in
+// it. An element's component is found from its own arc, so the sweep needs no per-element forest
+// (4 bytes an element less), and the forest it walks is the arcs', far smaller than the grid and
+// mostly in cache. Roots link by a fixed pseudo-random priority (randomized linking by index:
+// Goel, Khanna, Larkin and Tarjan 2014), which needs no rank; a root's slot holds -(open + 1),
+// where open is its component's open arc.
+class ArcForest {
  public:
-  explicit ComponentForest(int32_t n) : up_(n) {}
-  void start(int32_t v) { up_[v] = -(v + 1); }
+  int32_t add() {  // a new arc, open, alone in its component
+    const auto arc = static_cast<int32_t>(up_.size());
+    up_.push_back(-(arc + 1));
+    return arc;
+  }
   int32_t find(int32_t x) {
     while (up_[x] >= 0) {
       const int32_t next = up_[x];
@@ -32,13 +37,16 @@ class ComponentForest {
     }
     return x;
   }
-  int32_t top(int32_t root) const { return -up_[root] - 1; }
-  void setTop(int32_t root, int32_t v) { up_[root] = -(v + 1); }
-  // Joins two roots; returns the new root (its top is to be set by the caller).
-  int32_t unite(int32_t a, int32_t b) {
-    if (priority(a) < priority(b)) std::swap(a, b);
-    up_[b] = a;
-    return a;
+  int32_t openArc(int32_t root) const { return -up_[root] - 1; }
+  // Joins the components of `arcs` (their open arcs) with that of the new arc `open`.
+  void join(const int32_t* arcs, int count, int32_t open) {
+    int32_t root = open;
+    for (int i = 0; i < count; ++i) {
+      int32_t other = find(arcs[i]);
+      if (priority(root) < priority(other)) std::swap(root, other);
+      up_[other] = root;
+    }
+    up_[root] = -(open + 1);
   }
 
  private:
@@ -50,7 +58,7 @@ class ComponentForest {
     h *= 0xc2b2ae35u;
     return h ^ (h >> 16);
   }
-  LargeVector<int32_t> up_;
+  std::vector<int32_t> up_;
 };
 
 // TTK's triangulation of a grid (or of a slab of one, given its first value): vertices compare
@@ -90,31 +98,26 @@ SweptTree sweepGraph(const Graph& graph, ForEach&& forEachInOrder, int32_t* arcO
   SweptTree t;
   std::vector<std::array<int32_t, 2>>& arcs = t.arcs;
   std::vector<int32_t> arcElder;  // the oldest leaf below each arc
+  ArcForest components;
   auto startArc = [&](int32_t v, int32_t elder) {
     arcs.push_back({v, -1});
     arcElder.push_back(elder);
-    return static_cast<int32_t>(arcs.size()) - 1;
+    return components.add();
   };
-  ComponentForest components(n);
   auto before = [&graph](int32_t a, int32_t b) { return Upwards ? graph.precedes(a, b) : graph.precedes(b, a); };
 
   constexpr int32_t kReportEvery = 1 << 16;
   int32_t step = 0, last = -1;
   forEachInOrder([&](int32_t v) {
     if (step % kReportEvery == kReportEvery - 1) progress.advance(kReportEvery);
-    int32_t root = v, oldest = -1, count = 0;
-    int32_t arcsIn[16];
-    components.start(v);
+    int32_t oldest = -1, count = 0;
+    int32_t arcsIn[16];  // the open arcs of the components v joins
     graph.template forEachSwept<Upwards>(v, [&](int32_t u) {
-      const int32_t other = components.find(u);
-      if (other == root) return;  // already joined through another neighbour
-      // A component's current arc is the arc of its most recently swept element.
-      const int32_t arc = arcOf[components.top(other)];
+      const int32_t arc = components.openArc(components.find(arcOf[u]));
+      if (std::find(arcsIn, arcsIn + count, arc) != arcsIn + count) return;  // met through another neighbour
       arcsIn[count++] = arc;
       if (oldest < 0 || before(arcElder[arc], oldest)) oldest = arcElder[arc];
-      root = components.unite(root, other);
     });
-    components.setTop(root, v);
     const bool isRoot = ++step == n;
     last = v;
     if (count == 1) {
@@ -135,11 +138,13 @@ SweptTree sweepGraph(const Graph& graph, ForEach&& forEachInOrder, int32_t* arcO
       p.deathValue = graph.value(p.deathVertex);
       t.pairs.push_back(p);
     }
-    if (!isRoot || count == 0)
+    if (!isRoot || count == 0) {
       arcOf[v] = startArc(v, count == 0 ? v : oldest);
-    else  // a root saddle belongs to the arc with the lowest start among those ending at it
+      components.join(arcsIn, count, arcOf[v]);
+    } else {  // a root saddle belongs to the arc with the lowest start among those ending at it
       arcOf[v] = *std::min_element(arcsIn, arcsIn + count,
                                    [&](int32_t a, int32_t b) { return graph.precedes(arcs[a][0], arcs[b][0]); });
+    }
   });
   // A regular root closes the one open arc, its own; a one-element graph has no arc.
   if (n == 1)
