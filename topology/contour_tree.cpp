@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <climits>
 #include <numeric>
 #include <span>
@@ -42,16 +43,50 @@ int32_t peel(int32_t v, NodeTree& from, NodeTree& other) {
   return p;
 }
 
+// The nodes among the vertices: a bitmap with each word's count of nodes before it, and the
+// compact ids by rank in id order. A node's compact id in O(1) for 1/8 + 1/16 byte a vertex and 4
+// bytes a node, where an id array over the vertices took 4 bytes a vertex.
+class NodeIndex {
+ public:
+  NodeIndex() = default;
+  NodeIndex(const LargeVector<uint8_t>& isNode, const std::vector<int32_t>& nodesInOrder) {
+    const auto n = static_cast<int64_t>(isNode.size());
+    const int64_t words = (n + 63) / 64;
+    bits_.assign(words, 0);
+    tbb::parallel_for(int64_t(0), words, [&](int64_t w) {
+      uint64_t word = 0;
+      for (int64_t v = w * 64; v < std::min(n, w * 64 + 64); ++v) word |= uint64_t(isNode[v] != 0) << (v & 63);
+      bits_[w] = word;
+    });
+    before_.resize(words);
+    int32_t count = 0;
+    for (int64_t w = 0; w < words; ++w) {
+      before_[w] = count;
+      count += std::popcount(bits_[w]);
+    }
+    byRank_.resize(nodesInOrder.size());
+    for (int32_t k = 0; k < static_cast<int32_t>(nodesInOrder.size()); ++k) byRank_[rank(nodesInOrder[k])] = k;
+  }
+  bool has(int32_t v) const { return bits_[v >> 6] >> (v & 63) & 1; }
+  int32_t compact(int32_t node) const { return byRank_[rank(node)]; }
+
+ private:
+  int32_t rank(int32_t v) const {
+    return before_[v >> 6] + std::popcount(bits_[v >> 6] & ((uint64_t(1) << (v & 63)) - 1));
+  }
+  std::vector<uint64_t> bits_;
+  std::vector<int32_t> before_, byRank_;
+};
+
 template <class T> class Merger {
  public:
   Merger(MergeTree&& join, MergeTree&& split, const VertexOrder& vo, const T* values)
       : join_(std::move(join)), split_(std::move(split)), values_(values) {
-    isNode_.assign(join_.vertexArc.size(), 0);
+    LargeVector<uint8_t> isNode(join_.vertexArc.size(), 0);
     for (const auto* arcs : {&join_.arcs, &split_.arcs})
-      for (const auto& [lo, hi] : *arcs) isNode_[lo] = isNode_[hi] = 1;
-    for (const auto& [position, v] : selectInOrder(isNode_, vo)) nodes_.push_back(v);
-    compactOf_.resize(join_.vertexArc.size());  // read only at nodes
-    for (int32_t k = 0; k < static_cast<int32_t>(nodes_.size()); ++k) compactOf_[nodes_[k]] = k;
+      for (const auto& [lo, hi] : *arcs) isNode[lo] = isNode[hi] = 1;
+    for (const auto& [position, v] : selectInOrder(isNode, vo)) nodes_.push_back(v);
+    nodeIndex_ = NodeIndex(isNode, nodes_);
   }
 
   ContourTreeArcs run() {
@@ -134,7 +169,7 @@ template <class T> class Merger {
     for (std::size_t a = 0; a < split_.arcs.size(); ++a) splitArcStart[a] = compact(split_.arcs[a][1]);
     std::atomic<bool> consistent = true;
     tbb::parallel_for(int32_t(0), static_cast<int32_t>(vertexArc.size()), [&](int32_t w) {
-      if (isNode_[w]) return;
+      if (nodeIndex_.has(w)) return;
       const auto joinCuts = onJoinArc_.of(vertexArc[w]);
       const auto splitCuts = onSplitArc_.of(splitArc[w]);
       // The cut just below w on its join arc, and just above it on its split arc.
@@ -179,7 +214,7 @@ template <class T> class Merger {
     return lists;
   }
 
-  int32_t compact(int32_t vertex) const { return compactOf_[vertex]; }
+  int32_t compact(int32_t vertex) const { return nodeIndex_.compact(vertex); }
 
   // A node's arc: its one arc below, else its arc above with the lowest upper node, else its arc
   // below with the lowest lower node (Tree::vertexArc).
@@ -207,10 +242,9 @@ template <class T> class Merger {
 
   MergeTree join_, split_;
   const T* values_;
-  LargeVector<uint8_t> isNode_;
-  std::vector<int32_t> nodes_;      // node vertices in vertex order; index = compact id
-  LargeVector<int32_t> compactOf_;  // per vertex, the node's compact id (set for nodes only)
-  NodeTree J_{0}, S_{0};            // join and split trees over the nodes
+  std::vector<int32_t> nodes_;  // node vertices in vertex order; index = compact id
+  NodeIndex nodeIndex_;
+  NodeTree J_{0}, S_{0};  // join and split trees over the nodes
   CutLists onJoinArc_, onSplitArc_;
   std::vector<int32_t> claimJoin_, claimSplit_;  // the first arc to claim each sub-arc
 };

@@ -30,95 +30,101 @@ template <class T> auto orderedKey(T value) {
 // Fixed chunking keeps the sort independent of the thread count.
 constexpr int kChunks = 32;
 
-// One stable counting-sort pass on the digit (key >> shift) & mask, from (keys, ids) to (outKeys, outIds).
-template <class K> void radixPass(const LargeVector<K>& keys, const LargeVector<int32_t>& ids, LargeVector<K>& outKeys,
-                                  LargeVector<int32_t>& outIds, int shift, int bits, bool& skipped) {
-  const int64_t n = static_cast<int64_t>(keys.size());
+// One stable counting sort of the positions [0, n) by digit(i) < 2^bits: place(to, i) moves
+// position i to `to`, chunk by chunk in parallel. With skipUniform, a digit the same for every
+// position leaves the order as it is: nothing is placed and the result is true.
+template <class Digit, class Place>
+bool countingPass(int64_t n, int bits, Digit&& digit, Place&& place, bool skipUniform = false) {
   const std::size_t bins = std::size_t(1) << bits;
-  const K mask = static_cast<K>(bins - 1);
-  std::vector<int64_t> counts(kChunks * bins, 0);
-  auto chunkBegin = [n](int c) { return n * c / kChunks; };
-  tbb::parallel_for(0, kChunks, [&](int c) {
-    int64_t* h = &counts[c * bins];
-    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) ++h[(keys[i] >> shift) & mask];
-  });
-  // A digit that is the same for every key leaves the order as it is.
-  for (std::size_t b = 0; b < bins; ++b) {
-    int64_t total = 0;
-    for (int c = 0; c < kChunks; ++c) total += counts[c * bins + b];
-    if (total == n) {
-      skipped = true;
-      return;
-    }
-    if (total != 0) break;
-  }
-  skipped = false;
-  int64_t offset = 0;
-  for (std::size_t b = 0; b < bins; ++b) {
-    for (int c = 0; c < kChunks; ++c) {
-      const int64_t count = counts[c * bins + b];
-      counts[c * bins + b] = offset;
-      offset += count;
-    }
-  }
-  tbb::parallel_for(0, kChunks, [&](int c) {
-    int64_t* next = &counts[c * bins];
-    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) {
-      const int64_t to = next[(keys[i] >> shift) & mask]++;
-      outKeys[to] = keys[i];
-      outIds[to] = ids[i];
-    }
-  });
-}
-
-// 8- and 16-bit values: one stable counting sort of the ids, straight from the values.
-template <class T> LargeVector<int32_t> countingSortedIds(const T* values, int64_t n) {
-  using U = std::make_unsigned_t<T>;
-  const std::size_t bins = std::size_t(1) << (sizeof(T) * 8);
   std::vector<int64_t> next(kChunks * bins, 0);
   auto chunkBegin = [n](int c) { return n * c / kChunks; };
   tbb::parallel_for(0, kChunks, [&](int c) {
     int64_t* h = &next[c * bins];
-    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) ++h[static_cast<U>(orderedKey(values[i]))];
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) ++h[digit(i)];
   });
   int64_t offset = 0;
-  for (std::size_t b = 0; b < bins; ++b)
+  for (std::size_t b = 0; b < bins; ++b) {
+    if (skipUniform && offset == 0) {
+      int64_t total = 0;
+      for (int c = 0; c < kChunks; ++c) total += next[c * bins + b];
+      if (total == n) return true;
+    }
     for (int c = 0; c < kChunks; ++c) {
       const int64_t count = next[c * bins + b];
       next[c * bins + b] = offset;
       offset += count;
     }
-  LargeVector<int32_t> ids(n);
+  }
   tbb::parallel_for(0, kChunks, [&](int c) {
     int64_t* h = &next[c * bins];
-    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i)
-      ids[h[static_cast<U>(orderedKey(values[i]))]++] = static_cast<int32_t>(i);
+    for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) place(h[digit(i)]++, i);
   });
+  return false;
+}
+
+// 8- and 16-bit values: one stable counting sort of the ids, straight from the values.
+template <class T> LargeVector<int32_t> countingSortedIds(const T* values, int64_t n) {
+  using U = std::make_unsigned_t<T>;
+  LargeVector<int32_t> ids(n);
+  countingPass(
+      n, sizeof(T) * 8, [&](int64_t i) { return static_cast<U>(orderedKey(values[i])); },
+      [&](int64_t to, int64_t i) { ids[to] = static_cast<int32_t>(i); });
+  return ids;
+}
+
+// 32-bit values: two passes of 16-bit digits. The first reads the keys from the values and keeps
+// only each id's high digit beside it, so the sort holds 10 bytes a vertex at most, not the 16 of
+// keys and ids sorted into a second pair of arrays.
+template <class T> LargeVector<int32_t> twoPassSortedIds(const T* values, int64_t n) {
+  LargeVector<int32_t> lowIds(n);
+  LargeVector<uint16_t> high(n);
+  countingPass(
+      n, 16, [&](int64_t i) { return orderedKey(values[i]) & 0xffffu; },
+      [&](int64_t to, int64_t i) {
+        lowIds[to] = static_cast<int32_t>(i);
+        high[to] = static_cast<uint16_t>(orderedKey(values[i]) >> 16);
+      });
+  LargeVector<int32_t> ids(n);
+  countingPass(
+      n, 16, [&](int64_t i) { return high[i]; }, [&](int64_t to, int64_t i) { ids[to] = lowIds[i]; });
+  return ids;
+}
+
+// 64-bit values: passes of 11-bit digits over (key, id) pairs; a digit the same for every key is
+// skipped.
+template <class T> LargeVector<int32_t> pairSortedIds(const T* values, int64_t n) {
+  using K = decltype(orderedKey(T{}));
+  LargeVector<K> keys(n), tmpKeys(n);
+  LargeVector<int32_t> ids(n), tmpIds(n);
+  tbb::parallel_for(int64_t(0), n, [&](int64_t i) {
+    keys[i] = orderedKey(values[i]);
+    ids[i] = static_cast<int32_t>(i);
+  });
+  constexpr int keyBits = static_cast<int>(sizeof(K) * 8), digitBits = 11;
+  for (int shift = 0; shift < keyBits; shift += digitBits) {
+    const K mask = static_cast<K>((K(1) << std::min(digitBits, keyBits - shift)) - 1);
+    const bool skipped = countingPass(
+        n, std::min(digitBits, keyBits - shift), [&](int64_t i) { return (keys[i] >> shift) & mask; },
+        [&](int64_t to, int64_t i) {
+          tmpKeys[to] = keys[i];
+          tmpIds[to] = ids[i];
+        },
+        true);
+    if (!skipped) {
+      keys.swap(tmpKeys);
+      ids.swap(tmpIds);
+    }
+  }
   return ids;
 }
 
 template <class T> LargeVector<int32_t> sortedIds(const T* values, int64_t n) {
-  if constexpr (sizeof(T) <= 2) {
+  if constexpr (sizeof(T) <= 2)
     return countingSortedIds(values, n);
-  } else {
-    using K = decltype(orderedKey(T{}));
-    LargeVector<K> keys(n), tmpKeys(n);
-    LargeVector<int32_t> ids(n), tmpIds(n);
-    tbb::parallel_for(int64_t(0), n, [&](int64_t i) {
-      keys[i] = orderedKey(values[i]);
-      ids[i] = static_cast<int32_t>(i);
-    });
-    constexpr int keyBits = static_cast<int>(sizeof(K) * 8), digitBits = 11;
-    for (int shift = 0; shift < keyBits; shift += digitBits) {
-      bool skipped = false;
-      radixPass(keys, ids, tmpKeys, tmpIds, shift, std::min(digitBits, keyBits - shift), skipped);
-      if (!skipped) {
-        keys.swap(tmpKeys);
-        ids.swap(tmpIds);
-      }
-    }
-    return ids;
-  }
+  else if constexpr (sizeof(T) == 4)
+    return twoPassSortedIds(values, n);
+  else
+    return pairSortedIds(values, n);
 }
 
 }  // namespace

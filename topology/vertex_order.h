@@ -23,7 +23,7 @@ std::vector<std::pair<int32_t, int32_t>> selectInOrder(const LargeVector<uint8_t
 template <class T> inline bool precedes(int32_t a, T va, int32_t b, T vb) { return va < vb || (va == vb && a < b); }
 
 // Sorts by (value, id) with a stable LSD radix sort on order-preserving integer keys: one pass
-// for 8- and 16-bit data. -0.0 and +0.0 count as equal values. Uses the TBB arena's threads; the
+// for 8- and 16-bit data, two of 16-bit digits for 32-bit data, 11-bit digits for 64-bit. -0.0 and +0.0 count as equal values. Uses the TBB arena's threads; the
 // result does not depend on their number.
 VertexOrder sortVertices(const Volume& volume);
 

@@ -65,3 +65,16 @@ TEST_CASE("a constant volume keeps id order", "[topology]") {
   checkAgainstStdSort(std::vector<uint16_t>(777, 42));
   checkAgainstStdSort(std::vector<float>(1, 1.5f));
 }
+
+TEST_CASE("keys whose low digits are all equal sort too", "[topology]") {
+  // Small whole numbers as floats and doubles: their low 16 (and 11) bits are zero, so a pass's
+  // digit is the same for every key.
+  std::vector<float> f;
+  std::vector<double> d;
+  for (int x : randomValues<int32_t>(4000, -8, 8, 10)) {
+    f.push_back(float(x));
+    d.push_back(double(x));
+  }
+  checkAgainstStdSort(f);
+  checkAgainstStdSort(d);
+}
