@@ -110,12 +110,13 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
           return mergeContourTree(std::move(join), std::move(split), vo, volume);
         },
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
-          return buildTree(type, std::move(arcOf), arcs, vo, volume);
+          const auto nodes = nodesInOrder(arcs, vo);
+          // The nodes hold their places in the order; what follows needs no per-voxel array but
+          // the tree's and the segmentation's.
+          vo = {};
+          releaseCachedBlocks();
+          return buildTree(type, std::move(arcOf), arcs, nodes, volume);
         });
-    // The tree holds each node's place in the order; what follows needs no per-voxel array but
-    // the segmentation's.
-    vo = {};
-    releaseCachedBlocks();
   } else {
     progress.begin("finding the interpolant's saddles");
     start = Clock::now();
@@ -129,7 +130,8 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
           return mergeContourTree(std::move(join), std::move(split), interpolant);
         },
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
-          return buildTree(type, std::move(arcOf), arcs, interpolant.order(), volume, interpolant.saddles());
+          return buildTree(type, std::move(arcOf), arcs, nodesInOrder(arcs, interpolant.order()), volume,
+                           interpolant.saddles());
         });
     t.saddles = std::move(interpolant).releaseSaddles();
   }

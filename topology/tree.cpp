@@ -14,14 +14,17 @@ namespace topovol {
 
 namespace {
 
-// Adds the voxels of layers [z0, z1) to their arcs' statistics, statsOf(arc).
-template <class T, class StatsOf>
-void addLayerStats(const Tree& tree, const T* values, const Dims& d, int32_t z0, int32_t z1, StatsOf&& statsOf) {
+// Adds the voxels of layers [z0, z1) whose arc `take` accepts to that arc's statistics, statsOf(arc).
+template <class T, class Take, class StatsOf>
+void addLayerStats(const Tree& tree, const T* values, const Dims& d, int32_t z0, int32_t z1, Take&& take,
+                   StatsOf&& statsOf) {
   for (int32_t z = z0; z < z1; ++z) {
     int64_t v = z * d[0] * d[1];
     for (int32_t y = 0; y < d[1]; ++y)
       for (int32_t x = 0; x < d[0]; ++x, ++v) {
-        RegionStats& s = statsOf(tree.vertexArc[v]);
+        const int32_t arc = tree.vertexArc[v];
+        if (!take(arc)) continue;
+        RegionStats& s = statsOf(arc);
         const double value = static_cast<double>(values[v]);
         const std::array<int32_t, 3> p{x, y, z};
         if (s.voxelCount++ == 0) {
@@ -39,26 +42,38 @@ void addLayerStats(const Tree& tree, const T* values, const Dims& d, int32_t z0,
   }
 }
 
-// The most bytes a voxel the copies of the arcs' statistics may take: a noisy field has an arc
-// every ten voxels or so, and a copy for each of 64 threads would take 300 bytes a voxel.
-constexpr double kStatsCopyBytesPerVoxel = 4;
+// The most bytes a voxel the copies of the arcs' statistics may take (a noisy field has an arc
+// every ten voxels or so: a copy for each of 64 threads would take 300 bytes a voxel). Beyond it,
+// scanning by ranges of arcs is the faster way as well (README, "memory by stage").
+constexpr double kStatsCopyBytesPerVoxel = 1;
 
-// Per-arc voxel statistics, z-chunks in parallel, the first into the arcs and each other into a
-// copy added after (min, max and counts do not depend on the order): a chunk a thread, but only as
-// many copies as kStatsCopyBytesPerVoxel allows.
+// Per-arc voxel statistics in parallel; min, max and counts do not depend on the order. With few
+// arcs, a task a thread over its z-chunk into its own copy, added after (an arc's voxels lie
+// close together, and one arc may hold most of them); with many, every task scans all voxels and
+// adds only those of its own range of arcs, without a copy.
 template <class T> void computeArcStats(Tree& tree, const T* values, const Dims& d) {
-  const double voxels = double(d[0]) * double(d[1]) * double(d[2]);
-  const double allowed = kStatsCopyBytesPerVoxel * voxels / (double(sizeof(RegionStats)) * double(tree.arcs.size()));
-  const double threads = tbb::this_task_arena::max_concurrency();
-  const int chunks = int(std::min({std::floor(allowed) + 1, threads, double(d[2])}));
+  const auto arcs = static_cast<int64_t>(tree.arcs.size());
+  const int64_t threads = tbb::this_task_arena::max_concurrency();
+  const double copyBytes = double(threads - 1) * double(sizeof(RegionStats)) * double(arcs);
+  auto inArcs = [&](int32_t arc) -> RegionStats& { return tree.arcs[arc].stats; };
+  if (copyBytes > kStatsCopyBytesPerVoxel * double(d[0]) * double(d[1]) * double(d[2])) {
+    const int64_t tasks = std::min(threads, arcs);
+    tbb::parallel_for(int64_t(0), tasks, [&](int64_t t) {
+      const auto first = int32_t(arcs * t / tasks);
+      const auto count = uint32_t(arcs * (t + 1) / tasks - first);
+      addLayerStats(tree, values, d, 0, d[2], [&](int32_t arc) { return uint32_t(arc - first) < count; }, inArcs);
+    });
+    return;
+  }
+  const int chunks = int(std::min<int64_t>(threads, d[2]));
   std::vector<std::vector<RegionStats>> copies(size_t(chunks - 1));
+  auto all = [](int32_t) { return true; };
   tbb::parallel_for(0, chunks, [&](int c) {
     const auto z0 = int32_t(d[2] * c / chunks), z1 = int32_t(d[2] * (c + 1) / chunks);
-    if (c == 0)
-      return addLayerStats(tree, values, d, z0, z1, [&](int32_t a) -> RegionStats& { return tree.arcs[a].stats; });
+    if (c == 0) return addLayerStats(tree, values, d, z0, z1, all, inArcs);
     std::vector<RegionStats>& mine = copies[size_t(c - 1)];
     mine.resize(tree.arcs.size());
-    addLayerStats(tree, values, d, z0, z1, [&](int32_t a) -> RegionStats& { return mine[size_t(a)]; });
+    addLayerStats(tree, values, d, z0, z1, all, [&](int32_t a) -> RegionStats& { return mine[size_t(a)]; });
   });
   tbb::parallel_for(size_t{0}, tree.arcs.size(), [&](size_t a) {
     for (const auto& copy : copies) tree.arcs[a].stats.add(copy[a]);
@@ -66,8 +81,9 @@ template <class T> void computeArcStats(Tree& tree, const T* values, const Dims&
 }
 
 template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexArc,
-                                    const std::vector<std::array<int32_t, 2>>& arcEnds, const VertexOrder& vo,
-                                    const T* values, const Dims& dims, std::span<const InterpolantSaddle> saddles) {
+                                    const std::vector<std::array<int32_t, 2>>& arcEnds,
+                                    const std::vector<std::pair<int32_t, int32_t>>& nodes, const T* values,
+                                    const Dims& dims, std::span<const InterpolantSaddle> saddles) {
   const int32_t n = static_cast<int32_t>(vertexArc.size());
   const auto voxels = static_cast<int32_t>(dims[0] * dims[1] * dims[2]);
   auto valueOf = [&](int32_t e) { return e < voxels ? static_cast<double>(values[e]) : saddles[e - voxels].value; };
@@ -83,11 +99,8 @@ template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexAr
     return tree;
   }
 
-  // Nodes in vertex order, with their position in it.
-  LargeVector<uint8_t> isNode(n, 0);
-  for (const auto& [lo, hi] : arcEnds) isNode[lo] = isNode[hi] = 1;
-  for (const auto& [position, v] : selectInOrder(isNode, vo)) tree.nodes.push_back({v, position, valueOf(v)});
-  isNode = {};
+  tree.nodes.reserve(nodes.size());
+  for (const auto& [position, v] : nodes) tree.nodes.push_back({v, position, valueOf(v)});
   // A node's index from its vertex: (vertex, index) pairs by vertex, 8 bytes a node where an
   // array over the vertices would take 4 bytes a vertex.
   std::vector<std::pair<int32_t, int32_t>> byVertex(tree.nodes.size());
@@ -131,10 +144,18 @@ template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexAr
 
 }  // namespace
 
+std::vector<std::pair<int32_t, int32_t>> nodesInOrder(const std::vector<std::array<int32_t, 2>>& arcEnds,
+                                                      const VertexOrder& order) {
+  LargeVector<uint8_t> isNode(order.order.size(), 0);
+  for (const auto& [lo, hi] : arcEnds) isNode[lo] = isNode[hi] = 1;
+  return selectInOrder(isNode, order);
+}
+
 Tree buildTree(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
-               const VertexOrder& order, const Volume& volume, std::span<const InterpolantSaddle> saddles) {
+               const std::vector<std::pair<int32_t, int32_t>>& nodes, const Volume& volume,
+               std::span<const InterpolantSaddle> saddles) {
   return visitValues(volume, [&](const auto* values) {
-    return buildTreeOf(type, std::move(vertexArc), arcEnds, order, values, volume.dims, saddles);
+    return buildTreeOf(type, std::move(vertexArc), arcEnds, nodes, values, volume.dims, saddles);
   });
 }
 

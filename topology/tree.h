@@ -61,11 +61,17 @@ struct Tree {
                                    // arc above, else its lowest-numbered arc above.
 };
 
+// The arcs' end elements (the nodes) in `order`, as (position in the order, element).
+std::vector<std::pair<int32_t, int32_t>> nodesInOrder(const std::vector<std::array<int32_t, 2>>& arcEnds,
+                                                      const VertexOrder& order);
+
 // Builds the node-level tree from each element's arc and each arc's lower and upper element, as
-// the sweeps and the contour-tree merge give them (in any arc order). Nodes are the arcs' ends.
-// Elements are the voxels, then (trilinear mesh) `saddles`, ordered by `order`; the tree keeps
-// the voxels' arcs. A one-vertex volume gives one node and one arc from it to itself.
+// the sweeps and the contour-tree merge give them (in any arc order), and the nodes as
+// nodesInOrder gives them (so that the order can be freed first). Elements are the voxels, then
+// (trilinear mesh) `saddles`; the tree keeps the voxels' arcs. A one-vertex volume gives one node
+// and one arc from it to itself.
 Tree buildTree(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
-               const VertexOrder& order, const Volume& volume, std::span<const InterpolantSaddle> saddles = {});
+               const std::vector<std::pair<int32_t, int32_t>>& nodes, const Volume& volume,
+               std::span<const InterpolantSaddle> saddles = {});
 
 }  // namespace topovol

@@ -144,7 +144,7 @@ TEST_CASE("random volumes with many ties keep every invariant", "[topology]") {
 }
 
 TEST_CASE("arc statistics are every voxel's, for any thread count, with few arcs or many", "[topology]") {
-  GenerateRecipe few, many;  // (each thread's chunk with a copy of them all; one chunk, the copies too many)
+  GenerateRecipe few, many;  // (z-chunks, each with a copy of them all; or ranges of arcs, the copies too many)
   few.name = "gaussians";
   few.dims = many.dims = {64, 48, 40};
   many.name = "noise";
