@@ -95,6 +95,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
   progress.begin("sorting the values");
   auto start = Clock::now();
   VertexOrder vo = sortVertices(volume);
+  releaseCachedBlocks();  // the sort's scratch arrays, of sizes no later stage asks for
   t.times.sort = secondsSince(start);
   // The global extrema are voxels in either mesh: the interpolant has no extremum between them.
   const PersistencePair global = globalPair(volume, vo);
