@@ -27,7 +27,7 @@ template <class T> auto orderedKey(T value) {
   }
 }
 
-// Fixed chunking keeps the sort independent of the thread count.
+// The most chunks of a parallel pass; the results are the same for any chunking and thread count.
 constexpr int kChunks = 32;
 
 // One stable counting sort of the positions [0, n) by digit(i) < 2^bits: place(to, i) moves
@@ -36,9 +36,11 @@ constexpr int kChunks = 32;
 template <class Digit, class Place>
 bool countingPass(int64_t n, int bits, Digit&& digit, Place&& place, bool skipUniform = false) {
   const std::size_t bins = std::size_t(1) << bits;
-  std::vector<int64_t> next(kChunks * bins, 0);
-  auto chunkBegin = [n](int c) { return n * c / kChunks; };
-  tbb::parallel_for(0, kChunks, [&](int c) {
+  // At least as many positions a chunk as bins: a small volume needs no 16 MB of counts.
+  const int chunks = int(std::clamp<int64_t>(n >> bits, 1, kChunks));
+  std::vector<int64_t> next(chunks * bins, 0);
+  auto chunkBegin = [n, chunks](int c) { return n * c / chunks; };
+  tbb::parallel_for(0, chunks, [&](int c) {
     int64_t* h = &next[c * bins];
     for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) ++h[digit(i)];
   });
@@ -46,16 +48,16 @@ bool countingPass(int64_t n, int bits, Digit&& digit, Place&& place, bool skipUn
   for (std::size_t b = 0; b < bins; ++b) {
     if (skipUniform && offset == 0) {
       int64_t total = 0;
-      for (int c = 0; c < kChunks; ++c) total += next[c * bins + b];
+      for (int c = 0; c < chunks; ++c) total += next[c * bins + b];
       if (total == n) return true;
     }
-    for (int c = 0; c < kChunks; ++c) {
+    for (int c = 0; c < chunks; ++c) {
       const int64_t count = next[c * bins + b];
       next[c * bins + b] = offset;
       offset += count;
     }
   }
-  tbb::parallel_for(0, kChunks, [&](int c) {
+  tbb::parallel_for(0, chunks, [&](int c) {
     int64_t* h = &next[c * bins];
     for (int64_t i = chunkBegin(c); i < chunkBegin(c + 1); ++i) place(h[digit(i)]++, i);
   });
