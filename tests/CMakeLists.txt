@@ -102,9 +102,9 @@ add_test(NAME export_vdb COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/che
 # The window under Xvfb, driven by a script.
 add_test(NAME viewer COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_viewer.py $<TARGET_FILE:topovol>
                              ${PROJECT_SOURCE_DIR} ${TOPOVOL_SHARED_DIR}/data)
-# Its render threads run at nice 10 (ui/render_worker.cpp), so other load on the host slows it most:
-# a sanitized CI run at load 4-6 passed ctest's default 1500 s. check_viewer.py's per-window limit
-# (300 s, 1200 s sanitized) still catches a hang.
+# Sanitized, it takes about 1460 s on a quiet 2-core host, near ctest's default 1500 s, and its
+# render threads run at nice 10 (ui/render_worker.cpp), so other load slows it most. Each window's
+# own limit in check_viewer.py (300 s, 1200 s sanitized) still catches a hang.
 if(TOPOVOL_SANITIZERS)
   set_tests_properties(viewer PROPERTIES TIMEOUT 3600)
 endif()

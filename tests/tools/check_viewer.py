@@ -27,9 +27,9 @@ SCENE = os.path.join(SOURCE, "scenes", "default.json")
 WINDOW_ENV = dict(os.environ)
 if WINDOW_ENV.get("TOPOVOL_SANITIZED"):
     WINDOW_ENV["ASAN_OPTIONS"] = WINDOW_ENV.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
-# How long one run of the window may take before it counts as hung: the whole check takes 4-5
-# minutes under the sanitizers on a quiet 2-core host, and on a CI run at load 6 its first script
-# alone passed 300 s.
+# How long one run of the window may take before it counts as hung: the whole check takes about
+# 6 minutes on a quiet 2-core host and 24 under the sanitizers, and on a CI run at load 6 its first
+# script alone passed 300 s.
 TIMEOUT = 1200 if WINDOW_ENV.get("TOPOVOL_SANITIZED") else 300
 
 
