@@ -49,15 +49,10 @@ int32_t peel(int32_t v, NodeTree& from, NodeTree& other) {
 class NodeIndex {
  public:
   NodeIndex() = default;
-  NodeIndex(const LargeVector<uint8_t>& isNode, const std::vector<int32_t>& nodesInOrder) {
-    const auto n = static_cast<int64_t>(isNode.size());
-    const int64_t words = (n + 63) / 64;
+  NodeIndex(int64_t elements, const std::vector<int32_t>& nodesInOrder) {
+    const int64_t words = (elements + 63) / 64;
     bits_.assign(words, 0);
-    tbb::parallel_for(int64_t(0), words, [&](int64_t w) {
-      uint64_t word = 0;
-      for (int64_t v = w * 64; v < std::min(n, w * 64 + 64); ++v) word |= uint64_t(isNode[v] != 0) << (v & 63);
-      bits_[w] = word;
-    });
+    for (int32_t v : nodesInOrder) bits_[v >> 6] |= uint64_t(1) << (v & 63);
     before_.resize(words);
     int32_t count = 0;
     for (int64_t w = 0; w < words; ++w) {
@@ -82,11 +77,8 @@ template <class T> class Merger {
  public:
   Merger(MergeTree&& join, MergeTree&& split, const VertexOrder& vo, const T* values)
       : join_(std::move(join)), split_(std::move(split)), values_(values) {
-    LargeVector<uint8_t> isNode(join_.vertexArc.size(), 0);
-    for (const auto* arcs : {&join_.arcs, &split_.arcs})
-      for (const auto& [lo, hi] : *arcs) isNode[lo] = isNode[hi] = 1;
-    for (const auto& [position, v] : selectInOrder(isNode, vo)) nodes_.push_back(v);
-    nodeIndex_ = NodeIndex(isNode, nodes_);
+    for (const auto& [position, v] : nodesInOrder({&join_.arcs, &split_.arcs}, vo)) nodes_.push_back(v);
+    nodeIndex_ = NodeIndex(static_cast<int64_t>(join_.vertexArc.size()), nodes_);
   }
 
   ContourTreeArcs run() {

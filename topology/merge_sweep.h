@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "topology/base/base.h"
+#include "topology/base/hash.h"
 #include "topology/grid_mesh.h"
 #include "topology/merge_tree.h"
 #include "topology/tree_types.h"
@@ -50,14 +51,7 @@ class ArcForest {
   }
 
  private:
-  static uint32_t priority(int32_t x) {  // a bijective integer hash (a MurmurHash3 finalizer)
-    uint32_t h = uint32_t(x);
-    h ^= h >> 16;
-    h *= 0x85ebca6bu;
-    h ^= h >> 13;
-    h *= 0xc2b2ae35u;
-    return h ^ (h >> 16);
-  }
+  static uint64_t priority(int32_t x) { return mixBits(uint64_t(x)); }  // bijective: no ties
   std::vector<int32_t> up_;
 };
 

@@ -111,7 +111,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
           return mergeContourTree(std::move(join), std::move(split), vo, volume);
         },
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
-          const auto nodes = nodesInOrder(arcs, vo);
+          const auto nodes = nodesInOrder({&arcs}, vo);
           // The nodes hold their places in the order; what follows needs no per-voxel array but
           // the tree's and the segmentation's.
           vo = {};
@@ -131,7 +131,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
           return mergeContourTree(std::move(join), std::move(split), interpolant);
         },
         [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
-          return buildTree(type, std::move(arcOf), arcs, nodesInOrder(arcs, interpolant.order()), volume,
+          return buildTree(type, std::move(arcOf), arcs, nodesInOrder({&arcs}, interpolant.order()), volume,
                            interpolant.saddles());
         });
     t.saddles = std::move(interpolant).releaseSaddles();

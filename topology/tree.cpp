@@ -144,13 +144,6 @@ template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexAr
 
 }  // namespace
 
-std::vector<std::pair<int32_t, int32_t>> nodesInOrder(const std::vector<std::array<int32_t, 2>>& arcEnds,
-                                                      const VertexOrder& order) {
-  LargeVector<uint8_t> isNode(order.order.size(), 0);
-  for (const auto& [lo, hi] : arcEnds) isNode[lo] = isNode[hi] = 1;
-  return selectInOrder(isNode, order);
-}
-
 Tree buildTree(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
                const std::vector<std::pair<int32_t, int32_t>>& nodes, const Volume& volume,
                std::span<const InterpolantSaddle> saddles) {

@@ -61,10 +61,6 @@ struct Tree {
                                    // arc above, else its lowest-numbered arc above.
 };
 
-// The arcs' end elements (the nodes) in `order`, as (position in the order, element).
-std::vector<std::pair<int32_t, int32_t>> nodesInOrder(const std::vector<std::array<int32_t, 2>>& arcEnds,
-                                                      const VertexOrder& order);
-
 // Builds the node-level tree from each element's arc and each arc's lower and upper element, as
 // the sweeps and the contour-tree merge give them (in any arc order), and the nodes as
 // nodesInOrder gives them (so that the order can be freed first). Elements are the voxels, then

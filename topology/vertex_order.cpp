@@ -148,6 +148,14 @@ std::vector<std::pair<int32_t, int32_t>> selectInOrder(const LargeVector<uint8_t
   return out;
 }
 
+std::vector<std::pair<int32_t, int32_t>> nodesInOrder(
+    std::initializer_list<const std::vector<std::array<int32_t, 2>>*> arcLists, const VertexOrder& order) {
+  LargeVector<uint8_t> isNode(order.order.size(), 0);
+  for (const auto* arcs : arcLists)
+    for (const auto& [lo, hi] : *arcs) isNode[lo] = isNode[hi] = 1;
+  return selectInOrder(isNode, order);
+}
+
 VertexOrder sortVertices(const Volume& volume) {
   VertexOrder result;
   const int64_t n = volume.voxelCount();

@@ -1,7 +1,9 @@
 // The total order of the vertices: by value, ties broken by vertex id (simulation of simplicity).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -17,6 +19,11 @@ struct VertexOrder {
 // The vertices with selected[v] != 0, in vertex order, as (position in the order, vertex).
 // Parallel; the result does not depend on the thread count.
 std::vector<std::pair<int32_t, int32_t>> selectInOrder(const LargeVector<uint8_t>& selected, const VertexOrder& order);
+
+// The end elements of the arcs ({lower, upper} pairs) of every list in arcLists, each once, in
+// vertex order, as selectInOrder gives them.
+std::vector<std::pair<int32_t, int32_t>> nodesInOrder(
+    std::initializer_list<const std::vector<std::array<int32_t, 2>>*> arcLists, const VertexOrder& order);
 
 // True if vertex a (value va) comes before vertex b (value vb) in the order. Comparing values
 // instead of ranks saves a rank array, and reads a quarter of the memory for 8-bit data.
