@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "topology/base/base.h"
-#include "topology/base/hash.h"
 #include "topology/grid_mesh.h"
 #include "topology/merge_tree.h"
 #include "topology/tree_types.h"
