@@ -10,7 +10,7 @@
 
 namespace topovol {
 
-void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment) {
+void addCornerLabels(BrickPool& pool, const LargeVector<int32_t>& voxelSegment) {
   pool.cornerLabels.resize(pool.leaves.size() * kCornerBlockSize);
   const auto& d = pool.dims;
   tbb::parallel_for(size_t{0}, pool.leaves.size(), [&](size_t c) {
@@ -19,7 +19,7 @@ void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment)
     for (int z = 0; z < kCornerBlockSide; ++z)
       for (int y = 0; y < kCornerBlockSide; ++y)
         for (int x = 0; x < kCornerBlockSide; ++x) {
-          *out++ = voxelSegment[cornerBlockVoxel(d, {o[0], o[1], o[2]}, x, y, z)];
+          *out++ = uint32_t(voxelSegment[cornerBlockVoxel(d, {o[0], o[1], o[2]}, x, y, z)]);
         }
   });
 }
@@ -137,13 +137,13 @@ void addReachBricks(BrickPool& pool, const SegmentHierarchy& h, const std::vecto
                    [](const Brick& a, const Brick& b) { return a.segment < b.segment; });
 }
 
-std::vector<char> leavesReaching(const Dims& d, const LargeVector<uint32_t>& voxelSegment, const SegmentHierarchy& h,
+std::vector<char> leavesReaching(const Dims& d, const LargeVector<int32_t>& voxelSegment, const SegmentHierarchy& h,
                                  const std::vector<char>& built) {
   const std::array<int64_t, 3> leaves{(d[0] + 7) / 8, (d[1] + 7) / 8, (d[2] + 7) / 8};
   std::vector<char> out(size_t(leaves[0] * leaves[1] * leaves[2]), 0);
   tbb::parallel_for(int64_t{0}, int64_t(out.size()), [&](int64_t c) {
     const std::array<int64_t, 3> o{c % leaves[0] * 8, c / leaves[0] % leaves[1] * 8, c / (leaves[0] * leaves[1]) * 8};
-    const auto label = [&](int x, int y, int z) { return voxelSegment[cornerBlockVoxel(d, o, x, y, z)]; };
+    const auto label = [&](int x, int y, int z) { return uint32_t(voxelSegment[cornerBlockVoxel(d, o, x, y, z)]); };
     bool found = false;
     forMixedCells(label, [&](int, int, int, const std::array<uint32_t, 8>& corner) {
       found = found || reachesBuilt(h, corner, built);

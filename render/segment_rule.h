@@ -253,7 +253,7 @@ template <class T> uint32_t exactSegment(const BrickPool& pool, const SegmentHie
 }
 
 // Fills pool.cornerLabels from every voxel's segment id.
-void addCornerLabels(BrickPool& pool, const LargeVector<uint32_t>& voxelSegment);
+void addCornerLabels(BrickPool& pool, const LargeVector<int32_t>& voxelSegment);
 
 // How far beyond its voxels' boxes a sample can take a segment under the exact rule: to the
 // neighbouring voxel's centre.
@@ -269,7 +269,7 @@ void addReachBricks(BrickPool& pool, const SegmentHierarchy& h, const std::vecto
 // Per 8^3 region of the volume (x fastest), whether a sample in it can take a segment of `built`
 // between two corners of its voxel cell that are of other segments: such a leaf must be in the
 // pool for addReachBricks to find it even when no voxel of a built segment lies near it.
-std::vector<char> leavesReaching(const Dims& dims, const LargeVector<uint32_t>& voxelSegment, const SegmentHierarchy& h,
+std::vector<char> leavesReaching(const Dims& dims, const LargeVector<int32_t>& voxelSegment, const SegmentHierarchy& h,
                                  const std::vector<char>& built);
 
 }  // namespace topovol

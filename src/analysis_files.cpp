@@ -89,7 +89,7 @@ void writeTreeJson(const Topology& t, const Segmentation& s, const Volume& volum
 
 void writeSegmentsRaw(const Segmentation& s, std::ostream& out) {
   out.write(reinterpret_cast<const char*>(s.voxelSegment.data()),
-            static_cast<std::streamsize>(s.voxelSegment.size() * sizeof(uint32_t)));
+            static_cast<std::streamsize>(s.voxelSegment.size() * sizeof(int32_t)));
 }
 
 }  // namespace topovol

@@ -51,7 +51,7 @@ int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
   scene.mesh = o.mesh;
   scene.persistence = o.persistence;
   scene.relative = o.relative;
-  const SceneData data = prepareScene(scene, progress);
+  const SceneData data = prepareScene(scene, progress, Resegment::No);
   const Volume& volume = data.volume;
   const Topology& topology = data.topology;
   const Segmentation& segmentation = data.segmentation;

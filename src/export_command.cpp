@@ -16,7 +16,7 @@ int runExport(const ExportCommandOptions& o, Progress& progress) {
   Scene scene = loadSceneOrVolume(o.scenePath, dataSearchPath(o.dataDir), o.volumeFile);
   checkOutputsApart({o.output}, {o.scenePath, scene.volume.path, scene.render.path.skyMap});
   checkSkyMap(scene);
-  const SceneData data = prepareScene(scene, progress);
+  const SceneData data = prepareScene(scene, progress, Resegment::No);
   completeScene(scene, data);
   progress.begin("building and writing the grids");
   ExportOptions options;

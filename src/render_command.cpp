@@ -36,7 +36,7 @@ int runRender(const RenderOptions& o, Progress& progress) {
   checkOutputsApart({o.output}, {o.scenePath, scene.volume.path, scene.render.path.skyMap});
   applyOverrides(o, scene);
   const auto start = std::chrono::steady_clock::now();
-  const SceneData data = prepareScene(scene, progress);
+  const SceneData data = prepareScene(scene, progress, Resegment::No);
   completeScene(scene, data);
   const double topologySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.begin("building the segment grids and bricks");

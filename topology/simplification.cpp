@@ -6,6 +6,7 @@
 #include <queue>
 #include <tuple>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace topovol {
@@ -214,14 +215,8 @@ int32_t numberSegments(const PruningSequence& h, const LargeVector<int32_t>& liv
   return count;
 }
 
-}  // namespace
-
-int32_t segmentCount(const PruningSequence& pruning, double threshold) {
-  LargeVector<int32_t> segmentOf;
-  return numberSegments(pruning, liveArcs(pruning, threshold), segmentOf);
-}
-
-Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& h, double threshold, bool perVoxel) {
+// The segments and each tree arc's segment at threshold t, without per-voxel ids.
+Segmentation segmentArcs(const Tree& tree, const PruningSequence& h, double threshold) {
   Segmentation s;
   s.threshold = threshold;
   const LargeVector<int32_t> liveAs = liveArcs(h, threshold);
@@ -252,12 +247,39 @@ Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& h, doub
     seg.lowerValue = tree.nodes[seg.lowerNode].value;
     seg.upperValue = tree.nodes[seg.upperNode].value;
   }
+  return s;
+}
+
+// out[v] = arcSegment[vertexArc[v]] for every voxel; out may be vertexArc itself.
+void labelVoxels(const LargeVector<int32_t>& vertexArc, const LargeVector<int32_t>& arcSegment,
+                 LargeVector<int32_t>& out) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexArc.size(), 1 << 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v < r.end(); ++v) out[v] = arcSegment[vertexArc[v]];
+                    });
+}
+
+}  // namespace
+
+int32_t segmentCount(const PruningSequence& pruning, double threshold) {
+  LargeVector<int32_t> segmentOf;
+  return numberSegments(pruning, liveArcs(pruning, threshold), segmentOf);
+}
+
+Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& h, double threshold, bool perVoxel) {
+  Segmentation s = segmentArcs(tree, h, threshold);
   if (perVoxel) {
     s.voxelSegment.resize(tree.vertexArc.size());
-    tbb::parallel_for(std::size_t(0), tree.vertexArc.size(), [&](std::size_t v) {
-      s.voxelSegment[v] = static_cast<uint32_t>(s.arcSegment[tree.vertexArc[v]]);
-    });
+    labelVoxels(tree.vertexArc, s.arcSegment, s.voxelSegment);
   }
+  return s;
+}
+
+Segmentation segmentOnce(Tree& tree, const PruningSequence& h, double threshold) {
+  Segmentation s = segmentArcs(tree, h, threshold);
+  labelVoxels(tree.vertexArc, s.arcSegment, tree.vertexArc);
+  s.voxelSegment = std::move(tree.vertexArc);
+  tree.vertexArc = {};
   return s;
 }
 

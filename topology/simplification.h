@@ -47,7 +47,7 @@ struct Segmentation {
   // no fresh memory.
   LargeVector<Segment> segments;       // dense ids, in the order of each segment's first tree arc
   LargeVector<int32_t> arcSegment;     // tree arc -> segment
-  LargeVector<uint32_t> voxelSegment;  // per voxel, when asked for
+  LargeVector<int32_t> voxelSegment;  // per voxel, when asked for
 };
 
 // The segments at persistence threshold t: the arcs of the simplified tree; a pruned leaf's voxels
@@ -55,6 +55,10 @@ struct Segmentation {
 // `perVoxel`, a parallel pass over the voxels.
 Segmentation segmentAtThreshold(const Tree& tree, const PruningSequence& pruning, double threshold,
                                 bool perVoxel = true);
+
+// segmentAtThreshold with per-voxel ids, written over tree.vertexArc, which it takes (the tree is
+// left without it): 4 bytes a voxel less at the peak, for a caller that segments the tree once.
+Segmentation segmentOnce(Tree& tree, const PruningSequence& pruning, double threshold);
 
 // How many segments threshold t leaves: segmentAtThreshold(...).segments.size(), in O(a) time and
 // 8 bytes an arc.

@@ -30,7 +30,7 @@ struct LeafPair {
 
 // The leaves at `origin`; `near`: as if a shown voxel were within the border.
 
-LeafPair leavesAt(const Volume& volume, const LargeVector<uint32_t>& voxelSegment, const std::vector<char>& shown,
+LeafPair leavesAt(const Volume& volume, const LargeVector<int32_t>& voxelSegment, const std::vector<char>& shown,
                   int border, bool reach, bool near, const openvdb::Coord& origin) {
   const Dims& d = volume.dims;
   auto index = [&](int64_t x, int64_t y, int64_t z) { return x + d[0] * (y + d[1] * z); };
@@ -58,11 +58,11 @@ LeafPair leavesAt(const Volume& volume, const LargeVector<uint32_t>& voxelSegmen
               storedValue(double(v[index(std::min(x, d[0] - 1), std::min(y, d[1] - 1), std::min(z, d[2] - 1))]));
           out.values->setValueOnly(leafOffset(lx, ly, lz), value);
           if (x >= d[0] || y >= d[1] || z >= d[2]) continue;
-          const uint32_t s = voxelSegment[index(x, y, z)];
+          const int32_t s = voxelSegment[index(x, y, z)];
           if (!shown[s]) continue;
           out.values->setValueOn(leafOffset(lx, ly, lz));
           if (!out.segments) out.segments = std::make_unique<SegmentLeaf>(origin, -1, false);
-          out.segments->setValueOn(leafOffset(lx, ly, lz), int32_t(s));
+          out.segments->setValueOn(leafOffset(lx, ly, lz), s);
         }
   });
   return out;

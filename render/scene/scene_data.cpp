@@ -9,15 +9,19 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+double absoluteOf(const Topology& topology, double persistence, bool relative) {
+  return relative ? absoluteThreshold(topology, persistence) : persistence;
+}
 }  // namespace
 
 Segmentation segmentTopology(const Topology& topology, double persistence, bool relative, double* threshold) {
-  const double absolute = relative ? absoluteThreshold(topology, persistence) : persistence;
+  const double absolute = absoluteOf(topology, persistence, relative);
   if (threshold) *threshold = absolute;
   return segmentAtThreshold(topology.tree, topology.pruning, absolute, true);
 }
 
-SceneData prepareScene(const Scene& scene, Progress& progress) {
+SceneData prepareScene(const Scene& scene, Progress& progress, Resegment resegment) {
   SceneData d;
   progress.begin("reading the volume");
   auto start = std::chrono::steady_clock::now();
@@ -26,12 +30,11 @@ SceneData prepareScene(const Scene& scene, Progress& progress) {
   d.topology = computeTopology(d.volume, scene.tree, scene.mesh, progress);
   progress.begin("segmenting");
   start = std::chrono::steady_clock::now();
-  if (scene.suggestedPersistence) {
-    d.threshold = suggestedThreshold(d.topology);
-    d.segmentation = segmentAtThreshold(d.topology.tree, d.topology.pruning, d.threshold, true);
-  } else {
-    d.segmentation = segmentTopology(d.topology, scene.persistence, scene.relative, &d.threshold);
-  }
+  d.threshold = scene.suggestedPersistence ? suggestedThreshold(d.topology)
+                                           : absoluteOf(d.topology, scene.persistence, scene.relative);
+  Tree& tree = d.topology.tree;
+  d.segmentation = resegment == Resegment::Yes ? segmentAtThreshold(tree, d.topology.pruning, d.threshold, true)
+                                               : segmentOnce(tree, d.topology.pruning, d.threshold);
   d.segmentSeconds = secondsSince(start);
   return d;
 }

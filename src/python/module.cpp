@@ -151,7 +151,7 @@ py::array_t<float> render(const std::string& text, const std::string& path, cons
     if (*n < 1) throw InputError("width, height and passes must be at least 1");
   const auto limit = threadLimit(threads);
   Image image = runInterruptible([&](Progress& progress) {
-    SceneData data = prepareScene(scene, progress);
+    SceneData data = prepareScene(scene, progress, Resegment::No);
     completeScene(scene, data);
     Renderer renderer(data.volume, data.segmentation, scene);
     for (int p = 0; p < scene.render.passes; ++p) {
@@ -242,7 +242,7 @@ PYBIND11_MODULE(_native, m) {
     checkOutputPath(output);
     Scene scene = sceneOf(text, path, dataDirs);
     runInterruptible([&](Progress& progress) {
-      SceneData data = prepareScene(scene, progress);
+      SceneData data = prepareScene(scene, progress, Resegment::No);
       completeScene(scene, data);
       ExportOptions options;
       options.perSegment = perSegment;

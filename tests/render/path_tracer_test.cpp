@@ -331,7 +331,7 @@ TEST_CASE("hiding a segment changes only the pixels whose paths meet its leaves"
   for (int64_t z = 0; z < v.dims[2]; ++z)
     for (int64_t y = 0; y < v.dims[1]; ++y)
       for (int64_t x = 0; x < v.dims[0]; ++x) {
-        if (seg.segmentation.voxelSegment[size_t(x + v.dims[0] * (y + v.dims[1] * z))] != peak) continue;
+        if (seg.segmentation.voxelSegment[size_t(x + v.dims[0] * (y + v.dims[1] * z))] != int32_t(peak)) continue;
         for (int64_t dz = -1; dz <= 1; ++dz)
           for (int64_t dy = -1; dy <= 1; ++dy)
             for (int64_t dx = -1; dx <= 1; ++dx) {

@@ -97,6 +97,18 @@ TEST_CASE("segments are stable, fewer as the threshold rises, and merge-tree seg
         CHECK(again.arcSegment == s.arcSegment);
         CHECK(again.voxelSegment.empty());
         CHECK(segmentCount(t.pruning, f * range) == int32_t(s.segments.size()));
+        // Segmenting once, over the tree's own arcs, gives the same and takes them.
+        Tree tree = t.tree;
+        const Segmentation once = segmentOnce(tree, t.pruning, f * range);
+        CHECK(tree.vertexArc.empty());
+        CHECK(once.voxelSegment == s.voxelSegment);
+        CHECK(once.arcSegment == s.arcSegment);
+        REQUIRE(once.segments.size() == s.segments.size());
+        for (size_t k = 0; k < s.segments.size(); ++k) {
+          CHECK(once.segments[k].lowerNode == s.segments[k].lowerNode);
+          CHECK(once.segments[k].upperNode == s.segments[k].upperNode);
+          CHECK(once.segments[k].stats.voxelCount == s.segments[k].stats.voxelCount);
+        }
       }
     }
   }
