@@ -75,9 +75,11 @@ class NodeIndex {
 
 template <class T> class Merger {
  public:
-  Merger(MergeTree&& join, MergeTree&& split, const VertexOrder& vo, const T* values)
+  Merger(MergeTree&& join, MergeTree&& split, const std::vector<std::pair<int32_t, int32_t>>& nodes, const T* values)
       : join_(std::move(join)), split_(std::move(split)), values_(values) {
-    for (const auto& [position, v] : nodesInOrder({&join_.arcs, &split_.arcs}, vo)) nodes_.push_back(v);
+    nodes_.reserve(nodes.size());
+    positions_.reserve(nodes.size());
+    for (const auto& [position, v] : nodes) nodes_.push_back(v), positions_.push_back(position);
     nodeIndex_ = NodeIndex(static_cast<int64_t>(join_.vertexArc.size()), nodes_);
   }
 
@@ -91,6 +93,7 @@ template <class T> class Merger {
     peelLeaves(out);
     assignRegularVertices(out);
     assignNodes(out);
+    keepArcEnds(out);
     return out;
   }
 
@@ -232,9 +235,18 @@ template <class T> class Merger {
     for (std::size_t k = 0; k < m; ++k) out.vertexArc[nodes_[k]] = chosen[k];
   }
 
+  // The nodes that end a contour-tree arc, with their places in the order.
+  void keepArcEnds(ContourTreeArcs& out) const {
+    std::vector<uint8_t> isEnd(nodes_.size(), 0);
+    for (const auto& [lo, hi] : out.arcs) isEnd[compact(lo)] = isEnd[compact(hi)] = 1;
+    for (std::size_t k = 0; k < nodes_.size(); ++k)
+      if (isEnd[k]) out.nodes.emplace_back(positions_[k], nodes_[k]);
+  }
+
   MergeTree join_, split_;
   const T* values_;
-  std::vector<int32_t> nodes_;  // node vertices in vertex order; index = compact id
+  std::vector<int32_t> nodes_;      // node vertices in vertex order; index = compact id
+  std::vector<int32_t> positions_;  // their places in the vertex order
   NodeIndex nodeIndex_;
   NodeTree J_{0}, S_{0};  // join and split trees over the nodes
   CutLists onJoinArc_, onSplitArc_;
@@ -243,16 +255,18 @@ template <class T> class Merger {
 
 }  // namespace
 
-ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const VertexOrder& order, const Volume& volume) {
+ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split,
+                                 const std::vector<std::pair<int32_t, int32_t>>& nodes, const Volume& volume) {
   return visitValues(volume, [&](const auto* values) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
-    return Merger<T>(std::move(join), std::move(split), order, values).run();
+    return Merger<T>(std::move(join), std::move(split), nodes, values).run();
   });
 }
 
 // Ranks are distinct, so comparing them as values orders the elements as the mesh does.
 ContourTreeArcs mergeContourTree(MergeTree&& join, MergeTree&& split, const InterpolantMesh& mesh) {
-  return Merger<int32_t>(std::move(join), std::move(split), mesh.order(), mesh.ranks().data()).run();
+  const auto nodes = nodesInOrder({&join.arcs, &split.arcs}, mesh.order());
+  return Merger<int32_t>(std::move(join), std::move(split), nodes, mesh.ranks().data()).run();
 }
 
 }  // namespace topovol

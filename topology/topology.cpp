@@ -34,9 +34,11 @@ PersistencePair globalPair(const Volume& volume, const VertexOrder& vo) {
   return p;
 }
 
-// The sweeps, the contour-tree merge and the node-level tree, each step given for one mesh.
-template <class Sweep, class Merge, class Build>
-void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& sweep, Merge&& merge, Build&& build) {
+// The sweeps, the contour-tree merge and the node-level tree, each step given for one mesh
+// (nodesOf: a merge tree's nodes with their places in the order, as nodesInOrder gives them).
+template <class Sweep, class Merge, class NodesOf, class Build>
+void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& sweep, Merge&& merge, NodesOf&& nodesOf,
+                  Build&& build) {
   using Clock = std::chrono::steady_clock;
   MergeTree join, split;
   const bool both = t.type == TreeType::Contour;
@@ -66,11 +68,11 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
     releaseCachedBlocks();  // the arcs need a byte a voxel: fresh pages cost less than a kept block
     progress.begin("building the arcs");
     start = Clock::now();
-    t.tree = build(std::move(contour.vertexArc), contour.arcs);
+    t.tree = build(std::move(contour.vertexArc), contour.arcs, contour.nodes);
   } else {
     MergeTree& tree = t.type == TreeType::Join ? join : split;
     progress.begin("building the arcs");
-    t.tree = build(std::move(tree.vertexArc), tree.arcs);
+    t.tree = build(std::move(tree.vertexArc), tree.arcs, nodesOf(tree.arcs));
   }
   t.times.build = secondsSince(start);
   trimCachedBlocks(kKeptBlocksOfASize);
@@ -104,18 +106,26 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
     // The contour tree's two sweeps run side by side: each takes half the threads' slabs.
     const int threads = tbb::this_task_arena::max_concurrency();
     const int slabs = slabCount(volume, type == TreeType::Contour ? (threads + 1) / 2 : threads);
+    const auto freeOrder = [&] {
+      vo = {};
+      releaseCachedBlocks();
+    };
     computeTrees(
         t, volume.voxelCount(), progress,
         [&](TreeType direction) { return sweepMergeTree(volume, vo, direction, progress, slabs); },
         [&](MergeTree&& join, MergeTree&& split) {
-          return mergeContourTree(std::move(join), std::move(split), vo, volume);
-        },
-        [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
-          const auto nodes = nodesInOrder({&arcs}, vo);
           // The nodes hold their places in the order; what follows needs no per-voxel array but
-          // the tree's and the segmentation's.
-          vo = {};
-          releaseCachedBlocks();
+          // the trees' and the segmentation's.
+          const auto nodes = nodesInOrder({&join.arcs, &split.arcs}, vo);
+          freeOrder();
+          return mergeContourTree(std::move(join), std::move(split), nodes, volume);
+        },
+        [&](const auto& arcs) {
+          auto nodes = nodesInOrder({&arcs}, vo);
+          freeOrder();
+          return nodes;
+        },
+        [&](LargeVector<int32_t>&& arcOf, const auto& arcs, const auto& nodes) {
           return buildTree(type, std::move(arcOf), arcs, nodes, volume);
         });
   } else {
@@ -130,9 +140,9 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
         [&](MergeTree&& join, MergeTree&& split) {
           return mergeContourTree(std::move(join), std::move(split), interpolant);
         },
-        [&](LargeVector<int32_t>&& arcOf, const auto& arcs) {
-          return buildTree(type, std::move(arcOf), arcs, nodesInOrder({&arcs}, interpolant.order()), volume,
-                           interpolant.saddles());
+        [&](const auto& arcs) { return nodesInOrder({&arcs}, interpolant.order()); },
+        [&](LargeVector<int32_t>&& arcOf, const auto& arcs, const auto& nodes) {
+          return buildTree(type, std::move(arcOf), arcs, nodes, volume, interpolant.saddles());
         });
     t.saddles = std::move(interpolant).releaseSaddles();
   }
