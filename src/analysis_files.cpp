@@ -39,12 +39,13 @@ void writeNodesCsv(const Topology& t, const Volume& volume, std::ostream& out) {
   }
 }
 
-void writeArcsCsv(const Tree& tree, std::ostream& out) {
+void writeArcsCsv(const Tree& tree, const Volume& volume, std::ostream& out) {
   out << "arc_id,lower_vertex,upper_vertex,lower_value,upper_value,n_regular_vertices\n";
+  const std::vector<int64_t> regular = regularCounts(tree, volume.voxelCount());
   for (std::size_t k = 0; k < tree.arcs.size(); ++k) {
     const TreeNode &lo = tree.nodes[tree.arcs[k].lowerNode], &hi = tree.nodes[tree.arcs[k].upperNode];
     out << k << ',' << lo.vertex << ',' << hi.vertex << ',' << formatNumber(lo.value) << ',' << formatNumber(hi.value)
-        << ',' << tree.arcs[k].regularCount << '\n';
+        << ',' << regular[k] << '\n';
   }
 }
 

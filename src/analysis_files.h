@@ -18,7 +18,7 @@ void writeCurveCsv(const Topology& topology, std::ostream& out);
 // The unsimplified tree in TTK's layout: nodes (node_id,vertex_id,x,y,z,value,type,n_down_arcs,
 // n_up_arcs) and arcs (arc_id,lower_vertex,upper_vertex,lower_value,upper_value,n_regular_vertices).
 void writeNodesCsv(const Topology& t, const Volume& volume, std::ostream& out);
-void writeArcsCsv(const Tree& tree, std::ostream& out);
+void writeArcsCsv(const Tree& tree, const Volume& volume, std::ostream& out);
 
 // The simplified tree: nodes (vertex, value, type) and arcs (segment id, end nodes, voxel count,
 // value range, bounding box, histogram of `bins` bins over the volume's value range).

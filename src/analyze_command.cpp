@@ -89,7 +89,7 @@ int runAnalyze(const AnalyzeOptions& o, Progress& progress) {
   add(o.curveCsv, [&](std::ostream& out) { writeCurveCsv(topology, out); });
   add(o.treeJson, [&](std::ostream& out) { writeTreeJson(topology, segmentation, volume, o.histogramBins, out); });
   add(o.nodesCsv, [&](std::ostream& out) { writeNodesCsv(topology, volume, out); });
-  add(o.arcsCsv, [&](std::ostream& out) { writeArcsCsv(topology.tree, out); });
+  add(o.arcsCsv, [&](std::ostream& out) { writeArcsCsv(topology.tree, volume, out); });
   add(o.segmentsRaw, [&](std::ostream& out) { writeSegmentsRaw(segmentation, out); });
   outputs.commit();
   return kExitOk;

@@ -29,6 +29,16 @@ class PruningState {
     std::vector<int32_t> fill(slotBegin_.begin(), slotBegin_.end() - 1);
     up_.assign(nodeCount, 0);
     down_.assign(nodeCount, 0);
+    // Room for every arc and event at once (no copy when growing, no slack): a merge removes a node
+    // that has arcs on both sides and adds an arc, and each prune or merge leaves one live arc
+    // fewer, so prunes + merges <= arcs - 1; a prune adds one event, a merge two more.
+    std::size_t interior = 0;
+    for (std::size_t k = 0; k < nodeCount; ++k) interior += slotBegin_[k + 1] - slotBegin_[k] >= 2;
+    const std::size_t arcs = tree.arcs.size() + interior;
+    h.arcEnds.reserve(arcs);
+    h.events.reserve(tree.arcs.size() + interior);
+    live_.reserve(arcs);
+    absorbedBy_.reserve(arcs);
     for (int32_t a = 0; a < static_cast<int32_t>(tree.arcs.size()); ++a) {
       const auto& arc = tree.arcs[a];
       slots_[fill[arc.lowerNode]++] = a;
@@ -37,7 +47,7 @@ class PruningState {
       ++down_[arc.upperNode];
       h.arcEnds.push_back({arc.lowerNode, arc.upperNode});
     }
-    live_.assign(tree.arcs.size(), 1);
+    live_.resize(tree.arcs.size(), 1);
     absorbedBy_.resize(tree.arcs.size());
     std::iota(absorbedBy_.begin(), absorbedBy_.end(), 0);
   }

@@ -57,8 +57,11 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
   else
     timedSweep(TreeType::Split, split, t.times.split);
 
-  t.pairs = std::move(join.pairs);
-  t.pairs.insert(t.pairs.end(), split.pairs.begin(), split.pairs.end());
+  t.pairs.reserve(join.pairs.size() + split.pairs.size() + 1);  // and the global pair
+  for (MergeTree* tree : {&join, &split}) {
+    t.pairs.insert(t.pairs.end(), tree->pairs.begin(), tree->pairs.end());
+    tree->pairs = {};
+  }
   trimCachedBlocks(kKeptBlocksOfASize);  // the sweeps' union-find arrays
   auto start = Clock::now();
   if (t.type == TreeType::Contour) {

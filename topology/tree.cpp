@@ -93,7 +93,7 @@ template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexAr
   if (arcEnds.empty()) {
     if (n != 1) throw std::logic_error("buildTree: only a one-vertex volume has no arc");
     tree.nodes.push_back({0, 0, static_cast<double>(values[0]), NodeType::Minimum, 0, 0, 0});
-    tree.arcs.push_back({0, 0, 0, {}});
+    tree.arcs.push_back({0, 0, {}});
     tree.vertexArc[0] = 0;
     computeArcStats(tree, values, dims);
     return tree;
@@ -135,14 +135,19 @@ template <class T> Tree buildTreeOf(TreeType type, LargeVector<int32_t> vertexAr
   for (TreeNode& node : tree.nodes) node.arc = tree.vertexArc[node.vertex];
   tree.vertexArc.resize(voxels);  // saddles are no voxels
   computeArcStats(tree, values, dims);
-  // Regular vertices are an arc's voxels but its nodes.
-  for (TreeArc& arc : tree.arcs) arc.regularCount = arc.stats.voxelCount;
-  for (const TreeNode& node : tree.nodes)
-    if (node.vertex < voxels) --tree.arcs[node.arc].regularCount;
   return tree;
 }
 
 }  // namespace
+
+std::vector<int64_t> regularCounts(const Tree& tree, int64_t voxels) {
+  // Regular vertices are an arc's voxels but its nodes.
+  std::vector<int64_t> out(tree.arcs.size());
+  for (std::size_t a = 0; a < tree.arcs.size(); ++a) out[a] = tree.arcs[a].stats.voxelCount;
+  for (const TreeNode& node : tree.nodes)
+    if (node.vertex < voxels) --out[node.arc];
+  return out;
+}
 
 Tree buildTree(TreeType type, LargeVector<int32_t> vertexArc, const std::vector<std::array<int32_t, 2>>& arcEnds,
                const std::vector<std::pair<int32_t, int32_t>>& nodes, const Volume& volume,

@@ -24,6 +24,7 @@ struct TreeNode {
   uint8_t upDegree = 0;    // arcs towards higher values
   int32_t arc = -1;        // the node's arc, by Tree::vertexArc's rule
 };
+static_assert(sizeof(TreeNode) == 24, "a tree of a noisy field holds a node for every few voxels");
 
 // What the vertices of one arc hold; node vertices count with the arc they belong to.
 struct RegionStats {
@@ -49,7 +50,6 @@ struct RegionStats {
 struct TreeArc {
   int32_t lowerNode = -1;  // index into Tree::nodes
   int32_t upperNode = -1;
-  int64_t regularCount = 0;  // vertices strictly inside the arc (TTK's n_regular_vertices)
   RegionStats stats;
 };
 
@@ -60,6 +60,10 @@ struct Tree {
   LargeVector<int32_t> vertexArc;  // per vertex. A node belongs to its one arc below, else its one
                                    // arc above, else its lowest-numbered arc above.
 };
+
+// Per arc, the vertices strictly inside it (TTK's n_regular_vertices): its voxels but its nodes
+// (elements from `voxels` on are the trilinear mesh's saddles, no voxels).
+std::vector<int64_t> regularCounts(const Tree& tree, int64_t voxels);
 
 // Builds the node-level tree from each element's arc and each arc's lower and upper element, as
 // the sweeps and the contour-tree merge give them (in any arc order), and the nodes as

@@ -19,7 +19,7 @@ enum class MeshConvention { Freudenthal, Trilinear };
 
 // Node types use TTK's names: saddle1 has two arcs below and one above, saddle2 the reverse;
 // degenerate is any other multi-saddle.
-enum class NodeType { Minimum, Maximum, Saddle1, Saddle2, Degenerate };
+enum class NodeType : uint8_t { Minimum, Maximum, Saddle1, Saddle2, Degenerate };
 
 // The type of a node with `down` arcs below and `up` arcs above.
 NodeType classifyNode(int down, int up);

@@ -205,7 +205,7 @@ PYBIND11_MODULE(_native, m) {
       .def("nodes_csv",
            [](const Analysis& a) { return a.text([&](std::ostream& o) { writeNodesCsv(*a.topology, *a.volume, o); }); })
       .def("arcs_csv",
-           [](const Analysis& a) { return a.text([&](std::ostream& o) { writeArcsCsv(a.topology->tree, o); }); })
+           [](const Analysis& a) { return a.text([&](std::ostream& o) { writeArcsCsv(a.topology->tree, *a.volume, o); }); })
       .def("simplify", [](const Analysis& a, double t, bool relative) {
         Segments s = runInterruptible([&](Progress&) { return simplify(a, t, relative); });
         const Dims& d = a.volume->dims;

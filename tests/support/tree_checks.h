@@ -118,8 +118,8 @@ inline void checkTree(const Volume& volume, const Tree& tree, MeshConvention con
     REQUIRE(a.lowerNode < a.upperNode);  // nodes are in vertex order
     ++up[a.lowerNode];
     ++down[a.upperNode];
-    regular += a.regularCount;
   }
+  for (const int64_t count : regularCounts(tree, n)) regular += count;
   int64_t voxelNodes = 0;
   for (const TreeNode& node : tree.nodes) voxelNodes += node.vertex < n;
   CHECK(regular + voxelNodes == n);

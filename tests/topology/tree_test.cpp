@@ -36,7 +36,7 @@ TEST_CASE("one Gaussian: the split tree is one arc from the centre down", "[topo
   const Topology split = checked(v, TreeType::Split);
   REQUIRE(split.tree.nodes.size() == 2);
   CHECK(split.tree.nodes[1].vertex == 4 + 9 * (4 + 9 * 4));
-  CHECK(split.tree.arcs[0].regularCount == 9 * 9 * 9 - 2);
+  CHECK(regularCounts(split.tree, v.voxelCount())[0] == 9 * 9 * 9 - 2);
   CHECK(split.pairs.empty());
   const Topology contour = checked(v, TreeType::Contour);
   CHECK(typeCounts(contour.tree)[NodeType::Maximum] == 1);
@@ -112,7 +112,7 @@ TEST_CASE("the smallest volumes: 1x1x1, 2x1x1 and 1xNxM slabs", "[topology]") {
   const Topology t2 = checked(two, TreeType::Contour);
   REQUIRE(t2.tree.nodes.size() == 2);
   CHECK(t2.tree.nodes[0].vertex == 1);
-  CHECK(t2.tree.arcs[0].regularCount == 0);
+  CHECK(regularCounts(t2.tree, two.voxelCount())[0] == 0);
 
   const Volume slab = floatVolume({1, 7, 12}, [](int, int y, int z) {
     return gaussian(0, y, z, 0, 3, 3, 1.5) + 0.7 * gaussian(0, y, z, 0, 3, 9, 1.5);
