@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <string>
 
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
@@ -37,8 +38,8 @@ PersistencePair globalPair(const Volume& volume, const VertexOrder& vo) {
 // The sweeps, the contour-tree merge and the node-level tree, each step given for one mesh
 // (nodesOf: a merge tree's nodes with their places in the order, as nodesInOrder gives them).
 template <class Sweep, class Merge, class NodesOf, class Build>
-void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& sweep, Merge&& merge, NodesOf&& nodesOf,
-                  Build&& build) {
+void computeTrees(Topology& t, const std::string& source, int64_t elements, Progress& progress, Sweep&& sweep,
+                  Merge&& merge, NodesOf&& nodesOf, Build&& build) {
   using Clock = std::chrono::steady_clock;
   MergeTree join, split;
   const bool both = t.type == TreeType::Contour;
@@ -63,6 +64,8 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
     tree->pairs = {};
   }
   trimCachedBlocks(kKeptBlocksOfASize);  // the sweeps' union-find arrays
+  const auto arcs = static_cast<int64_t>(join.arcs.size() + split.arcs.size());
+  checkMemory(topologyBytesPerArc() * double(arcs), source, "the tree's " + std::to_string(arcs) + " arcs");
   auto start = Clock::now();
   if (t.type == TreeType::Contour) {
     progress.begin("merging the join and split trees");
@@ -84,10 +87,16 @@ void computeTrees(Topology& t, int64_t elements, Progress& progress, Sweep&& swe
 }  // namespace
 
 double topologyBytesPerVoxel(MeshConvention mesh) {
-  // The peak working memory per voxel beyond the volume, with some slack over the most measured
-  // (README, "Sweeps in slabs, and memory by stage"): 42 on engine and on a constant float grid;
-  // the trilinear mesh's in the ratio measured before (44 to 28).
-  return mesh == MeshConvention::Freudenthal ? 48 : 75;
+  // The sort's and the sweeps' peak per voxel beyond the volume, with some slack over the most
+  // measured (README, "Sweeps in slabs, and memory by stage": 18.6 on a noisy float field); the
+  // trilinear mesh's in the ratio measured before (44 to 28).
+  return mesh == MeshConvention::Freudenthal ? 20 : 32;
+}
+
+double topologyBytesPerArc() {
+  // What the merge, the tree (24 bytes a node, 56 an arc), the pruning sequence and a segmentation
+  // add to the sweeps' arrays, per arc of the join and split trees, with slack (README).
+  return 256;
 }
 
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {
@@ -114,7 +123,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
       releaseCachedBlocks();
     };
     computeTrees(
-        t, volume.voxelCount(), progress,
+        t, volume.source, volume.voxelCount(), progress,
         [&](TreeType direction) { return sweepMergeTree(volume, vo, direction, progress, slabs); },
         [&](MergeTree&& join, MergeTree&& split) {
           // The nodes hold their places in the order; what follows needs no per-voxel array but
@@ -138,7 +147,7 @@ Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mes
     vo = {};  // the mesh has its own order, over voxels and saddles
     t.times.saddles = secondsSince(start);
     computeTrees(
-        t, interpolant.elementCount(), progress,
+        t, volume.source, interpolant.elementCount(), progress,
         [&](TreeType direction) { return sweepMergeTree(interpolant, direction, progress); },
         [&](MergeTree&& join, MergeTree&& split) {
           return mergeContourTree(std::move(join), std::move(split), interpolant);

@@ -166,6 +166,14 @@ class InputLimits(CliCase):
         self.assert_refused(["generate", "phantom", "--size", "1000", "-o", self.path("big_1000x1000x1000_float32.raw"),
                              "--type", "float32"], says=("needs about 3.7 GiB for the volume",), env=env)
         self.assertFalse(os.path.exists(self.path("big_1000x1000x1000_float32.raw")))
+        # White noise passes the check by voxels (the sweeps') but makes an arc every few voxels:
+        # the check by arcs, once the sweeps have counted them, refuses the rest.
+        noise = self.path("noise_48x48x48_float32.raw")
+        run("generate", "noise", "--size", "48", "--type", "float32", "--levels", "1000000", "-o", noise, check=0)
+        self.assert_refused(["analyze", noise, "--segments", self.path("s.raw")],
+                            says=(noise, "needs about", "for the tree's 29776 arcs", "5 MiB are available"),
+                            env=dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(5 << 20)))
+        self.assertFalse(os.path.exists(self.path("s.raw")))
         env = dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(4 << 30))
         self.assert_refused(["render", os.path.join(SCENES, "default.json"), "-o", self.path("huge.png"), "--width",
                              "16384", "--height", "16384"], says=("default.json", "a 16384x16384 image"), env=env,
