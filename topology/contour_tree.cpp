@@ -76,10 +76,9 @@ class NodeIndex {
 template <class T> class Merger {
  public:
   Merger(MergeTree&& join, MergeTree&& split, const std::vector<std::pair<int32_t, int32_t>>& nodes, const T* values)
-      : join_(std::move(join)), split_(std::move(split)), values_(values) {
+      : join_(std::move(join)), split_(std::move(split)), values_(values), placed_(nodes) {
     nodes_.reserve(nodes.size());
-    positions_.reserve(nodes.size());
-    for (const auto& [position, v] : nodes) nodes_.push_back(v), positions_.push_back(position);
+    for (const auto& [position, v] : nodes) nodes_.push_back(v);
     nodeIndex_ = NodeIndex(static_cast<int64_t>(join_.vertexArc.size()), nodes_);
   }
 
@@ -240,13 +239,13 @@ template <class T> class Merger {
     std::vector<uint8_t> isEnd(nodes_.size(), 0);
     for (const auto& [lo, hi] : out.arcs) isEnd[compact(lo)] = isEnd[compact(hi)] = 1;
     for (std::size_t k = 0; k < nodes_.size(); ++k)
-      if (isEnd[k]) out.nodes.emplace_back(positions_[k], nodes_[k]);
+      if (isEnd[k]) out.nodes.push_back(placed_[k]);
   }
 
   MergeTree join_, split_;
   const T* values_;
-  std::vector<int32_t> nodes_;      // node vertices in vertex order; index = compact id
-  std::vector<int32_t> positions_;  // their places in the vertex order
+  const std::vector<std::pair<int32_t, int32_t>>& placed_;  // (place in the order, vertex) by compact id
+  std::vector<int32_t> nodes_;  // node vertices in vertex order; index = compact id
   NodeIndex nodeIndex_;
   NodeTree J_{0}, S_{0};  // join and split trees over the nodes
   CutLists onJoinArc_, onSplitArc_;
