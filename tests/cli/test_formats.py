@@ -158,6 +158,29 @@ class Formats(CliCase):
         self.assert_bad_input("analyze", header, says=("pair.hdr", "not a regular file"))
 
 
+    def test_long_header_fields_are_refused_before_teem_reads_them(self):
+        """teem overflows its message buffer (a fortified abort) on a field of about 950 bytes it
+        cannot parse (libFuzzer found it on "endian:"): TopoVol refuses field lines over 512 bytes,
+        and reads long comments and key/value pairs, which teem never echoes."""
+        if not unu():
+            self.skipTest("teem-apps is not installed")
+        header, data = read_bytes(self.nrrd("plain.nrrd")).split(b"\n\n", 1)
+        lines = header.split(b"\n")
+        for field in (b"endian: " + b"D" * 1400, b"spacings: " + b"1 " * 600, b"X" * 60 + b": " + b"1" * 900):
+            name = self.path("long.nrrd")
+            with open(name, "wb") as f:
+                f.write(b"\n".join(lines[:1] + [field] + lines[1:]) + b"\n\n" + data)
+            with self.subTest(field=field[:12]):
+                out = self.path("never.raw")
+                p = self.assert_bad_input("analyze", name, "--segments", out, says=(name, "line 2", "at most 512 bytes"))
+                self.assertIn(field.split(b":")[0].decode(), p.stderr)
+                self.assertFalse(os.path.exists(out))
+        name = self.path("commented.nrrd")
+        with open(name, "wb") as f:
+            f.write(b"\n".join(lines[:1] + [b"# " + b"c" * 100000, b"note:=" + b"v" * 100000] + lines[1:]) +
+                    b"\n\n" + data)
+        self.assertEqual(self.analyze(name), self.analyze(self.raw()))
+
     def dicom_series(self, folder, intercept=0):
         """The nucleon as a CT series: each slice made by `gdcmimg` (12 of 16 bits stored), its
         position, spacing and rescale set by `gdcmanon`, files named in a shuffled order."""

@@ -75,12 +75,30 @@ bool scalarTypeOfNrrd(int nrrdType, ScalarType& type) {
   }
 }
 
-// The data files a header names ("data file: NAME", "LIST" and the names after it, or a printf
-// pattern with min, max and step), relative to the header's folder. teem opens them even for the
-// header alone, and opening a FIFO would block, so each is checked to be a regular file first.
-void checkDataFiles(const std::string& path) {
+// teem formats its error messages into a fixed buffer of about 1 KB and overflows it (a
+// fortified abort) when a field it cannot parse is long: 955 bytes of "spacings:", "kinds:" or an
+// unknown field's name did. Comments and key/value pairs are never echoed and may be longer.
+constexpr std::size_t kLongestField = 512;
+
+// One line of at most `most` bytes kept (the rest read past); false at the end of the file.
+bool boundedLine(std::istream& in, std::string& line, std::size_t most, std::size_t& length) {
+  line.clear();
+  length = 0;
+  int c;
+  while ((c = in.get()) != EOF && c != '\n') {
+    if (length++ < most) line.push_back(char(c));
+  }
+  return c != EOF || length > 0;
+}
+
+// Checks what teem would read of the header before it reads it: each field line's length, and the
+// data files it names ("data file: NAME", "LIST" and the names after it, or a printf pattern with
+// min, max and step), relative to the header's folder. teem opens them even for the header alone,
+// and opening a FIFO would block, so each is checked to be a regular file first.
+void checkHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
+  std::size_t length = 0;
   constexpr int kMostHeaderLines = 4096, kMostDataFiles = 1 << 20;
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   auto check = [&](const std::string& name) {
@@ -91,7 +109,17 @@ void checkDataFiles(const std::string& path) {
       throw InputError(path + ": data file: " + e.what());
     }
   };
-  for (int n = 0; n < kMostHeaderLines && std::getline(in, line) && !line.empty() && line != "\r"; ++n) {
+  auto checkLength = [&](int n, const std::string& what) {
+    if (length > kLongestField)
+      throw InputError(path + ": " + what + " (line " + std::to_string(n) + ") is " + std::to_string(length) +
+                       " bytes long; TopoVol reads NRRD header lines of at most " + std::to_string(kLongestField) +
+                       " bytes, comments and key/value pairs apart");
+  };
+  for (int n = 1; n <= kMostHeaderLines && boundedLine(in, line, kLongestField, length) && length > 0 && line != "\r";
+       ++n) {
+    if (line[0] == '#' || line.find(":=") != std::string::npos) continue;
+    const std::size_t colon = line.find(':');
+    checkLength(n, colon == std::string::npos || colon > 64 ? "a header line" : "field \"" + line.substr(0, colon) + "\"");
     std::string rest;
     for (const char* key : {"data file:", "datafile:"})
       if (line.rfind(key, 0) == 0) rest = line.substr(std::strlen(key));
@@ -99,8 +127,10 @@ void checkDataFiles(const std::string& path) {
     std::string first;
     if (!(words >> first)) continue;
     if (first == "LIST") {
-      for (int k = 0; k < kMostDataFiles && std::getline(in, line); ++k)
-        if (!line.empty()) check(line);
+      for (int k = 1; k <= kMostDataFiles && boundedLine(in, line, kLongestField, length); ++k) {
+        checkLength(n + k, "a data file's name");
+        if (length > 0) check(line);
+      }
       return;
     }
     long long lo = 0, hi = 0, step = 0;
@@ -142,7 +172,7 @@ NrrdPtr load(const std::string& path, bool headerOnly) {
 
 Volume readNrrdVolume(const std::string& path, const WorkAfterLoad& work) {
   checkRegularFile(path, "volume file");
-  checkDataFiles(path);
+  checkHeader(path);
   const NrrdPtr header = load(path, true);
   ScalarType type;
   if (!scalarTypeOfNrrd(header->type, type))
