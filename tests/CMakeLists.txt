@@ -30,6 +30,7 @@ target_link_libraries(input_tests PRIVATE OpenVDB::openvdb ${TEEM_LIBRARY} ${NIF
 room_tests(topology topovol_topology
   topology/interpolant_mesh_test.cpp
   topology/merge_tree_slabs_test.cpp
+  topology/extrema_test.cpp
   topology/merge_tree_test.cpp
   topology/persistence_test.cpp
   topology/segment_hierarchy_test.cpp

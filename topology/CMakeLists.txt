@@ -4,6 +4,7 @@ add_subdirectory(input)
 # The topology library: trees, pairs and segmentations of a volume. No rendering here.
 add_library(topovol_topology STATIC
   contour_tree.cpp
+  extrema.cpp
   interpolant_mesh.cpp
   interpolant_saddles.cpp
   merge_tree.cpp

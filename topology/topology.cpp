@@ -11,6 +11,7 @@
 
 #include "topology/base/base.h"
 #include "topology/contour_tree.h"
+#include "topology/extrema.h"
 #include "topology/interpolant_mesh.h"
 #include "topology/merge_tree.h"
 
@@ -95,13 +96,36 @@ double topologyBytesPerVoxel(MeshConvention mesh) {
 
 double topologyBytesPerArc() {
   // What the merge, the tree (24 bytes a node, 56 an arc), the pruning sequence and a segmentation
-  // add to the sweeps' arrays, per arc of the join and split trees, with slack (README).
+  // add to the sweeps' per-voxel arrays, per arc of the join and split trees, with slack (README).
   return 256;
 }
 
+namespace {
+
+// Before the sort, what the sort and the sweeps need: bytes a voxel, and on the Freudenthal mesh
+// bytes an arc of the sweeps' own arrays (about 55 measured on white noise, README) for the most
+// arcs the trees can have, two an extremum (a merge tree's leaves and its saddles). The extrema are
+// counted only where a bound of every voxel an extremum would not fit. (The later stages' bytes an
+// arc are checked once the sweeps have counted the arcs, against the memory then available.)
+void checkSweepMemory(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {
+  constexpr double kSweepBytesPerArc = 64;
+  const double voxels = double(volume.voxelCount()), perVoxel = topologyBytesPerVoxel(mesh) * voxels;
+  checkMemory(perVoxel, volume.source, "the tree");
+  if (mesh != MeshConvention::Freudenthal || perVoxel + kSweepBytesPerArc * 2 * voxels <= double(memoryAvailable()))
+    return;
+  progress.begin("counting the extrema");
+  const ExtremaCount count = countExtrema(volume);
+  const int64_t extrema = (type == TreeType::Split ? 0 : count.minima) + (type == TreeType::Join ? 0 : count.maxima);
+  checkMemory(perVoxel + kSweepBytesPerArc * 2 * double(extrema), volume.source,
+              "the sweeps and up to " + std::to_string(2 * extrema) + " arcs (" + std::to_string(extrema) +
+                  " extrema)");
+}
+
+}  // namespace
+
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {
   using Clock = std::chrono::steady_clock;
-  checkMemory(topologyBytesPerVoxel(mesh) * double(volume.voxelCount()), volume.source, "the tree");
+  checkSweepMemory(volume, type, mesh, progress);
   Topology t;
   t.type = type;
   t.mesh = mesh;

@@ -35,10 +35,11 @@ struct Topology {
 // saddle-max; contour: both and the global min-max pair) and its pruning sequence. The
 // join and split sweeps of a contour tree run in parallel. Threads come from the TBB arena;
 // results do not depend on their number. Peak memory beyond the volume about 12-19 bytes a voxel
-// for the sweeps on the Freudenthal mesh (topologyBytesPerVoxel, checked first), then up to
-// topologyBytesPerArc an arc of the two trees (checked once the sweeps have counted them: noise
-// makes an arc every few voxels); the trilinear mesh's saddles (about half as many as the voxels
-// on noisy data) are elements of every stage, and its trees have more nodes. Throws InputError
+// for the sweeps on the Freudenthal mesh (topologyBytesPerVoxel, checked first, with the sweeps'
+// arrays for two arcs an extremum), then up to topologyBytesPerArc an arc of the two trees
+// (checked once the sweeps have counted them: noise makes an arc every few voxels); the trilinear
+// mesh's saddles (about half as many as the voxels on noisy data) are elements of every stage, and
+// its trees have more nodes. Throws InputError
 // when either check fails. Reports each stage to `progress` (the sweeps per element) and throws
 // Cancelled when it is cancelled.
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh = MeshConvention::Freudenthal,

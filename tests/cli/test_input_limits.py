@@ -28,6 +28,26 @@ def limited(*args, memory=2 * GIB, timeout=60, env=None):
                           preexec_fn=None if sanitized else limit, env=env)
 
 
+def freudenthal_extrema(values):
+    """The local minima and maxima of values[z, y, x] on TTK's 14-neighbour grid mesh, ties broken
+    by vertex id (x fastest)."""
+    offsets = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, -1, 0), (1, 0, -1), (0, 1, 1), (1, -1, -1)]
+    offsets += [tuple(-o for o in offset) for offset in offsets]
+    z, y, x = values.shape
+    index = np.arange(values.size).reshape(values.shape)
+    padded = np.pad(values.astype(np.float64), 1, constant_values=np.nan)
+    padded_index = np.pad(index, 1, constant_values=-1)
+    lowest = np.ones(values.shape, bool)
+    highest = np.ones(values.shape, bool)
+    for ox, oy, oz in offsets:
+        near = (slice(1 + oz, 1 + oz + z), slice(1 + oy, 1 + oy + y), slice(1 + ox, 1 + ox + x))
+        there, at = padded[near], padded_index[near] >= 0
+        below = (there < values) | ((there == values) & (padded_index[near] < index))
+        lowest &= ~(at & below)
+        highest &= ~(at & ~below)
+    return int(lowest.sum() + highest.sum())
+
+
 def grid_of(values, name="density", cls=vdb.FloatGrid):
     grid = cls(background=0.0)
     grid.copyFromArray(values)
@@ -166,14 +186,19 @@ class InputLimits(CliCase):
         self.assert_refused(["generate", "phantom", "--size", "1000", "-o", self.path("big_1000x1000x1000_float32.raw"),
                              "--type", "float32"], says=("needs about 3.7 GiB for the volume",), env=env)
         self.assertFalse(os.path.exists(self.path("big_1000x1000x1000_float32.raw")))
-        # White noise passes the check by voxels (the sweeps') but makes an arc every few voxels:
-        # the check by arcs, once the sweeps have counted them, refuses the rest.
+        # White noise passes the check by voxels but makes an arc every few voxels. Before the
+        # sort, the sweeps' check by the arcs its extrema allow (two an extremum; the extrema
+        # counted here by NumPy) refuses it in 3 MiB; in 5 MiB the sweeps run, and the check by
+        # arcs once they have counted them refuses the later stages.
         noise = self.path("noise_48x48x48_float32.raw")
         run("generate", "noise", "--size", "48", "--type", "float32", "--levels", "1000000", "-o", noise, check=0)
-        self.assert_refused(["analyze", noise, "--segments", self.path("s.raw")],
-                            says=(noise, "needs about", "for the tree's 29776 arcs", "5 MiB are available"),
-                            env=dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(5 << 20)))
-        self.assertFalse(os.path.exists(self.path("s.raw")))
+        extrema = freudenthal_extrema(np.fromfile(noise, np.float32).reshape(48, 48, 48))
+        for mib, says in ((3, f"for the sweeps and up to {2 * extrema} arcs ({extrema} extrema)"),
+                          (5, "for the tree's 29776 arcs")):
+            self.assert_refused(["analyze", noise, "--segments", self.path("s.raw")],
+                                says=(noise, "needs about", says, f"{mib} MiB are available"),
+                                env=dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(mib << 20)))
+            self.assertFalse(os.path.exists(self.path("s.raw")))
         env = dict(os.environ, TOPOVOL_MEMORY_LIMIT=str(4 << 30))
         self.assert_refused(["render", os.path.join(SCENES, "default.json"), "-o", self.path("huge.png"), "--width",
                              "16384", "--height", "16384"], says=("default.json", "a 16384x16384 image"), env=env,

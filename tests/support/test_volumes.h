@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <string>
 
 #include "topology/input/volume.h"
@@ -17,6 +18,15 @@ inline Volume floatVolume(const Dims& dims, const std::function<double(int, int,
   for (int z = 0; z < dims[2]; ++z)
     for (int y = 0; y < dims[1]; ++y)
       for (int x = 0; x < dims[0]; ++x) out[i++] = static_cast<float>(f(x, y, z));
+  return v;
+}
+
+// A uint8 volume of random values in [0, levels): few levels tie everywhere.
+inline Volume randomBytes(const Dims& dims, int levels, unsigned seed) {
+  Volume v = makeVolume(dims, ScalarType::UInt8, "random " + std::to_string(levels) + " levels");
+  std::mt19937 random(seed);
+  uint8_t* out = v.data<uint8_t>();
+  for (int64_t i = 0; i < v.voxelCount(); ++i) out[i] = uint8_t(random() % levels);
   return v;
 }
 

@@ -3,8 +3,6 @@
 // to stress the slabs' faces (ties everywhere, one-layer slabs, a constant field).
 #include <catch2/catch.hpp>
 
-#include <random>
-
 #include <tbb/task_arena.h>
 
 #include "tests/support/test_volumes.h"
@@ -39,14 +37,6 @@ void checkSlabs(const Volume& v, std::initializer_list<int> slabCounts) {
       checkSame(sweepMergeTree(v, order, direction, noProgress(), slabs), whole);
     }
   }
-}
-
-Volume randomBytes(const Dims& dims, int levels, unsigned seed) {
-  Volume v = makeVolume(dims, ScalarType::UInt8, "random " + std::to_string(levels) + " levels");
-  std::mt19937 random(seed);
-  uint8_t* out = v.data<uint8_t>();
-  for (int64_t i = 0; i < v.voxelCount(); ++i) out[i] = uint8_t(random() % levels);
-  return v;
 }
 
 }  // namespace
