@@ -37,23 +37,26 @@ struct SampleRun {
 
 // The first `count` (<= kBatchSamples) samples of a run: their leaves, block positions and, bit j,
 // whether sample j's cell may be visible (mayBeVisible).
+// (The arrays are left unset: the marcher makes one of each per ray and chunk, and reads only
+// the first `count`.)
 struct RunSamples {
   int count = 0;
   uint32_t visible = 0;
-  alignas(64) std::array<float, kBatchSamples> qx{}, qy{}, qz{};
-  std::array<int32_t, kBatchSamples> leaf{};
+  alignas(64) std::array<float, kBatchSamples> qx, qy, qz;
+  std::array<int32_t, kBatchSamples> leaf;
 };
 
 void stepRun(const SampleRun& run, RunSamples& out);
 
 // Visible samples of one ray and one table, in ray order, waiting for their values.
+// (Unset past `count`, as RunSamples.)
 struct SampleQueue {
   int count = 0;
   uint32_t table = 0;
-  alignas(64) std::array<float, kBatchSamples> qx{}, qy{}, qz{};  // in their leaf's block
-  std::array<int32_t, kBatchSamples> leaf{};
-  std::array<int64_t, kBatchSamples> k{};        // the sample's index on the ray
-  std::array<int64_t, kBatchSamples> samples{};  // the ray's sample count once it was taken
+  alignas(64) std::array<float, kBatchSamples> qx, qy, qz;  // in their leaf's block
+  std::array<int32_t, kBatchSamples> leaf;
+  std::array<int64_t, kBatchSamples> k;        // the sample's index on the ray
+  std::array<int64_t, kBatchSamples> samples;  // the ray's sample count once it was taken
 };
 
 // The pool's value blocks (one of the two arrays; bytes with kBlockSlack readable bytes past them),
