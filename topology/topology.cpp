@@ -85,23 +85,6 @@ void computeTrees(Topology& t, const std::string& source, int64_t elements, Prog
   trimCachedBlocks(kKeptBlocksOfASize);
 }
 
-}  // namespace
-
-double topologyBytesPerVoxel(MeshConvention mesh) {
-  // The sort's and the sweeps' peak per voxel beyond the volume, with some slack over the most
-  // measured (README, "Sweeps in slabs, and memory by stage": 18.6 on a noisy float field); the
-  // trilinear mesh's in the ratio measured before (44 to 28).
-  return mesh == MeshConvention::Freudenthal ? 20 : 32;
-}
-
-double topologyBytesPerArc() {
-  // What the merge, the tree (24 bytes a node, 56 an arc), the pruning sequence and a segmentation
-  // add to the sweeps' per-voxel arrays, per arc of the join and split trees, with slack (README).
-  return 256;
-}
-
-namespace {
-
 // Before the sort, what the sort and the sweeps need: bytes a voxel, and on the Freudenthal mesh
 // bytes an arc of the sweeps' own arrays (about 55 measured on white noise, README) for the most
 // arcs the trees can have, two an extremum (a merge tree's leaves and its saddles). The extrema are
@@ -122,6 +105,19 @@ void checkSweepMemory(const Volume& volume, TreeType type, MeshConvention mesh, 
 }
 
 }  // namespace
+
+double topologyBytesPerVoxel(MeshConvention mesh) {
+  // The sort's and the sweeps' peak per voxel beyond the volume, with some slack over the most
+  // measured (README, "Sweeps in slabs, and memory by stage": 18.6 on a noisy float field); the
+  // trilinear mesh's in the ratio measured before (44 to 28).
+  return mesh == MeshConvention::Freudenthal ? 20 : 32;
+}
+
+double topologyBytesPerArc() {
+  // What the merge, the tree (24 bytes a node, 56 an arc), the pruning sequence and a segmentation
+  // add to the sweeps' per-voxel arrays, per arc of the join and split trees, with slack (README).
+  return 256;
+}
 
 Topology computeTopology(const Volume& volume, TreeType type, MeshConvention mesh, Progress& progress) {
   using Clock = std::chrono::steady_clock;

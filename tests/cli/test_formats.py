@@ -175,6 +175,11 @@ class Formats(CliCase):
                 p = self.assert_bad_input("analyze", name, "--segments", out, says=(name, "line 2", "at most 512 bytes"))
                 self.assertIn(field.split(b":")[0].decode(), p.stderr)
                 self.assertFalse(os.path.exists(out))
+        # A file with no end of line is refused at 513 bytes, not read to its end.
+        name = self.path("one_line.nrrd")
+        with open(name, "wb") as f:
+            f.write(b"NRRD0004" + bytes(64 << 20))
+        self.assert_bad_input("analyze", name, says=(name, "a header line (line 1) is over 512 bytes"))
         name = self.path("commented.nrrd")
         with open(name, "wb") as f:
             f.write(b"\n".join(lines[:1] + [b"# " + b"c" * 100000, b"note:=" + b"v" * 100000] + lines[1:]) +

@@ -80,13 +80,19 @@ bool scalarTypeOfNrrd(int nrrdType, ScalarType& type) {
 // unknown field's name did. Comments and key/value pairs are never echoed and may be longer.
 constexpr std::size_t kLongestField = 512;
 
-// One line of at most `most` bytes kept (the rest read past); false at the end of the file.
+// One line of at most `most` bytes kept and its length; false at the end of the file. Past `most`
+// bytes, only a comment or key/value pair is read on to its end; any other line stops there, its
+// length most + 1, to be refused (a binary file need not hold an end of line for gigabytes).
 bool boundedLine(std::istream& in, std::string& line, std::size_t most, std::size_t& length) {
   line.clear();
   length = 0;
   int c;
   while ((c = in.get()) != EOF && c != '\n') {
-    if (length++ < most) line.push_back(char(c));
+    if (length++ < most) {
+      line.push_back(char(c));
+    } else if (line[0] != '#' && line.find(":=") == std::string::npos) {
+      return true;
+    }
   }
   return c != EOF || length > 0;
 }
@@ -111,9 +117,9 @@ void checkHeader(const std::string& path) {
   };
   auto checkLength = [&](int n, const std::string& what) {
     if (length > kLongestField)
-      throw InputError(path + ": " + what + " (line " + std::to_string(n) + ") is " + std::to_string(length) +
-                       " bytes long; TopoVol reads NRRD header lines of at most " + std::to_string(kLongestField) +
-                       " bytes, comments and key/value pairs apart");
+      throw InputError(path + ": " + what + " (line " + std::to_string(n) + ") is over " +
+                       std::to_string(kLongestField) + " bytes long; TopoVol reads NRRD header lines of at most " +
+                       std::to_string(kLongestField) + " bytes, comments and key/value pairs apart");
   };
   for (int n = 1; n <= kMostHeaderLines && boundedLine(in, line, kLongestField, length) && length > 0 && line != "\r";
        ++n) {
