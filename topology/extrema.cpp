@@ -36,7 +36,7 @@ template <class T> std::pair<bool, bool> extremum(const GridMesh& mesh, const T*
 
 ExtremaCount countExtrema(const Volume& volume) {
   const GridMesh mesh(volume.dims);
-  const auto [nx, ny, nz] = volume.dims;
+  const int64_t nx = volume.dims[0], ny = volume.dims[1], nz = volume.dims[2];  // (lambdas capture them)
   std::array<int32_t, 14> delta{};
   for (int k = 0; k < 14; ++k)
     delta[k] = int32_t(kNeighborOffsets[k][0] + nx * (kNeighborOffsets[k][1] + ny * kNeighborOffsets[k][2]));
