@@ -56,15 +56,23 @@ class GridMesh {
   // Calls f(neighbor) for each mesh neighbour of vertex v; with Count = 6, for its axis
   // neighbours only (the first six offsets).
   template <int Count = 14, class F> void forEachNeighbor(int32_t v, F&& f) const {
+    forEachNeighborWhile<Count>(v, [&](int32_t u) {
+      f(u);
+      return true;
+    });
+  }
+  // The same, stopping once f returns false.
+  template <int Count = 14, class F> void forEachNeighborWhile(int32_t v, F&& f) const {
     const auto [x, y, z] = coordinates(v);
     if (x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
-      for (int k = 0; k < Count; ++k) f(v + delta_[k]);
+      for (int k = 0; k < Count && f(v + delta_[k]); ++k) {
+      }
       return;
     }
     for (int k = 0; k < Count; ++k) {
       const auto& o = kNeighborOffsets[k];
       const int64_t nx = x + o[0], ny = y + o[1], nz = z + o[2];
-      if (nx >= 0 && ny >= 0 && nz >= 0 && nx < dims_[0] && ny < dims_[1] && nz < dims_[2]) f(v + delta_[k]);
+      if (nx >= 0 && ny >= 0 && nz >= 0 && nx < dims_[0] && ny < dims_[1] && nz < dims_[2] && !f(v + delta_[k])) return;
     }
   }
 
