@@ -1,7 +1,8 @@
 // Renderer benchmark. Per volume (tooth, bonsai, aneurism from the shared data, with their bundled
 // scenes) and image size: the preview pass, one full pass at one sample per voxel (median of
 // several), samples per second, and the same with Embree's skipping off, with all segments shown
-// and with one small segment shown; VTK's CPU ray caster on the same view in the same run. With
+// and with one small segment shown (and the time to switch to it); VTK's CPU ray caster on the
+// same view in the same run. With
 // --accuracy instead: the speed/accuracy table, steps x passes x boundary rules x classifications
 // (point, pre-integrated) against a reference (point samples, exact boundaries, step 1/16, 256
 // passes), the time each needs to reach a PSNR, and a PNG plot of each one's best PSNR by time. With
@@ -77,6 +78,19 @@ double medianPreviewMs(Renderer& r, int runs) {
   return median(ms);
 }
 
+// The median time of Renderer::setScene switching from `from` to `to` (as hiding a segment in the
+// window does), each switch timed after one back.
+double medianSwitchMs(Renderer& r, const Scene& from, const Scene& to, int runs) {
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    r.setScene(from);
+    const auto start = Clock::now();
+    r.setScene(to);
+    ms.push_back(1e3 * since(start));
+  }
+  return median(ms);
+}
+
 // Runs VTK's ray caster on the view `r` shows, through the Python script; -1 if it failed.
 double vtkSeconds(const Options& o, const Scene& scene, const Volume& v, const Camera& camera, int size, int runs) {
   if (o.vtkScript.empty() || v.type != ScalarType::UInt8 || scene.volume.path.empty()) return -1;
@@ -146,7 +160,7 @@ void speedTable(const Options& o, const std::string& name) {
     Scene one = scene;
     for (uint32_t id = 0; id < data.segmentation.segments.size(); ++id)
       if (id != small) one.hidden.push_back(id);
-    r.setScene(one);
+    const double switchMs = medianSwitchMs(r, scene, one, o.runs);
     const PassFigures oneShown = timePasses(r, o.runs);
     one.render.skipping = false;
     r.setScene(one);
@@ -155,11 +169,12 @@ void speedTable(const Options& o, const std::string& name) {
     const RenderMemory m = r.memory();
     std::printf(
         "%-9s %5d  %6zu seg  topo %5.2f s  build %5.2f s  preview %6.1f ms  pass %7.1f ms (%5.1f Ms/s)  "
-        "no-skip %7.1f ms  | one segment (%lld vox): %6.1f ms, no-skip %7.1f ms (%4.1fx)  | VTK %s  | "
+        "no-skip %7.1f ms  | one segment (%lld vox, switch %.1f ms): %6.1f ms, no-skip %7.1f ms (%4.1fx)  | "
+        "VTK %s  | "
         "grids %.0f MiB, bricks %.0f MiB, peak %.0f MiB\n",
         name.c_str(), size, data.segmentation.segments.size(), topologySeconds, buildSeconds, previewMs, shown.ms,
         shown.samplesPerSecond / 1e6, shownNoSkip.ms, (long long)data.segmentation.segments[small].stats.voxelCount,
-        oneShown.ms, oneNoSkip.ms, oneNoSkip.ms / oneShown.ms,
+        switchMs, oneShown.ms, oneNoSkip.ms, oneNoSkip.ms / oneShown.ms,
         vtk < 0 ? "n/a"
                 : (std::to_string(int(std::lround(vtk * 1e3))) + " ms, ours " +
                    std::to_string(vtk * 1e3 / shown.ms).substr(0, 4) + "x faster")
