@@ -1,4 +1,4 @@
-// Embree user geometry for bricks. The intersect callback records every box the ray crosses and
+// Embree user geometry for leaves. The intersect callback records every leaf the ray crosses and
 // leaves the ray's tfar alone, so traversal goes on past it (see shared/notes/STACK.md).
 #include "render/brick_bvh.h"
 
@@ -13,13 +13,6 @@ namespace topovol {
 
 namespace {
 
-// A segment's bricks as Embree's primitives, copied next to each other: the callback reads one
-// compact record instead of chasing an index into the pool.
-struct BrickBox {
-  Box3 hit;  // widened by kBoxMargin
-  uint32_t leaf;
-};
-
 // The ray interval inside the box, within [enter, leave] (empty: enter >= leave).
 void slab(const Box3& box, const std::array<float, 3>& org, const std::array<float, 3>& inverseDir, float& enter,
           float& leave) {
@@ -32,8 +25,19 @@ void slab(const Box3& box, const std::array<float, 3>& org, const std::array<flo
     leave = std::min(leave, t1);
   }
 }
-struct SegmentGeometry {
-  std::vector<BrickBox> boxes;  // by primitive id
+
+// A leaf as Embree's primitive: the bound of its shown bricks' hit boxes, which are
+// BrickBvh::Impl::shownBoxes[first .. first + count).
+struct LeafPrimitive {
+  Box3 bound;
+  uint32_t leaf, first, count;
+};
+
+// A brick with a hit box, as the leaf's primitive is remade from it.
+struct BrickBox {
+  Box3 hit;  // widened by kBoxMargin
+  uint32_t segment;
+  uint32_t coverFrom, coverTo;  // its covers' segments: Impl::coverSegments[coverFrom .. coverTo)
 };
 
 // The intersect context Embree hands back to the callback (the base must come first).
@@ -41,65 +45,23 @@ struct CollectContext {
   RTCIntersectContext base;
   const RayPacket* packet;
   std::array<std::array<float, 3>, kPacketSize> inverseDir;
-  const Box3* leafSpans;  // widened by kBoxMargin
-  RayHits* hits;          // one per lane
+  RayHits* hits;  // one per lane
 };
-
-void brickBounds(const RTCBoundsFunctionArguments* args) {
-  const auto* g = static_cast<const SegmentGeometry*>(args->geometryUserPtr);
-  const BrickBox& b = g->boxes[args->primID];
-  RTCBounds* out = args->bounds_o;
-  out->lower_x = b.hit.lo[0], out->lower_y = b.hit.lo[1], out->lower_z = b.hit.lo[2];
-  out->upper_x = b.hit.hi[0], out->upper_y = b.hit.hi[1], out->upper_z = b.hit.hi[2];
-}
-
-void recordBrick(const RTCIntersectFunctionNArguments* args) {
-  const auto* g = static_cast<const SegmentGeometry*>(args->geometryUserPtr);
-  auto* context = reinterpret_cast<CollectContext*>(args->context);
-  const BrickBox& b = g->boxes[args->primID];
-  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (!args->valid[i]) continue;
-    // The lane travels in the ray id: Embree may trace a packet's rays one by one.
-    const unsigned lane = RTCRayN_id(ray, args->N, i);
-    RayHits& hits = context->hits[lane];
-    // A leaf of a noisy field holds dozens of bricks: the first one a ray crosses records the
-    // leaf's span (the marcher finds each sample's segment itself), the others cost a lookup.
-    if (hits.contains(b.leaf)) continue;
-    const std::array<float, 3>& org = context->packet->org[lane];
-    const std::array<float, 3>& inverseDir = context->inverseDir[lane];
-    const float tnear = RTCRayN_tnear(ray, args->N, i), tfar = RTCRayN_tfar(ray, args->N, i);
-    float enter = tnear, leave = tfar;
-    slab(b.hit, org, inverseDir, enter, leave);
-    if (!(enter < leave)) continue;
-    enter = tnear, leave = tfar;
-    slab(context->leafSpans[b.leaf], org, inverseDir, enter, leave);
-    hits.add(b.leaf, enter, leave);
-  }
-}
 
 }  // namespace
 
 struct BrickBvh::Impl {
-  // A brick traversed only while a cover of it is hidden (BrickBounds::cover).
-  struct Covered {
-    uint32_t segment;
-    BrickBox box;
-    uint32_t coverFrom, coverTo;  // its covers' segments: coverSegments[coverFrom .. coverTo)
-  };
-
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  uint32_t segmentCount = 0;
-  // By geometry id: segment s's bricks at s, its covered bricks with a hidden cover at
-  // segmentCount + s.
-  std::vector<SegmentGeometry> geometries;
-  std::vector<char> enabled;            // by geometry id
-  std::vector<char> hasBricks;          // by segment id
-  std::vector<Covered> covered;         // grouped by segment
-  std::vector<uint32_t> coverSegments;  // see Covered
-  std::vector<char> coveredOn;          // by covered brick: in its segment's geometry
+  RTCGeometry geometry = nullptr;  // the leaves, attached to `scene`
+  std::vector<BrickBox> bricks;         // with hit boxes, grouped by leaf, the largest box first
+  std::vector<uint32_t> leafStart;      // leaf c's: bricks[leafStart[c] .. leafStart[c + 1])
+  std::vector<uint32_t> coverSegments;  // see BrickBox
   std::vector<Box3> leafSpans;          // by leaf, widened by kBoxMargin
+  std::vector<char> on;                 // by brick: its box is in its leaf's primitive
+  // What Embree traverses: the leaves with shown bricks.
+  std::vector<LeafPrimitive> primitives;
+  std::vector<Box3> shownBoxes;  // see LeafPrimitive
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -110,60 +72,74 @@ struct BrickBvh::Impl {
     if (e != RTC_ERROR_NONE)
       throw std::runtime_error(std::string("Embree: ") + what + " failed (error " + std::to_string(e) + ")");
   }
-  void attach(uint32_t id) {
-    SegmentGeometry& g = geometries[id];
-    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(geometry, unsigned(g.boxes.size()));
-    rtcSetGeometryUserData(geometry, &g);
-    rtcSetGeometryBoundsFunction(geometry, brickBounds, nullptr);
-    rtcSetGeometryIntersectFunction(geometry, recordBrick);
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometryByID(scene, geometry, id);
-    rtcReleaseGeometry(geometry);
-    enabled[id] = 1;
-  }
-  // Whether geometry `id` changed.
-  bool enable(uint32_t id, bool on) {
-    if (bool(enabled[id]) == on) return false;
-    RTCGeometry geometry = rtcGetGeometry(scene, id);
-    on ? rtcEnableGeometry(geometry) : rtcDisableGeometry(geometry);
-    enabled[id] = on;
-    return true;
-  }
-  // Sets the geometries for `visible` (see setVisible); whether any changed.
+  // Remakes the primitives for `visible` (see setVisible); whether any brick changed.
   bool show(const std::vector<char>& visible);
 };
+
+namespace {
+
+void leafBounds(const RTCBoundsFunctionArguments* args) {
+  const auto* m = static_cast<const BrickBvh::Impl*>(args->geometryUserPtr);
+  const Box3& b = m->primitives[args->primID].bound;
+  RTCBounds* out = args->bounds_o;
+  out->lower_x = b.lo[0], out->lower_y = b.lo[1], out->lower_z = b.lo[2];
+  out->upper_x = b.hi[0], out->upper_y = b.hi[1], out->upper_z = b.hi[2];
+}
+
+void recordLeaf(const RTCIntersectFunctionNArguments* args) {
+  const auto* m = static_cast<const BrickBvh::Impl*>(args->geometryUserPtr);
+  auto* context = reinterpret_cast<CollectContext*>(args->context);
+  const LeafPrimitive& p = m->primitives[args->primID];
+  const Box3* boxes = m->shownBoxes.data() + p.first;
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (!args->valid[i]) continue;
+    // The lane travels in the ray id: Embree may trace a packet's rays one by one.
+    const unsigned lane = RTCRayN_id(ray, args->N, i);
+    const std::array<float, 3>& org = context->packet->org[lane];
+    const std::array<float, 3>& inverseDir = context->inverseDir[lane];
+    const float tnear = RTCRayN_tnear(ray, args->N, i), tfar = RTCRayN_tfar(ray, args->N, i);
+    // The leaf counts if the ray crosses one of its shown bricks; then the marcher samples its
+    // whole span (finding each sample's segment itself).
+    bool crossed = false;
+    for (uint32_t k = 0; k < p.count && !crossed; ++k) {
+      float enter = tnear, leave = tfar;
+      slab(boxes[k], org, inverseDir, enter, leave);
+      crossed = enter < leave;
+    }
+    if (!crossed) continue;
+    float enter = tnear, leave = tfar;
+    slab(m->leafSpans[p.leaf], org, inverseDir, enter, leave);
+    context->hits[lane].add(p.leaf, enter, leave);
+  }
+}
+
+}  // namespace
 
 bool BrickBvh::Impl::show(const std::vector<char>& visible) {
   const auto shown = [&](uint32_t s) { return s < visible.size() && visible[s]; };
   bool changed = false;
-  for (uint32_t s = 0; s < segmentCount; ++s) changed |= enable(s, hasBricks[s] && shown(s));
-  for (size_t first = 0, end = 0; first < covered.size(); first = end) {
-    const uint32_t s = covered[first].segment;
-    bool moved = false;
-    for (end = first; end < covered.size() && covered[end].segment == s; ++end) {
-      const Covered& c = covered[end];
-      const char on =
-          shown(s) && !std::all_of(coverSegments.begin() + c.coverFrom, coverSegments.begin() + c.coverTo, shown);
-      moved |= on != coveredOn[end];
-      coveredOn[end] = on;
-    }
-    if (!moved) continue;
-    const uint32_t id = segmentCount + s;
-    std::vector<BrickBox> boxes;
-    for (size_t i = first; i < end; ++i)
-      if (coveredOn[i]) boxes.push_back(covered[i].box);
-    const bool any = !boxes.empty();
-    if (any) {  // (a disabled geometry keeps its last boxes)
-      geometries[id].boxes = std::move(boxes);
-      RTCGeometry geometry = rtcGetGeometry(scene, id);
-      rtcSetGeometryUserPrimitiveCount(geometry, unsigned(geometries[id].boxes.size()));
-      rtcCommitGeometry(geometry);
-      changed = true;
-    }
-    changed |= enable(id, any);
+  for (size_t b = 0; b < bricks.size(); ++b) {
+    const BrickBox& brick = bricks[b];
+    const char now = shown(brick.segment) && (brick.coverFrom == brick.coverTo ||
+                                              !std::all_of(coverSegments.begin() + brick.coverFrom,
+                                                           coverSegments.begin() + brick.coverTo, shown));
+    changed |= now != on[b];
+    on[b] = now;
   }
-  return changed;
+  if (!changed) return false;
+  primitives.clear();
+  shownBoxes.clear();
+  for (uint32_t c = 0; c + 1 < leafStart.size(); ++c) {
+    LeafPrimitive p{Box3{}, c, uint32_t(shownBoxes.size()), 0};
+    for (uint32_t b = leafStart[c]; b < leafStart[c + 1]; ++b)
+      if (on[b]) shownBoxes.push_back(bricks[b].hit), p.bound.extend(bricks[b].hit.lo, bricks[b].hit.hi), ++p.count;
+    if (p.count) primitives.push_back(p);
+  }
+  rtcSetGeometryUserPrimitiveCount(geometry, unsigned(primitives.size()));
+  rtcCommitGeometry(geometry);
+  primitives.empty() ? rtcDisableGeometry(geometry) : rtcEnableGeometry(geometry);
+  return true;
 }
 
 BrickBvh::BrickBvh(const BrickPool& pool, const BrickBounds& bounds) : impl_(std::make_unique<Impl>()) {
@@ -174,31 +150,44 @@ BrickBvh::BrickBvh(const BrickPool& pool, const BrickBounds& bounds) : impl_(std
   // Embree's fast (non-robust) traversal: its box tests may err by a few float ulps of the
   // coordinates (1e-5 voxels here), far below the bricks' margin (kBoxMargin); robust mode is slower.
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
-  m.segmentCount = pool.bricks.empty() ? 0 : pool.bricks.back().segment + 1;
-  m.geometries.resize(2 * size_t{m.segmentCount});
-  m.enabled.assign(m.geometries.size(), 0);
-  m.hasBricks.assign(m.segmentCount, 0);
-  for (uint32_t i = 0; i < pool.bricks.size(); ++i) {
-    if (bounds.hit[i].empty()) continue;
+  uint32_t segmentCount = 0;
+  for (const Brick& brick : pool.bricks) segmentCount = std::max(segmentCount, brick.segment + 1);
+  // The pool's bricks with hit boxes, grouped by leaf (the pool keeps them by segment).
+  std::vector<uint32_t> order;
+  for (uint32_t i = 0; i < pool.bricks.size(); ++i)
+    if (!bounds.hit[i].empty()) order.push_back(i);
+  const auto volume = [&](uint32_t i) {
+    const Box3& b = bounds.hit[i];
+    return double(b.hi[0] - b.lo[0]) * double(b.hi[1] - b.lo[1]) * double(b.hi[2] - b.lo[2]);
+  };
+  // The largest box first: the one a ray crossing the leaf most likely crosses.
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return pool.bricks[a].leaf != pool.bricks[b].leaf ? pool.bricks[a].leaf < pool.bricks[b].leaf
+                                                      : volume(a) > volume(b);
+  });
+  m.leafStart.assign(pool.leaves.size() + 1, 0);
+  for (const uint32_t i : order) {
     const Brick& brick = pool.bricks[i];
-    const BrickBox box{bounds.hit[i].widened(kBoxMargin), brick.leaf};
     const uint32_t from = bounds.coverStart.empty() ? 0 : bounds.coverStart[i];
     const uint32_t to = bounds.coverStart.empty() ? 0 : bounds.coverStart[i + 1];
-    if (from == to) {
-      m.geometries[brick.segment].boxes.push_back(box);
-      continue;
-    }
-    m.covered.push_back({brick.segment, box, uint32_t(m.coverSegments.size()), 0});
+    const uint32_t coverFrom = uint32_t(m.coverSegments.size());
     for (uint32_t k = from; k < to; ++k) m.coverSegments.push_back(pool.bricks[bounds.cover[k]].segment);
-    m.covered.back().coverTo = uint32_t(m.coverSegments.size());
-    m.geometries[m.segmentCount + brick.segment].boxes.push_back(box);  // all at first, then show() picks
+    m.bricks.push_back({bounds.hit[i].widened(kBoxMargin), brick.segment, coverFrom, uint32_t(m.coverSegments.size())});
+    ++m.leafStart[brick.leaf + 1];
   }
-  m.coveredOn.assign(m.covered.size(), 1);
+  for (size_t c = 0; c < pool.leaves.size(); ++c) m.leafStart[c + 1] += m.leafStart[c];
   for (const Box3& span : bounds.leafSpan) m.leafSpans.push_back(span.widened(kBoxMargin));
-  for (uint32_t id = 0; id < m.geometries.size(); ++id)
-    if (!m.geometries[id].boxes.empty()) m.attach(id);
-  for (uint32_t s = 0; s < m.segmentCount; ++s) m.hasBricks[s] = m.enabled[s];
-  m.show(std::vector<char>(m.segmentCount, 1));
+  m.on.assign(m.bricks.size(), 0);
+  m.geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserData(m.geometry, &m);
+  rtcSetGeometryBoundsFunction(m.geometry, leafBounds, nullptr);
+  rtcSetGeometryIntersectFunction(m.geometry, recordLeaf);
+  rtcSetGeometryUserPrimitiveCount(m.geometry, 0);
+  rtcCommitGeometry(m.geometry);
+  rtcAttachGeometry(m.scene, m.geometry);
+  rtcReleaseGeometry(m.geometry);  // the scene holds it
+  rtcDisableGeometry(m.geometry);  // until show() gives it primitives
+  m.show(std::vector<char>(segmentCount, 1));
   rtcCommitScene(m.scene);
   m.check("building the brick hierarchy");
 }
@@ -217,7 +206,6 @@ void BrickBvh::collect(const RayPacket& packet, RayHits* hits) const {
   rtcInitIntersectContext(&context.base);
   context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels
   context.packet = &packet;
-  context.leafSpans = impl_->leafSpans.data();
   context.hits = hits;
   alignas(32) RTCRayHit8 rays{};
   alignas(32) int valid[kPacketSize];

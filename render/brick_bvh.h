@@ -1,6 +1,7 @@
-// Embree's part: one user geometry per segment, made of the boxes of the segment's bricks, so a ray
-// finds every brick it crosses in one traversal and the marcher samples only inside them. Showing
-// or hiding a segment enables or disables its geometry; nothing is rebuilt.
+// Embree's part: one user geometry whose primitives are the leaves with shown bricks, each bounded
+// by those bricks' boxes, so a ray finds every leaf it must sample in one traversal, one callback a
+// leaf however many of its bricks it crosses. Showing or hiding a segment remakes the primitives
+// and rebuilds the hierarchy over them (a few milliseconds on bonsai's 32 k leaves).
 #pragma once
 
 #include <array>
@@ -59,8 +60,7 @@ struct RayPacket {
 
 // What Embree is given: per brick of the pool, the box a ray must cross to collect the brick's
 // leaf (empty: the brick can add nothing, as its transfer function is transparent there, and is
-// left out), and per leaf the box whose ray interval the marcher then samples. The first brick of
-// a leaf a ray crosses records the leaf; the others cost a lookup.
+// left out), and per leaf the box whose ray interval the marcher then samples.
 struct BrickBounds {
   std::vector<Box3> hit;       // by brick
   std::vector<Box3> leafSpan;  // by leaf
@@ -73,16 +73,16 @@ struct BrickBounds {
 
 class BrickBvh {
  public:
-  // Per segment, one geometry of its bricks' hit boxes (copied) and one of those of its covered
-  // bricks that some hidden cover leaves unheld. All segments start visible.
+  // The bricks' hit boxes (copied) grouped by leaf, with their covers' segments. All segments
+  // start visible.
   BrickBvh(const BrickPool& pool, const BrickBounds& bounds);
   BrickBvh(BrickBvh&&) noexcept;
   BrickBvh& operator=(BrickBvh&&) noexcept;
   ~BrickBvh();
 
-  // Which segments' bricks take part in traversal (one flag per segment id; ids past the end and
-  // segments without bricks are ignored), with the covered bricks (BrickBounds::cover) of which
-  // some cover is hidden. Not thread-safe against collect().
+  // Which segments' bricks take part in traversal (one flag per segment id; ids past the end are
+  // hidden), with the covered bricks (BrickBounds::cover) of which some cover is hidden. Rebuilds
+  // only if some brick changes. Not thread-safe against collect().
   void setVisible(const std::vector<char>& visible);
 
   // For each active ray of the packet, clears hits[i], then collects the leaf of every visible

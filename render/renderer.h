@@ -60,7 +60,7 @@ void checkSkyMap(const Scene& scene);
 
 class Renderer {
  public:
-  // Builds the grids, bricks and Embree geometries for the segments the scene shows (see
+  // Builds the grids, bricks and Embree scene for the segments the scene shows (see
   // RendererOptions). Throws InputError naming the scene file if a group or `hidden` names a
   // segment that does not exist at the scene's threshold.
   Renderer(const Volume& volume, const Segmentation& segmentation, const Scene& scene, RendererOptions options = {});

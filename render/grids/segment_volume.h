@@ -5,8 +5,8 @@
 //
 // Why not one float grid per segment: each OpenVDB grid carries its own internal nodes (about
 // 270 KB for the standard 5-4-3 tree) and each segment touching a leaf duplicates its 2 KB of
-// values, gigabytes for a finely segmented scan (the README's "Bricks" gives the figures); the renderer still keeps one
-// Embree geometry per segment (see BrickBvh). OpenVDB stays inside segment_volume.cpp.
+// values, gigabytes for a finely segmented scan (the README's "Bricks" gives the figures).
+// OpenVDB stays inside segment_volume.cpp.
 #pragma once
 
 #include <cstdint>
