@@ -17,7 +17,7 @@ HWY_BEFORE_NAMESPACE();
 namespace topovol::march::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-using D = hn::CappedTag<double, kBatchSamples>;  // positions and lighting
+using D = hn::CappedTag<double, kBatchLanes>;  // positions and lighting
 using DF = hn::Rebind<float, D>;                  // values: as many lanes
 using DI = hn::Rebind<int32_t, D>;
 using VD = hn::Vec<D>;
@@ -140,8 +140,8 @@ void lookupAt(const TransferTable& table, VF value, int count, Rgba* out) {
   x = hn::IfThenElse(hn::Gt(x, hn::Zero(D())), hn::IfThenElse(hn::Lt(x, hn::Set(D(), t.last)), x, hn::Set(D(), t.last)),
                      hn::Zero(D()));
   const VD whole = hn::Floor(x);  // (x >= 0: the truncation lookup() takes)
-  alignas(64) std::array<float, kBatchSamples> fraction;
-  alignas(64) std::array<int32_t, kBatchSamples> entry;
+  alignas(64) std::array<float, kBatchLanes> fraction;
+  alignas(64) std::array<int32_t, kBatchLanes> entry;
   hn::StoreU(hn::DemoteTo(DF(), hn::Sub(x, whole)), DF(), fraction.data());
   hn::StoreU(hn::DemoteTo(DI(), whole), DI(), entry.data());
   for (int l = 0; l < count; ++l) out[l] = table.interpolate(entry[l], fraction[l]);
@@ -172,7 +172,7 @@ bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
   }
   const VI region = hn::Add(c[0], hn::Mul(hn::Set(di, int32_t(run.leafDims[0])),
                                           hn::Add(c[1], hn::Mul(hn::Set(di, int32_t(run.leafDims[1])), c[2]))));
-  alignas(64) std::array<int32_t, kBatchSamples> regions;
+  alignas(64) std::array<int32_t, kBatchLanes> regions;
   hn::StoreU(region, di, regions.data());
   hn::StoreU(q[0], DF(), &out.qx[first]), hn::StoreU(q[1], DF(), &out.qy[first]), hn::StoreU(q[2], DF(), &out.qz[first]);
   uint8_t inBits = 0;
@@ -230,7 +230,7 @@ void evaluateLanes(const SampleQueue& queue, const BatchBlocks& blocks, const Tr
   std::array<VD, 3> g = gradientAt(blocks, cellAt(leaf, safe[0], safe[1], safe[2], blocks), shading.spacing);
   const unsigned all = (1u << count) - 1;
   if ((insideBits & all) != all) {
-    alignas(64) std::array<std::array<double, kBatchSamples>, 3> gl;
+    alignas(64) std::array<std::array<double, kBatchLanes>, 3> gl;
     for (int a = 0; a < 3; ++a) hn::StoreU(g[a], d, gl[a].data());
     for (int l = 0; l < count; ++l) {
       if (insideBits >> l & 1) continue;
@@ -243,7 +243,7 @@ void evaluateLanes(const SampleQueue& queue, const BatchBlocks& blocks, const Tr
     }
     for (int a = 0; a < 3; ++a) g[a] = hn::LoadU(d, gl[a].data());
   }
-  alignas(64) std::array<float, kBatchSamples> nh, diffuse, specular;
+  alignas(64) std::array<float, kBatchLanes> nh, diffuse, specular;
   uint8_t litBits = 0;
   const auto [vDiffuse, vSpecular] = lightingOf(g, shading, nh.data(), &litBits);
   hn::StoreU(vDiffuse, DF(), diffuse.data()), hn::StoreU(vSpecular, DF(), specular.data());
@@ -308,7 +308,7 @@ const std::vector<std::pair<std::string, int64_t>>& targetsHere() {
 bool batchesOn() {
   const int choice = forced.load(std::memory_order_relaxed);
   if (choice >= 0) return choice;
-  static const bool wide = HWY_DYNAMIC_DISPATCH(BatchLanes)() >= kBatchSamples;
+  static const bool wide = HWY_DYNAMIC_DISPATCH(BatchLanes)() >= kBatchLanes;
   return wide;
 }
 

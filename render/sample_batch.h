@@ -1,8 +1,8 @@
 // The marcher's samples eight at a time over SIMD lanes (Google Highway, dispatched at run time to
 // the best instruction set this machine has), where a ray's point samples lie in leaves whose
-// voxels all take one table: stepRun places the next eight (position, leaf, block position, voxel
-// cell bit); those that may be visible wait in a queue, and evaluateQueue reads eight of them
-// together (trilinear values, table lookups, Blinn-Phong lighting). Each lane repeats the
+// voxels all take one table: stepRun places the next sixteen (position, leaf, block position,
+// voxel cell bit); those that may be visible wait in a queue of sixteen, and evaluateQueue reads
+// them eight lanes at a time (trilinear values, table lookups, Blinn-Phong lighting). Each lane repeats the
 // per-sample loop's operations in their order and precision, so that the image is the same bits
 // under every instruction set (internal to render/ray_marcher.cpp, which composites the queue in
 // order).
@@ -17,7 +17,8 @@
 
 namespace topovol::march {
 
-constexpr int kBatchSamples = 8;
+constexpr int kBatchLanes = 8;     // the widest vector used (eight doubles: AVX-512)
+constexpr int kBatchSamples = 16;  // samples a run places and the queue holds: a few vectors' worth
 
 // Where a ray's next samples fall: k, k + 1, ... at (k + offset) * step along org + t * d (index
 // space) while t < end, each in a leaf of table `table` and within its block (as the marcher's
