@@ -148,8 +148,8 @@ void lookupAt(const TransferTable& table, VF value, int count, Rgba* out) {
 }
 
 // The run's samples `first` on, a vector of them; false once the run has ended (at the first lane
-// outside it). Positions over the lanes; then per lane its leaf (that of its nearest voxel, as
-// nearestVoxel and leafOf find it), whether that leaf takes the run's table, and mayBeVisible.
+// outside it). All over the lanes: positions, leaves (that of the nearest voxel, as nearestVoxel
+// and leafOf find it, gathered), whether the leaf takes the run's table, and mayBeVisible.
 bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
   const D d;
   const DI di;
@@ -172,24 +172,46 @@ bool stepLanes(const SampleRun& run, int first, RunSamples& out) {
   }
   const VI region = hn::Add(c[0], hn::Mul(hn::Set(di, int32_t(run.leafDims[0])),
                                           hn::Add(c[1], hn::Mul(hn::Set(di, int32_t(run.leafDims[1])), c[2]))));
-  alignas(64) std::array<int32_t, kBatchLanes> regions;
-  hn::StoreU(region, di, regions.data());
   hn::StoreU(q[0], DF(), &out.qx[first]), hn::StoreU(q[1], DF(), &out.qy[first]), hn::StoreU(q[2], DF(), &out.qz[first]);
-  uint8_t inBits = 0;
-  hn::StoreMaskBits(DF(), in, &inBits);
-  int l = 0;
-  for (int32_t lastRegion = -1, leaf = -1; l < n && (inBits >> l & 1); ++l) {
-    if (regions[l] != lastRegion) {  // (neighbouring samples mostly share a leaf)
-      lastRegion = regions[l], leaf = run.leafIndex[lastRegion];
-      if (leaf < 0 || run.tableOfLeaf[leaf] != run.table) break;
-    }
-    const int j = first + l;
-    out.leaf[j] = leaf;
-    const bool visible = !run.visibleCells || mayBeVisible(run.visibleCells + int64_t(leaf) * kUniformWords,
-                                                           run.border, out.qx[j], out.qy[j], out.qz[j]);
-    out.visible |= uint32_t(visible) << j;
-  }
+  // The run takes the lanes up to the first outside it or in a leaf not of its table (read for the
+  // lanes inside it only: the others' positions may lie anywhere).
+  const auto inside = hn::RebindMask(di, in);
+  const VI leaf = hn::GatherIndex(di, run.leafIndex, hn::IfThenElseZero(inside, region));
+  const auto hasLeaf = hn::And(inside, hn::Gt(leaf, hn::Set(di, -1)));
+  const VI leafOrZero = hn::IfThenElseZero(hasLeaf, leaf);
+  const VI table = hn::GatherIndex(di, reinterpret_cast<const int32_t*>(run.tableOfLeaf), leafOrZero);
+  uint8_t takenBits = 0;
+  hn::StoreMaskBits(di, hn::And(hasLeaf, hn::Eq(table, hn::Set(di, int32_t(run.table)))), &takenBits);
+  const int l = std::min(n, int(__builtin_ctz(~unsigned(takenBits))));
+  hn::StoreU(leaf, di, &out.leaf[first]);
+  const unsigned taken = (1u << l) - 1;
   out.count = first + l;
+  if (!run.visibleCells) {
+    out.visible |= taken << first;
+    return l == n;
+  }
+  // As mayBeVisible: the bit of the lane's voxel cell in its leaf's words, or visible outside them.
+  const VI low = hn::Set(di, run.border - 1);
+  auto outside = hn::RebindMask(di, hn::Lt(q[0], hn::Zero(DF())));
+  VI cell = hn::Zero(di);
+  for (int a = 2; a >= 0; --a) {
+    const VI x = hn::Sub(hn::ConvertTo(di, q[a]), low);
+    outside = hn::Or(outside, hn::Or(hn::RebindMask(di, hn::Lt(q[a], hn::Zero(DF()))),
+                                     hn::Or(hn::Lt(x, hn::Zero(di)), hn::Gt(x, hn::Set(di, kCornerCells - 1)))));
+    cell = hn::Add(hn::Mul(cell, hn::Set(di, kCornerCells)), x);
+  }
+  cell = hn::IfThenZeroElse(outside, cell);
+  using DU64 = hn::Rebind<uint64_t, D>;
+  using DI64 = hn::Rebind<int64_t, D>;
+  const VI word = hn::Add(hn::Mul(leafOrZero, hn::Set(di, kUniformWords)), hn::ShiftRight<6>(cell));
+  const auto words = hn::BitCast(DU64(), hn::GatherIndex(DI64(), reinterpret_cast<const int64_t*>(run.visibleCells),
+                                                         hn::PromoteTo(DI64(), word)));
+  const auto bit = hn::BitCast(DU64(), hn::PromoteTo(DI64(), hn::And(cell, hn::Set(di, 63))));
+  const auto set = hn::Ne(hn::And(hn::Shr(words, bit), hn::Set(DU64(), 1)), hn::Zero(DU64()));
+  uint8_t setBits = 0, outsideBits = 0;
+  hn::StoreMaskBits(DU64(), set, &setBits);
+  hn::StoreMaskBits(di, outside, &outsideBits);
+  out.visible |= (unsigned(setBits | outsideBits) & taken) << first;
   return l == n;
 }
 
