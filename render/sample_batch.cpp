@@ -325,12 +325,12 @@ const std::vector<std::pair<std::string, int64_t>>& targetsHere() {
 }
 }  // namespace
 
-// By default batches run where the best target holds all eight samples in one vector of doubles
-// (AVX-512): with four lanes (AVX2) they were no faster than the per-sample loop (README, "Renderer").
+// By default batches run where the best target holds at least four doubles (AVX2, AVX-512): with
+// two (SSE4) they cannot pay for the queue (README, "Renderer").
 bool batchesOn() {
   const int choice = forced.load(std::memory_order_relaxed);
   if (choice >= 0) return choice;
-  static const bool wide = HWY_DYNAMIC_DISPATCH(BatchLanes)() >= kBatchLanes;
+  static const bool wide = HWY_DYNAMIC_DISPATCH(BatchLanes)() >= 4;
   return wide;
 }
 
