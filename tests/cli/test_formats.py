@@ -161,12 +161,14 @@ class Formats(CliCase):
     def test_long_header_fields_are_refused_before_teem_reads_them(self):
         """teem overflows its message buffer (a fortified abort) on a field of about 950 bytes it
         cannot parse (libFuzzer found it on "endian:"): TopoVol refuses field lines over 512 bytes,
-        and reads long comments and key/value pairs, which teem never echoes."""
+        and reads long comments and key/value pairs, which teem never echoes. A pair's first colon
+        begins ":=": a field line holding ":=" further on is a field (libFuzzer again)."""
         if not unu():
             self.skipTest("teem-apps is not installed")
         header, data = read_bytes(self.nrrd("plain.nrrd")).split(b"\n\n", 1)
         lines = header.split(b"\n")
-        for field in (b"endian: " + b"D" * 1400, b"spacings: " + b"1 " * 600, b"X" * 60 + b": " + b"1" * 900):
+        for field in (b"endian: " + b"D" * 1400, b"spacings: " + b"1 " * 600, b"X" * 60 + b": " + b"1" * 900,
+                      b"spacings: " + b"1 " * 200 + b":=" + b"y" * 900):
             name = self.path("long.nrrd")
             with open(name, "wb") as f:
                 f.write(b"\n".join(lines[:1] + [field] + lines[1:]) + b"\n\n" + data)
@@ -182,7 +184,8 @@ class Formats(CliCase):
         self.assert_bad_input("analyze", name, says=(name, "a header line (line 1) is over 512 bytes"))
         name = self.path("commented.nrrd")
         with open(name, "wb") as f:
-            f.write(b"\n".join(lines[:1] + [b"# " + b"c" * 100000, b"note:=" + b"v" * 100000] + lines[1:]) +
+            f.write(b"\n".join(lines[:1] + [b"# " + b"c" * 100000, b"note:=" + b"v" * 100000,
+                                             b"spacings:=" + b"v: " * 30000] + lines[1:]) +
                     b"\n\n" + data)
         self.assertEqual(self.analyze(name), self.analyze(self.raw()))
 

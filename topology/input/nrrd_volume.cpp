@@ -80,6 +80,13 @@ bool scalarTypeOfNrrd(int nrrdType, ScalarType& type) {
 // unknown field's name did. Comments and key/value pairs are never echoed and may be longer.
 constexpr std::size_t kLongestField = 512;
 
+// Whether a header line is a comment or a key/value pair, as teem tells them: a pair's first colon
+// begins ":=" ("endian...: x:=y" is a field, echoed when teem cannot parse it).
+bool commentOrPair(const std::string& line) {
+  const std::size_t colon = line.find(':');
+  return line[0] == '#' || (colon != std::string::npos && line.compare(colon, 2, ":=") == 0);
+}
+
 // One line of at most `most` bytes kept and its length; false at the end of the file. Past `most`
 // bytes, only a comment or key/value pair is read on to its end; any other line stops there, its
 // length most + 1, to be refused (a binary file need not hold an end of line for gigabytes).
@@ -90,7 +97,7 @@ bool boundedLine(std::istream& in, std::string& line, std::size_t most, std::siz
   while ((c = in.get()) != EOF && c != '\n') {
     if (length++ < most) {
       line.push_back(char(c));
-    } else if (line[0] != '#' && line.find(":=") == std::string::npos) {
+    } else if (!commentOrPair(line)) {
       return true;
     }
   }
@@ -123,7 +130,7 @@ void checkHeader(const std::string& path) {
   };
   for (int n = 1; n <= kMostHeaderLines && boundedLine(in, line, kLongestField, length) && length > 0 && line != "\r";
        ++n) {
-    if (line[0] == '#' || line.find(":=") != std::string::npos) continue;
+    if (commentOrPair(line)) continue;
     const std::size_t colon = line.find(':');
     checkLength(n, colon == std::string::npos || colon > 64 ? "a header line" : "field \"" + line.substr(0, colon) + "\"");
     std::string rest;
