@@ -18,8 +18,8 @@ struct LeafHit {
   uint32_t leaf = 0;          // index into BrickPool::leaves
 };
 
-// What one ray collects: each leaf once, however many segments' bricks it crosses there (a leaf
-// of a noisy field holds dozens). Reused from ray to ray, so collecting allocates nothing.
+// What one ray collects: each leaf once (Embree reports each leaf's primitive once a ray; add()
+// merges a repeat all the same). Reused from ray to ray, so collecting allocates nothing.
 class RayHits {
  public:
   std::vector<LeafHit> leaves;
@@ -30,9 +30,9 @@ class RayHits {
   bool contains(uint32_t leaf) const { return find(leaf) != nullptr; }
 
  private:
-  // A chunk of a ray crosses a few dozen leaves at most (about 30 with kChunkVoxels = 64), each of
-  // whose bricks asks: a one-word filter answers most new leaves, a slot per leaf % 64 most known
-  // ones, a search the rest. Clearing costs one word.
+  // A chunk of a ray crosses a few dozen leaves at most (about 30 with kChunkVoxels = 64): a
+  // one-word filter answers most new leaves, a slot per leaf % 64 most known ones, a search the
+  // rest. Clearing costs one word.
   const LeafHit* find(uint32_t leaf) const {
     const unsigned h = leaf % kSlots;
     if (!(seen_ >> h & 1)) return nullptr;

@@ -1,11 +1,11 @@
-// The marcher's samples eight at a time over SIMD lanes (Google Highway, dispatched at run time to
+// The marcher's samples over SIMD lanes, eight at a time (Google Highway, dispatched at run time to
 // the best instruction set this machine has), where a ray's point samples lie in leaves whose
 // voxels all take one table: stepRun places the next sixteen (position, leaf, block position,
 // voxel cell bit); those that may be visible wait in a queue of sixteen, and evaluateQueue reads
-// them eight lanes at a time (trilinear values, table lookups, Blinn-Phong lighting). Each lane repeats the
-// per-sample loop's operations in their order and precision, so that the image is the same bits
-// under every instruction set (internal to render/ray_marcher.cpp, which composites the queue in
-// order).
+// them eight lanes at a time (trilinear values, table lookups, Blinn-Phong lighting). Each lane
+// repeats the per-sample loop's operations in their order and precision, so that the image is the
+// same bits under every instruction set (internal to render/ray_marcher.cpp, which composites the
+// queue in order).
 #pragma once
 
 #include <array>

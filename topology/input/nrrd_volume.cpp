@@ -95,11 +95,10 @@ bool boundedLine(std::istream& in, std::string& line, std::size_t most, std::siz
   length = 0;
   int c;
   while ((c = in.get()) != EOF && c != '\n') {
-    if (length++ < most) {
+    if (length++ < most)
       line.push_back(char(c));
-    } else if (!commentOrPair(line)) {
+    else if (length == most + 1 && !commentOrPair(line))  // (decided once, at the first byte past)
       return true;
-    }
   }
   return c != EOF || length > 0;
 }
